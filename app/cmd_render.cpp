@@ -1,0 +1,106 @@
+// duorender render SCENE --backend raster|raytrace -o OUT.exr [-o OUT.png] ...
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "common/image/image_io.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "common/util/settings.h"
+#include "raster/raster_renderer.h"
+#include "raytrace/raytrace_renderer.h"
+
+namespace duo::app {
+namespace {
+
+struct RenderArgs {
+  std::string scene;
+  std::string backend;
+  std::vector<std::string> outputs;
+  int width = 0, height = 0, threads = 0;
+  std::vector<std::string> sets;
+};
+
+// Splits KEY=VALUE pairs into scene overrides and renderer settings.
+void split_sets(const std::vector<std::string>& sets, std::vector<SceneOverride>& scene, Settings& settings) {
+  for (const std::string& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--set " + kv + ": expected KEY=VALUE");
+    SceneOverride o{kv.substr(0, eq), kv.substr(eq + 1)};
+    if (is_scene_key(o.key)) {
+      scene.push_back(o);
+    } else {
+      nlohmann::json value = nlohmann::json::parse(o.value, nullptr, false);
+      settings.set(o.key, value.is_discarded() ? nlohmann::json(o.value) : value);
+    }
+  }
+}
+
+std::string pass_list(const RenderResult& r) {
+  std::string s;
+  char buf[96];
+  for (const PassTime& p : r.passes) {
+    std::snprintf(buf, sizeof buf, "%s%s %.1f", s.empty() ? "" : ", ", p.name.c_str(), p.ms);
+    s += buf;
+  }
+  return s;
+}
+
+int run_render(const RenderArgs& args) {
+  std::vector<SceneOverride> overrides;
+  Settings settings;
+  split_sets(args.sets, overrides, settings);
+  if (args.width) overrides.push_back({"camera.width", std::to_string(args.width)});
+  if (args.height) overrides.push_back({"camera.height", std::to_string(args.height)});
+  for (const std::string& out : args.outputs) {
+    const std::string ext = std::filesystem::path(out).extension().string();
+    if (ext != ".exr" && ext != ".png") throw InputError(out + ": output must end in .exr or .png");
+  }
+  const Scene scene = load_scene(args.scene, overrides);
+
+  RenderResult result;
+  if (args.backend == "raster") {
+    // llvmpipe reads its thread count when the context is made.
+    if (args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
+    result = raster::render(scene, settings);
+  } else {
+    result = raytrace::render(scene, settings, {.threads = args.threads});
+  }
+  Image& image = result.image;
+  image.metadata["backend"] = args.backend;
+  image.metadata["device"] = result.device;
+  image.metadata["scene"] = args.scene;
+  image.metadata["total_ms"] = std::to_string(result.total_ms);
+  image.metadata["passes_ms"] = pass_list(result);
+  for (const std::string& out : args.outputs) write_image(image, out);
+
+  std::printf("%s: %s %dx%d in %.1f ms (%s) on %s\n", args.backend.c_str(), args.scene.c_str(), image.width(),
+              image.height(), result.total_ms, pass_list(result).c_str(), result.device.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene with one backend");
+  cmd->add_option("scene", args->scene, "Scene file (duorender-scene JSON)")->required();
+  cmd->add_option("--backend,-b", args->backend, "raster (OpenGL) or raytrace (Embree)")
+      ->required()
+      ->check(CLI::IsMember({"raster", "raytrace"}));
+  cmd->add_option("-o,--output", args->outputs,
+                  "Output image; .exr keeps every channel, .png the tone-mapped beauty (repeatable)")
+      ->required();
+  cmd->add_option("--width", args->width, "Image width in pixels (overrides camera.width)")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args->height, "Image height in pixels (overrides camera.height)")->check(CLI::Range(1, 16384));
+  cmd->add_option("--threads", args->threads, "Worker threads, 0 = all cores; the image does not depend on it")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--set", args->sets,
+                  "KEY=VALUE: a scene value by dotted JSON path (camera.width=256, lights.sun.direction=[0,-1,0]; "
+                  "lights and shapes by name) or a renderer setting (shadow.resolution=4096)");
+  return {cmd, [args] { return run_render(*args); }};
+}
+
+}  // namespace duo::app

@@ -1,0 +1,11 @@
+# Script mode: writes OUT with one raw string literal per GLSL file in FILES.
+set(text "// Generated from GLSL sources by cmake/embed_glsl_run.cmake; do not edit.\n#pragma once\n#include <string_view>\n\nnamespace duo::glsl {\n")
+foreach(file ${FILES})
+  get_filename_component(stem ${file} NAME_WE)
+  string(REPLACE "-" "_" stem ${stem})
+  file(READ ${file} body)
+  string(APPEND text "inline constexpr std::string_view ${stem} = R\"duo_glsl(${body})duo_glsl\";\n")
+endforeach()
+string(APPEND text "}  // namespace duo::glsl\n")
+file(WRITE ${OUT}.tmp "${text}")
+file(RENAME ${OUT}.tmp ${OUT})

@@ -1,0 +1,27 @@
+#pragma once
+// The channel layout every backend writes, so their images compare name by name.
+#include <string>
+#include <vector>
+
+#include "common/scene/scene.h"
+
+namespace duo::channels {
+
+// Beauty: linear-light radiance, W/(m²·sr).
+inline const std::vector<std::string> beauty = {"R", "G", "B"};
+// Distance from the camera to the visible point along the primary ray, world units; 0 on background.
+inline const std::string depth = "depth";
+// World-space unit shading normal, flipped to face the camera; 0 on background.
+inline const std::vector<std::string> normal = {"normal.X", "normal.Y", "normal.Z"};
+// Diffuse albedo (mirror: reflectance; emitter: 0); 0 on background.
+inline const std::vector<std::string> albedo = {"albedo.R", "albedo.G", "albedo.B"};
+// TriangleMesh::object_id of the visible shape; 0 on background.
+inline const std::string objectid = "objectid";
+// Fraction of light reaching the visible point from this light, in [0, 1]
+// (1 lit, 0 shadowed for hard lights); 0 on background.
+inline std::string visibility(const std::string& light_name) { return "visibility." + light_name; }
+
+// R, G, B, depth, normal.XYZ, albedo.RGB, objectid, then visibility.<light> in scene order.
+std::vector<std::string> standard(const Scene& scene);
+
+}  // namespace duo::channels

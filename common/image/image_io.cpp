@@ -1,0 +1,91 @@
+#include "common/image/image_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "common/util/error.h"
+
+namespace duo {
+namespace fs = std::filesystem;
+
+float tonemap_srgb(float linear) {
+  const float c = std::clamp(std::isfinite(linear) ? linear : 0.0f, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+Image read_image(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path.string() + ": no such file");
+  if (!fs::is_regular_file(path, ec)) throw InputError(path.string() + ": not a regular file");
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw InputError(path.string() + ": cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth != 1)
+    throw InputError(path.string() + ": unsupported image dimensions");
+  Image image(spec.width, spec.height, spec.channelnames);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data()))
+    throw InputError(path.string() + ": cannot read image: " + in->geterror());
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    const std::string name = p.name().string();
+    if (name.rfind("duorender:", 0) == 0) image.metadata[name.substr(10)] = p.get_string();
+  }
+  return image;
+}
+
+namespace {
+
+// Writes with `out` under a temporary name beside `path`, then renames it into place.
+void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const void* pixels,
+                      OIIO::TypeDesc type) {
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out) throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close()) {
+    std::string why = out->geterror();
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw RuntimeFailure(path.string() + ": cannot write image: " + why);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw RuntimeFailure(path.string() + ": cannot rename the written image into place: " + ec.message());
+  }
+}
+
+}  // namespace
+
+void write_image(const Image& image, const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  if (ext == ".exr") {
+    OIIO::ImageSpec spec(image.width(), image.height(), image.channel_count(), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = image.channels();
+    spec.attribute("compression", "zip");
+    for (const auto& [key, value] : image.metadata) spec.attribute("duorender:" + key, value);
+    write_atomically(path, spec, image.data().data(), OIIO::TypeDesc::FLOAT);
+  } else if (ext == ".png") {
+    const int r = image.channel("R"), g = image.channel("G"), b = image.channel("B");
+    std::vector<unsigned char> rgb(std::size_t(image.width()) * image.height() * 3);
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        unsigned char* p = &rgb[(std::size_t(y) * image.width() + x) * 3];
+        p[0] = (unsigned char)std::lround(255.0f * tonemap_srgb(image.at(x, y, r)));
+        p[1] = (unsigned char)std::lround(255.0f * tonemap_srgb(image.at(x, y, g)));
+        p[2] = (unsigned char)std::lround(255.0f * tonemap_srgb(image.at(x, y, b)));
+      }
+    OIIO::ImageSpec spec(image.width(), image.height(), 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    write_atomically(path, spec, rgb.data(), OIIO::TypeDesc::UINT8);
+  } else {
+    throw InputError(path.string() + ": unsupported output format '" + ext + "' (.exr, .png)");
+  }
+}
+
+}  // namespace duo

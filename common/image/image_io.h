@@ -1,0 +1,24 @@
+#pragma once
+// Reading and writing images with OpenImageIO.
+#include <filesystem>
+
+#include "common/image/image.h"
+
+namespace duo {
+
+// Reads every channel of an image file (EXR keeps layer.channel names). Throws
+// InputError naming the file when it is missing or unreadable.
+Image read_image(const std::filesystem::path& path);
+
+// Writes by extension: .exr keeps every channel as 32-bit float; .png writes the
+// beauty (R, G, B) tone-mapped by tonemap_srgb. The file is written under a
+// temporary name in the same directory and renamed, so a failed or interrupted
+// write leaves nothing half-written. Throws RuntimeFailure on failure.
+void write_image(const Image& image, const std::filesystem::path& path);
+
+// PNG operator: clamp linear radiance to [0, 1], then the sRGB transfer function
+// (IEC 61966-2-1), quantised to 8 bits with rounding. No exposure, no curve: a
+// radiance of 1 is white.
+float tonemap_srgb(float linear);
+
+}  // namespace duo

@@ -1,0 +1,38 @@
+#pragma once
+// A flattened shape: world-space triangles with per-vertex normals. Every shape of
+// the scene file becomes one TriangleMesh with its own object id.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace duo {
+
+struct Bounds3 {
+  glm::vec3 min{std::numeric_limits<float>::infinity()};
+  glm::vec3 max{-std::numeric_limits<float>::infinity()};
+  void extend(glm::vec3 p) { min = glm::min(min, p); max = glm::max(max, p); }
+  void extend(const Bounds3& b) { min = glm::min(min, b.min); max = glm::max(max, b.max); }
+  bool empty() const { return min.x > max.x; }
+  glm::vec3 center() const { return 0.5f * (min + max); }
+  glm::vec3 extent() const { return max - min; }
+};
+
+struct TriangleMesh {
+  std::string name;              // the shape's name (or "shape<i>")
+  std::uint32_t object_id = 0;   // 1-based; 0 is the background in the objectid channel
+  std::uint32_t material = 0;    // index into Scene::materials
+  std::vector<glm::vec3> positions;  // world space
+  std::vector<glm::vec3> normals;    // world space, unit, one per position
+  std::vector<glm::uvec3> triangles; // counter-clockwise seen from the normal's side
+
+  Bounds3 bounds() const {
+    Bounds3 b;
+    for (glm::vec3 p : positions) b.extend(p);
+    return b;
+  }
+};
+
+}  // namespace duo

@@ -1,0 +1,258 @@
+// Parsing and validation of duorender-scene JSON (format documented in scenes/README.md).
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/scene/json_reader.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/shapes.h"
+#include "common/util/error.h"
+
+namespace duo {
+namespace {
+
+constexpr int kMaxImageSide = 16384;     // pixels; larger requests are almost surely mistakes
+constexpr int kMaxSphereSubdivisions = 8;  // 20·4^8 = 1.3 M triangles
+
+using Json = nlohmann::json;
+using Path = std::filesystem::path;
+
+glm::vec3 non_negative(JsonObject& o, const std::string& key) {
+  glm::vec3 v = o.vec3(key);
+  if (v.x < 0 || v.y < 0 || v.z < 0) o.fail(key, "components must be >= 0");
+  return v;
+}
+
+glm::vec3 unit_interval(JsonObject& o, const std::string& key) {
+  glm::vec3 v = non_negative(o, key);
+  if (v.x > 1 || v.y > 1 || v.z > 1) o.fail(key, "components must be in [0, 1]");
+  return v;
+}
+
+glm::vec3 direction(JsonObject& o, const std::string& key) {
+  glm::vec3 v = o.vec3(key);
+  if (glm::length(v) < 1e-12f) o.fail(key, "direction has zero length");
+  return glm::normalize(v);
+}
+
+float positive(JsonObject& o, const std::string& key, float fallback) {
+  float v = o.number(key, fallback);
+  if (!(v > 0)) o.fail(key, "must be > 0");
+  return v;
+}
+
+// A light or shape name becomes part of channel names (visibility.<name>) and of
+// --set paths, so it is kept to letters, digits, '_' and '-'.
+std::string identifier(JsonObject& o, const std::string& key) {
+  std::string s = o.string(key);
+  if (s.empty()) o.fail(key, "must not be empty");
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
+      o.fail(key, "'" + s + "' may hold only letters, digits, '_' and '-'");
+  return s;
+}
+
+Camera parse_camera(JsonObject o) {
+  Camera c;
+  c.position = o.vec3("position");
+  c.look_at = o.vec3("look_at");
+  c.up = o.vec3("up", {0, 1, 0});
+  c.vfov_deg = o.number("vfov_deg");
+  if (!(c.vfov_deg > 0 && c.vfov_deg < 180)) o.fail("vfov_deg", "must be in (0, 180) degrees");
+  for (const char* side : {"width", "height"}) {
+    int v = o.integer(side);
+    if (v < 1 || v > kMaxImageSide) o.fail(side, "must be in [1, " + std::to_string(kMaxImageSide) + "] pixels");
+    (std::string(side) == "width" ? c.width : c.height) = v;
+  }
+  const glm::vec3 forward = c.look_at - c.position;
+  if (glm::length(forward) < 1e-12f) o.fail("look_at", "equals position");
+  if (glm::length(glm::cross(glm::normalize(forward), c.up)) < 1e-6f) o.fail("up", "is parallel to the view direction");
+  o.reject_unknown_keys();
+  return c;
+}
+
+Light parse_light(JsonObject o) {
+  Light l;
+  const std::string type = o.string("type");
+  l.name = identifier(o, "name");
+  if (type == "directional") {
+    l.type = LightType::Directional;
+    l.direction = direction(o, "direction");
+    l.irradiance = non_negative(o, "irradiance");
+  } else if (type == "spot") {
+    l.type = LightType::Spot;
+    l.position = o.vec3("position");
+    l.direction = direction(o, "direction");
+    l.intensity = non_negative(o, "intensity");
+    l.inner_deg = o.number("inner_deg");
+    l.outer_deg = o.number("outer_deg");
+    // A spot's shadow map is one perspective frustum of fov 2·outer, so outer < 90°.
+    if (!(l.outer_deg > 0 && l.outer_deg < 90)) o.fail("outer_deg", "must be in (0, 90) degrees");
+    if (!(l.inner_deg >= 0 && l.inner_deg <= l.outer_deg)) o.fail("inner_deg", "must be in [0, outer_deg] degrees");
+  } else if (type == "point") {
+    l.type = LightType::Point;
+    l.position = o.vec3("position");
+    l.intensity = non_negative(o, "intensity");
+  } else {
+    o.fail("type", "unknown light type '" + type + "' (directional, spot, point)");
+  }
+  o.reject_unknown_keys();
+  return l;
+}
+
+Material parse_material(JsonObject o, const std::string& name) {
+  Material m;
+  m.name = name;
+  const std::string type = o.string("type");
+  if (type == "diffuse") {
+    m.type = MaterialType::Diffuse;
+    m.albedo = unit_interval(o, "albedo");
+  } else if (type == "mirror") {
+    m.type = MaterialType::Mirror;
+    m.reflectance = unit_interval(o, "reflectance");
+  } else if (type == "emissive") {
+    m.type = MaterialType::Emissive;
+    m.radiance = non_negative(o, "radiance");
+  } else {
+    o.fail("type", "unknown material type '" + type + "' (diffuse, mirror, emissive)");
+  }
+  o.reject_unknown_keys();
+  return m;
+}
+
+// translate, rotate_deg about axis, scale: applied as scale, then rotation, then translation.
+glm::mat4 parse_transform(JsonObject o) {
+  const glm::vec3 translate = o.vec3("translate", glm::vec3(0));
+  const float rotate_deg = o.number("rotate_deg", 0.0f);
+  const glm::vec3 axis = o.has("axis") ? direction(o, "axis") : glm::vec3(0, 1, 0);
+  glm::vec3 scale(1.0f);
+  if (o.has("scale")) {
+    const Json& s = o.value()["scale"];
+    scale = s.is_number() ? glm::vec3(o.number("scale")) : o.vec3("scale");
+    if (scale.x == 0 || scale.y == 0 || scale.z == 0) o.fail("scale", "components must be non-zero");
+  }
+  o.reject_unknown_keys();
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
+  m = glm::rotate(m, glm::radians(rotate_deg), axis);
+  return glm::scale(m, scale);
+}
+
+TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& scene_dir) {
+  if (type == "quad") {
+    const Json& corners = o.required("corners");
+    const std::string path = o.child_path("corners");
+    if (!corners.is_array() || corners.size() != 4) o.fail("corners", "expected an array of 4 points");
+    std::array<glm::vec3, 4> c;
+    for (int i = 0; i < 4; ++i) c[i] = json_vec3(corners[i], path + "/" + std::to_string(i), o.file());
+    const float area = 0.5f * glm::length(glm::cross(c[1] - c[0], c[2] - c[0])) +
+                       0.5f * glm::length(glm::cross(c[2] - c[0], c[3] - c[0]));
+    if (!(area > 0)) o.fail("corners", "quad has zero area");
+    return make_quad(c);
+  }
+  if (type == "box") {
+    const glm::vec3 size = o.vec3("size");
+    if (!(size.x > 0 && size.y > 0 && size.z > 0)) o.fail("size", "components must be > 0");
+    return make_box(size);
+  }
+  if (type == "sphere") {
+    const float radius = positive(o, "radius", 1.0f);
+    const int subdivisions = o.integer("subdivisions", 3);
+    if (subdivisions < 0 || subdivisions > kMaxSphereSubdivisions)
+      o.fail("subdivisions", "must be in [0, " + std::to_string(kMaxSphereSubdivisions) + "]");
+    return make_sphere(radius, subdivisions);
+  }
+  if (type == "mesh") {
+    const Path obj = scene_dir / o.string("obj");
+    try {
+      return load_obj(obj);
+    } catch (const InputError& e) {
+      o.fail("obj", e.what());
+    }
+  }
+  o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, mesh)");
+}
+
+}  // namespace
+
+Scene parse_scene(const Json& document, const Path& source) {
+  Scene scene;
+  scene.source = source;
+  JsonObject root(document, "", source);
+  if (root.string("format") != "duorender-scene") root.fail("format", "expected \"duorender-scene\"");
+  if (root.integer("version") != 1) root.fail("version", "unsupported version (this build reads version 1)");
+  if (root.has("purpose")) root.string("purpose");
+  scene.camera = parse_camera(root.object("camera"));
+
+  std::map<std::string, std::uint32_t> material_index;
+  JsonObject materials = root.object("materials");
+  for (const auto& item : materials.value().items()) {
+    material_index[item.key()] = std::uint32_t(scene.materials.size());
+    scene.materials.push_back(parse_material(materials.object(item.key()), item.key()));
+  }
+
+  if (root.has("lights")) {
+    const Json& lights = root.required("lights");
+    if (!lights.is_array()) root.fail("lights", "expected an array");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const std::string path = root.child_path("lights") + "/" + std::to_string(i);
+      scene.lights.push_back(parse_light(JsonObject(lights[i], path, source)));
+      if (!names.insert(scene.lights.back().name).second)
+        json_fail(source, path + "/name", "duplicate light name '" + scene.lights.back().name + "'");
+    }
+  }
+
+  const Json& shapes = root.required("shapes");
+  if (!shapes.is_array() || shapes.empty()) root.fail("shapes", "expected a non-empty array");
+  std::set<std::string> shape_names;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    JsonObject o(shapes[i], root.child_path("shapes") + "/" + std::to_string(i), source);
+    const std::string type = o.string("type");
+    const std::string name = o.has("name") ? identifier(o, "name") : "shape" + std::to_string(i);
+    if (!shape_names.insert(name).second) o.fail("name", "duplicate shape name '" + name + "'");
+    const std::string material = o.string("material");
+    auto m = material_index.find(material);
+    if (m == material_index.end()) o.fail("material", "unknown material '" + material + "'");
+    TriangleMesh mesh = parse_geometry(o, type, source.parent_path());
+    if (o.has("transform")) transform_mesh(mesh, parse_transform(o.object("transform")));
+    o.reject_unknown_keys();
+    mesh.name = name;
+    mesh.material = m->second;
+    mesh.object_id = std::uint32_t(i + 1);
+    scene.meshes.push_back(std::move(mesh));
+  }
+
+  if (root.has("environment")) {
+    JsonObject env = root.object("environment");
+    const std::string type = env.string("type");
+    if (type != "constant") env.fail("type", "unknown environment type '" + type + "' (constant)");
+    scene.environment.radiance = non_negative(env, "radiance");
+    env.reject_unknown_keys();
+  }
+  root.reject_unknown_keys();
+  return scene;
+}
+
+Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides) {
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path.string() + ": " + (std::filesystem::exists(path) ? "not a regular file" : "no such file"));
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot be read");
+  Json document;
+  try {
+    document = Json::parse(in);
+  } catch (const Json::exception& e) {  // syntax errors, and numbers such as 1e999 that overflow
+    throw InputError(path.string() + ": invalid JSON: " + e.what());
+  }
+  try {
+    apply_overrides(document, overrides);
+  } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
+  return parse_scene(document, path);
+}
+
+}  // namespace duo

@@ -1,0 +1,37 @@
+#pragma once
+// Loading a duorender-scene JSON file ("format": "duorender-scene", "version": 1)
+// into the flattened Scene. See scenes/README.md for the format.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/scene/scene.h"
+
+namespace duo {
+
+// One --set KEY=VALUE override of a scene value, by JSON path with dots; lights
+// and shapes are addressed by name (lights.sun.direction) or by index.
+struct SceneOverride {
+  std::string key;
+  std::string value;  // JSON text; anything that does not parse as JSON is a string
+};
+
+// Top-level scene keys --set may address; any other first segment is a renderer setting.
+bool is_scene_key(const std::string& key);
+
+// Applies overrides to the raw JSON document. Throws InputError for a path that
+// does not exist in the document and is not a known field.
+void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides);
+
+// Validates and flattens a scene document. Throws InputError naming `source`, the
+// JSON path and what is wrong: bad type, unknown key, missing field, non-finite
+// number, non-positive size, unknown material, unreadable OBJ. Relative mesh paths
+// resolve against source's directory.
+Scene parse_scene(const nlohmann::json& document, const std::filesystem::path& source);
+
+// Reads, overrides and parses a scene file.
+Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});
+
+}  // namespace duo

@@ -1,0 +1,139 @@
+#include "common/scene/shapes.h"
+
+#include <cmath>
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <tiny_obj_loader.h>
+
+#include "common/util/error.h"
+
+namespace duo {
+
+TriangleMesh make_quad(const std::array<glm::vec3, 4>& c) {
+  // Newell's method: the best-fit plane normal of a possibly non-planar polygon.
+  glm::vec3 n(0.0f);
+  for (int i = 0; i < 4; ++i) {
+    const glm::vec3 a = c[i], b = c[(i + 1) % 4];
+    n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  n = glm::normalize(n);
+  TriangleMesh mesh;
+  mesh.positions.assign(c.begin(), c.end());
+  mesh.normals.assign(4, n);
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return mesh;
+}
+
+TriangleMesh make_box(glm::vec3 size) {
+  const glm::vec3 h = 0.5f * size;
+  TriangleMesh mesh;
+  // For each axis and sign: the face's outward normal and two in-plane axes u, v
+  // with u × v = normal, so corners listed (−u−v, +u−v, +u+v, −u+v) wind outward.
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.0f, 1.0f}) {
+      glm::vec3 n(0.0f), u(0.0f), v(0.0f);
+      n[axis] = sign;
+      u[(axis + 1) % 3] = 1.0f;
+      v[(axis + 2) % 3] = sign;
+      const auto base = std::uint32_t(mesh.positions.size());
+      for (glm::vec2 s : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+        mesh.positions.push_back(h * (n + s.x * u + s.y * v));
+        mesh.normals.push_back(n);
+      }
+      mesh.triangles.push_back({base, base + 1, base + 2});
+      mesh.triangles.push_back({base, base + 2, base + 3});
+    }
+  }
+  return mesh;
+}
+
+TriangleMesh make_sphere(float radius, int subdivisions) {
+  const float t = (1.0f + std::sqrt(5.0f)) * 0.5f;
+  std::vector<glm::vec3> dirs = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  for (glm::vec3& d : dirs) d = glm::normalize(d);
+  std::vector<glm::uvec3> tris = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                  {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                  {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                  {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (int s = 0; s < subdivisions; ++s) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+      auto key = std::minmax(a, b);
+      auto [it, inserted] = midpoints.try_emplace({key.first, key.second}, std::uint32_t(dirs.size()));
+      if (inserted) dirs.push_back(glm::normalize(dirs[a] + dirs[b]));
+      return it->second;
+    };
+    std::vector<glm::uvec3> finer;
+    finer.reserve(tris.size() * 4);
+    for (glm::uvec3 f : tris) {
+      std::uint32_t ab = midpoint(f.x, f.y), bc = midpoint(f.y, f.z), ca = midpoint(f.z, f.x);
+      finer.insert(finer.end(), {{f.x, ab, ca}, {f.y, bc, ab}, {f.z, ca, bc}, {ab, bc, ca}});
+    }
+    tris = std::move(finer);
+  }
+  TriangleMesh mesh;
+  mesh.normals = dirs;
+  for (glm::vec3 d : dirs) mesh.positions.push_back(radius * d);
+  mesh.triangles = std::move(tris);
+  return mesh;
+}
+
+TriangleMesh load_obj(const std::filesystem::path& path) {
+  tinyobj::ObjReader reader;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  if (!std::filesystem::is_regular_file(path) || !reader.ParseFromFile(path.string(), config)) {
+    std::string why = reader.Error().empty() ? "cannot be read" : reader.Error();
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    throw InputError(path.string() + ": OBJ " + why);
+  }
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  TriangleMesh mesh;
+  bool all_normals = true;
+  for (const tinyobj::shape_t& shape : reader.GetShapes())
+    for (const tinyobj::index_t& idx : shape.mesh.indices) {
+      if (idx.vertex_index < 0 || std::size_t(3 * idx.vertex_index + 2) >= attrib.vertices.size())
+        throw InputError(path.string() + ": OBJ face refers to a missing vertex");
+      const float* p = &attrib.vertices[3 * std::size_t(idx.vertex_index)];
+      mesh.positions.emplace_back(p[0], p[1], p[2]);
+      if (idx.normal_index >= 0 && std::size_t(3 * idx.normal_index + 2) < attrib.normals.size()) {
+        const float* n = &attrib.normals[3 * std::size_t(idx.normal_index)];
+        mesh.normals.emplace_back(n[0], n[1], n[2]);
+      } else {
+        all_normals = false;
+        mesh.normals.emplace_back(0.0f);
+      }
+    }
+  if (mesh.positions.empty()) throw InputError(path.string() + ": OBJ has no faces");
+  for (std::uint32_t i = 0; i < mesh.positions.size(); i += 3) mesh.triangles.push_back({i, i + 1, i + 2});
+  for (glm::vec3 p : mesh.positions)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw InputError(path.string() + ": OBJ has a non-finite vertex");
+  if (!all_normals) {
+    // Faces are unshared after triangulation, so each takes its own flat normal.
+    for (glm::uvec3 f : mesh.triangles) {
+      glm::vec3 n = glm::cross(mesh.positions[f.y] - mesh.positions[f.x], mesh.positions[f.z] - mesh.positions[f.x]);
+      float len = glm::length(n);
+      n = len > 0.0f ? n / len : glm::vec3(0, 0, 1);
+      mesh.normals[f.x] = mesh.normals[f.y] = mesh.normals[f.z] = n;
+    }
+  }
+  for (glm::vec3& n : mesh.normals) {
+    float len = glm::length(n);
+    n = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1);
+  }
+  return mesh;
+}
+
+void transform_mesh(TriangleMesh& mesh, const glm::mat4& object_to_world) {
+  const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(object_to_world));
+  for (glm::vec3& p : mesh.positions) p = glm::vec3(object_to_world * glm::vec4(p, 1.0f));
+  for (glm::vec3& n : mesh.normals) n = glm::normalize(normal_matrix * n);
+}
+
+}  // namespace duo

@@ -1,0 +1,33 @@
+#pragma once
+// Tessellation of the scene format's shapes into TriangleMeshes (object space;
+// the loader applies the shape's transform and assigns object id and material).
+#include <array>
+#include <filesystem>
+
+#include <glm/glm.hpp>
+
+#include "common/scene/mesh.h"
+
+namespace duo {
+
+// Two triangles (c0, c1, c2) and (c0, c2, c3); every vertex carries the quad's
+// Newell normal, so a slightly non-planar measured quad shades as one plane.
+TriangleMesh make_quad(const std::array<glm::vec3, 4>& corners);
+
+// Axis-aligned box of the given edge lengths centred at the origin; 24 vertices,
+// flat outward normals.
+TriangleMesh make_box(glm::vec3 size);
+
+// Icosphere: an icosahedron subdivided `subdivisions` times (20·4^s triangles),
+// radius `radius`, centred at the origin, with smooth (radial) normals.
+TriangleMesh make_sphere(float radius, int subdivisions);
+
+// Triangles of a Wavefront OBJ file (via tinyobjloader); vertex normals from the
+// file when every face has them, else each face's flat normal. Throws
+// InputError naming the file when it cannot be read or has no triangles.
+TriangleMesh load_obj(const std::filesystem::path& path);
+
+// Applies an affine transform to positions, and its inverse transpose to normals.
+void transform_mesh(TriangleMesh& mesh, const glm::mat4& object_to_world);
+
+}  // namespace duo

@@ -1,0 +1,32 @@
+#include "common/util/atomic_file.h"
+
+#include <fstream>
+#include <string>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "common/util/error.h"
+
+namespace duo {
+
+void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
+  const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  std::error_code ec;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(text.data(), std::streamsize(text.size()));
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      throw RuntimeFailure(path.string() + ": cannot write");
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw RuntimeFailure(path.string() + ": cannot rename into place: " + ec.message());
+  }
+}
+
+}  // namespace duo

@@ -1,0 +1,12 @@
+#pragma once
+// Text outputs (JSON reports) are written under a temporary name in the same
+// directory and renamed into place, so readers never see a half-written file.
+#include <filesystem>
+#include <string_view>
+
+namespace duo {
+
+// Throws RuntimeFailure naming the path when the write or the rename fails.
+void write_text_atomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace duo

@@ -1,0 +1,4 @@
+include(GoogleTest)
+add_subdirectory(common)
+add_subdirectory(raster)
+add_subdirectory(raytrace)

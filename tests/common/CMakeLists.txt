@@ -1,0 +1,10 @@
+add_executable(common_tests
+  scene_loader_test.cpp
+  shapes_test.cpp
+  shading_test.cpp
+  image_io_test.cpp
+  metrics_test.cpp
+)
+target_link_libraries(common_tests PRIVATE common GTest::gtest_main)
+target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+gtest_discover_tests(common_tests)

@@ -1,0 +1,99 @@
+// Image I/O: EXR keeps every named channel and the metadata bit-exactly; PNG gets
+// the documented tone map; failures are clear and leave nothing behind.
+#include <cmath>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "common/image/image_io.h"
+#include "common/util/error.h"
+
+namespace duo {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageFiles : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("duo_image_test_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::size_t files_in_dir() const { return std::size_t(std::distance(fs::directory_iterator(dir), {})); }
+};
+
+Image test_image() {
+  Image img(7, 5, {"R", "G", "B", "depth", "normal.X", "objectid", "visibility.sun"});
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+      for (int c = 0; c < img.channel_count(); ++c) img.at(x, y, c) = 0.1f * x - 0.37f * y + 1.01f * c + 1e-7f;
+  img.metadata["backend"] = "raytrace";
+  return img;
+}
+
+TEST_F(ImageFiles, ExrRoundTripKeepsChannelsValuesAndMetadata) {
+  const Image img = test_image();
+  write_image(img, dir / "a.exr");
+  const Image back = read_image(dir / "a.exr");
+  ASSERT_EQ(back.width(), 7);
+  ASSERT_EQ(back.height(), 5);
+  // OpenEXR stores channels sorted by name, so compare name by name: every
+  // layer.channel name survives, and values are lossless 32-bit floats.
+  ASSERT_EQ(back.channel_count(), img.channel_count());
+  for (int c = 0; c < img.channel_count(); ++c) {
+    const int cb = back.find_channel(img.channels()[c]);
+    ASSERT_GE(cb, 0) << img.channels()[c];
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) EXPECT_EQ(back.at(x, y, cb), img.at(x, y, c));
+  }
+  EXPECT_EQ(back.metadata.at("backend"), "raytrace");
+  EXPECT_EQ(files_in_dir(), 1u);  // no temporary left behind
+}
+
+TEST_F(ImageFiles, PngIsTheToneMappedBeauty) {
+  Image img(2, 1, {"R", "G", "B"});
+  img.pixel(0, 0)[0] = 0.5f;   // sRGB(0.5) = 0.7354 → 188
+  img.pixel(0, 0)[1] = 2.0f;   // clamped → 255
+  img.pixel(0, 0)[2] = -1.0f;  // clamped → 0
+  img.pixel(1, 0)[0] = 0.002f; // linear segment: 12.92 · 0.002 = 0.0258 → 7
+  write_image(img, dir / "a.png");
+  const Image back = read_image(dir / "a.png");
+  ASSERT_EQ(back.channel_count(), 3);
+  EXPECT_NEAR(back.at(0, 0, 0) * 255.0f, 188.0f, 1e-3f);
+  EXPECT_NEAR(back.at(0, 0, 1) * 255.0f, 255.0f, 1e-3f);
+  EXPECT_NEAR(back.at(0, 0, 2) * 255.0f, 0.0f, 1e-3f);
+  EXPECT_NEAR(back.at(1, 0, 0) * 255.0f, 7.0f, 1e-3f);
+}
+
+TEST_F(ImageFiles, ToneMapIsTheSrgbTransferFunction) {
+  EXPECT_FLOAT_EQ(tonemap_srgb(0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(tonemap_srgb(1.0f), 1.0f);
+  EXPECT_NEAR(tonemap_srgb(0.18f), 0.46135f, 1e-4f);
+  EXPECT_FLOAT_EQ(tonemap_srgb(std::nanf("")), 0.0f);
+}
+
+TEST_F(ImageFiles, UnreadableInputsAreInputErrorsNamingTheFile) {
+  try {
+    read_image(dir / "missing.exr");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.exr: no such file"), std::string::npos);
+  }
+  std::ofstream(dir / "garbage.exr") << "this is not an image";
+  try {
+    read_image(dir / "garbage.exr");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("garbage.exr: cannot read image"), std::string::npos);
+  }
+  EXPECT_THROW(read_image(dir), InputError);
+}
+
+TEST_F(ImageFiles, FailedWriteLeavesNothingBehind) {
+  EXPECT_THROW(write_image(test_image(), dir / "no" / "such" / "dir.exr"), RuntimeFailure);
+  EXPECT_THROW(write_image(test_image(), dir / "a.tiff"), InputError);
+  EXPECT_EQ(files_in_dir(), 0u);
+}
+
+}  // namespace
+}  // namespace duo
