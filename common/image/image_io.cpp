@@ -4,10 +4,9 @@
 #include <cmath>
 #include <system_error>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 
+#include "common/util/atomic_file.h"
 #include "common/util/error.h"
 
 namespace duo {
@@ -44,7 +43,7 @@ void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const v
                       OIIO::TypeDesc type) {
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out) throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  const fs::path tmp = temporary_path_for(path);
   if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close()) {
     std::string why = out->geterror();
     std::error_code ec;

@@ -10,8 +10,16 @@
 
 namespace duo {
 
+std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
+  std::string name = path.filename().string();
+  name.insert(name.begin(), '.');
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  return path.parent_path() / name;
+}
+
 void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
-  const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  const auto tmp = temporary_path_for(path);
   std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -1,0 +1,132 @@
+// The duorender CLI end to end: exit codes (0 ok, 1 threshold failed, 2 bad input
+// or usage, 3 runtime failure), errors that name the file and place, and outputs
+// that are complete or absent.
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/image/image_io.h"
+
+namespace duo {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Run run(const std::string& args) {
+  const std::string command = std::string(DUORENDER) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("duo_cli_test_" + std::to_string(::getpid()));
+  std::string cornell = std::string(DUO_SCENES_DIR) + "/cornell-box.json";
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string at(const std::string& name) const { return (dir / name).string(); }
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+TEST_F(Cli, HelpExitsZeroAndListsTheSubcommands) {
+  Run r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("render"), std::string::npos);
+  EXPECT_NE(r.output.find("compare"), std::string::npos);
+  EXPECT_EQ(run("render --help").status, 0);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run("").status, 2);
+  EXPECT_EQ(run("frobnicate").status, 2);
+  EXPECT_EQ(run("render " + cornell + " --backend opengl -o " + at("a.exr")).status, 2);
+  EXPECT_EQ(run("render " + cornell + " --backend raytrace").status, 2);  // no -o
+  EXPECT_EQ(run("render " + cornell + " --backend raytrace --width 0 -o " + at("a.exr")).status, 2);
+  Run r = run("render " + cornell + " --backend raytrace -o " + at("a.jpg"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("a.jpg: output must end in .exr or .png"), std::string::npos) << r.output;
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(Cli, BadSceneExitsTwoNamingFileAndPlace) {
+  std::ofstream(at("bad.json")) << R"({"format": "duorender-scene", "version": 1, "camera": {"position": [0,0,0]}})";
+  Run r = run("render " + at("bad.json") + " --backend raytrace -o " + at("a.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(at("bad.json") + ": /camera/look_at: missing field"), std::string::npos) << r.output;
+
+  r = run("render " + at("missing.json") + " --backend raytrace -o " + at("a.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("missing.json: no such file"), std::string::npos) << r.output;
+  EXPECT_EQ(files(), std::vector<std::string>{"bad.json"});
+}
+
+TEST_F(Cli, UnknownSettingsAndSceneKeysExitTwo) {
+  Run r = run("render " + cornell + " --backend raytrace --set shadow.nonsense=1 -o " + at("a.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("shadow.nonsense"), std::string::npos) << r.output;
+  r = run("render " + cornell + " --backend raytrace --set lights.moon.intensity=[1,1,1] -o " + at("a.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("nothing named 'moon'"), std::string::npos) << r.output;
+  EXPECT_TRUE(files().empty());
+}
+
+TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
+  const std::string small = " --width 64 --height 64";
+  Run r = run("render " + cornell + " --backend raytrace" + small + " -o " + at("ref.exr") + " -o " + at("ref.png"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(files(), (std::vector<std::string>{"ref.exr", "ref.png"}));  // and no temporaries
+  const Image ref = read_image(at("ref.exr"));
+  EXPECT_EQ(ref.width(), 64);
+  EXPECT_EQ(ref.metadata.at("backend"), "raytrace");
+  EXPECT_TRUE(ref.has_channel("visibility.ceiling"));
+
+  r = run("compare " + at("ref.exr") + " " + at("ref.exr") + " --json " + at("same.json") + " --max-rmse 0");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json same = nlohmann::json::parse(std::ifstream(at("same.json")));
+  EXPECT_EQ(same["beauty"]["rmse"], 0.0);
+  EXPECT_EQ(same["objectid_agreement"], 1.0);
+  EXPECT_EQ(same["shadow"]["ceiling"]["visibility_disagreement"], 0.0);
+
+  // A dimmer light: a different image, so a zero-RMSE threshold fails with exit 1.
+  r = run("render " + cornell + " --backend raytrace" + small +
+          " --set lights.ceiling.intensity=[1000,1000,1000] -o " + at("dim.exr"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run("compare " + at("ref.exr") + " " + at("dim.exr") + " --max-rmse 0.001");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("FAIL: beauty RMSE"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CompareRejectsMissingAndMismatchedImages) {
+  Run r = run("compare " + at("nope.exr") + " " + at("nope.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("nope.exr: no such file"), std::string::npos) << r.output;
+
+  ASSERT_EQ(run("render " + cornell + " --backend raytrace --width 32 --height 32 -o " + at("a.exr")).status, 0);
+  ASSERT_EQ(run("render " + cornell + " --backend raytrace --width 32 --height 16 -o " + at("b.exr")).status, 0);
+  r = run("compare " + at("a.exr") + " " + at("b.exr"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("differ in size"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace duo
