@@ -20,6 +20,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
 
 include(cmake/EmbedGlsl.cmake)
 
@@ -27,6 +28,7 @@ add_subdirectory(common)
 add_subdirectory(raster)
 add_subdirectory(raytrace)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
