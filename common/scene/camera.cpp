@@ -12,13 +12,16 @@ CameraFrame camera_frame(const Camera& camera) {
   return {forward, right, glm::cross(right, forward)};
 }
 
-glm::vec3 primary_ray_direction(const Camera& camera, float px, float py) {
-  const CameraFrame frame = camera_frame(camera);
-  const float tan_half = std::tan(glm::radians(camera.vfov_deg) * 0.5f);
-  const float ndc_x = 2.0f * px / float(camera.width) - 1.0f;
-  const float ndc_y = 1.0f - 2.0f * py / float(camera.height);
-  return glm::normalize(frame.forward + ndc_x * tan_half * camera.aspect() * frame.right +
-                        ndc_y * tan_half * frame.up);
+PrimaryRays::PrimaryRays(const Camera& camera)
+    : frame_(camera_frame(camera)), width_(float(camera.width)), height_(float(camera.height)) {
+  scale_y_ = std::tan(glm::radians(camera.vfov_deg) * 0.5f);
+  scale_x_ = scale_y_ * camera.aspect();
+}
+
+glm::vec3 PrimaryRays::direction(float px, float py) const {
+  const float ndc_x = 2.0f * px / width_ - 1.0f;
+  const float ndc_y = 1.0f - 2.0f * py / height_;
+  return glm::normalize(frame_.forward + (ndc_x * scale_x_) * frame_.right + (ndc_y * scale_y_) * frame_.up);
 }
 
 glm::mat4 view_matrix(const Camera& camera) {

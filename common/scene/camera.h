@@ -25,9 +25,24 @@ struct CameraFrame {
 };
 CameraFrame camera_frame(const Camera& camera);
 
-// Unit direction of the ray through film position (px, py) in pixels, measured
-// from the top-left corner of the image (so a pixel centre is x + 0.5, y + 0.5).
-glm::vec3 primary_ray_direction(const Camera& camera, float px, float py);
+// Generates primary rays with the camera frame and film scale computed once, for
+// render loops; primary_ray_direction is the same formula for one-off use.
+class PrimaryRays {
+ public:
+  explicit PrimaryRays(const Camera& camera);
+  // Unit direction of the ray through film position (px, py) in pixels, measured
+  // from the top-left corner of the image (so a pixel centre is x + 0.5, y + 0.5).
+  glm::vec3 direction(float px, float py) const;
+
+ private:
+  CameraFrame frame_;
+  float width_, height_;
+  float scale_x_, scale_y_;  // tan(vfov/2)·aspect and tan(vfov/2)
+};
+
+inline glm::vec3 primary_ray_direction(const Camera& camera, float px, float py) {
+  return PrimaryRays(camera).direction(px, py);
+}
 
 // OpenGL view and projection (right-handed, clip z in [-1, 1]) matching
 // primary_ray_direction. near and far are distances along the view axis.

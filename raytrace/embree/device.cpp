@@ -1,0 +1,159 @@
+#include "raytrace/embree/device.h"
+
+#include <cstring>
+#include <utility>
+
+#include <embree3/rtcore.h>
+
+#include "common/util/error.h"
+
+namespace duo::raytrace::embree {
+namespace {
+
+const char* error_name(int code) {
+  switch (RTCError(code)) {
+    case RTC_ERROR_NONE: return "none";
+    case RTC_ERROR_UNKNOWN: return "unknown error";
+    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
+    case RTC_ERROR_CANCELLED: return "cancelled";
+  }
+  return "unrecognised error code";
+}
+
+}  // namespace
+
+// --- Device -----------------------------------------------------------------
+
+Device::Device() {
+  // No "threads=N": Embree's TBB tasking then runs its BVH build in the caller's
+  // task_arena, which is where the renderer sets the thread count. (A thread
+  // count here would install a process-wide tbb::global_control.)
+  device_ = rtcNewDevice("verbose=0");
+  if (!device_)
+    throw RuntimeFailure(std::string("Embree: rtcNewDevice failed: ") + error_name(rtcGetDeviceError(nullptr)));
+  rtcSetDeviceErrorFunction(
+      device_, [](void* user, RTCError code, const char* message) { on_error(user, int(code), message); }, this);
+}
+
+Device::~Device() { rtcReleaseDevice(device_); }
+
+void Device::on_error(void* user, int code, const char* message) {
+  auto* self = static_cast<Device*>(user);
+  std::lock_guard lock(self->mutex_);
+  if (self->first_error_.empty())
+    self->first_error_ = std::string(error_name(code)) + (message ? std::string(": ") + message : "");
+  self->failed_.store(true, std::memory_order_release);
+}
+
+void Device::check(const char* what) const {
+  if (!failed_.load(std::memory_order_acquire)) return;
+  std::lock_guard lock(mutex_);
+  throw RuntimeFailure(std::string("Embree error during ") + what + ": " + first_error_);
+}
+
+std::string Device::version() const {
+  return std::to_string(rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_VERSION_MAJOR)) + "." +
+         std::to_string(rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_VERSION_MINOR)) + "." +
+         std::to_string(rtcGetDeviceProperty(device_, RTC_DEVICE_PROPERTY_VERSION_PATCH));
+}
+
+// --- Bvh --------------------------------------------------------------------
+
+Bvh::Bvh(Device& device, const BvhOptions& options) : device_(&device) {
+  scene_ = rtcNewScene(device.device_);
+  device.check("rtcNewScene");
+  rtcSetSceneFlags(scene_, options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
+  // MEDIUM is Embree's default; ROBUST would ignore HIGH anyway (FACTS §2).
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_MEDIUM);
+}
+
+Bvh::~Bvh() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+Bvh::Bvh(Bvh&& other) noexcept
+    : device_(other.device_), scene_(std::exchange(other.scene_, nullptr)), geometry_count_(other.geometry_count_) {}
+
+std::uint32_t Bvh::add_triangles(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles) {
+  RTCGeometry geometry = rtcNewGeometry(device_->device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree-allocated buffers rather than shared ones: Embree reads vertices with
+  // 16-byte loads and needs padding after the last one, which a std::vector of
+  // glm::vec3 does not promise.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+                                                                 RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles.size()));
+  if (vertices && indices) {
+    std::memcpy(vertices, positions.data(), positions.size_bytes());
+    std::memcpy(indices, triangles.data(), triangles.size_bytes());
+  }
+  rtcCommitGeometry(geometry);
+  // Explicit ids: the caller's geometry → mesh table relies on them being dense.
+  rtcAttachGeometryByID(scene_, geometry, geometry_count_);
+  rtcReleaseGeometry(geometry);  // the scene holds its own reference
+  device_->check("adding a triangle geometry");
+  return geometry_count_++;
+}
+
+void Bvh::commit() {
+  rtcCommitScene(scene_);
+  device_->check("rtcCommitScene (BVH build)");
+}
+
+Hit Bvh::intersect(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query;
+  query.ray.org_x = ray.origin.x;
+  query.ray.org_y = ray.origin.y;
+  query.ray.org_z = ray.origin.z;
+  query.ray.dir_x = ray.direction.x;
+  query.ray.dir_y = ray.direction.y;
+  query.ray.dir_z = ray.direction.z;
+  query.ray.tnear = ray.tnear;
+  query.ray.tfar = ray.tfar;
+  query.ray.time = 0.0f;
+  query.ray.mask = 0xFFFFFFFFu;  // masks are compiled in: 0 would hit nothing
+  query.ray.id = 0;
+  query.ray.flags = 0;
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &context, &query);
+
+  Hit hit;
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  hit.t = query.ray.tfar;
+  hit.ng = {query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z};
+  hit.u = query.hit.u;
+  hit.v = query.hit.v;
+  hit.geometry = query.hit.geomID;
+  hit.primitive = query.hit.primID;
+  return hit;
+}
+
+bool Bvh::occluded(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay query;
+  query.org_x = ray.origin.x;
+  query.org_y = ray.origin.y;
+  query.org_z = ray.origin.z;
+  query.dir_x = ray.direction.x;
+  query.dir_y = ray.direction.y;
+  query.dir_z = ray.direction.z;
+  query.tnear = ray.tnear;
+  query.tfar = ray.tfar;
+  query.time = 0.0f;
+  query.mask = 0xFFFFFFFFu;
+  query.id = 0;
+  query.flags = 0;
+  rtcOccluded1(scene_, &context, &query);
+  // Embree marks an occluded ray by setting tfar to -inf.
+  return query.tfar == -kInfinity;
+}
+
+}  // namespace duo::raytrace::embree
