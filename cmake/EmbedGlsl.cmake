@@ -10,7 +10,8 @@ function(duo_embed_glsl target name)
     OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -DOUT=${out} "-DFILES=${ARGN}" -P ${DUO_EMBED_SCRIPT}
     DEPENDS ${ARGN} ${DUO_EMBED_SCRIPT}
-    COMMENT "Embedding GLSL into ${name}.h")
+    COMMENT "Embedding GLSL into ${name}.h"
+    VERBATIM)
   target_sources(${target} PRIVATE ${out})
   target_include_directories(${target} PRIVATE ${out_dir})
 endfunction()

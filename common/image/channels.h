@@ -17,8 +17,9 @@ inline const std::vector<std::string> normal = {"normal.X", "normal.Y", "normal.
 inline const std::vector<std::string> albedo = {"albedo.R", "albedo.G", "albedo.B"};
 // TriangleMesh::object_id of the visible shape; 0 on background.
 inline const std::string objectid = "objectid";
-// Fraction of light reaching the visible point from this light, in [0, 1]
-// (1 lit, 0 shadowed for hard lights); 0 on background.
+// Fraction of this light's arrival at the visible point that is unblocked, in
+// [0, 1] (1 lit, 0 shadowed for hard lights); 0 where the light cannot arrive
+// (shading::light_reaches: facing away, outside a spot's cone) and on background.
 inline std::string visibility(const std::string& light_name) { return "visibility." + light_name; }
 
 // R, G, B, depth, normal.XYZ, albedo.RGB, objectid, then visibility.<light> in scene order.

@@ -35,6 +35,7 @@ struct LightSample {
   vec3 wi;          // unit direction from p towards the light
   float distance;   // from p to the light, world units; 1e30 for directional lights
   vec3 irradiance;  // on a surface facing wi, before visibility: W/m²
+  float cone;       // the spot's cone falloff in [0, 1]; 1 for other lights
 };
 
 // Spot cone falloff: 1 inside the inner cone, 0 outside the outer cone, and
@@ -46,7 +47,7 @@ DUO_SHARED float spot_falloff(float cos_theta, float cos_inner, float cos_outer)
 
 DUO_SHARED LightSample sample_light(LightParams light, vec3 p) {
   if (light.type == DUO_LIGHT_DIRECTIONAL)
-    return LightSample(-light.direction, 1e30f, light.color);
+    return LightSample(-light.direction, 1e30f, light.color, 1.0f);
   vec3 to_light = light.position - p;
   float d2 = max(dot(to_light, to_light), 1e-12f);
   float d = sqrt(d2);
@@ -54,7 +55,16 @@ DUO_SHARED LightSample sample_light(LightParams light, vec3 p) {
   float falloff = 1.0f;
   if (light.type == DUO_LIGHT_SPOT)
     falloff = spot_falloff(dot(-wi, light.direction), light.cos_inner, light.cos_outer);
-  return LightSample(wi, d, light.color * (falloff / d2));
+  return LightSample(wi, d, light.color * (falloff / d2), falloff);
+}
+
+// Whether light from sample s can arrive at a surface with normal n at all: in
+// front of it, and inside the light's cone. Where it cannot, both backends write
+// visibility 0 and run no shadow test: the channel is the fraction of the light's
+// arrival that is unblocked, a surface facing away is in its own shadow, and a
+// shadow map holds nothing outside its light's cone to test against.
+DUO_SHARED bool light_reaches(vec3 n, LightSample s) {
+  return dot(n, s.wi) > 0.0f && s.cone > 0.0f;
 }
 
 // Outgoing radiance of a Lambertian surface (albedo, unit normal n facing the

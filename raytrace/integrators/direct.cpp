@@ -13,12 +13,9 @@
 // does with its interpolated normals.
 //
 // Visibility: 1 when the segment from the visible point to the light is free of
-// geometry, else 0. It is traced for every visible point, whatever the material
-// and even when the light is behind the surface (n·wi ≤ 0, where the light
-// contributes nothing anyway): the channel is purely geometric, so it needs no
-// rule about orientation and compares directly with the rasterizer's shadow map
-// test, which is geometric too. A light behind a closed object is therefore
-// occluded by the object itself; one behind an open plane is visible.
+// geometry, else 0; 0 without a ray where the light cannot arrive at all
+// (shading::light_reaches: facing away or outside a spot's cone), the same rule
+// the rasterizer's lighting pass follows.
 //
 // Shadow rays start at the Wächter & Binder offset of the hit point along the
 // geometric normal, flipped to the side the ray leaves, with a floor scaled by
@@ -143,6 +140,7 @@ void DirectIntegrator::render_pixel(int x, int y, std::span<float> out, RayCount
 
   for (std::size_t i = 0; i < lights_.size(); ++i) {
     const shading::LightSample sample = shading::sample_light(lights_[i], surface.p);
+    if (!shading::light_reaches(surface.n, sample)) continue;  // visibility stays 0, no ray
     const float visibility = bvh_.bvh.occluded(shadow_ray(lights_[i], sample, surface)) ? 0.0f : 1.0f;
     ++rays.shadow;
     out[layout_.visibility[i]] = visibility;

@@ -18,12 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct Outcome {
   int status;
   std::string output;  // stdout and stderr together
 };
 
-Run run(const std::string& args) {
+Outcome run(const std::string& args) {
   const std::string command = std::string(DUORENDER) + " " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   std::string output;
@@ -49,7 +49,7 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, HelpExitsZeroAndListsTheSubcommands) {
-  Run r = run("--help");
+  Outcome r = run("--help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("render"), std::string::npos);
   EXPECT_NE(r.output.find("compare"), std::string::npos);
@@ -62,7 +62,7 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("render " + cornell + " --backend opengl -o " + at("a.exr")).status, 2);
   EXPECT_EQ(run("render " + cornell + " --backend raytrace").status, 2);  // no -o
   EXPECT_EQ(run("render " + cornell + " --backend raytrace --width 0 -o " + at("a.exr")).status, 2);
-  Run r = run("render " + cornell + " --backend raytrace -o " + at("a.jpg"));
+  Outcome r = run("render " + cornell + " --backend raytrace -o " + at("a.jpg"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("a.jpg: output must end in .exr or .png"), std::string::npos) << r.output;
   EXPECT_TRUE(files().empty());
@@ -70,7 +70,7 @@ TEST_F(Cli, UsageErrorsExitTwo) {
 
 TEST_F(Cli, BadSceneExitsTwoNamingFileAndPlace) {
   std::ofstream(at("bad.json")) << R"({"format": "duorender-scene", "version": 1, "camera": {"position": [0,0,0]}})";
-  Run r = run("render " + at("bad.json") + " --backend raytrace -o " + at("a.exr"));
+  Outcome r = run("render " + at("bad.json") + " --backend raytrace -o " + at("a.exr"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find(at("bad.json") + ": /camera/look_at: missing field"), std::string::npos) << r.output;
 
@@ -81,7 +81,7 @@ TEST_F(Cli, BadSceneExitsTwoNamingFileAndPlace) {
 }
 
 TEST_F(Cli, UnknownSettingsAndSceneKeysExitTwo) {
-  Run r = run("render " + cornell + " --backend raytrace --set shadow.nonsense=1 -o " + at("a.exr"));
+  Outcome r = run("render " + cornell + " --backend raytrace --set shadow.nonsense=1 -o " + at("a.exr"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("shadow.nonsense"), std::string::npos) << r.output;
   r = run("render " + cornell + " --backend raytrace --set lights.moon.intensity=[1,1,1] -o " + at("a.exr"));
@@ -92,7 +92,7 @@ TEST_F(Cli, UnknownSettingsAndSceneKeysExitTwo) {
 
 TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
   const std::string small = " --width 64 --height 64";
-  Run r = run("render " + cornell + " --backend raytrace" + small + " -o " + at("ref.exr") + " -o " + at("ref.png"));
+  Outcome r = run("render " + cornell + " --backend raytrace" + small + " -o " + at("ref.exr") + " -o " + at("ref.png"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(files(), (std::vector<std::string>{"ref.exr", "ref.png"}));  // and no temporaries
   const Image ref = read_image(at("ref.exr"));
@@ -117,7 +117,7 @@ TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
 }
 
 TEST_F(Cli, CompareRejectsMissingAndMismatchedImages) {
-  Run r = run("compare " + at("nope.exr") + " " + at("nope.exr"));
+  Outcome r = run("compare " + at("nope.exr") + " " + at("nope.exr"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("nope.exr: no such file"), std::string::npos) << r.output;
 

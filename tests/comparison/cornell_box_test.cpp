@@ -1,11 +1,16 @@
 // The walking skeleton's comparison: the Cornell box (measured geometry, a spot
 // light standing in for the area light) rasterized and ray traced at 512².
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
+#include "common/image/channels.h"
 #include "common/image/image_io.h"
 #include "common/metrics/comparison.h"
+#include "common/metrics/pixel_mask.h"
+#include "common/metrics/rmse.h"
 #include "common/scene/scene_loader.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/raytrace_renderer.h"
@@ -48,14 +53,54 @@ class CornellBox : public ::testing::Test {
 };
 
 // The same projection in both backends: only pixels whose centre falls within
-// float rounding of a silhouette edge may disagree. The box's silhouettes cross
-// about 6·512 pixels of 512² (≈ 1.2 %), and almost all of those agree.
+// float rounding of a silhouette edge may disagree. Measured: 99.9996 % (one pixel).
 TEST_F(CornellBox, ObjectIdsAgreeOnAtLeast99_5Percent) {
   EXPECT_GE(comparison_->objectid_agreement, 0.995);
 }
 
-TEST_F(CornellBox, BeautyRmseIsWithinTheShadowMapBound) {
-  EXPECT_LT(comparison_->beauty_rmse, BOUND_TO_MEASURE);
+// Where both backends see the same object and agree on the shadow test, they
+// evaluate the one shading contract (common/shading/shading.glsl) on the same
+// inputs, so only float rounding (GPU vs CPU, interpolated positions and normals)
+// separates them. A modelling mismatch, such as a different cone falloff, normal or
+// ambient term, would show as ≥ 1e-3. Bound 1e-4 per channel; measured: max
+// 2.6e-6, RMSE 1.4e-7 over 244,223 pixels.
+TEST_F(CornellBox, WhereVisibilityAgreesTheBeautyAgreesToRounding) {
+  const Image& ref = reference_->image;
+  const Image& test = raster_->image;
+  PixelMask agree = same_object_mask(ref, test);
+  const std::string vis = channels::visibility(scene_->lights.at(0).name);
+  const int vr = ref.channel(vis), vt = test.channel(vis);
+  double max_error = 0.0;
+  for (int y = 0; y < ref.height(); ++y)
+    for (int x = 0; x < ref.width(); ++x) {
+      auto& flag = agree[std::size_t(y) * ref.width() + x];
+      flag = flag && (ref.at(x, y, vr) >= 0.5f) == (test.at(x, y, vt) >= 0.5f);
+      if (!flag) continue;
+      for (int c = 0; c < 3; ++c) max_error = std::max(max_error, double(std::abs(ref.at(x, y, c) - test.at(x, y, c))));
+    }
+  EXPECT_GT(mask_count(agree), std::size_t(0.9 * ref.width() * ref.height()));
+  EXPECT_LT(max_error, 1e-4);
+  EXPECT_LT(rmse(ref, test, channels::beauty, agree), 1e-4);
+}
+
+// A hard shadow map quantises the shadow test to its texels; at 2048² the spot's
+// texels are about one pixel wide on the floor, so the map can move a shadow edge
+// by about a pixel and flip at most the reference's pixels along its shadow
+// boundaries: 1,125 lit boundary pixels, 0.46 % of the 244,357 same-object pixels.
+// (Acne on the tall block's face, lit at 2.7°, adds a few dozen.) Bound 0.46 %;
+// measured 0.055 % (134 pixels, 83 of them that acne).
+TEST_F(CornellBox, ShadowMapDisagreesOnlyAlongShadowEdges) {
+  ASSERT_EQ(comparison_->shadows.size(), 1u);
+  EXPECT_LT(comparison_->shadows[0].visibility_disagreement, 0.0046);
+}
+
+// Every other pixel agrees to rounding (above), so the RMSE comes from the pixels
+// whose visibility flips, each off by at most the light's direct radiance there;
+// the brightest is the floor under the spot, (0.725/π)·10⁶/547.5² ≈ 0.77. With the
+// disagreement bound above, RMSE ≤ sqrt(0.0046·0.77²) ≈ 0.052. Measured: 0.0068
+// (PSNR 43.4 dB).
+TEST_F(CornellBox, BeautyRmseIsWithinTheShadowEdgeBound) {
+  EXPECT_LT(comparison_->beauty_rmse, 0.052);
 }
 
 }  // namespace

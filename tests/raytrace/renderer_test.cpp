@@ -54,11 +54,11 @@ TEST(Raytrace, ReportsPassesTotalAndDevice) {
   EXPECT_EQ(result.device, "Embree 3.13.5, 2 threads");
   EXPECT_EQ(render(busy_scene(), 1).device, "Embree 3.13.5, 1 thread");
   EXPECT_EQ(render(busy_scene(), 5).device, "Embree 3.13.5, 5 threads");  // more than the cores, if asked
-  // Rays: one primary per pixel, one shadow ray per light for every visible point.
+  // Rays: one primary per pixel; at most one shadow ray per light for every visible point.
   const std::uint64_t primary = std::stoull(result.image.metadata.at("raytrace.primary_rays"));
   const std::uint64_t shadow = std::stoull(result.image.metadata.at("raytrace.shadow_rays"));
   EXPECT_EQ(primary, 123u * 77u);
-  EXPECT_EQ(shadow % 3, 0u);
+  EXPECT_GT(shadow, 0u);
   EXPECT_LE(shadow, 3 * primary);
 }
 
@@ -88,20 +88,28 @@ TEST(Raytrace, EmptyMeshIsSkipped) {
   EXPECT_TRUE(bit_identical(before, render(scene).image));
 }
 
-TEST(Raytrace, CornellBoxCountsOnePrimaryRayPerPixelAndOneShadowRayPerHit) {
+TEST(Raytrace, CornellBoxCountsTheRaysItTraces) {
   // Speed is measured by benchmarks, not here; this checks the ray counts that
-  // the Mrays/s figures are computed from.
+  // the Mrays/s figures are computed from: one primary ray per pixel, and a
+  // shadow ray for every visible point the light can reach, so at least one for
+  // each lit pixel and at most one for each pixel that sees geometry.
   const Scene scene = cornell_box();
   ASSERT_EQ(scene.camera.width, 512);
+  ASSERT_EQ(scene.lights.size(), 1u);
   const RenderResult result = render(scene);
-  int hits = 0;
+  int hits = 0, lit = 0;
   for (int y = 0; y < 512; ++y)
-    for (int x = 0; x < 512; ++x) hits += value(result.image, x, y, "objectid") != 0.0f;
+    for (int x = 0; x < 512; ++x) {
+      hits += value(result.image, x, y, "objectid") != 0.0f;
+      lit += value(result.image, x, y, "visibility." + scene.lights[0].name) == 1.0f;
+    }
+  const long long shadow_rays = std::stoll(result.image.metadata.at("raytrace.shadow_rays"));
   EXPECT_EQ(std::stoll(result.image.metadata.at("raytrace.primary_rays")), 512 * 512);
-  EXPECT_EQ(std::stoll(result.image.metadata.at("raytrace.shadow_rays")),
-            std::int64_t(hits) * std::int64_t(scene.lights.size()));
-  // Something was drawn: the camera looks into the closed box.
+  EXPECT_GE(shadow_rays, lit);
+  EXPECT_LE(shadow_rays, hits);
+  // Something was drawn: the camera looks into the closed box, much of it lit.
   EXPECT_GT(hits, 512 * 512 * 3 / 4);
+  EXPECT_GT(lit, 512 * 512 / 3);  // the 65° cone leaves the ceiling and the wall tops unlit
 }
 
 }  // namespace

@@ -38,10 +38,13 @@ void expect_plane_matches_formula(const Scene& scene, float relative) {
       ASSERT_EQ(value(image, x, y, "objectid"), 1.0f) << "pixel (" << x << ", " << y << ") missed the plane";
       const glm::vec3 d = pixel_direction(scene.camera, x, y);
       const glm::vec3 p = scene.camera.position + *ray_plane(scene.camera.position, d, n, {0, 0, 0}) * d;
+      const shading::LightSample sample = shading::sample_light(light, p);
       glm::vec3 expected = shading::lambert_ambient(albedo, scene.environment.radiance);
-      expected += shading::lambert_direct(albedo, n, shading::sample_light(light, p), 1.0f);
+      expected += shading::lambert_direct(albedo, n, sample, 1.0f);
       expect_near_relative(beauty(image, x, y), expected, relative, 1e-7f, "beauty", x, y);
-      ASSERT_EQ(value(image, x, y, "visibility." + scene.lights[0].name), 1.0f);
+      // Nothing occludes the plane: visible wherever the light can arrive at all.
+      ASSERT_EQ(value(image, x, y, "visibility." + scene.lights[0].name),
+                shading::light_reaches(n, sample) ? 1.0f : 0.0f);
     }
   save_if_failed(image, ::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
@@ -123,18 +126,19 @@ TEST(RaytraceShading, EmitterShowsItsRadianceAndZeroAlbedo) {
   EXPECT_EQ(value(image, 16, 16, "visibility.bulb"), 1.0f);  // visibility is traced for every visible point
 }
 
-TEST(RaytraceShading, LightBehindTheSurfaceAddsNothingButIsVisible) {
-  // The documented choice (integrators/direct.cpp): visibility is the geometric
-  // "unoccluded segment to the light", traced whatever the orientation; n·wi ≤ 0
-  // makes the light contribute nothing to the beauty.
+TEST(RaytraceShading, LightBehindTheSurfaceAddsNothingAndReadsZero) {
+  // The shared rule (shading::light_reaches): a surface facing away from the light
+  // is in its own shadow, so visibility is 0 and no shadow ray is traced.
   Scene scene = lit_plane(directional("under", {0.3f, 1, 0}, {5, 5, 5}));
-  const Image image = render(scene).image;
+  const RenderResult result = render(scene);
+  const Image& image = result.image;
   const glm::vec3 ambient = shading::lambert_ambient(scene.materials[0].albedo, scene.environment.radiance);
   for (int y = 0; y < image.height(); y += 7)
     for (int x = 0; x < image.width(); x += 7) {
       for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(beauty(image, x, y)[k], ambient[k]);
-      EXPECT_EQ(value(image, x, y, "visibility.under"), 1.0f);  // an open plane hides nothing
+      EXPECT_EQ(value(image, x, y, "visibility.under"), 0.0f);
     }
+  EXPECT_EQ(result.image.metadata.at("raytrace.shadow_rays"), "0");
 }
 
 }  // namespace

@@ -50,6 +50,10 @@ TEST_P(RaytraceShadow, BoxShadowsExactlyThePlanePointsItHidesFromTheLight) {
         tmax = glm::length(light.position - q);
       }
       const float v = value(image, x, y, "visibility." + light.name);
+      if (!shading::light_reaches({0, 1, 0}, shading::sample_light(shading::light_params(light), q))) {
+        ASSERT_EQ(v, 0.0f) << "(" << x << ", " << y << ") is outside the light's cone";
+        continue;
+      }
       if (segment_hits_box(q, wi, tmax, grown(box, -margin))) {
         ++shadowed;
         ASSERT_EQ(v, 0.0f) << "(" << x << ", " << y << ") should be in the box's shadow";

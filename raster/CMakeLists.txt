@@ -1,0 +1,36 @@
+# The rasterizer backend: headless OpenGL 4.5 core through EGL (libglvnd, no
+# GLX/X11, no loader), deferred shading, one shadow map per light.
+add_library(raster STATIC
+  gl/debug.cpp
+  gl/egl_context.cpp
+  gl/framebuffer.cpp
+  gl/program.cpp
+  gl/timer.cpp
+  passes/gbuffer_pass.cpp
+  passes/lighting_pass.cpp
+  passes/readback.cpp
+  passes/shadow_pass.cpp
+  shadow/light_view.cpp
+  shadow/shadow_options.cpp
+  frustum_fit.cpp
+  render_device.cpp
+  scene_gpu.cpp
+  raster_renderer.cpp
+)
+target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(raster PUBLIC common PRIVATE OpenGL::OpenGL OpenGL::EGL)
+
+# Shaders are compiled into the library (one duo::glsl::<stem> per file, in the
+# generated header raster_shaders.h), the shading contract among them, so the
+# lighting pass evaluates exactly the formulas the ray tracer does.
+duo_embed_glsl(raster raster_shaders
+  ${PROJECT_SOURCE_DIR}/common/shading/shading.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/raster_shared.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_hard.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
+)

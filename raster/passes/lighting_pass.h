@@ -1,0 +1,39 @@
+#pragma once
+// Lighting pass: one full-screen triangle resolves the G-buffer with the
+// shared shading contract (common/shading/shading.glsl):
+//   diffuse:  Σ_lights lambert_direct(albedo, n, sample_light(light, p), V) + lambert_ambient(albedo, L_env)
+//   mirror:   mirror_ambient(reflectance, L_env)
+//   emissive: the material's radiance
+//   background (no geometry): L_env
+// V is the light's hard shadow-map visibility (raster/shaders/shadow_hard.glsl),
+// also written out as the visibility.<light> channels.
+//
+// Inputs: the G-buffer, the shadow maps, the scene's lights and environment.
+// Output: beauty (RGBA32F) and ⌈lights/4⌉ RGBA32F visibility targets.
+#include <vector>
+
+#include "common/scene/scene.h"
+#include "raster/gl/program.h"
+#include "raster/passes/gbuffer_pass.h"
+#include "raster/passes/shadow_pass.h"
+
+namespace duo::raster {
+
+struct Lighting {
+  gl::Texture beauty;                   // rgb: radiance, W/(m²·sr)
+  std::vector<gl::Texture> visibility;  // target k holds lights 4k … 4k+3 in r, g, b, a
+  gl::Framebuffer framebuffer;
+};
+
+class LightingPass {
+ public:
+  LightingPass();  // compiles the program; needs a current context
+  // `shadows` holds one view per light (kind DUO_SHADOW_NONE: always visible).
+  Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const Scene& scene) const;
+
+ private:
+  gl::Program program_;
+  gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
+};
+
+}  // namespace duo::raster

@@ -1,0 +1,71 @@
+#include "raster/passes/readback.h"
+
+#include <cstdint>
+#include <vector>
+
+#include "common/image/channels.h"
+
+namespace duo::raster {
+namespace {
+
+std::vector<float> read_rgba(const gl::Texture& texture, int width, int height) {
+  std::vector<float> texels(std::size_t(width) * std::size_t(height) * 4);
+  glGetTextureImage(texture.get(), 0, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
+  return texels;
+}
+
+std::vector<std::uint32_t> read_uint(const gl::Texture& texture, int width, int height) {
+  std::vector<std::uint32_t> texels(std::size_t(width) * std::size_t(height));
+  glGetTextureImage(texture.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(texels.size() * sizeof(std::uint32_t)),
+                    texels.data());
+  return texels;
+}
+
+}  // namespace
+
+Image read_back(const Scene& scene, const GBuffer& gbuffer, const Lighting& lighting) {
+  using namespace shared;
+  const int w = gbuffer.width, h = gbuffer.height;
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  const std::vector<float> beauty = read_rgba(lighting.beauty, w, h);
+  const std::vector<float> position = read_rgba(gbuffer.targets[DUO_GBUFFER_POSITION], w, h);
+  const std::vector<float> normal = read_rgba(gbuffer.targets[DUO_GBUFFER_NORMAL], w, h);
+  const std::vector<float> albedo = read_rgba(gbuffer.targets[DUO_GBUFFER_ALBEDO], w, h);
+  const std::vector<std::uint32_t> ids = read_uint(gbuffer.targets[DUO_GBUFFER_OBJECT_ID], w, h);
+  std::vector<std::vector<float>> visibility;
+  for (const gl::Texture& t : lighting.visibility) visibility.push_back(read_rgba(t, w, h));
+
+  Image image(w, h, channels::standard(scene));
+  // Channel indices by name, so the copy follows channels::standard's order.
+  int beauty_c[3], normal_c[3], albedo_c[3];
+  for (int c = 0; c < 3; ++c) {
+    beauty_c[c] = image.channel(channels::beauty[std::size_t(c)]);
+    normal_c[c] = image.channel(channels::normal[std::size_t(c)]);
+    albedo_c[c] = image.channel(channels::albedo[std::size_t(c)]);
+  }
+  const int depth_c = image.channel(channels::depth);
+  const int id_c = image.channel(channels::objectid);
+  std::vector<int> visibility_c;
+  for (const Light& light : scene.lights) visibility_c.push_back(image.channel(channels::visibility(light.name)));
+
+  for (int y = 0; y < h; ++y) {
+    const std::size_t gl_row = std::size_t(h - 1 - y) * std::size_t(w);
+    for (int x = 0; x < w; ++x) {
+      const std::size_t t = gl_row + std::size_t(x);
+      std::span<float> out = image.pixel(x, y);
+      for (int c = 0; c < 3; ++c) {
+        out[std::size_t(beauty_c[c])] = beauty[4 * t + std::size_t(c)];
+        out[std::size_t(normal_c[c])] = normal[4 * t + std::size_t(c)];
+        out[std::size_t(albedo_c[c])] = albedo[4 * t + std::size_t(c)];
+      }
+      out[std::size_t(depth_c)] = position[4 * t + 3];  // distance to the camera
+      out[std::size_t(id_c)] = float(ids[t]);
+      for (std::size_t l = 0; l < visibility_c.size(); ++l)
+        out[std::size_t(visibility_c[l])] =
+            visibility[l / DUO_VISIBILITY_PER_TARGET][4 * t + l % DUO_VISIBILITY_PER_TARGET];
+    }
+  }
+  return image;
+}
+
+}  // namespace duo::raster

@@ -1,0 +1,94 @@
+// The rasterizer's frame: validate, upload, then the passes in order,
+//   gbuffer → shadow.<light> (one per light, only when there is geometry) → lighting → readback,
+// each timed and with its GL errors attributed to it.
+#include "raster/raster_renderer.h"
+
+#include <chrono>
+#include <set>
+
+#include "common/shading/shading.h"
+#include "common/util/error.h"
+#include "raster/passes/pass_scope.h"
+#include "raster/passes/readback.h"
+#include "raster/shaders/raster_shared.h"
+#include "raster/render_device.h"
+#include "raster/scene_gpu.h"
+
+namespace duo::raster {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void validate(const Scene& scene) {
+  const std::string where = scene.source.empty() ? std::string("scene") : scene.source.string();
+  if (scene.camera.width <= 0 || scene.camera.height <= 0)
+    throw InputError(where + ": camera size " + std::to_string(scene.camera.width) + "x" +
+                     std::to_string(scene.camera.height) + " is not positive");
+  if (scene.lights.size() > std::size_t(shading::DUO_MAX_LIGHTS))
+    throw InputError(where + ": " + std::to_string(scene.lights.size()) + " lights; the rasterizer takes at most " +
+                     std::to_string(shading::DUO_MAX_LIGHTS));
+  std::set<std::string> names;
+  for (const Light& light : scene.lights)
+    if (!names.insert(light.name).second)
+      throw InputError(where + ": two lights are called '" + light.name + "' (visibility channels need unique names)");
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, Settings& settings) {
+  const Clock::time_point start = Clock::now();
+  // Settings and scene first: bad input is reported before any GL work.
+  const ShadowOptions shadow_options = ShadowOptions::read(settings);
+  validate(scene);
+
+  RenderDevice& device = RenderDevice::get();
+  const RenderDevice::Session session(device);
+  gl::ErrorLog& errors = device.errors();
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (scene.camera.width > max_size || scene.camera.height > max_size)
+    throw InputError("camera size " + std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
+                     " exceeds the GL limit of " + std::to_string(max_size));
+  errors.check();  // an error left from before this frame is reported under its own pass's name
+  errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
+  const GpuScene gpu_scene(scene);
+  const Bounds3 bounds = scene.bounds();
+
+  gl::PassTimer timer;
+  GBuffer gbuffer;
+  run_pass(errors, timer, "gbuffer", [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds); });
+
+  errors.set_pass("shadow allocation");
+  ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options.resolution);
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    if (shadows.views[i].kind == shared::DUO_SHADOW_NONE) continue;  // no geometry: nothing would read the map
+    run_pass(errors, timer, "shadow." + scene.lights[i].name,
+             [&] { device.shadow_pass().execute(gpu_scene, shadow_options, shadows, i); });
+  }
+
+  Lighting lighting;
+  run_pass(errors, timer, "lighting", [&] { lighting = device.lighting_pass().execute(gbuffer, shadows, scene); });
+
+  // Readback is timed by the wall clock from the moment the GPU is idle, so
+  // it counts the copies and not the tail of the lighting pass.
+  errors.set_pass("readback");
+  glFinish();
+  const Clock::time_point readback_start = Clock::now();
+  RenderResult result;
+  result.image = read_back(scene, gbuffer, lighting);
+  errors.check();
+  timer.add("readback", ms_since(readback_start));
+
+  result.passes = timer.results();
+  result.device = device.context().renderer();
+  result.image.metadata["raster.shadow"] = shadow_options.to_string();
+  result.image.metadata["raster.device"] = result.device;
+  result.total_ms = ms_since(start);
+  return result;
+}
+
+}  // namespace duo::raster

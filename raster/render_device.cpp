@@ -1,0 +1,54 @@
+#include "raster/render_device.h"
+
+#include "raster/gl/framebuffer.h"
+#include "raster/gl/timer.h"
+
+namespace duo::raster {
+namespace {
+
+// Mesa 22.3's llvmpipe returns garbage (about 10⁶ ms here) for the first
+// GL_TIME_ELAPSED query of a process that encloses rendering work, and
+// correct times after it; an empty query does not absorb it. One throwaway
+// query around a 1×1 clear does, so a frame's first pass time is real.
+void absorb_first_timer_query() {
+  gl::Texture texture = gl::create_target_2d(GL_RGBA8, 1, 1);
+  gl::Framebuffer framebuffer = gl::create_framebuffer("timer warm-up", {texture.get()}, 0);
+  gl::PassTimer timer;
+  timer.begin("warm-up");
+  const float zero[4] = {0, 0, 0, 0};
+  glClearNamedFramebufferfv(framebuffer.get(), GL_COLOR, 0, zero);
+  timer.end();
+  timer.results();
+}
+
+}  // namespace
+
+RenderDevice& RenderDevice::get() {
+  static RenderDevice device;  // C++ retries the initialisation when it throws
+  return device;
+}
+
+RenderDevice::RenderDevice() : context_(gl::EglContext::create()), errors_(std::make_unique<gl::ErrorLog>()) {
+  errors_->install();
+  errors_->set_pass("program build");
+  passes_ = std::make_unique<Passes>();
+  errors_->check();
+  errors_->set_pass("timer warm-up");
+  absorb_first_timer_query();
+  errors_->check();
+  context_.release();  // sessions make it current where they run
+}
+
+RenderDevice::~RenderDevice() {
+  // The programs and vertex arrays are deleted with the context current; the
+  // context itself goes last, with context_.
+  try {
+    context_.make_current();
+    passes_.reset();
+  } catch (...) {
+    // At exit nothing can be done about a context that will not bind; the
+    // process's end frees it.
+  }
+}
+
+}  // namespace duo::raster

@@ -1,0 +1,92 @@
+#include "raster/scene_gpu.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "common/shading/shading.h"
+#include "common/util/error.h"
+#include "raster/shaders/raster_shared.h"
+
+namespace duo::raster {
+
+GpuMaterial gpu_material(const Material& material) {
+  switch (material.type) {
+    case MaterialType::Diffuse:
+      return {glm::vec4(material.albedo, float(shading::DUO_MATERIAL_DIFFUSE)), glm::vec4(0.0f)};
+    case MaterialType::Mirror:
+      return {glm::vec4(material.reflectance, float(shading::DUO_MATERIAL_MIRROR)), glm::vec4(0.0f)};
+    case MaterialType::Emissive:
+      break;
+  }
+  return {glm::vec4(glm::vec3(0.0f), float(shading::DUO_MATERIAL_EMISSIVE)), glm::vec4(material.radiance, 0.0f)};
+}
+
+GpuScene::GpuScene(const Scene& scene) {
+  std::vector<GpuVertex> vertices;
+  std::vector<std::uint32_t> indices;
+  vertices.reserve(scene.triangle_count() * 3);
+  indices.reserve(scene.triangle_count() * 3);
+  for (const TriangleMesh& mesh : scene.meshes) {
+    if (mesh.material >= scene.materials.size())
+      throw InputError(scene.source.string() + ": shape '" + mesh.name + "' uses material " +
+                       std::to_string(mesh.material) + " of " + std::to_string(scene.materials.size()));
+    if (mesh.normals.size() != mesh.positions.size())
+      throw InputError(scene.source.string() + ": shape '" + mesh.name + "' has " +
+                       std::to_string(mesh.normals.size()) + " normals for " +
+                       std::to_string(mesh.positions.size()) + " positions");
+    if (vertices.size() + mesh.positions.size() > std::numeric_limits<std::uint32_t>::max())
+      throw InputError(scene.source.string() + ": more than 2^32 vertices");
+    const auto base = std::uint32_t(vertices.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+      vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material});
+    for (glm::uvec3 t : mesh.triangles) {
+      if (glm::any(glm::greaterThanEqual(t, glm::uvec3(std::uint32_t(mesh.positions.size())))))
+        throw InputError(scene.source.string() + ": shape '" + mesh.name + "' has a triangle index out of range");
+      indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
+    }
+  }
+  std::vector<GpuMaterial> materials;
+  for (const Material& m : scene.materials) materials.push_back(gpu_material(m));
+  if (materials.empty()) materials.push_back({});  // a zero-size buffer cannot be bound
+
+  index_count_ = GLsizei(indices.size());
+  vertices_ = gl::create_buffer();
+  indices_ = gl::create_buffer();
+  materials_ = gl::create_buffer();
+  // glNamedBufferStorage rejects a size of 0; an empty scene still gets valid buffers.
+  glNamedBufferStorage(vertices_.get(), GLsizeiptr(std::max<std::size_t>(1, vertices.size()) * sizeof(GpuVertex)),
+                       vertices.empty() ? nullptr : vertices.data(), 0);
+  glNamedBufferStorage(indices_.get(), GLsizeiptr(std::max<std::size_t>(1, indices.size()) * sizeof(std::uint32_t)),
+                       indices.empty() ? nullptr : indices.data(), 0);
+  glNamedBufferStorage(materials_.get(), GLsizeiptr(materials.size() * sizeof(GpuMaterial)), materials.data(), 0);
+
+  using namespace shared;
+  vertex_array_ = gl::create_vertex_array();
+  const GLuint vao = vertex_array_.get();
+  glVertexArrayVertexBuffer(vao, 0, vertices_.get(), 0, sizeof(GpuVertex));
+  glVertexArrayElementBuffer(vao, indices_.get());
+  auto attribute = [&](int location, GLint size, GLenum type, std::size_t offset, bool integer) {
+    glEnableVertexArrayAttrib(vao, GLuint(location));
+    if (integer)
+      glVertexArrayAttribIFormat(vao, GLuint(location), size, type, GLuint(offset));
+    else
+      glVertexArrayAttribFormat(vao, GLuint(location), size, type, GL_FALSE, GLuint(offset));
+    glVertexArrayAttribBinding(vao, GLuint(location), 0);
+  };
+  attribute(DUO_ATTRIBUTE_POSITION, 3, GL_FLOAT, offsetof(GpuVertex, position), false);
+  attribute(DUO_ATTRIBUTE_NORMAL, 3, GL_FLOAT, offsetof(GpuVertex, normal), false);
+  attribute(DUO_ATTRIBUTE_OBJECT_ID, 1, GL_UNSIGNED_INT, offsetof(GpuVertex, object_id), true);
+  attribute(DUO_ATTRIBUTE_MATERIAL, 1, GL_UNSIGNED_INT, offsetof(GpuVertex, material), true);
+}
+
+void GpuScene::draw() const {
+  if (index_count_ == 0) return;
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(shared::DUO_BINDING_MATERIALS), materials_.get());
+  glBindVertexArray(vertex_array_.get());
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+}
+
+}  // namespace duo::raster

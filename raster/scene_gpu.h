@@ -1,0 +1,46 @@
+#pragma once
+// The scene's triangles on the GPU: every mesh in one vertex buffer and one
+// index buffer, so each pass draws the whole scene with a single call, and the
+// material table as a shader storage buffer indexed per vertex.
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "common/scene/scene.h"
+#include "raster/gl/object.h"
+
+namespace duo::raster {
+
+// One vertex; attribute locations DUO_ATTRIBUTE_* (raster/shaders/raster_shared.glsl).
+struct GpuVertex {
+  glm::vec3 position;        // world units
+  glm::vec3 normal;          // unit shading normal
+  std::uint32_t object_id;   // TriangleMesh::object_id
+  std::uint32_t material;    // index into the material buffer
+};
+
+// One material as gbuffer_fs.glsl reads it (std430: two vec4).
+struct GpuMaterial {
+  glm::vec4 albedo_type;  // rgb: the albedo channel (diffuse albedo, mirror reflectance, emitter 0); a: DUO_MATERIAL_*
+  glm::vec4 emission;     // rgb: emitted radiance (emitters only), W/(m²·sr)
+};
+
+GpuMaterial gpu_material(const Material& material);
+
+class GpuScene {
+ public:
+  // Uploads the meshes and materials. Throws InputError for a mesh whose
+  // material index or normal count is out of line with the scene.
+  explicit GpuScene(const Scene& scene);
+
+  // Draws every triangle with the current program; binds the material buffer.
+  void draw() const;
+  bool empty() const { return index_count_ == 0; }
+
+ private:
+  gl::VertexArray vertex_array_;
+  gl::Buffer vertices_, indices_, materials_;
+  GLsizei index_count_ = 0;
+};
+
+}  // namespace duo::raster

@@ -1,0 +1,37 @@
+// G-buffer pass, fragment stage: writes what the lighting pass and the image
+// channels need about the visible surface, one concept per attachment.
+struct GpuMaterial {
+  vec4 albedo_type;  // rgb: the albedo channel; a: DUO_MATERIAL_*
+  vec4 emission;     // rgb: emitted radiance
+};
+layout(std430, binding = DUO_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial u_materials[]; };
+
+uniform vec3 u_camera_position;
+
+in vec3 v_position;
+in vec3 v_normal;
+flat in uint v_object_id;
+flat in uint v_material;
+
+layout(location = DUO_GBUFFER_POSITION) out vec4 o_position;
+layout(location = DUO_GBUFFER_NORMAL) out vec4 o_normal;
+layout(location = DUO_GBUFFER_ALBEDO) out vec4 o_albedo;
+layout(location = DUO_GBUFFER_EMISSION) out vec4 o_emission;
+layout(location = DUO_GBUFFER_OBJECT_ID) out uint o_object_id;
+
+void main() {
+  vec3 to_camera = u_camera_position - v_position;
+  vec3 n = v_normal;
+  // Vertex normals that cancel (a crease interpolated to zero) fall back to
+  // the geometric normal, from the screen derivatives of the position.
+  if (dot(n, n) < 1e-12) n = cross(dFdx(v_position), dFdy(v_position));
+  n = normalize(n);
+  if (dot(n, to_camera) < 0.0) n = -n;  // the channel's normal faces the camera
+
+  GpuMaterial material = u_materials[v_material];
+  o_position = vec4(v_position, length(to_camera));
+  o_normal = vec4(n, 0.0);
+  o_albedo = material.albedo_type;
+  o_emission = vec4(material.emission.rgb, 0.0);
+  o_object_id = v_object_id;
+}

@@ -1,0 +1,21 @@
+// G-buffer pass, vertex stage: world-space attributes pass through; the
+// camera's reversed-Z view-projection places them.
+layout(location = DUO_ATTRIBUTE_POSITION) in vec3 a_position;
+layout(location = DUO_ATTRIBUTE_NORMAL) in vec3 a_normal;
+layout(location = DUO_ATTRIBUTE_OBJECT_ID) in uint a_object_id;
+layout(location = DUO_ATTRIBUTE_MATERIAL) in uint a_material;
+
+uniform mat4 u_view_projection;
+
+out vec3 v_position;
+out vec3 v_normal;
+flat out uint v_object_id;
+flat out uint v_material;
+
+void main() {
+  v_position = a_position;
+  v_normal = a_normal;
+  v_object_id = a_object_id;
+  v_material = a_material;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}

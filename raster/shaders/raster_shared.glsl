@@ -1,0 +1,36 @@
+// Constants the rasterizer's C++ and its shaders share, written once and
+// compiled twice: prepended to the GLSL stages, and included into C++ by
+// raster/shaders/raster_shared.h (the same trick as common/shading/shading.glsl).
+// Keep to plain `const int` declarations.
+
+// Vertex attributes of the scene's single vertex buffer (raster/scene_gpu.h).
+const int DUO_ATTRIBUTE_POSITION = 0;   // vec3, world units
+const int DUO_ATTRIBUTE_NORMAL = 1;     // vec3, unit shading normal
+const int DUO_ATTRIBUTE_OBJECT_ID = 2;  // uint, TriangleMesh::object_id
+const int DUO_ATTRIBUTE_MATERIAL = 3;   // uint, index into the material buffer
+
+// Shader storage binding of the material table (GpuMaterial[]).
+const int DUO_BINDING_MATERIALS = 0;
+
+// G-buffer attachments, in draw-buffer order (raster/passes/gbuffer_pass.h).
+const int DUO_GBUFFER_POSITION = 0;   // RGBA32F: world position, distance to the camera (0: background)
+const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera
+const int DUO_GBUFFER_ALBEDO = 2;     // RGBA32F: albedo channel (diffuse albedo, mirror reflectance), DUO_MATERIAL_*
+const int DUO_GBUFFER_EMISSION = 3;   // RGBA32F: emitted radiance, W/(m²·sr)
+const int DUO_GBUFFER_OBJECT_ID = 4;  // R32UI: object id (0: background)
+const int DUO_GBUFFER_COUNT = 5;
+
+// Texture units the lighting pass reads: the G-buffer attachments on
+// DUO_UNIT_GBUFFER + attachment, then the two shadow-map arrays. Seven units,
+// well inside GL 4.5's guaranteed 16 per stage.
+const int DUO_UNIT_GBUFFER = 0;
+const int DUO_UNIT_SHADOW_2D = 5;    // sampler2DArray: one layer per directional or spot light
+const int DUO_UNIT_SHADOW_CUBE = 6;  // samplerCubeArray: one cube per point light (and wide spot)
+
+// How a light's shadow map is stored (raster/shadow/light_view.h).
+const int DUO_SHADOW_NONE = 0;  // no map: every point is visible (no geometry to cast)
+const int DUO_SHADOW_2D = 1;    // a layer of the 2D array, projected by the light's matrix
+const int DUO_SHADOW_CUBE = 2;  // a cube of the cube array, looked up by direction from the light
+
+// Visibility outputs of the lighting pass: four lights per RGBA32F target.
+const int DUO_VISIBILITY_PER_TARGET = 4;

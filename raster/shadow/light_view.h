@@ -1,0 +1,40 @@
+#pragma once
+// Where each light's shadow map looks from, fitted to the scene's bounds so
+// the map's texels and depth range go where the geometry is:
+//   directional: orthographic along the light direction, its rectangle and
+//                depth range the bounding box seen from the light;
+//   spot:        perspective from the light with a vertical and horizontal
+//                field of view of 2·outer_deg, near/far fitted to the box;
+//   point:       a cube, six 90° perspective faces, near/far fitted to the box.
+// A spot wider than kMaxSpotHalfAngleDeg uses the cube too: one perspective
+// map of 2·80° already spends its texels at the rim (tan 80° ≈ 5.7 times the
+// centre's footprint) and cannot reach 90°.
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "common/scene/light.h"
+#include "common/scene/mesh.h"
+#include "raster/frustum_fit.h"
+
+namespace duo::raster {
+
+inline constexpr float kMaxSpotHalfAngleDeg = 80.0f;
+// Smallest near/far of a light's perspective map. Shadow maps store standard
+// (not reversed) depth, whose step at distance z is about 2⁻²⁴·z²/near, so
+// near = far/1000 keeps it under 6e-5·far (0.04 mm in the Cornell box);
+// casters nearer the light than near are clipped.
+inline constexpr float kShadowMinNearOverFar = 1e-3f;
+
+struct LightView {
+  int kind = 0;                           // DUO_SHADOW_* (raster/shaders/raster_shared.glsl)
+  glm::mat4 view_projection{1.0f};        // DUO_SHADOW_2D: world to the light's clip space
+  std::array<glm::mat4, 6> faces{};       // DUO_SHADOW_CUBE: world to each face's clip space, GL face order +X −X +Y −Y +Z −Z
+  DepthRange depth;                       // DUO_SHADOW_CUBE: near/far of every face
+};
+
+// The light's view of `bounds`; kind DUO_SHADOW_NONE when the box is empty
+// (no geometry casts or receives).
+LightView fit_light_view(const Light& light, const Bounds3& bounds);
+
+}  // namespace duo::raster

@@ -1,0 +1,14 @@
+# The rasterizer's tests: most render on the process's one headless context
+# (llvmpipe here), so the whole suite runs in a few seconds.
+add_executable(raster_tests
+  context_test.cpp
+  debug_test.cpp
+  fit_test.cpp
+  render_test.cpp
+  settings_test.cpp
+  shadow_test.cpp
+  test_scenes.cpp
+)
+target_link_libraries(raster_tests PRIVATE raster GTest::gtest_main)
+target_compile_definitions(raster_tests PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
