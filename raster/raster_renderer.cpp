@@ -43,6 +43,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   const Clock::time_point start = Clock::now();
   // Settings and scene first: bad input is reported before any GL work.
   const ShadowOptions shadow_options = ShadowOptions::read(settings);
+  settings.require_all_used();  // a key no raster technique read is a typo
   validate(scene);
 
   RenderDevice& device = RenderDevice::get();

@@ -23,8 +23,9 @@ struct Outcome {
   std::string output;  // stdout and stderr together
 };
 
-Outcome run(const std::string& args) {
-  const std::string command = std::string(DUORENDER) + " " + args + " 2>&1";
+// Runs duorender with `args`, after the shell assignments in `environment`.
+Outcome run(const std::string& args, const std::string& environment = "") {
+  const std::string command = environment + " " + std::string(DUORENDER) + " " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   std::string output;
   std::array<char, 4096> buf;
@@ -114,6 +115,19 @@ TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
   r = run("compare " + at("ref.exr") + " " + at("dim.exr") + " --max-rmse 0.001");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL: beauty RMSE"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, WithoutAGlContextRasterFailsClearlyAndRaytraceStillWorks) {
+  // libglvnd with no EGL vendor library: no platform can make a context.
+  const std::string no_gl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json";
+  Outcome r = run("render " + cornell + " --backend raster --width 32 --height 32 -o " + at("r.exr"), no_gl);
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("no headless OpenGL 4.5 core context could be made; tried:"), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(files().empty());
+  r = run("render " + cornell + " --backend raytrace --width 32 --height 32 -o " + at("t.exr"), no_gl);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(files(), std::vector<std::string>{"t.exr"});
 }
 
 TEST_F(Cli, CompareRejectsMissingAndMismatchedImages) {

@@ -11,4 +11,4 @@ add_executable(raster_tests
 )
 target_link_libraries(raster_tests PRIVATE raster GTest::gtest_main)
 target_compile_definitions(raster_tests PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -46,12 +46,11 @@ TEST(RasterSettings, ShadowSettingsAreReadEvenWithoutLights) {
   EXPECT_NO_THROW(settings.require_all_used());
 }
 
-TEST(RasterSettings, UnknownKeyStaysUnused) {
+TEST(RasterSettings, UnknownKeyIsRejectedBeforeRendering) {
   Settings settings;
   settings.set("shadow.resolutoin", 1024);
-  render(small_scene(), settings);
   try {
-    settings.require_all_used();
+    render(small_scene(), settings);
     FAIL() << "a misspelt key should be reported";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("shadow.resolutoin"), std::string::npos) << e.what();

@@ -12,4 +12,4 @@ add_executable(raytrace_tests
 # TBB directly: render_loop_test sizes its own task_arena.
 target_link_libraries(raytrace_tests PRIVATE raytrace TBB::tbb GTest::gtest_main)
 target_compile_definitions(raytrace_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-gtest_discover_tests(raytrace_tests)
+gtest_discover_tests(raytrace_tests NO_PRETTY_VALUES)
