@@ -1,5 +1,7 @@
 #include "common/image/channels.h"
 
+#include <algorithm>
+
 namespace duo::channels {
 
 std::vector<std::string> standard(const Scene& scene) {
@@ -10,6 +12,21 @@ std::vector<std::string> standard(const Scene& scene) {
   names.push_back(objectid);
   for (const Light& light : scene.lights) names.push_back(visibility(light.name));
   return names;
+}
+
+StandardLayout standard_layout(const Scene& scene) {
+  const std::vector<std::string> names = standard(scene);
+  auto index = [&](const std::string& name) { return int(std::find(names.begin(), names.end(), name) - names.begin()); };
+  StandardLayout layout;
+  for (int k = 0; k < 3; ++k) {
+    layout.beauty[k] = index(beauty[k]);
+    layout.normal[k] = index(normal[k]);
+    layout.albedo[k] = index(albedo[k]);
+  }
+  layout.depth = index(depth);
+  layout.objectid = index(objectid);
+  for (const Light& light : scene.lights) layout.visibility.push_back(index(visibility(light.name)));
+  return layout;
 }
 
 }  // namespace duo::channels

@@ -25,4 +25,12 @@ inline std::string visibility(const std::string& light_name) { return "visibilit
 // R, G, B, depth, normal.XYZ, albedo.RGB, objectid, then visibility.<light> in scene order.
 std::vector<std::string> standard(const Scene& scene);
 
+// Where each channel of standard(scene) sits within a pixel, for render loops
+// that write pixels directly.
+struct StandardLayout {
+  int beauty[3], depth, normal[3], albedo[3], objectid;
+  std::vector<int> visibility;  // per light, scene order
+};
+StandardLayout standard_layout(const Scene& scene);
+
 }  // namespace duo::channels

@@ -36,32 +36,21 @@ Image read_back(const Scene& scene, const GBuffer& gbuffer, const Lighting& ligh
   for (const gl::Texture& t : lighting.visibility) visibility.push_back(read_rgba(t, w, h));
 
   Image image(w, h, channels::standard(scene));
-  // Channel indices by name, so the copy follows channels::standard's order.
-  int beauty_c[3], normal_c[3], albedo_c[3];
-  for (int c = 0; c < 3; ++c) {
-    beauty_c[c] = image.channel(channels::beauty[std::size_t(c)]);
-    normal_c[c] = image.channel(channels::normal[std::size_t(c)]);
-    albedo_c[c] = image.channel(channels::albedo[std::size_t(c)]);
-  }
-  const int depth_c = image.channel(channels::depth);
-  const int id_c = image.channel(channels::objectid);
-  std::vector<int> visibility_c;
-  for (const Light& light : scene.lights) visibility_c.push_back(image.channel(channels::visibility(light.name)));
-
+  const channels::StandardLayout layout = channels::standard_layout(scene);
   for (int y = 0; y < h; ++y) {
     const std::size_t gl_row = std::size_t(h - 1 - y) * std::size_t(w);
     for (int x = 0; x < w; ++x) {
       const std::size_t t = gl_row + std::size_t(x);
       std::span<float> out = image.pixel(x, y);
       for (int c = 0; c < 3; ++c) {
-        out[std::size_t(beauty_c[c])] = beauty[4 * t + std::size_t(c)];
-        out[std::size_t(normal_c[c])] = normal[4 * t + std::size_t(c)];
-        out[std::size_t(albedo_c[c])] = albedo[4 * t + std::size_t(c)];
+        out[std::size_t(layout.beauty[c])] = beauty[4 * t + std::size_t(c)];
+        out[std::size_t(layout.normal[c])] = normal[4 * t + std::size_t(c)];
+        out[std::size_t(layout.albedo[c])] = albedo[4 * t + std::size_t(c)];
       }
-      out[std::size_t(depth_c)] = position[4 * t + 3];  // distance to the camera
-      out[std::size_t(id_c)] = float(ids[t]);
-      for (std::size_t l = 0; l < visibility_c.size(); ++l)
-        out[std::size_t(visibility_c[l])] =
+      out[std::size_t(layout.depth)] = position[4 * t + 3];  // distance to the camera
+      out[std::size_t(layout.objectid)] = float(ids[t]);
+      for (std::size_t l = 0; l < layout.visibility.size(); ++l)
+        out[std::size_t(layout.visibility[l])] =
             visibility[l / DUO_VISIBILITY_PER_TARGET][4 * t + l % DUO_VISIBILITY_PER_TARGET];
     }
   }

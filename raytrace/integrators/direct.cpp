@@ -30,22 +30,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 
 #include "common/image/channels.h"
-#include "common/util/error.h"
 #include "raytrace/ray_offset.h"
 
 namespace duo::raytrace {
 namespace {
 
 constexpr float kShadowEpsilon = 1e-4f;  // relative shortening of shadow rays to point and spot lights
-
-int channel_index(const std::vector<std::string>& names, const std::string& name) {
-  auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw RuntimeFailure("raytrace: channels::standard has no channel '" + name + "'");
-  return int(std::distance(names.begin(), it));
-}
 
 // What the integrator needs to know about a primary hit.
 struct SurfacePoint {
@@ -90,18 +82,8 @@ void write3(std::span<float> out, const int (&index)[3], glm::vec3 value) {
 }  // namespace
 
 DirectIntegrator::DirectIntegrator(const Scene& scene, const SceneBvh& bvh)
-    : scene_(scene), bvh_(bvh), primary_rays_(scene.camera) {
+    : scene_(scene), bvh_(bvh), primary_rays_(scene.camera), layout_(channels::standard_layout(scene)) {
   for (const Light& light : scene.lights) lights_.push_back(shading::light_params(light));
-
-  const std::vector<std::string> names = channels::standard(scene);
-  for (int k = 0; k < 3; ++k) {
-    layout_.beauty[k] = channel_index(names, channels::beauty[k]);
-    layout_.normal[k] = channel_index(names, channels::normal[k]);
-    layout_.albedo[k] = channel_index(names, channels::albedo[k]);
-  }
-  layout_.depth = channel_index(names, channels::depth);
-  layout_.objectid = channel_index(names, channels::objectid);
-  for (const Light& light : scene.lights) layout_.visibility.push_back(channel_index(names, channels::visibility(light.name)));
 }
 
 void DirectIntegrator::render_pixel(int x, int y, std::span<float> out, RayCount& rays) const {

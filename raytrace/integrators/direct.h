@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/image/channels.h"
 #include "common/scene/scene.h"
 #include "common/shading/shading.h"
 #include "raytrace/embree/scene_build.h"
@@ -29,17 +30,11 @@ class DirectIntegrator {
   std::string to_string() const;
 
  private:
-  // Where each standard channel sits in a pixel, looked up by name once.
-  struct Layout {
-    int beauty[3], depth, normal[3], albedo[3], objectid;
-    std::vector<int> visibility;  // per light, scene order
-  };
-
   const Scene& scene_;
   const SceneBvh& bvh_;
   PrimaryRays primary_rays_;
   std::vector<shading::LightParams> lights_;  // the scene's lights in the shader's form
-  Layout layout_;
+  channels::StandardLayout layout_;
 };
 
 }  // namespace duo::raytrace
