@@ -38,6 +38,12 @@ void split_sets(const std::vector<std::string>& sets, std::vector<SceneOverride>
   }
 }
 
+std::string milliseconds(double ms) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", ms);
+  return buf;
+}
+
 std::string pass_list(const RenderResult& r) {
   std::string s;
   char buf[96];
@@ -72,7 +78,7 @@ int run_render(const RenderArgs& args) {
   image.metadata["backend"] = args.backend;
   image.metadata["device"] = result.device;
   image.metadata["scene"] = args.scene;
-  image.metadata["total_ms"] = std::to_string(result.total_ms);
+  image.metadata["total_ms"] = milliseconds(result.total_ms);
   image.metadata["passes_ms"] = pass_list(result);
   for (const std::string& out : args.outputs) write_image(image, out);
 

@@ -47,7 +47,7 @@ std::string comparison_summary(const Comparison& c, const Image& reference, cons
   std::string s;
   s += "reference: " + describe(reference) + "\n";
   s += "test:      " + describe(test) + "\n";
-  s += "objectid agreement: " + format("%.3f %%", 100.0 * c.objectid_agreement) + "\n";
+  s += "objectid agreement: " + format("%.4f %%", 100.0 * c.objectid_agreement) + "\n";
   s += "beauty RMSE: " + format("%.5f", c.beauty_rmse) + "   PSNR: " +
        (std::isfinite(c.beauty_psnr) ? format("%.2f dB", c.beauty_psnr) : std::string("inf")) + "\n";
   for (const ShadowComparison& sh : c.shadows)
