@@ -1,12 +1,14 @@
-// duorender compare REF TEST [--json OUT.json] [--max-rmse X] [--min-objectid-agreement F]
+// duorender compare REF TEST [--json OUT.json] [--heatmap OUT.png] [--html OUT.html]
+//                  [--mask M] [--ppd P] [--fail METRIC>VALUE ...]
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "app/commands.h"
 #include "common/image/image_io.h"
 #include "common/metrics/comparison.h"
+#include "common/report/comparison_page.h"
 #include "common/report/comparison_report.h"
+#include "common/report/thresholds.h"
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
 
@@ -14,31 +16,43 @@ namespace duo::app {
 namespace {
 
 struct CompareArgs {
-  std::string reference, test, json;
-  std::optional<double> max_rmse, min_agreement;
+  std::string reference, test, json, heatmap, html, mask = "auto";
+  double ppd = 67.02;
+  std::vector<std::string> fail;
 };
 
 int run_compare(const CompareArgs& args) {
+  std::vector<Threshold> thresholds;
+  for (const std::string& f : args.fail) thresholds.push_back(Threshold::parse(f));
+  const CompareOptions options{MaskSpec::parse(args.mask), args.ppd};
   const Image reference = read_image(args.reference);
   const Image test = read_image(args.test);
   Comparison c;
   try {
-    c = compare_images(reference, test);
+    c = compare_images(reference, test, options);
+  } catch (const SizeMismatchError& e) {
+    throw SizeMismatchError(args.reference + " vs " + args.test + ": " + e.what());
   } catch (const InputError& e) {
     throw InputError(args.reference + " vs " + args.test + ": " + e.what());
   }
-  if (!args.json.empty()) write_text_atomically(args.json, comparison_json(c, reference, test).dump(2) + "\n");
+  nlohmann::json json = comparison_json(c, reference, test);
+  // Where the images are, so `duorender report` can rebuild the pictures.
+  json["files"] = {{"reference", std::filesystem::absolute(args.reference).string()},
+                   {"test", std::filesystem::absolute(args.test).string()}};
+  if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
+  if (!args.heatmap.empty()) {
+    const std::vector<std::uint8_t> png = flip_heatmap_png(c);
+    write_text_atomically(args.heatmap, {reinterpret_cast<const char*>(png.data()), png.size()});
+  }
+  if (!args.html.empty()) write_text_atomically(args.html, html_report(comparison_page(c, json, reference, test)));
   std::cout << comparison_summary(c, reference, test);
 
   int status = 0;
-  if (args.max_rmse && !(c.beauty_rmse <= *args.max_rmse)) {
-    std::cout << "FAIL: beauty RMSE " << c.beauty_rmse << " > " << *args.max_rmse << "\n";
-    status = 1;
-  }
-  if (args.min_agreement && !(c.objectid_agreement >= *args.min_agreement)) {
-    std::cout << "FAIL: objectid agreement " << c.objectid_agreement << " < " << *args.min_agreement << "\n";
-    status = 1;
-  }
+  for (const Threshold& t : thresholds)
+    if (const std::string failure = t.check(json); !failure.empty()) {
+      std::cout << failure << "\n";
+      status = 1;
+    }
   return status;
 }
 
@@ -47,13 +61,22 @@ int run_compare(const CompareArgs& args) {
 Subcommand add_compare_command(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand("compare", "Measure how a test image differs from a reference");
-  cmd->add_option("reference", args->reference, "Reference EXR (usually the ray tracer's)")->required();
-  cmd->add_option("test", args->test, "Test EXR (usually the rasterizer's)")->required();
-  cmd->add_option("--json", args->json, "Write the metrics as JSON to this file");
-  cmd->add_option("--max-rmse", args->max_rmse, "Exit 1 when beauty RMSE exceeds this (linear radiance)");
-  cmd->add_option("--min-objectid-agreement", args->min_agreement,
-                  "Exit 1 when the fraction of pixels whose objectid agree is below this, in [0, 1]")
-      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("reference", args->reference, "Reference image (usually the ray tracer's EXR)")->required();
+  cmd->add_option("test", args->test, "Test image (usually the rasterizer's EXR); plain RGB EXR/PNG/HDR work too")
+      ->required();
+  cmd->add_option("--json", args->json, "Write every metric as JSON to this file");
+  cmd->add_option("--heatmap", args->heatmap, "Write the per-pixel LDR-FLIP map as a PNG (magma colour map, 0 to 1)");
+  cmd->add_option("--html", args->html, "Write a self-contained HTML report: images, heat maps, overlays, tables");
+  cmd->add_option("--mask", args->mask,
+                  "Pixels to compare: auto (same-object when both have objectid), all, same-object, object=ID, "
+                  "material=NAME, or a mask image (first channel > 0.5)")
+      ->capture_default_str();
+  cmd->add_option("--ppd", args->ppd, "FLIP's pixels per degree of visual angle")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--fail", args->fail,
+                  "METRIC>VALUE or METRIC<VALUE on a compare.json key (beauty.flip>0.05, shadow.sun.acne_rate>0.01): "
+                  "exit 1 when it holds (repeatable)");
   return {cmd, [args] { return run_compare(*args); }};
 }
 

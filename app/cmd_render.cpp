@@ -6,6 +6,7 @@
 
 #include "app/commands.h"
 #include "common/image/image_io.h"
+#include "common/render/scene_description.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "common/util/settings.h"
@@ -80,6 +81,7 @@ int run_render(const RenderArgs& args) {
   image.metadata["scene"] = args.scene;
   image.metadata["total_ms"] = milliseconds(result.total_ms);
   image.metadata["passes_ms"] = pass_list(result);
+  describe_scene(scene, image);
   for (const std::string& out : args.outputs) write_image(image, out);
 
   std::printf("%s: %s %dx%d in %.1f ms (%s) on %s\n", args.backend.c_str(), args.scene.c_str(), image.width(),

@@ -1,6 +1,7 @@
 // duorender: renders one scene with an OpenGL rasterizer and an Embree ray
 // tracer, and measures how the two differ.
-// Exit codes: 0 ok, 1 a requested threshold failed, 2 bad input or usage, 3 runtime failure.
+// Exit codes: 0 ok, 1 a requested threshold failed, 2 bad input or usage, 3 runtime
+// failure or images of different sizes (as idiff).
 #include <iostream>
 #include <vector>
 
@@ -10,8 +11,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"duorender: the same scene rasterized and ray traced, and how they differ"};
   app.require_subcommand(1);
-  const std::vector<duo::app::Subcommand> commands = {duo::app::add_render_command(app),
-                                                      duo::app::add_compare_command(app)};
+  const std::vector<duo::app::Subcommand> commands = {
+      duo::app::add_render_command(app), duo::app::add_compare_command(app), duo::app::add_report_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   try {
     for (const duo::app::Subcommand& command : commands)
       if (command.cli->parsed()) return command.run();
+  } catch (const duo::SizeMismatchError& e) {
+    std::cerr << "duorender: error: " << e.what() << "\n";
+    return duo::SizeMismatchError::exit_code;
   } catch (const duo::InputError& e) {
     std::cerr << "duorender: error: " << e.what() << "\n";
     return duo::InputError::exit_code;

@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(raster)
 add_subdirectory(raytrace)

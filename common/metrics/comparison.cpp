@@ -1,45 +1,74 @@
 #include "common/metrics/comparison.h"
 
+#include <cmath>
+
 #include "common/image/channels.h"
-#include "common/metrics/pixel_mask.h"
-#include "common/metrics/rmse.h"
+#include "common/metrics/beauty_metrics.h"
 #include "common/util/error.h"
 
 namespace duo {
+namespace {
 
-Comparison compare_images(const Image& reference, const Image& test) {
-  if (reference.width() != test.width() || reference.height() != test.height())
-    throw InputError("images differ in size: " + std::to_string(reference.width()) + "x" +
-                     std::to_string(reference.height()) + " vs " + std::to_string(test.width()) + "x" +
-                     std::to_string(test.height()));
+// Zeroes every non-finite value and flags the pixels that had one.
+void zero_nonfinite(Image& image, std::vector<std::uint8_t>& bad) {
+  const int channels = image.channel_count();
+  std::vector<float>& data = image.data();
+  for (std::size_t p = 0; p < bad.size(); ++p)
+    for (int c = 0; c < channels; ++c) {
+      float& v = data[p * channels + c];
+      if (!std::isfinite(v)) v = 0.0f, bad[p] = 1;
+    }
+}
+
+}  // namespace
+
+double Comparison::beauty_value(const std::string& metric) const {
+  for (const auto& [name, value] : beauty)
+    if (name == metric) return value;
+  throw InputError("no beauty metric '" + metric + "'");
+}
+
+Comparison compare_images(const Image& reference_in, const Image& test_in, const CompareOptions& options) {
+  if (reference_in.width() != test_in.width() || reference_in.height() != test_in.height())
+    throw SizeMismatchError("images differ in size: " + std::to_string(reference_in.width()) + "x" +
+                            std::to_string(reference_in.height()) + " vs " + std::to_string(test_in.width()) + "x" +
+                            std::to_string(test_in.height()));
+  for (const std::string& c : channels::beauty)
+    if (!reference_in.has_channel(c) || !test_in.has_channel(c))
+      throw InputError("both images need channels R, G, B; one lacks '" + c + "'");
+  Image reference = reference_in, test = test_in;
+  const std::size_t n = std::size_t(reference.width()) * reference.height();
+  std::vector<std::uint8_t> nonfinite(n, 0);
+  zero_nonfinite(reference, nonfinite);
+  zero_nonfinite(test, nonfinite);
+
   Comparison c;
   c.width = reference.width();
   c.height = reference.height();
-  c.beauty_rmse = rmse(reference, test, channels::beauty);
-  c.beauty_psnr = psnr(reference, test, channels::beauty);
+  PixelMask mask = build_mask(options.mask, reference, test);
+  for (std::size_t i = 0; i < n; ++i) mask[i] = mask[i] && !nonfinite[i];
+  c.mask = {options.mask.to_string(), mask_count(mask), n - mask_count(mask), mask_count(nonfinite)};
+  if (c.mask.pixels_compared == 0) throw InputError("--mask " + c.mask.spec + ": selects no pixel to compare");
 
-  const int ir = reference.channel(channels::objectid), it = test.channel(channels::objectid);
-  std::size_t agree = 0;
-  for (int y = 0; y < c.height; ++y)
-    for (int x = 0; x < c.width; ++x) agree += reference.at(x, y, ir) == test.at(x, y, it);
-  c.objectid_agreement = double(agree) / (double(c.width) * c.height);
-
-  const PixelMask same = same_object_mask(reference, test);
-  const std::string prefix = channels::visibility("");
-  for (const std::string& name : reference.channels()) {
-    if (name.rfind(prefix, 0) != 0 || !test.has_channel(name)) continue;
-    const int vr = reference.channel(name), vt = test.channel(name);
-    ShadowComparison s{name.substr(prefix.size()), 0.0, 0};
-    std::size_t differ = 0;
-    for (int y = 0; y < c.height; ++y)
-      for (int x = 0; x < c.width; ++x) {
-        if (!same[std::size_t(y) * c.width + x]) continue;
-        ++s.pixels;
-        differ += (reference.at(x, y, vr) >= 0.5f) != (test.at(x, y, vt) >= 0.5f);
-      }
-    s.visibility_disagreement = s.pixels ? double(differ) / double(s.pixels) : 0.0;
-    c.shadows.push_back(s);
+  const MetricInput input{reference, test, mask, options.pixels_per_degree};
+  for (const MetricDefinition& metric : beauty_metrics()) {
+    MetricResult r = metric.compute(input);
+    c.beauty.emplace_back(metric.name, r.value);
+    if (metric.name == "mae") c.abs_error_map = std::move(r.error_map);
+    if (metric.name == "flip") c.flip_map = std::move(r.error_map);
   }
+
+  if (reference.has_channel(channels::objectid) && test.has_channel(channels::objectid)) {
+    const int ir = reference.channel(channels::objectid), it = test.channel(channels::objectid);
+    std::size_t agree = 0;
+    for (int y = 0; y < c.height; ++y)
+      for (int x = 0; x < c.width; ++x) agree += reference.at(x, y, ir) == test.at(x, y, it);
+    c.objectid_agreement = double(agree) / double(n);
+  }
+  if (const std::optional<SceneDescription> scene = read_scene_description(reference_in))
+    c.shadows = analyse_shadows(reference, test, mask, *scene);
+  c.ao = analyse_ao(reference, test, mask);
+  c.reflection = analyse_reflection(reference, test, mask, options.pixels_per_degree);
   return c;
 }
 

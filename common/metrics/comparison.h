@@ -1,35 +1,53 @@
 #pragma once
 // The comparison of a test image (e.g. the rasterizer's) against a reference (the
-// ray tracer's): what `duorender compare` reports. Definitions:
-//   beauty.rmse, beauty.psnr   rmse.h over R, G, B, every pixel.
-//   objectid_agreement         fraction of all pixels whose objectid is equal
-//                              (background counts: 0 = 0).
-//   shadow.<light>.visibility_disagreement
-//                              over pixels that see the same object in both images
-//                              (pixel_mask.h), the fraction where one image is lit
-//                              (visibility >= 0.5) and the other is not.
+// ray tracer's): everything `duorender compare` reports.
+//   beauty.<metric>   every metric of beauty_metrics() over the mask
+//   objectid_agreement  fraction of all pixels whose objectid is equal (0 = 0 counts)
+//   shadow.<light>    shadow_artefacts.h, when both images have visibility channels
+//                     and the reference carries its scene description
+//   ao, reflection    ao_artefacts.h, when both images have the channels
+// Pixels with a non-finite value in either image are counted, zeroed for the
+// spatial filters and left out of the mask.
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/image/image.h"
+#include "common/metrics/ao_artefacts.h"
+#include "common/metrics/pixel_mask.h"
+#include "common/metrics/shadow_artefacts.h"
 
 namespace duo {
 
-struct ShadowComparison {
-  std::string light;
-  double visibility_disagreement = 0.0;  // fraction in [0, 1]
-  std::size_t pixels = 0;                // pixels compared (same object in both)
+struct CompareOptions {
+  MaskSpec mask;                     // default: same-object when both have objectid
+  double pixels_per_degree = 67.02;  // FLIP's viewing condition
+};
+
+struct MaskSummary {
+  std::string spec;                 // MaskSpec::to_string()
+  std::size_t pixels_compared = 0;
+  std::size_t pixels_excluded = 0;  // by the mask or as non-finite
+  std::size_t nonfinite_pixels = 0; // pixels with a NaN or ±inf in either image
 };
 
 struct Comparison {
   int width = 0, height = 0;
-  double beauty_rmse = 0.0;         // linear radiance
-  double beauty_psnr = 0.0;         // dB; +inf when identical
-  double objectid_agreement = 0.0;  // fraction in [0, 1]
-  std::vector<ShadowComparison> shadows;  // lights with a visibility channel in both images
+  MaskSummary mask;
+  std::vector<std::pair<std::string, double>> beauty;  // beauty_metrics() order
+  std::vector<float> abs_error_map;  // per pixel, mean |t − r| over R, G, B (all pixels)
+  std::vector<float> flip_map;       // per pixel LDR-FLIP (all pixels)
+  std::optional<double> objectid_agreement;
+  std::vector<ShadowArtefacts> shadows;
+  std::optional<AoErrors> ao;
+  std::optional<ReflectionErrors> reflection;
+
+  double beauty_value(const std::string& metric) const;  // InputError when unknown
 };
 
-// Throws InputError when sizes differ or a required channel is absent.
-Comparison compare_images(const Image& reference, const Image& test);
+// Throws SizeMismatchError when sizes differ, InputError when a needed channel
+// is absent or the mask selects no pixel.
+Comparison compare_images(const Image& reference, const Image& test, const CompareOptions& options = {});
 
 }  // namespace duo

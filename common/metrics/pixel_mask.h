@@ -1,9 +1,13 @@
 #pragma once
 // Which pixels a metric looks at.
 #include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "common/image/image.h"
+#include "common/render/scene_description.h"
 
 namespace duo {
 
@@ -16,5 +20,23 @@ using PixelMask = std::vector<std::uint8_t>;
 PixelMask same_object_mask(const Image& reference, const Image& test);
 
 std::size_t mask_count(const PixelMask& mask);
+
+// A --mask choice: "auto" (same-object when both images have objectid, else
+// all), "all", "same-object", "object=<id>" (that object id in both images),
+// "material=<name>" (objects of that material, from the reference's scene
+// description), or the path of a mask image (first channel > 0.5 selects).
+struct MaskSpec {
+  enum class Kind { Auto, All, SameObject, Object, Material, File };
+  Kind kind = Kind::Auto;
+  std::uint32_t object_id = 0;
+  std::string material;
+  std::filesystem::path file;
+
+  static MaskSpec parse(const std::string& text);  // InputError for a malformed choice
+  std::string to_string() const;
+};
+
+// The mask a spec selects for this pair (never empty: every pixel is flagged or not).
+PixelMask build_mask(const MaskSpec& spec, const Image& reference, const Image& test);
 
 }  // namespace duo

@@ -3,13 +3,30 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/metrics/beauty_metrics.h"
+
 namespace duo {
 namespace {
 
-nlohmann::json render_info(const Image& image) {
-  nlohmann::json info = nlohmann::json::object();
-  for (const auto& [key, value] : image.metadata) info[key] = value;
+using Json = nlohmann::json;
+
+Json number(double v) { return std::isfinite(v) ? Json(v) : Json(); }
+Json number(const std::optional<double>& v) { return v ? number(*v) : Json(); }
+
+// Render metadata, without the scene description (it is for machines, and long).
+Json render_info(const Image& image) {
+  Json info = Json::object();
+  for (const auto& [key, value] : image.metadata)
+    if (key != "camera" && key != "lights" && key != "objects") info[key] = value;
   return info;
+}
+
+Json bins(const std::vector<ArtefactBin>& bins, const char* lower, const char* upper) {
+  Json out = Json::array();
+  for (const ArtefactBin& b : bins)
+    out.push_back({{lower, number(b.lower)}, {upper, number(b.upper)}, {"pixels", b.pixels},
+                   {"acne_rate", b.acne_rate}, {"leak_rate", b.leak_rate}});
+  return out;
 }
 
 std::string describe(const Image& image) {
@@ -17,6 +34,7 @@ std::string describe(const Image& image) {
     auto it = image.metadata.find(key);
     return it == image.metadata.end() ? std::string("?") : it->second;
   };
+  if (image.metadata.find("backend") == image.metadata.end()) return "image without render metadata";
   return get("backend") + " (" + get("total_ms") + " ms on " + get("device") + ")";
 }
 
@@ -28,16 +46,36 @@ std::string format(const char* fmt, double v) {
 
 }  // namespace
 
-nlohmann::json comparison_json(const Comparison& c, const Image& reference, const Image& test) {
-  nlohmann::json j;
+Json comparison_json(const Comparison& c, const Image& reference, const Image& test) {
+  Json j;
   j["width"] = c.width;
   j["height"] = c.height;
-  j["beauty"]["rmse"] = c.beauty_rmse;
-  j["beauty"]["psnr"] = std::isfinite(c.beauty_psnr) ? nlohmann::json(c.beauty_psnr) : nlohmann::json();
-  j["objectid_agreement"] = c.objectid_agreement;
-  j["shadow"] = nlohmann::json::object();
-  for (const ShadowComparison& s : c.shadows)
-    j["shadow"][s.light] = {{"visibility_disagreement", s.visibility_disagreement}, {"pixels", s.pixels}};
+  j["mask"] = {{"spec", c.mask.spec}, {"pixels_compared", c.mask.pixels_compared},
+               {"pixels_excluded", c.mask.pixels_excluded}, {"nonfinite_pixels", c.mask.nonfinite_pixels}};
+  j["beauty"] = Json::object();
+  for (const auto& [name, value] : c.beauty) j["beauty"][name] = number(value);
+  if (c.objectid_agreement) j["objectid_agreement"] = *c.objectid_agreement;
+  if (!c.shadows.empty()) {
+    j["shadow"] = Json::object();
+    for (const ShadowArtefacts& s : c.shadows)
+      j["shadow"][s.light] = {{"facing_pixels", s.facing_pixels},
+                              {"acne_rate", s.acne_rate},
+                              {"leak_rate", s.leak_rate},
+                              {"visibility_rmse", s.visibility_rmse},
+                              {"boundary_mean_px", number(s.boundary_mean_px)},
+                              {"boundary_hausdorff_px", number(s.boundary_hausdorff_px)},
+                              {"by_ndotl", bins(s.by_ndotl, "ndotl_min", "ndotl_max")},
+                              {"by_boundary_distance", bins(s.by_boundary_distance, "distance_min_px", "distance_max_px")}};
+  }
+  if (c.ao)
+    j["ao"] = {{"pixels", c.ao->pixels}, {"rmse", c.ao->rmse}, {"bias", c.ao->bias}, {"halo_rate", c.ao->halo_rate},
+               {"missing_occlusion_rate", c.ao->missing_occlusion_rate}};
+  if (c.reflection) j["reflection"] = {{"pixels", c.reflection->pixels}, {"rmse", c.reflection->rmse}, {"flip", c.reflection->flip}};
+  Json definitions = Json::object();
+  for (const MetricDefinition& m : beauty_metrics()) definitions["beauty." + m.name] = m.formula;
+  for (const auto& [key, text] : kShadowDefinitions) definitions["shadow." + key] = text;
+  for (const auto& [key, text] : kAoDefinitions) definitions[key] = text;
+  j["definitions"] = definitions;
   j["reference"] = render_info(reference);
   j["test"] = render_info(test);
   return j;
@@ -47,12 +85,25 @@ std::string comparison_summary(const Comparison& c, const Image& reference, cons
   std::string s;
   s += "reference: " + describe(reference) + "\n";
   s += "test:      " + describe(test) + "\n";
-  s += "objectid agreement: " + format("%.4f %%", 100.0 * c.objectid_agreement) + "\n";
-  s += "beauty RMSE: " + format("%.5f", c.beauty_rmse) + "   PSNR: " +
-       (std::isfinite(c.beauty_psnr) ? format("%.2f dB", c.beauty_psnr) : std::string("inf")) + "\n";
-  for (const ShadowComparison& sh : c.shadows)
-    s += "shadow " + sh.light + ": visibility disagrees on " + format("%.3f %%", 100.0 * sh.visibility_disagreement) +
-         " of " + std::to_string(sh.pixels) + " same-object pixels\n";
+  s += "pixels compared: " + std::to_string(c.mask.pixels_compared) + " (mask " + c.mask.spec + ")";
+  if (c.mask.nonfinite_pixels) s += ", " + std::to_string(c.mask.nonfinite_pixels) + " non-finite excluded";
+  s += "\n";
+  if (c.objectid_agreement) s += "objectid agreement: " + format("%.4f %%", 100.0 * *c.objectid_agreement) + "\n";
+  s += "beauty:";
+  for (const auto& [name, value] : c.beauty) s += " " + name + " " + format("%.5g", value);
+  s += "\n";
+  for (const ShadowArtefacts& sh : c.shadows) {
+    s += "shadow " + sh.light + ": acne " + format("%.3f %%", 100.0 * sh.acne_rate) + ", leak " +
+         format("%.3f %%", 100.0 * sh.leak_rate) + " of " + std::to_string(sh.facing_pixels) + " facing pixels";
+    if (sh.boundary_mean_px) s += ", boundary mean " + format("%.2f px", *sh.boundary_mean_px);
+    if (sh.boundary_hausdorff_px) s += ", Hausdorff " + format("%.1f px", *sh.boundary_hausdorff_px);
+    s += "\n";
+  }
+  if (c.ao)
+    s += "ao: rmse " + format("%.4f", c.ao->rmse) + ", bias " + format("%+.4f", c.ao->bias) + ", halo " +
+         format("%.3f %%", 100.0 * c.ao->halo_rate) + "\n";
+  if (c.reflection)
+    s += "reflection: rmse " + format("%.4f", c.reflection->rmse) + ", flip " + format("%.4f", c.reflection->flip) + "\n";
   return s;
 }
 

@@ -12,6 +12,13 @@ struct InputError : std::runtime_error {
   static constexpr int exit_code = 2;
 };
 
+// Two images that cannot be compared because their sizes differ; exit code 3,
+// as idiff reports a size mismatch.
+struct SizeMismatchError : InputError {
+  using InputError::InputError;
+  static constexpr int exit_code = 3;
+};
+
 // The input was fine but the machine could not do the work (no GL context, an
 // Embree device error, a failed write).
 struct RuntimeFailure : std::runtime_error {

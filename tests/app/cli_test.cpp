@@ -101,20 +101,24 @@ TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
   EXPECT_EQ(ref.metadata.at("backend"), "raytrace");
   EXPECT_TRUE(ref.has_channel("visibility.ceiling"));
 
-  r = run("compare " + at("ref.exr") + " " + at("ref.exr") + " --json " + at("same.json") + " --max-rmse 0");
+  r = run("compare " + at("ref.exr") + " " + at("ref.exr") + " --json " + at("same.json") + " --fail 'beauty.rmse>0'");
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json same = nlohmann::json::parse(std::ifstream(at("same.json")));
   EXPECT_EQ(same["beauty"]["rmse"], 0.0);
   EXPECT_EQ(same["objectid_agreement"], 1.0);
-  EXPECT_EQ(same["shadow"]["ceiling"]["visibility_disagreement"], 0.0);
+  EXPECT_EQ(same["shadow"]["ceiling"]["acne_rate"], 0.0);
+  EXPECT_EQ(same["shadow"]["ceiling"]["leak_rate"], 0.0);
 
   // A dimmer light: a different image, so a zero-RMSE threshold fails with exit 1.
   r = run("render " + cornell + " --backend raytrace" + small +
           " --set lights.ceiling.intensity=[1000,1000,1000] -o " + at("dim.exr"));
   ASSERT_EQ(r.status, 0) << r.output;
-  r = run("compare " + at("ref.exr") + " " + at("dim.exr") + " --max-rmse 0.001");
+  r = run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail 'beauty.rmse>0.001' --fail 'beauty.ssim<0'");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("FAIL: beauty RMSE"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FAIL: beauty.rmse = "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("FAIL: beauty.ssim"), std::string::npos) << r.output;  // that one holds
+  EXPECT_EQ(run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail 'beauty.nonsense>1'").status, 1);
+  EXPECT_EQ(run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail beauty.rmse=1").status, 2);
 }
 
 TEST_F(Cli, WithoutAGlContextRasterFailsClearlyAndRaytraceStillWorks) {
@@ -138,7 +142,7 @@ TEST_F(Cli, CompareRejectsMissingAndMismatchedImages) {
   ASSERT_EQ(run("render " + cornell + " --backend raytrace --width 32 --height 32 -o " + at("a.exr")).status, 0);
   ASSERT_EQ(run("render " + cornell + " --backend raytrace --width 32 --height 16 -o " + at("b.exr")).status, 0);
   r = run("compare " + at("a.exr") + " " + at("b.exr"));
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 3);  // as idiff reports a size mismatch
   EXPECT_NE(r.output.find("differ in size"), std::string::npos) << r.output;
 }
 

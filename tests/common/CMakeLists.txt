@@ -4,7 +4,10 @@ add_executable(common_tests
   shading_test.cpp
   image_io_test.cpp
   metrics_test.cpp
+  shadow_artefacts_test.cpp
+  html_report_test.cpp
+  flip_test.cpp
 )
-target_link_libraries(common_tests PRIVATE common GTest::gtest_main)
+target_link_libraries(common_tests PRIVATE common OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb)
 target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(common_tests)

@@ -1,8 +1,14 @@
-// Metrics against hand-derived values.
+// Beauty metrics: identities, symmetry, hand-computed values, and agreement
+// with independent implementations (OpenImageIO's ImageBufAlgo::compare, run
+// here; scikit-image's structural_similarity, values recorded below).
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "common/metrics/beauty_metrics.h"
 #include "common/metrics/comparison.h"
 #include "common/metrics/rmse.h"
 #include "common/util/error.h"
@@ -10,58 +16,153 @@
 namespace duo {
 namespace {
 
-Image flat(int w, int h, float value, float objectid, float visibility) {
-  Image img(w, h, {"R", "G", "B", "objectid", "visibility.sun"});
+Image rgb(int w, int h, const std::function<float(int, int, int)>& f) {
+  Image img(w, h, {"R", "G", "B"});
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      auto p = img.pixel(x, y);
-      p[0] = p[1] = p[2] = value;
-      p[3] = objectid;
-      p[4] = visibility;
-    }
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) img.at(x, y, c) = f(x, y, c);
   return img;
 }
+Image flat(int w, int h, float v) { return rgb(w, h, [v](int, int, int) { return v; }); }
 
-TEST(Metrics, RmseAndPsnrOfAConstantOffset) {
-  Image a = flat(4, 4, 0.2f, 1, 1), b = flat(4, 4, 0.3f, 1, 1);
-  EXPECT_NEAR(rmse(a, b, {"R", "G", "B"}), 0.1, 1e-7);
-  EXPECT_NEAR(psnr(a, b, {"R", "G", "B"}), 20.0, 1e-5);  // 20·log10(1/0.1)
-  EXPECT_TRUE(std::isinf(psnr(a, a, {"R", "G", "B"})));
+// A deterministic pseudo-random value in [0, 1) per (x, y, c, seed).
+float hash01(int x, int y, int c, unsigned seed) {
+  unsigned s = unsigned(x) * 73856093u ^ unsigned(y) * 19349663u ^ unsigned(c) * 83492791u ^ seed * 2654435761u;
+  s ^= s >> 13, s *= 0x5bd1e995u, s ^= s >> 15;
+  return float(s >> 8) / float(1u << 24);
 }
 
-TEST(Metrics, PsnrClampsToTheUnitRangeButRmseDoesNot) {
-  Image a = flat(2, 2, 1.0f, 1, 1), b = flat(2, 2, 3.0f, 1, 1);
-  EXPECT_NEAR(rmse(a, b, {"R"}), 2.0, 1e-7);
-  EXPECT_TRUE(std::isinf(psnr(a, b, {"R"})));  // both clamp to 1
+double metric(const std::string& name, const Image& r, const Image& t, const PixelMask& mask = {}) {
+  for (const MetricDefinition& m : beauty_metrics())
+    if (m.name == name) return m.compute({r, t, mask}).value;
+  throw std::runtime_error("no metric " + name);
+}
+
+OIIO::ImageBufAlgo::CompareResults oiio_compare(const Image& a, const Image& b) {
+  OIIO::ImageSpec spec(a.width(), a.height(), 3, OIIO::TypeDesc::FLOAT);
+  OIIO::ImageBuf ba(spec), bb(spec);
+  ba.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, a.data().data());
+  bb.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, b.data().data());
+  return OIIO::ImageBufAlgo::compare(ba, bb, 1e-6f, 1e-6f);
+}
+
+// OpenImageIO is the independent implementation: same values on the same pixels,
+// within double-accumulation rounding (1e-9 relative). Both LDR pairs and an HDR
+// pair (PSNR's peak is then the largest value, not 1).
+TEST(Metrics, AgreeWithOpenImageIOCompare) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const float scale = seed == 3 ? 6.0f : 1.0f;
+    const Image a = rgb(37, 23, [&](int x, int y, int c) { return scale * hash01(x, y, c, seed); });
+    const Image b = rgb(37, 23, [&](int x, int y, int c) { return scale * hash01(x, y, c, seed + 10); });
+    const OIIO::ImageBufAlgo::CompareResults o = oiio_compare(a, b);
+    SCOPED_TRACE(seed);
+    EXPECT_NEAR(metric("mae", a, b), o.meanerror, 1e-9 * o.meanerror);
+    EXPECT_NEAR(metric("rmse", a, b), o.rms_error, 1e-9 * o.rms_error);
+    EXPECT_NEAR(metric("max_error", a, b), o.maxerror, 1e-6 * o.maxerror);
+    EXPECT_NEAR(metric("psnr", a, b), o.PSNR, 1e-6 * std::abs(o.PSNR));
+  }
+}
+
+TEST(Metrics, IdenticalImagesHaveNoError) {
+  const Image a = rgb(20, 20, [](int x, int y, int c) { return hash01(x, y, c, 7); });
+  for (const char* m : {"mae", "mse", "rmse", "max_error", "relmse", "smape"}) EXPECT_EQ(metric(m, a, a), 0.0) << m;
+  EXPECT_TRUE(std::isinf(metric("psnr", a, a)));
+  EXPECT_NEAR(metric("ssim", a, a), 1.0, 1e-12);
+}
+
+TEST(Metrics, SymmetricWhereTheFormulaIs) {
+  const Image a = rgb(24, 16, [](int x, int y, int c) { return hash01(x, y, c, 4); });
+  const Image b = rgb(24, 16, [](int x, int y, int c) { return hash01(x, y, c, 5); });
+  for (const char* m : {"mae", "mse", "rmse", "max_error", "psnr", "smape", "ssim"})
+    EXPECT_NEAR(metric(m, a, b), metric(m, b, a), 1e-12) << m;
+  EXPECT_NE(metric("relmse", a, b), metric("relmse", b, a));  // relative to the reference: not symmetric
+}
+
+TEST(Metrics, HandComputedValues) {
+  const Image r = flat(8, 8, 0.5f), t = flat(8, 8, 0.6f);
+  const double d = double(0.6f) - double(0.5f);
+  EXPECT_NEAR(metric("mae", r, t), d, 1e-12);
+  EXPECT_NEAR(metric("mse", r, t), d * d, 1e-12);
+  EXPECT_NEAR(metric("rmse", r, t), d, 1e-12);
+  EXPECT_NEAR(metric("psnr", r, t), 20.0 * std::log10(1.0 / d), 1e-9);  // peak 1: values in [0, 1]
+  EXPECT_NEAR(metric("relmse", r, t), d * d / (0.25 + 0.01), 1e-12);
+  EXPECT_NEAR(metric("smape", r, t), d / (0.6 + 0.5 + 0.01), 1e-7);
+  // Uniform images: no variance, so SSIM = (2 μr μt + C1) / (μr² + μt² + C1).
+  const double c1 = 1e-4, mr = 0.5, mt = double(0.6f);
+  EXPECT_NEAR(metric("ssim", r, t), (2 * mr * mt + c1) / (mr * mr + mt * mt + c1), 1e-9);
+}
+
+// scikit-image 0.19.3 (Debian python3-skimage), the same pixels generated in
+// numpy: structural_similarity(ref, test, data_range=1, gaussian_weights=True,
+// sigma=1.5, use_sample_covariance=False) gave 0.918920122 (texture pair) and
+// 0.885196569 (edge pair). Tolerance 1e-6: float32 pixels, double arithmetic.
+TEST(Metrics, SsimMatchesScikitImage) {
+  const Image ref = rgb(64, 48, [](int x, int y, int) {
+    return float(0.5 + 0.4 * std::sin(0.37 * x) * std::cos(0.21 * y));
+  });
+  const Image test = rgb(64, 48, [&](int x, int y, int c) {
+    return float(double(ref.at(x, y, c)) * 0.8 + 0.1 * ((x * 7 + y * 13) % 11) / 10.0);
+  });
+  EXPECT_NEAR(metric("ssim", ref, test), 0.918920122, 1e-6);
+  const Image edge_r = rgb(64, 48, [](int x, int, int) { return x >= 30 ? 0.9f : 0.1f; });
+  const Image edge_t = rgb(64, 48, [](int x, int, int) { return x >= 31 ? 0.9f : 0.1f; });
+  EXPECT_NEAR(metric("ssim", edge_r, edge_t), 0.885196569, 1e-6);
 }
 
 TEST(Metrics, MaskRestrictsThePixels) {
-  Image a = flat(2, 1, 0.0f, 1, 1), b = flat(2, 1, 0.0f, 1, 1);
-  b.pixel(1, 0)[0] = 1.0f;
-  EXPECT_NEAR(rmse(a, b, {"R"}), std::sqrt(0.5), 1e-7);
-  EXPECT_NEAR(rmse(a, b, {"R"}, PixelMask{1, 0}), 0.0, 1e-12);
-  EXPECT_NEAR(rmse(a, b, {"R"}, PixelMask{0, 1}), 1.0, 1e-12);
+  Image a = flat(2, 1, 0.0f), b = flat(2, 1, 0.0f);
+  for (int c = 0; c < 3; ++c) b.at(1, 0, c) = 1.0f;
+  EXPECT_NEAR(metric("rmse", a, b), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(metric("rmse", a, b, PixelMask{1, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(metric("rmse", a, b, PixelMask{0, 1}), 1.0, 1e-12);
+  EXPECT_NEAR(metric("max_error", a, b, PixelMask{1, 0}), 0.0, 1e-12);
 }
 
-TEST(Metrics, ComparisonCountsAgreementAndVisibilityOnSameObjectPixels) {
+Image with_ids(Image img, const std::vector<float>& ids) {
+  Image out(img.width(), img.height(), {"R", "G", "B", "objectid"});
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = img.at(x, y, c);
+      out.at(x, y, 3) = ids[std::size_t(y) * img.width() + x];
+    }
+  return out;
+}
+
+TEST(Comparison, DefaultMaskIsSameObjectAndCountsAgreement) {
   // 10×1: pixels 0–7 see object 1 in both; 8 is background in both; 9 differs.
-  Image ref = flat(10, 1, 0.5f, 1, 1), test = flat(10, 1, 0.5f, 1, 1);
-  ref.pixel(8, 0)[3] = test.pixel(8, 0)[3] = 0;
-  test.pixel(9, 0)[3] = 2;
-  test.pixel(0, 0)[4] = 0.0f;  // acne-like: ref lit, test shadowed
-  test.pixel(1, 0)[4] = 0.4f;  // below 0.5 counts as shadowed
-  test.pixel(2, 0)[4] = 0.5f;  // 0.5 counts as lit
-  test.pixel(9, 0)[4] = 0.0f;  // not counted: different objects
-  Comparison c = compare_images(ref, test);
-  EXPECT_DOUBLE_EQ(c.objectid_agreement, 0.9);
-  ASSERT_EQ(c.shadows.size(), 1u);
-  EXPECT_EQ(c.shadows[0].light, "sun");
-  EXPECT_EQ(c.shadows[0].pixels, 8u);
-  EXPECT_DOUBLE_EQ(c.shadows[0].visibility_disagreement, 2.0 / 8.0);
+  std::vector<float> ids_r(10, 1.0f), ids_t(10, 1.0f);
+  ids_r[8] = ids_t[8] = 0;
+  ids_t[9] = 2;
+  Image r = with_ids(flat(10, 1, 0.5f), ids_r), t = with_ids(flat(10, 1, 0.5f), ids_t);
+  for (int c = 0; c < 3; ++c) t.at(9, 0, c) = 5.0f;  // only on the excluded pixel
+  const Comparison cmp = compare_images(r, t);
+  EXPECT_DOUBLE_EQ(*cmp.objectid_agreement, 0.9);
+  EXPECT_EQ(cmp.mask.pixels_compared, 8u);
+  EXPECT_EQ(cmp.mask.pixels_excluded, 2u);
+  EXPECT_EQ(cmp.beauty_value("max_error"), 0.0);
+  EXPECT_GT(compare_images(r, t, {MaskSpec::parse("all")}).beauty_value("max_error"), 4.0);
+  EXPECT_EQ(compare_images(r, t, {MaskSpec::parse("object=1")}).mask.pixels_compared, 8u);
+  EXPECT_THROW(compare_images(r, t, {MaskSpec::parse("object=2")}), InputError);  // only in the test: no pixel
 }
 
-TEST(Metrics, ComparisonRejectsSizeMismatch) {
-  EXPECT_THROW(compare_images(flat(2, 2, 0, 1, 1), flat(2, 3, 0, 1, 1)), InputError);
+TEST(Comparison, NonFinitePixelsAreCountedAndExcluded) {
+  Image r = flat(4, 4, 0.5f), t = flat(4, 4, 0.5f);
+  t.at(1, 1, 0) = std::numeric_limits<float>::quiet_NaN();
+  r.at(2, 3, 2) = std::numeric_limits<float>::infinity();
+  t.at(3, 3, 1) = 0.7f;
+  const Comparison c = compare_images(r, t);
+  EXPECT_EQ(c.mask.nonfinite_pixels, 2u);
+  EXPECT_EQ(c.mask.pixels_compared, 14u);
+  EXPECT_NEAR(c.beauty_value("mae"), (double(0.7f) - 0.5) / (14 * 3), 1e-9);
+  for (const auto& [name, value] : c.beauty) EXPECT_TRUE(std::isfinite(value) || name == "psnr") << name;
+}
+
+TEST(Comparison, RejectsSizeMismatchMissingChannelsAndEmptyMasks) {
+  EXPECT_THROW(compare_images(flat(2, 2, 0), flat(2, 3, 0)), SizeMismatchError);
+  EXPECT_THROW(compare_images(Image(2, 2, {"Y"}), flat(2, 2, 0)), InputError);
+  Image r = with_ids(flat(2, 1, 0.5f), {1, 1}), t = with_ids(flat(2, 1, 0.5f), {1, 1});
+  EXPECT_THROW(compare_images(r, t, {MaskSpec::parse("object=3")}), InputError);
+  EXPECT_THROW(MaskSpec::parse("object=x"), InputError);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "common/metrics/comparison.h"
 #include "common/metrics/pixel_mask.h"
 #include "common/metrics/rmse.h"
+#include "common/render/scene_description.h"
 #include "common/scene/scene_loader.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/raytrace_renderer.h"
@@ -25,11 +26,15 @@ class CornellBox : public ::testing::Test {
     Settings raster_settings, raytrace_settings;
     raster_ = new RenderResult(raster::render(*scene_, raster_settings));
     reference_ = new RenderResult(raytrace::render(*scene_, raytrace_settings));
+    describe_scene(*scene_, raster_->image);
+    describe_scene(*scene_, reference_->image);
     comparison_ = new Comparison(compare_images(reference_->image, raster_->image));
-    std::printf("cornell-box: objectid agreement %.4f %%, beauty RMSE %.5f, PSNR %.2f dB, "
-                "visibility disagreement %.4f %%\n",
-                100 * comparison_->objectid_agreement, comparison_->beauty_rmse, comparison_->beauty_psnr,
-                100 * comparison_->shadows.at(0).visibility_disagreement);
+    const ShadowArtefacts& s = comparison_->shadows.at(0);
+    std::printf("cornell-box: objectid agreement %.4f %%, beauty RMSE %.5f, FLIP %.5f; shadow: %zu facing pixels, "
+                "acne %.4f %%, leak %.4f %%, boundary mean %.2f px, Hausdorff %.1f px\n",
+                100 * *comparison_->objectid_agreement, comparison_->beauty_value("rmse"),
+                comparison_->beauty_value("flip"), s.facing_pixels, 100 * s.acne_rate, 100 * s.leak_rate,
+                s.boundary_mean_px.value_or(-1), s.boundary_hausdorff_px.value_or(-1));
   }
   static void TearDownTestSuite() {
     delete comparison_;
@@ -55,7 +60,7 @@ class CornellBox : public ::testing::Test {
 // The same projection in both backends: only pixels whose centre falls within
 // float rounding of a silhouette edge may disagree. Measured: 99.9996 % (one pixel).
 TEST_F(CornellBox, ObjectIdsAgreeOnAtLeast99_5Percent) {
-  EXPECT_GE(comparison_->objectid_agreement, 0.995);
+  EXPECT_GE(comparison_->objectid_agreement.value(), 0.995);
 }
 
 // Where both backends see the same object and agree on the shadow test, they
@@ -86,21 +91,22 @@ TEST_F(CornellBox, WhereVisibilityAgreesTheBeautyAgreesToRounding) {
 // A hard shadow map quantises the shadow test to its texels; at 2048² the spot's
 // texels are about one pixel wide on the floor, so the map can move a shadow edge
 // by about a pixel and flip at most the reference's pixels along its shadow
-// boundaries: 1,125 lit boundary pixels, 0.46 % of the 244,357 same-object pixels.
-// (Acne on the tall block's face, lit at 2.7°, adds a few dozen.) Bound 0.46 %;
-// measured 0.055 % (134 pixels, 83 of them that acne).
+// boundaries: 1,125 lit boundary pixels, 0.83 % of the 136,091 pixels facing the
+// light. Bound 0.83 % for acne + leak; measured 0.098 % (acne 0.083 %, most of it
+// on the tall block's face lit at 2.7°; leak 0.015 %).
 TEST_F(CornellBox, ShadowMapDisagreesOnlyAlongShadowEdges) {
   ASSERT_EQ(comparison_->shadows.size(), 1u);
-  EXPECT_LT(comparison_->shadows[0].visibility_disagreement, 0.0046);
+  const ShadowArtefacts& s = comparison_->shadows[0];
+  EXPECT_LT(s.acne_rate + s.leak_rate, 0.0083);
 }
 
-// Every other pixel agrees to rounding (above), so the RMSE comes from the pixels
-// whose visibility flips, each off by at most the light's direct radiance there;
-// the brightest is the floor under the spot, (0.725/π)·10⁶/547.5² ≈ 0.77. With the
-// disagreement bound above, RMSE ≤ sqrt(0.0046·0.77²) ≈ 0.052. Measured: 0.0068
-// (PSNR 43.4 dB).
+// Every other pixel agrees to rounding (above), so the RMSE over the 244,357
+// same-object pixels comes from the pixels whose visibility flips, each off by at
+// most the light's direct radiance there; the brightest is the floor under the
+// spot, (0.725/π)·10⁶/547.5² ≈ 0.77. With at most the 1,125 boundary pixels
+// flipped (0.46 %), RMSE ≤ sqrt(0.0046·0.77²) ≈ 0.052. Measured: 0.0070.
 TEST_F(CornellBox, BeautyRmseIsWithinTheShadowEdgeBound) {
-  EXPECT_LT(comparison_->beauty_rmse, 0.052);
+  EXPECT_LT(comparison_->beauty_value("rmse"), 0.052);
 }
 
 }  // namespace

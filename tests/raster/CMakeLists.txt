@@ -9,6 +9,6 @@ add_executable(raster_tests
   shadow_test.cpp
   test_scenes.cpp
 )
-target_link_libraries(raster_tests PRIVATE raster GTest::gtest_main)
+target_link_libraries(raster_tests PRIVATE raster test_support GTest::gtest_main)
 target_compile_definitions(raster_tests PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -8,6 +8,7 @@
 #include "raster/gl/egl_context.h"
 #include "raster/raster_renderer.h"
 #include "raster/render_device.h"
+#include "tests/support/scene_builders.h"
 #include "test_scenes.h"
 
 namespace duo::raster {

@@ -6,6 +6,7 @@
 #include "raster/passes/pass_scope.h"
 #include "raster/raster_renderer.h"
 #include "raster/render_device.h"
+#include "tests/support/scene_builders.h"
 #include "test_scenes.h"
 
 namespace duo::raster {

@@ -10,7 +10,7 @@
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/shaders/raster_shared.h"
 #include "raster/shadow/light_view.h"
-#include "test_scenes.h"
+#include "tests/support/scene_builders.h"
 
 namespace duo::raster {
 namespace {
@@ -38,8 +38,7 @@ TEST(RasterFit, CameraProjectionAgreesWithPrimaryRays) {
   // A point along pixel (x + 0.5, y + 0.5)'s primary ray must project to that
   // pixel centre (GL window x = (ndc + 1)/2 · width, row 0 at the bottom).
   // 1e-3 pixel is float rounding in the matrices.
-  Camera camera = test::camera({1, 2, 3}, {-2, 0.5f, -4}, {0, 1, 0}, 38.0f, 100);
-  camera.width = 160;  // not square
+  const Camera camera = test::camera({1, 2, 3}, {-2, 0.5f, -4}, 160, 100, 38.0f);  // not square
   const Bounds3 bounds = box({-10, -10, -10}, {10, 10, 10});
   const glm::mat4 m = camera_view_projection(camera, bounds);
   for (float px : {0.5f, 17.5f, 80.5f, 159.5f})
@@ -54,7 +53,7 @@ TEST(RasterFit, CameraProjectionAgreesWithPrimaryRays) {
 TEST(RasterFit, CameraDepthRangeHoldsTheSceneReversed) {
   // Every corner of the bounds in view lies in reversed depth (0, 1): near
   // maps to 1, far to 0, nothing is clipped.
-  const Camera camera = test::camera({0, 0, 20}, {0, 0, 0}, {0, 1, 0}, 40.0f, 64);
+  const Camera camera = test::camera({0, 0, 20}, {0, 0, 0}, 64, 64, 40.0f);
   const Bounds3 bounds = box({-3, -3, -3}, {3, 3, 3});
   const glm::mat4 m = camera_view_projection(camera, bounds);
   for (glm::vec3 c : corners(bounds)) {
@@ -69,7 +68,7 @@ TEST(RasterFit, CameraDepthRangeHoldsTheSceneReversed) {
 TEST(RasterFit, CameraInsideTheSceneKeepsNearGeometry) {
   // The camera inside the box: near must stay below the nearest visible
   // surface, here 0.5 ahead.
-  const Camera camera = test::camera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 64);
+  const Camera camera = test::camera({0, 0, 0}, {0, 0, -1}, 64, 64, 90.0f);
   const Bounds3 bounds = box({-5, -5, -0.5f}, {5, 5, 0.5f});
   const glm::mat4 m = camera_view_projection(camera, bounds);
   const glm::vec4 clip = m * glm::vec4(0, 0, -0.5f, 1.0f);
@@ -95,7 +94,7 @@ TEST(RasterFit, DirectionalViewHoldsTheBox) {
 TEST(RasterFit, SpotViewCoversItsCone) {
   // A ray on the outer cone, anywhere around the axis, falls inside the map.
   const Bounds3 bounds = box({-10, -10, -10}, {10, 10, 10});
-  const Light light = test::spot("spot", {1, 2, 3}, {1, -5, 3}, 20.0f, 50.0f, glm::vec3(1.0f));
+  const Light light = test::spot("spot", {1, 2, 3}, {0, -7, 0}, glm::vec3(1.0f), 20.0f, 50.0f);
   const LightView view = fit_light_view(light, bounds);
   ASSERT_EQ(view.kind, shared::DUO_SHADOW_2D);
   for (float a = 0.0f; a < 6.28f; a += 0.5f) {
@@ -156,7 +155,7 @@ TEST(RasterFit, CubeFaceOrientationMatchesGlTexCoords) {
 TEST(RasterFit, WideSpotUsesACube) {
   const Bounds3 bounds = box({-1, -1, -1}, {1, 1, 1});
   const auto kind = [&](float outer) {
-    return fit_light_view(test::spot("s", {0, 3, 0}, {0, 0, 0}, 10.0f, outer, glm::vec3(1.0f)), bounds).kind;
+    return fit_light_view(test::spot("s", {0, 3, 0}, {0, -3, 0}, glm::vec3(1.0f), 10.0f, outer), bounds).kind;
   };
   EXPECT_EQ(kind(kMaxSpotHalfAngleDeg), shared::DUO_SHADOW_2D);
   EXPECT_EQ(kind(kMaxSpotHalfAngleDeg + 0.5f), shared::DUO_SHADOW_CUBE);

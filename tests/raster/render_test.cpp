@@ -9,11 +9,14 @@
 #include "common/scene/shapes.h"
 #include "common/shading/shading.h"
 #include "raster/raster_renderer.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
 #include "test_scenes.h"
 
 namespace duo::raster {
 namespace {
 
+using test::add_material;
 using test::add_mesh;
 using test::diffuse;
 
@@ -26,9 +29,9 @@ RenderResult render_scene(const Scene& scene) {
 // (60°: the view is 4.6 wide at the ground, so the quad's rim and background show).
 Scene ground_scene(const Light& light) {
   Scene scene;
-  scene.camera = test::camera({0, 4, 0}, {0, 0, 0}, {0, 0, -1}, 60.0f, 96);
+  scene.camera = test::camera({0, 4, 0}, {0, 0, 0}, 96, 96, 60.0f, {0, 0, -1});
   add_mesh(scene, make_quad({glm::vec3(-2, 0, -2), glm::vec3(-2, 0, 2), glm::vec3(2, 0, 2), glm::vec3(2, 0, -2)}),
-           diffuse({0.7f, 0.5f, 0.3f}), "ground");
+           add_material(scene, diffuse({0.7f, 0.5f, 0.3f})), "ground");
   scene.lights.push_back(light);
   scene.environment.radiance = glm::vec3(0.05f, 0.1f, 0.2f);
   return scene;
@@ -65,7 +68,7 @@ void expect_beauty_matches_formula(const Scene& scene, const std::string& name) 
   EXPECT_EQ(wrong, 0) << "first: " << first_wrong;
   EXPECT_GT(covered, image.width() * image.height() / 2);
   EXPECT_GT(lit, covered / 4) << "the light should reach much of the quad";
-  if (::testing::Test::HasFailure()) test::write_failure_image(image, name);
+  test::save_if_failed(image, name);
 }
 
 TEST(RasterBeauty, DirectionalLightMatchesSharedFormula) {
@@ -76,7 +79,7 @@ TEST(RasterBeauty, DirectionalLightMatchesSharedFormula) {
 TEST(RasterBeauty, SpotLightMatchesSharedFormula) {
   // The cone's edge (30°–40° at height 3: radius 1.7–2.5) crosses the quad.
   expect_beauty_matches_formula(
-      ground_scene(test::spot("spot", {0.2f, 3.0f, 0.1f}, {0.2f, 0.0f, 0.1f}, 30.0f, 40.0f, {20, 15, 10})),
+      ground_scene(test::spot("spot", {0.2f, 3.0f, 0.1f}, {0, -3, 0}, {20, 15, 10}, 30.0f, 40.0f)),
       "beauty_spot");
 }
 
@@ -88,20 +91,14 @@ TEST(RasterBeauty, MirrorAndEmitterFollowTheContract) {
   // Three quads side by side: diffuse, mirror, emitter. Exact formulas with
   // no light-dependent terms: 1e-6 relative is float rounding.
   Scene scene;
-  scene.camera = test::camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 40.0f, 96);
+  scene.camera = test::camera({0, 0, 5}, {0, 0, 0}, 96, 96, 40.0f);
   scene.environment.radiance = {0.2f, 0.3f, 0.4f};
-  Material mirror;
-  mirror.type = MaterialType::Mirror;
-  mirror.reflectance = {0.9f, 0.8f, 0.7f};
-  Material emitter;
-  emitter.type = MaterialType::Emissive;
-  emitter.radiance = {5, 4, 3};
   auto quad_at = [](float x0, float x1) {
     return make_quad({glm::vec3(x0, -1, 0), glm::vec3(x1, -1, 0), glm::vec3(x1, 1, 0), glm::vec3(x0, 1, 0)});
   };
-  add_mesh(scene, quad_at(-1.5f, -0.5f), diffuse({0.5f, 0.4f, 0.3f}), "diffuse");
-  add_mesh(scene, quad_at(-0.5f, 0.5f), mirror, "mirror");
-  add_mesh(scene, quad_at(0.5f, 1.5f), emitter, "emitter");
+  add_mesh(scene, quad_at(-1.5f, -0.5f), add_material(scene, diffuse({0.5f, 0.4f, 0.3f})), "diffuse");
+  add_mesh(scene, quad_at(-0.5f, 0.5f), add_material(scene, test::mirror({0.9f, 0.8f, 0.7f})), "mirror");
+  add_mesh(scene, quad_at(0.5f, 1.5f), add_material(scene, test::emissive({5, 4, 3})), "emitter");
   const RenderResult r = render_scene(scene);
   const Image& image = r.image;
   const int albedo_r = image.channel("albedo.R");
@@ -145,10 +142,10 @@ TEST(RasterChannels, DepthNormalAndIdOfKnownGeometry) {
   // the distance along the pixel's primary ray to z = 0, 6/|d.z|: 1e-5
   // relative is float interpolation of the world position.
   Scene scene;
-  scene.camera = test::camera({0.3f, -0.2f, 6}, {0.3f, -0.2f, 0}, {0, 1, 0}, 50.0f, 80);
+  scene.camera = test::camera({0.3f, -0.2f, 6}, {0.3f, -0.2f, 0}, 80, 80, 50.0f);
   const std::uint32_t id =
       add_mesh(scene, make_quad({glm::vec3(-4, -4, 0), glm::vec3(-4, 4, 0), glm::vec3(4, 4, 0), glm::vec3(4, -4, 0)}),
-               diffuse(glm::vec3(0.5f)), "wall");
+               add_material(scene, diffuse(glm::vec3(0.5f))), "wall");
   ASSERT_LT(scene.meshes[0].normals[0].z, 0.0f) << "the test wants a back-facing quad";
   const RenderResult r = render_scene(scene);
   const Image& image = r.image;
@@ -174,10 +171,10 @@ TEST(RasterChannels, EdgesLandOnThePixelsThePrimaryRaysPredict) {
   // vertices to its subpixel grid (at least 4 bits, GL_SUBPIXEL_BITS; llvmpipe
   // has 8), which may move an edge by up to half a grid step.
   Scene scene;
-  scene.camera = test::camera({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 45.0f, 64);
+  scene.camera = test::camera({0, 0, 4}, {0, 0, 0}, 64, 64, 45.0f);
   add_mesh(scene, make_quad({glm::vec3(-0.37f, -0.81f, 0), glm::vec3(0.53f, -0.81f, 0), glm::vec3(0.53f, 0.29f, 0),
                              glm::vec3(-0.37f, 0.29f, 0)}),
-           diffuse(glm::vec3(0.5f)), "card");
+           add_material(scene, diffuse(glm::vec3(0.5f))), "card");
   const RenderResult r = render_scene(scene);
   const float pixel_size = 2.0f * 4.0f * std::tan(glm::radians(22.5f)) / 64.0f;  // at z = 0
   int mismatches = 0, covered = 0;
@@ -201,9 +198,9 @@ TEST(RasterChannels, RowZeroIsTheTop) {
   // A quad only above the camera's axis (world y > 0, camera up +y) must land
   // in rows < height/2 and nowhere else.
   Scene scene;
-  scene.camera = test::camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 45.0f, 64);
+  scene.camera = test::camera({0, 0, 5}, {0, 0, 0}, 64, 64, 45.0f);
   add_mesh(scene, make_quad({glm::vec3(-1, 0.2f, 0), glm::vec3(1, 0.2f, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)}),
-           diffuse(glm::vec3(0.5f)), "upper");
+           add_material(scene, diffuse(glm::vec3(0.5f))), "upper");
   const RenderResult r = render_scene(scene);
   int upper = 0, lower = 0;
   for (int y = 0; y < 64; ++y)
@@ -246,7 +243,7 @@ TEST(RasterPasses, OnlyPassesWhoseOutputIsReadRun) {
 
 TEST(RasterChannels, EmptySceneIsAllBackground) {
   Scene scene;
-  scene.camera = test::camera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0f, 16);
+  scene.camera = test::camera({0, 0, 0}, {0, 0, -1}, 16, 16, 45.0f);
   scene.lights.push_back(test::point("bulb", {0, 1, 0}, glm::vec3(1.0f)));
   scene.environment.radiance = glm::vec3(0.5f);
   const RenderResult r = render_scene(scene);

@@ -5,6 +5,7 @@
 #include "common/util/error.h"
 #include "raster/raster_renderer.h"
 #include "raster/shadow/shadow_options.h"
+#include "tests/support/scene_builders.h"
 #include "test_scenes.h"
 
 namespace duo::raster {

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "common/scene/scene_loader.h"
 #include "common/scene/shapes.h"
 #include "raster/raster_renderer.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
 #include "test_scenes.h"
 
 namespace duo::raster {
@@ -34,7 +34,7 @@ void expect_hard_shadows(const Scene& scene, const std::string& name, int min_oc
   // Away from edges the map must agree exactly: no acne, no leaks.
   EXPECT_EQ(c.wrongly_shadowed, 0);
   EXPECT_EQ(c.wrongly_lit, 0);
-  if (::testing::Test::HasFailure()) test::write_failure_image(r.image, name);
+  test::save_if_failed(r.image, name);
 }
 
 // Lights from the upper left (−x), so the box's shadow falls on the ground at
@@ -45,15 +45,17 @@ TEST(RasterShadows, DirectionalLightBoxShadowsTheGround) {
 }
 
 TEST(RasterShadows, SpotLightBoxShadowsTheGround) {
+  // Aimed at (0.5, 0, 0).
   expect_hard_shadows(
-      test::box_over_plane(test::spot("spot", {-2.5f, 6.0f, 0.3f}, {0.5f, 0.0f, 0.0f}, 35.0f, 50.0f, glm::vec3(50.0f))),
+      test::box_over_plane(test::spot("spot", {-2.5f, 6.0f, 0.3f}, {3, -6, -0.3f}, glm::vec3(50.0f), 35.0f, 50.0f)),
       "shadow_spot", 250);
 }
 
 TEST(RasterShadows, WideSpotLightUsesACubeAndShadowsTheGround) {
   // outer_deg above kMaxSpotHalfAngleDeg: stored as a cube like a point light.
+  // Aimed at (0.5, 0, 0).
   expect_hard_shadows(
-      test::box_over_plane(test::spot("wide", {-2.5f, 6.0f, 0.3f}, {0.5f, 0.0f, 0.0f}, 60.0f, 85.0f, glm::vec3(50.0f))),
+      test::box_over_plane(test::spot("wide", {-2.5f, 6.0f, 0.3f}, {3, -6, -0.3f}, glm::vec3(50.0f), 60.0f, 85.0f)),
       "shadow_wide_spot", 250);
 }
 
@@ -68,14 +70,13 @@ TEST(RasterShadows, PointLightBetweenSurfacesShadowsOnEveryCubeFace) {
   // orientation would shadow the wrong wall.
   Scene scene;
   scene.source = "point_in_room";
-  scene.camera = test::camera({0.0f, 0.0f, 3.9f}, {0, 0, 0}, {0, 1, 0}, 100.0f, 160);
+  scene.camera = test::camera({0.0f, 0.0f, 3.9f}, {0, 0, 0}, 160, 160, 100.0f);
   TriangleMesh room = make_box(glm::vec3(8.0f));
   for (glm::vec3& n : room.normals) n = -n;  // seen from inside
-  test::add_mesh(scene, std::move(room), test::diffuse(glm::vec3(0.7f)), "room");
+  test::add_mesh(scene, std::move(room), test::add_material(scene, test::diffuse(glm::vec3(0.7f))), "room");
   for (glm::vec3 offset : {glm::vec3(1.2f, 0.3f, 0.2f), glm::vec3(-0.3f, -1.3f, 0.4f), glm::vec3(0.2f, 0.4f, -1.5f)}) {
-    TriangleMesh cube = make_box(glm::vec3(0.6f));
-    transform_mesh(cube, glm::translate(glm::mat4(1.0f), offset));
-    test::add_mesh(scene, std::move(cube), test::diffuse(glm::vec3(0.5f)), "cube");
+    test::add_mesh(scene, test::translated(make_box(glm::vec3(0.6f)), offset),
+                   test::add_material(scene, test::diffuse(glm::vec3(0.5f))), "cube");
   }
   scene.lights.push_back(test::point("bulb", {0, 0, 0}, glm::vec3(20.0f)));
   expect_hard_shadows(scene, "shadow_point_room", 300);
@@ -103,7 +104,8 @@ TEST(RasterShadows, FiveLightsEachGetTheirVisibilityChannel) {
   // from the same side, so each channel is 0 in the box's shadow and 1 far away.
   Scene scene = test::box_over_plane(test::directional("d0", {1.0f, -1.0f, 0.0f}, glm::vec3(0.5f)));
   scene.lights.push_back(test::directional("d1", {1.0f, -1.05f, 0.0f}, glm::vec3(0.5f)));
-  scene.lights.push_back(test::spot("s2", {-6.0f, 7.0f, 0.0f}, {1.5f, 0.0f, 0.0f}, 20.0f, 40.0f, glm::vec3(50.0f)));
+  // Aimed at (1.5, 0, 0).
+  scene.lights.push_back(test::spot("s2", {-6.0f, 7.0f, 0.0f}, {7.5f, -7.0f, 0.0f}, glm::vec3(50.0f), 20.0f, 40.0f));
   scene.lights.push_back(test::point("p3", {-6.0f, 7.0f, 0.0f}, glm::vec3(50.0f)));
   scene.lights.push_back(test::point("p4", {-5.9f, 7.0f, 0.1f}, glm::vec3(50.0f)));
   Settings settings;
@@ -139,7 +141,7 @@ TEST(RasterCornellBox, RendersCleanAndReportsItsPasses) {
   EXPECT_GT(c.occluded, 5000);
   EXPECT_EQ(c.wrongly_shadowed, 0);
   EXPECT_EQ(c.wrongly_lit, 0);
-  if (::testing::Test::HasFailure()) test::write_failure_image(r.image, "cornell_box");
+  test::save_if_failed(r.image, "cornell_box");
 }
 
 }  // namespace

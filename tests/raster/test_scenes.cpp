@@ -5,88 +5,28 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
-
-#include "common/image/image_io.h"
 #include "common/scene/camera.h"
 #include "common/scene/shapes.h"
 #include "common/shading/shading.h"
 #include "raster/shaders/raster_shared.h"
 #include "raster/shadow/light_view.h"
+#include "tests/support/scene_builders.h"
 
-namespace duo::raster::test {
-
-std::uint32_t add_mesh(Scene& scene, TriangleMesh mesh, const Material& material, const std::string& name) {
-  mesh.name = name;
-  mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
-  mesh.material = std::uint32_t(scene.materials.size());
-  scene.materials.push_back(material);
-  scene.materials.back().name = name;
-  scene.meshes.push_back(std::move(mesh));
-  return scene.meshes.back().object_id;
-}
-
-Material diffuse(glm::vec3 albedo) {
-  Material m;
-  m.type = MaterialType::Diffuse;
-  m.albedo = albedo;
-  return m;
-}
-
-Camera camera(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float vfov_deg, int size) {
-  Camera c;
-  c.position = position;
-  c.look_at = look_at;
-  c.up = up;
-  c.vfov_deg = vfov_deg;
-  c.width = c.height = size;
-  return c;
-}
+namespace duo::test {
 
 Scene box_over_plane(const Light& light, int size) {
   Scene scene;
   scene.source = "box_over_plane";
-  scene.camera = camera({0, 12, 0}, {0, 0, 0}, {0, 0, -1}, 60.0f, size);
+  scene.camera = camera({0, 12, 0}, {0, 0, 0}, size, size, 60.0f, {0, 0, -1});
+  // Not ground(): it lists the corners from another one, so its triangles split
+  // the quad along the other diagonal; this is the mesh the tests were measured on.
   add_mesh(scene, make_quad({glm::vec3(-5, 0, -5), glm::vec3(-5, 0, 5), glm::vec3(5, 0, 5), glm::vec3(5, 0, -5)}),
-           diffuse(glm::vec3(0.8f)), "ground");
-  TriangleMesh box = make_box(glm::vec3(1.0f));
-  transform_mesh(box, glm::translate(glm::mat4(1.0f), glm::vec3(0, 1.5f, 0)));
-  add_mesh(scene, std::move(box), diffuse(glm::vec3(0.5f, 0.6f, 0.7f)), "box");
+           add_material(scene, diffuse(glm::vec3(0.8f))), "ground");
+  add_mesh(scene, translated(make_box(glm::vec3(1.0f)), {0, 1.5f, 0}),
+           add_material(scene, diffuse(glm::vec3(0.5f, 0.6f, 0.7f))), "box");
   scene.lights.push_back(light);
   scene.environment.radiance = glm::vec3(0.1f);
   return scene;
-}
-
-Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance) {
-  Light l;
-  l.name = name;
-  l.type = LightType::Directional;
-  l.direction = glm::normalize(direction);
-  l.irradiance = irradiance;
-  return l;
-}
-
-Light spot(const std::string& name, glm::vec3 position, glm::vec3 look_at, float inner_deg, float outer_deg,
-           glm::vec3 intensity) {
-  Light l;
-  l.name = name;
-  l.type = LightType::Spot;
-  l.position = position;
-  l.direction = glm::normalize(look_at - position);
-  l.inner_deg = inner_deg;
-  l.outer_deg = outer_deg;
-  l.intensity = intensity;
-  return l;
-}
-
-Light point(const std::string& name, glm::vec3 position, glm::vec3 intensity) {
-  Light l;
-  l.name = name;
-  l.type = LightType::Point;
-  l.position = position;
-  l.intensity = intensity;
-  return l;
 }
 
 std::optional<glm::vec3> pixel_position(const Scene& scene, const Image& image, int x, int y) {
@@ -139,9 +79,10 @@ namespace {
 
 // World-space size of one shadow-map texel at p, in direction u (unit, ⊥ to
 // the light ray), from the finite difference of the map's projection.
-float texel_size(const LightView& view, const Light& light, int resolution, glm::vec3 p, glm::vec3 u, float scale) {
+float texel_size(const raster::LightView& view, const Light& light, int resolution, glm::vec3 p, glm::vec3 u,
+                 float scale) {
   glm::mat4 m = view.view_projection;
-  if (view.kind == shared::DUO_SHADOW_CUBE) {
+  if (view.kind == raster::shared::DUO_SHADOW_CUBE) {
     const glm::vec3 d = p - light.position;
     int axis = 0;
     for (int i = 1; i < 3; ++i)
@@ -192,7 +133,7 @@ VisibilityComparison compare_visibility(const Scene& scene, const Image& image, 
                                         int resolution) {
   const Light& light = scene.lights[light_index];
   const shading::LightParams params = shading::light_params(light);
-  const LightView view = fit_light_view(light, scene.bounds());
+  const raster::LightView view = raster::fit_light_view(light, scene.bounds());
   const float scale = glm::length(scene.bounds().extent());
   const int w = image.width(), h = image.height();
   const int vis_c = image.channel("visibility." + light.name);
@@ -243,17 +184,4 @@ VisibilityComparison compare_visibility(const Scene& scene, const Image& image, 
   return result;
 }
 
-void maybe_write(const Image& image, const std::string& name) {
-  const char* dir = std::getenv("DUO_TEST_OUTPUT");
-  if (dir != nullptr && *dir != '\0') write_image(image, std::filesystem::path(dir) / (name + ".exr"));
-}
-
-void write_failure_image(const Image& image, const std::string& name) {
-  const char* dir = std::getenv("DUO_TEST_OUTPUT");
-  const std::filesystem::path folder = dir != nullptr && *dir != '\0' ? dir : ::testing::TempDir();
-  const std::filesystem::path path = folder / (name + ".exr");
-  write_image(image, path);
-  std::printf("[failure image] %s\n", path.string().c_str());
-}
-
-}  // namespace duo::raster::test
+}  // namespace duo::test

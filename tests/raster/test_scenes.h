@@ -1,34 +1,21 @@
 #pragma once
-// Scenes built in code for the rasterizer's tests, and an exact CPU ray cast
-// to compare its shadow maps against.
+// The rasterizer's test scene, and an exact CPU ray cast to compare its shadow
+// maps against. Scenes are built with tests/support/scene_builders.h.
+#include <cstddef>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "common/image/image.h"
 #include "common/scene/scene.h"
 
-namespace duo::raster::test {
-
-// Adds a mesh with the next object id and a new material; returns its id.
-std::uint32_t add_mesh(Scene& scene, TriangleMesh mesh, const Material& material, const std::string& name);
-
-Material diffuse(glm::vec3 albedo);
-
-// A camera at `position` looking at `look_at`, square, `size` pixels.
-Camera camera(glm::vec3 position, glm::vec3 look_at, glm::vec3 up, float vfov_deg, int size);
+namespace duo::test {
 
 // A 10 × 10 ground quad at y = 0 (normal +y, object id 1) and a unit box whose
 // bottom is at y = 1 (object id 2) over the origin, seen from straight above
 // by a 60° camera at height 12; lit by `light`, constant environment 0.1.
 Scene box_over_plane(const Light& light, int size = 192);
-
-Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance);
-Light spot(const std::string& name, glm::vec3 position, glm::vec3 look_at, float inner_deg, float outer_deg,
-           glm::vec3 intensity);
-Light point(const std::string& name, glm::vec3 position, glm::vec3 intensity);
 
 // The world point a pixel shows, from the depth channel along the pixel's
 // primary ray; nothing on background.
@@ -44,6 +31,7 @@ float ray_cast_visibility(const Scene& scene, const Light& light, glm::vec3 p, g
 // pixels where the first surface the light sees changes within 1.5 shadow-map
 // texels of their light ray (a map of `resolution`² fitted as the renderer
 // fits it): shadow edges and creases, where a hard map may decide either way.
+// DUO_TEST_VERBOSE=1 prints each mismatch.
 struct VisibilityComparison {
   int compared = 0;
   int occluded = 0;         // compared pixels the ray cast finds in shadow
@@ -54,12 +42,4 @@ struct VisibilityComparison {
 VisibilityComparison compare_visibility(const Scene& scene, const Image& image, std::size_t light, int band = 1,
                                         int resolution = 2048);
 
-// Writes the image to $DUO_TEST_OUTPUT/<name>.exr when that variable is set.
-void maybe_write(const Image& image, const std::string& name);
-
-// Writes the image of a failing test to $DUO_TEST_OUTPUT (else GoogleTest's
-// temporary folder) as <name>.exr, every channel kept, and says where.
-// DUO_TEST_VERBOSE=1 also makes compare_visibility print each mismatch.
-void write_failure_image(const Image& image, const std::string& name);
-
-}  // namespace duo::raster::test
+}  // namespace duo::test

@@ -10,6 +10,6 @@ add_executable(raytrace_tests
   renderer_test.cpp
 )
 # TBB directly: render_loop_test sizes its own task_arena.
-target_link_libraries(raytrace_tests PRIVATE raytrace TBB::tbb GTest::gtest_main)
+target_link_libraries(raytrace_tests PRIVATE raytrace test_support TBB::tbb GTest::gtest_main)
 target_compile_definitions(raytrace_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(raytrace_tests NO_PRETTY_VALUES)

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "common/image/channels.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
 #include "test_scene.h"
 
 namespace duo::test {
@@ -83,7 +85,7 @@ TEST(RaytraceChannels, ObjectIdNormalAndAlbedoOfTheVisibleShape) {
     }
   EXPECT_GT(box_pixels, 200);
   EXPECT_GT(ball_pixels, 200);
-  save_if_failed(image, "objectid_normal");
+  save_if_failed(image, "raytrace_objectid_normal");
 }
 
 TEST(RaytraceChannels, BackgroundIsEnvironmentAndZeros) {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "common/scene/shapes.h"
-#include "test_scene.h"
+#include "tests/support/scene_builders.h"
 
 namespace duo::raytrace {
 namespace {

@@ -8,6 +8,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "raytrace/raytrace_renderer.h"
+#include "tests/support/scene_builders.h"
 #include "test_scene.h"
 
 namespace duo::test {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
 #include "test_scene.h"
 
 namespace duo::test {
@@ -74,7 +76,7 @@ TEST_P(RaytraceRobustness, GrazingLightLeavesNoAcneOnAnOpenPlane) {
   EXPECT_GT(plane, 30000);
   EXPECT_GE(fraction, 0.999) << (1.0 - fraction) * plane << " of " << plane << " plane pixels self-shadowed";
   RecordProperty("lit_fraction", std::to_string(fraction));
-  save_if_failed(image, std::string("acne_") + GetParam().name);
+  save_if_failed(image, std::string("raytrace_acne_") + GetParam().name);
 }
 
 TEST_P(RaytraceRobustness, ContactShadowOfABoxStandingOnThePlaneIsKept) {
@@ -116,7 +118,7 @@ TEST_P(RaytraceRobustness, ContactShadowOfABoxStandingOnThePlaneIsKept) {
   EXPECT_EQ(contact_dark, contact) << contact - contact_dark << " contact pixels lit";
   EXPECT_GT(open, 20000);
   EXPECT_GE(double(open_lit) / open, 0.999);
-  save_if_failed(image, std::string("contact_") + GetParam().name);
+  save_if_failed(image, std::string("raytrace_contact_") + GetParam().name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Placements, RaytraceRobustness,

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "common/shading/shading.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
 #include "test_scene.h"
 
 namespace duo::test {
@@ -46,7 +48,8 @@ void expect_plane_matches_formula(const Scene& scene, float relative) {
       ASSERT_EQ(value(image, x, y, "visibility." + scene.lights[0].name),
                 shading::light_reaches(n, sample) ? 1.0f : 0.0f);
     }
-  save_if_failed(image, ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  save_if_failed(image,
+                 std::string("raytrace_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 TEST(RaytraceShading, PlaneUnderDirectionalLightIsTheShadingFormula) {
@@ -96,7 +99,7 @@ TEST(RaytraceShading, FurnaceDiffuseSphereReflectsAlbedoTimesEnvironment) {
   EXPECT_GT(expect_uniform(image, rho * env, env), 500);  // the sphere covers ~20 % of 64²
   // Albedo 1 is the furnace proper: the sphere disappears into the environment.
   EXPECT_GT(expect_uniform(furnace(diffuse(glm::vec3(1.0f)), env), env, env), 500);
-  save_if_failed(image, "furnace");
+  save_if_failed(image, "raytrace_furnace");
 }
 
 TEST(RaytraceShading, MirrorReflectsTheEnvironmentAndIgnoresLights) {

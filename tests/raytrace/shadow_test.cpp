@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "common/shading/shading.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
 #include "test_scene.h"
 
 namespace duo::test {
@@ -66,7 +68,7 @@ TEST_P(RaytraceShadow, BoxShadowsExactlyThePlanePointsItHidesFromTheLight) {
   // Not vacuous: the shadow covers a few hundred pixels, and most of the plane is lit.
   EXPECT_GT(shadowed, 200);
   EXPECT_GT(lit, 5000);
-  save_if_failed(image, std::string("shadow_") + GetParam().name);
+  save_if_failed(image, std::string("raytrace_shadow_") + GetParam().name);
 }
 
 INSTANTIATE_TEST_SUITE_P(

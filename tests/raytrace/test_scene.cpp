@@ -1,102 +1,11 @@
 #include "test_scene.h"
 
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <utility>
 
-#include <gtest/gtest.h>
-
-#include "common/image/image_io.h"
 #include "raytrace/raytrace_renderer.h"
 
 namespace duo::test {
-
-std::uint32_t add_material(Scene& scene, Material material) {
-  scene.materials.push_back(std::move(material));
-  return std::uint32_t(scene.materials.size() - 1);
-}
-
-std::uint32_t add_mesh(Scene& scene, TriangleMesh mesh, std::uint32_t material, const std::string& name) {
-  mesh.name = name;
-  mesh.material = material;
-  mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
-  scene.meshes.push_back(std::move(mesh));
-  return scene.meshes.back().object_id;
-}
-
-Material diffuse(glm::vec3 albedo) {
-  Material m;
-  m.name = "diffuse";
-  m.albedo = albedo;
-  return m;
-}
-
-Material mirror(glm::vec3 reflectance) {
-  Material m;
-  m.name = "mirror";
-  m.type = MaterialType::Mirror;
-  m.reflectance = reflectance;
-  return m;
-}
-
-Material emissive(glm::vec3 radiance) {
-  Material m;
-  m.name = "emissive";
-  m.type = MaterialType::Emissive;
-  m.radiance = radiance;
-  return m;
-}
-
-Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance) {
-  Light l;
-  l.name = name;
-  l.type = LightType::Directional;
-  l.direction = glm::normalize(direction);
-  l.irradiance = irradiance;
-  return l;
-}
-
-Light point(const std::string& name, glm::vec3 position, glm::vec3 intensity) {
-  Light l;
-  l.name = name;
-  l.type = LightType::Point;
-  l.position = position;
-  l.intensity = intensity;
-  return l;
-}
-
-Light spot(const std::string& name, glm::vec3 position, glm::vec3 direction, glm::vec3 intensity,
-           float inner_deg, float outer_deg) {
-  Light l = point(name, position, intensity);
-  l.type = LightType::Spot;
-  l.direction = glm::normalize(direction);
-  l.inner_deg = inner_deg;
-  l.outer_deg = outer_deg;
-  return l;
-}
-
-TriangleMesh ground(glm::vec3 c, float half) {
-  // Counter-clockwise seen from above, as the Cornell floor in scenes/cornell-box.json.
-  return make_quad({c + glm::vec3(half, 0, -half), c + glm::vec3(-half, 0, -half), c + glm::vec3(-half, 0, half),
-                    c + glm::vec3(half, 0, half)});
-}
-
-TriangleMesh translated(TriangleMesh mesh, glm::vec3 offset) {
-  for (glm::vec3& p : mesh.positions) p += offset;
-  return mesh;
-}
-
-Camera camera(glm::vec3 position, glm::vec3 look_at, int width, int height, float vfov_deg) {
-  Camera c;
-  c.position = position;
-  c.look_at = look_at;
-  c.width = width;
-  c.height = height;
-  c.vfov_deg = vfov_deg;
-  return c;
-}
 
 glm::vec3 pixel_direction(const Camera& camera, int x, int y) {
   return primary_ray_direction(camera, float(x) + 0.5f, float(y) + 0.5f);
@@ -145,17 +54,6 @@ float value(const Image& image, int x, int y, const std::string& channel) {
 
 glm::vec3 beauty(const Image& image, int x, int y) {
   return {value(image, x, y, "R"), value(image, x, y, "G"), value(image, x, y, "B")};
-}
-
-void save_if_failed(const Image& image, const std::string& name) {
-  if (!::testing::Test::HasFailure()) return;
-  const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / ("raytrace_" + name + ".exr");
-  try {
-    write_image(image, path);
-    std::cerr << "actual image written to " << path << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "could not write " << path << ": " << e.what() << "\n";
-  }
 }
 
 }  // namespace duo::test

@@ -1,0 +1,56 @@
+#pragma once
+// Internals of FLIP (flip.h) shared by flip.cpp, flip_color.cpp and flip_feature.cpp.
+// Images here are planar float arrays, row-major, row 0 at top.
+#include <algorithm>
+#include <span>
+#include <vector>
+
+namespace duo::flip {
+
+// One image in YCxCz, the opponent space FLIP filters in (CIELAB's L*, a*, b* with
+// the cube root left out, D65 white): y = 116·Y/Yn − 16, cx = 500·(X/Xn − Y/Yn),
+// cz = 200·(Y/Yn − Z/Zn).
+struct Opponent {
+  int width = 0, height = 0;
+  std::vector<float> y, cx, cz;
+};
+
+// Linear RGB in [0, 1] (interleaved, 3 floats a pixel) to YCxCz.
+Opponent opponent_from_linear_rgb(std::span<const float> rgb, int width, int height);
+
+// The colour pipeline: ΔEc in [0, 1] per pixel, from the CSF-filtered images'
+// Hunt-adjusted HyAB distance, compressed and remapped (HPG 2020).
+std::vector<float> color_difference(const Opponent& reference, const Opponent& test, double pixels_per_degree);
+
+// The feature pipeline: ΔEf in [0, 1] per pixel, from the difference in edge and
+// point strength of the luminance (HPG 2020).
+std::vector<float> feature_difference(const Opponent& reference, const Opponent& test, double pixels_per_degree);
+
+// A row of `width` floats convolved with `taps` (odd count, centred), edges
+// clamped. `padded` is scratch of width + taps.size() − 1 floats. The taps are
+// summed in order for every pixel, so results do not depend on threading.
+inline void convolve_row(const float* row, float* out, int width, std::span<const float> taps, float* padded) {
+  const int r = int(taps.size() / 2);
+  for (int i = 0; i < width + 2 * r; ++i) padded[i] = row[std::clamp(i - r, 0, width - 1)];
+  std::fill(out, out + width, 0.0f);
+  for (std::size_t k = 0; k < taps.size(); ++k) {
+    const float t = taps[k];
+    const float* src = padded + k;
+    for (int x = 0; x < width; ++x) out[x] += t * src[x];
+  }
+}
+
+// Row y of the plane (width × height) convolved down its columns with `taps`,
+// edges clamped.
+inline void convolve_column(const float* plane, int width, int height, int y, std::span<const float> taps,
+                            float* out) {
+  const int r = int(taps.size() / 2);
+  std::fill(out, out + width, 0.0f);
+  for (std::size_t k = 0; k < taps.size(); ++k) {
+    const float t = taps[k];
+    const float* src = plane + std::size_t(std::clamp(y + int(k) - r, 0, height - 1)) * width;
+    for (int x = 0; x < width; ++x) out[x] += t * src[x];
+  }
+}
+
+}  // namespace duo::flip

@@ -1,0 +1,135 @@
+#include "common/metrics/shadow_artefacts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/image/channels.h"
+#include "common/metrics/distance_transform.h"
+#include "common/shading/shading.h"
+
+namespace duo {
+namespace {
+
+// Boundary pixels of a thresholded visibility over the analysed pixels.
+std::vector<std::uint8_t> boundary(const std::vector<std::uint8_t>& lit, const std::vector<std::uint8_t>& analysed,
+                                   int w, int h) {
+  std::vector<std::uint8_t> b(lit.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * w + x;
+      if (!analysed[i]) continue;
+      auto differs = [&](int nx, int ny) {
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) return false;
+        const std::size_t j = std::size_t(ny) * w + nx;
+        return analysed[j] && lit[j] != lit[i];
+      };
+      b[i] = differs(x - 1, y) || differs(x + 1, y) || differs(x, y - 1) || differs(x, y + 1);
+    }
+  return b;
+}
+
+// Fills rates of bins from per-bin counts.
+void finish(std::vector<ArtefactBin>& bins, const std::vector<std::size_t>& acne, const std::vector<std::size_t>& leak) {
+  for (std::size_t k = 0; k < bins.size(); ++k)
+    if (bins[k].pixels) {
+      bins[k].acne_rate = double(acne[k]) / double(bins[k].pixels);
+      bins[k].leak_rate = double(leak[k]) / double(bins[k].pixels);
+    }
+}
+
+ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMask& mask, const SceneDescription& scene,
+                              const Light& light) {
+  const int w = ref.width(), h = ref.height();
+  const std::string vis = channels::visibility(light.name);
+  const int vr = ref.channel(vis), vt = test.channel(vis), depth = ref.channel(channels::depth);
+  const int nx = ref.channel(channels::normal[0]), ny = ref.channel(channels::normal[1]), nz = ref.channel(channels::normal[2]);
+  const PrimaryRays rays(scene.camera);
+  const shading::LightParams params = shading::light_params(light);
+
+  ShadowArtefacts a;
+  a.light = light.name;
+  const std::size_t n = std::size_t(w) * h;
+  std::vector<std::uint8_t> analysed(n, 0), lit_ref(n, 0), lit_test(n, 0);
+  std::vector<float> ndotl(n, 0.0f);
+  a.classes.assign(n, 0);
+  double squared = 0.0;
+  std::size_t acne = 0, leak = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * w + x;
+      if (!mask.empty() && !mask[i]) continue;
+      const glm::vec3 nrm(ref.at(x, y, nx), ref.at(x, y, ny), ref.at(x, y, nz));
+      const glm::vec3 p = scene.camera.position + ref.at(x, y, depth) * rays.direction(x + 0.5f, y + 0.5f);
+      const shading::LightSample s = shading::sample_light(params, p);
+      if (!shading::light_reaches(nrm, s)) continue;
+      analysed[i] = 1;
+      ndotl[i] = glm::dot(nrm, s.wi);
+      const float r = ref.at(x, y, vr), t = test.at(x, y, vt);
+      lit_ref[i] = r >= 0.5f;
+      lit_test[i] = t >= 0.5f;
+      squared += double(t - r) * double(t - r);
+      ++a.facing_pixels;
+      if (lit_ref[i] && !lit_test[i]) a.classes[i] = 1, ++acne;
+      if (!lit_ref[i] && lit_test[i]) a.classes[i] = 2, ++leak;
+    }
+  if (a.facing_pixels) {
+    a.acne_rate = double(acne) / double(a.facing_pixels);
+    a.leak_rate = double(leak) / double(a.facing_pixels);
+    a.visibility_rmse = std::sqrt(squared / double(a.facing_pixels));
+  }
+
+  // Boundaries and their distance: directed distances both ways.
+  const std::vector<std::uint8_t> b_ref = boundary(lit_ref, analysed, w, h), b_test = boundary(lit_test, analysed, w, h);
+  const std::vector<float> to_ref = distance_transform(b_ref, w, h), to_test = distance_transform(b_test, w, h);
+  const bool has_ref = std::count(b_ref.begin(), b_ref.end(), 1) > 0, has_test = std::count(b_test.begin(), b_test.end(), 1) > 0;
+  if (has_ref && has_test) {
+    double sum = 0.0, worst = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (b_test[i]) sum += to_ref[i], worst = std::max(worst, double(to_ref[i])), ++count;
+      if (b_ref[i]) sum += to_test[i], worst = std::max(worst, double(to_test[i])), ++count;
+    }
+    a.boundary_mean_px = sum / double(count);
+    a.boundary_hausdorff_px = worst;
+  } else if (!has_ref && !has_test) {
+    a.boundary_mean_px = a.boundary_hausdorff_px = 0.0;
+  }
+
+  // Bins: N·L in tenths; distance to the reference boundary in octaves of pixels.
+  const std::vector<double> distance_edges = {0, 1, 2, 4, 8, 16, std::numeric_limits<double>::infinity()};
+  for (int k = 0; k < 10; ++k) a.by_ndotl.push_back({k / 10.0, (k + 1) / 10.0});
+  for (std::size_t k = 0; k + 1 < distance_edges.size(); ++k)
+    a.by_boundary_distance.push_back({distance_edges[k], distance_edges[k + 1]});
+  std::vector<std::size_t> acne_n(10), leak_n(10), acne_d(distance_edges.size() - 1), leak_d(distance_edges.size() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!analysed[i]) continue;
+    const std::size_t kn = std::min<std::size_t>(9, std::size_t(ndotl[i] * 10.0f));
+    ++a.by_ndotl[kn].pixels;
+    acne_n[kn] += a.classes[i] == 1;
+    leak_n[kn] += a.classes[i] == 2;
+    if (!has_ref) continue;
+    std::size_t kd = 0;
+    while (kd + 2 < distance_edges.size() && to_ref[i] >= distance_edges[kd + 1]) ++kd;
+    ++a.by_boundary_distance[kd].pixels;
+    acne_d[kd] += a.classes[i] == 1;
+    leak_d[kd] += a.classes[i] == 2;
+  }
+  finish(a.by_ndotl, acne_n, leak_n);
+  finish(a.by_boundary_distance, acne_d, leak_d);
+  return a;
+}
+
+}  // namespace
+
+std::vector<ShadowArtefacts> analyse_shadows(const Image& reference, const Image& test, const PixelMask& mask,
+                                             const SceneDescription& scene) {
+  std::vector<ShadowArtefacts> out;
+  for (const Light& light : scene.lights) {
+    const std::string vis = channels::visibility(light.name);
+    if (reference.has_channel(vis) && test.has_channel(vis)) out.push_back(analyse_light(reference, test, mask, scene, light));
+  }
+  return out;
+}
+
+}  // namespace duo

@@ -1,0 +1,194 @@
+#include "common/report/svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+
+#include "common/report/html_escape.h"
+
+namespace duo {
+namespace {
+
+// Plot geometry, SVG user units (CSS pixels at 100 %).
+constexpr double kWidth = 820, kHeight = 480;
+constexpr double kLeft = 78, kRight = 24, kTop = 40, kBottom = 56;
+constexpr double kPlotW = kWidth - kLeft - kRight, kPlotH = kHeight - kTop - kBottom;
+constexpr double kCharWidth = 6.4;  // average advance of the 11 px label font
+// Family colours: distinguishable with the common colour-vision deficiencies.
+constexpr const char* kPalette[] = {"#56b4e9", "#e69f00", "#009e73", "#f0e442",
+                                    "#cc79a7", "#d55e00", "#0072b2", "#bbbbbb"};
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+std::string line(const char* cls, double x1, double y1, double x2, double y2) {
+  return std::string("<line class=\"") + cls + "\" x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) +
+         "\" y2=\"" + num(y2) + "\"/>\n";
+}
+
+// `content` must already be escaped.
+std::string text(const char* cls, double x, double y, const char* anchor, const std::string& content) {
+  return std::string("<text class=\"") + cls + "\" x=\"" + num(x) + "\" y=\"" + num(y) + "\" text-anchor=\"" + anchor +
+         "\">" + content + "</text>\n";
+}
+
+std::string circle(double x, double y, double r, const char* fill, const char* cls = nullptr) {
+  return "<circle cx=\"" + num(x) + "\" cy=\"" + num(y) + "\" r=\"" + num(r) + "\" fill=\"" + fill + "\"" +
+         (cls ? std::string(" class=\"") + cls + "\"" : std::string()) + "/>";
+}
+
+// A log10 axis range: the data's, padded a little, at least half a decade wide.
+struct LogAxis {
+  double lo, hi;  // log10 of the ends
+  LogAxis(double min, double max) : lo(std::log10(min)), hi(std::log10(max)) {
+    const double pad = std::max({0.08 * (hi - lo), 0.25 - 0.5 * (hi - lo), 0.05});
+    lo -= pad;
+    hi += pad;
+  }
+  double frac(double v) const { return (std::log10(v) - lo) / (hi - lo); }
+  // Labelled ticks: decades, and 2 and 5 within them unless more than 3
+  // decades fall in range; the rest of 1..9 are minor ticks.
+  void ticks(std::vector<double>& major, std::vector<double>& minor) const {
+    const int first = int(std::floor(lo)), last = int(std::ceil(hi));
+    int decades = 0;
+    for (int e = first; e <= last; ++e) decades += (e >= lo && e <= hi);
+    for (int e = first; e <= last; ++e)
+      for (int m = 1; m <= 9; ++m) {
+        const double v = m * std::pow(10.0, e), l = std::log10(v);
+        if (l < lo || l > hi) continue;
+        (m == 1 || (decades <= 3 && (m == 2 || m == 5)) ? major : minor).push_back(v);
+      }
+  }
+};
+
+struct Box {
+  double x0, y0, x1, y1;
+  double overlap(const Box& o) const {
+    return std::max(0.0, std::min(x1, o.x1) - std::max(x0, o.x0)) *
+           std::max(0.0, std::min(y1, o.y1) - std::max(y0, o.y0));
+  }
+};
+
+}  // namespace
+
+bool plottable(const SpeedErrorPoint& p) {
+  return std::isfinite(p.ms) && std::isfinite(p.error) && p.ms > 0 && p.error > 0;
+}
+
+std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric) {
+  std::vector<SpeedErrorPoint> pts;
+  std::copy_if(points.begin(), points.end(), std::back_inserter(pts), plottable);
+  if (pts.empty()) return "";
+  const auto by_ms = [](const SpeedErrorPoint& a, const SpeedErrorPoint& b) { return a.ms < b.ms; };
+  const auto by_error = [](const SpeedErrorPoint& a, const SpeedErrorPoint& b) { return a.error < b.error; };
+  const auto [tmin, tmax] = std::minmax_element(pts.begin(), pts.end(), by_ms);
+  const auto [emin, emax] = std::minmax_element(pts.begin(), pts.end(), by_error);
+  const LogAxis ax(tmin->ms, tmax->ms), ay(emin->error, emax->error);
+  auto X = [&](double ms) { return kLeft + ax.frac(ms) * kPlotW; };
+  auto Y = [&](double e) { return kTop + (1.0 - ay.frac(e)) * kPlotH; };
+  const std::string metric = html_escape(error_metric.empty() ? std::string("error") : error_metric);
+
+  std::string s = "<svg class=\"plot\" viewBox=\"0 0 " + num(kWidth) + " " + num(kHeight) +
+                  "\" role=\"img\" aria-label=\"render time against " + metric + "\">\n";
+  s += "<rect class=\"frame\" x=\"" + num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(kPlotW) +
+       "\" height=\"" + num(kPlotH) + "\"/>\n";
+
+  // Grid lines and labels at the major ticks, short marks at the minor ones.
+  std::vector<double> major, minor;
+  ax.ticks(major, minor);
+  for (double v : minor) s += line("minor", X(v), kTop + kPlotH, X(v), kTop + kPlotH - 4);
+  for (double v : major) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", v);
+    s += line("grid", X(v), kTop, X(v), kTop + kPlotH) + text("tick", X(v), kTop + kPlotH + 16, "middle", label);
+  }
+  major.clear();
+  minor.clear();
+  ay.ticks(major, minor);
+  for (double v : minor) s += line("minor", kLeft, Y(v), kLeft + 4, Y(v));
+  for (double v : major) {
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", v);
+    s += line("grid", kLeft, Y(v), kLeft + kPlotW, Y(v)) + text("tick", kLeft - 6, Y(v) + 4, "end", label);
+  }
+  s += text("axis", kLeft + kPlotW / 2, kHeight - 14, "middle", "render time (ms, log scale)");
+  s += "<text class=\"axis\" transform=\"translate(18 " + num(kTop + kPlotH / 2) +
+       ") rotate(-90)\" text-anchor=\"middle\">" + metric + " (log scale)</text>\n";
+
+  // The front as a staircase: after each front point the best error stays
+  // until a slower point lowers it; the last step runs to the right edge. Its
+  // segments are kept clear of labels, as the points are.
+  const std::vector<std::size_t> front = pareto_front(pts);
+  std::vector<Box> taken;
+  std::string path;
+  for (std::size_t k = 0; k < front.size(); ++k) {
+    const double x = X(pts[front[k]].ms), y = Y(pts[front[k]].error);
+    const bool more = k + 1 < front.size();
+    const double next_x = more ? X(pts[front[k + 1]].ms) : kLeft + kPlotW;
+    const double next_y = more ? Y(pts[front[k + 1]].error) : y;
+    if (k == 0) path.append("M").append(num(x)).append(" ").append(num(y));
+    else path.append(" V").append(num(y));
+    path.append(" H").append(num(next_x));
+    taken.push_back({x, y - 2, next_x, y + 2});
+    taken.push_back({next_x - 2, y, next_x + 2, next_y});
+  }
+  s += "<path class=\"front\" d=\"" + path + "\"/>\n";
+
+  // Families in first-seen order, one colour each.
+  std::vector<std::string> families;
+  for (const SpeedErrorPoint& p : pts)
+    if (std::find(families.begin(), families.end(), p.family) == families.end()) families.push_back(p.family);
+  auto colour = [&](const std::string& f) {
+    const auto i = std::size_t(std::find(families.begin(), families.end(), f) - families.begin());
+    return kPalette[i % std::size(kPalette)];
+  };
+
+  // Points, with their numbers as a tooltip; front points are ringed.
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const SpeedErrorPoint& p = pts[i];
+    const bool on_front = std::find(front.begin(), front.end(), i) != front.end();
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, ": %.4g ms, %.4g", p.ms, p.error);
+    s += "<g class=\"pt\"><title>" + html_escape(p.label) + " (" + html_escape(p.family) + ")" + numbers + "</title>" +
+         circle(X(p.ms), Y(p.error), on_front ? 6 : 4.5, colour(p.family), on_front ? "on-front" : nullptr) + "</g>\n";
+    taken.push_back({X(p.ms) - 5, Y(p.error) - 5, X(p.ms) + 5, Y(p.error) + 5});
+  }
+
+  // Labels, placed greedily beside their point where they overlap least with
+  // the points, the front and the labels already placed.
+  for (const SpeedErrorPoint& p : pts) {
+    const double x = X(p.ms), y = Y(p.error), w = kCharWidth * double(p.label.size()), h = 12;
+    const Box candidates[] = {{x + 8, y - h / 2, x + 8 + w, y + h / 2}, {x - 8 - w, y - h / 2, x - 8, y + h / 2},
+                              {x - w / 2, y - 9 - h, x + w / 2, y - 9}, {x - w / 2, y + 9, x + w / 2, y + 9 + h},
+                              {x + 6, y - 6 - h, x + 6 + w, y - 6},     {x + 6, y + 6, x + 6 + w, y + 6 + h}};
+    double best = std::numeric_limits<double>::infinity();
+    Box chosen = candidates[0];
+    for (const Box& c : candidates) {
+      double cost = 0;
+      for (const Box& t : taken) cost += c.overlap(t);
+      // Leaving the plot area costs as much as covering another label.
+      cost += w * h * double(c.x0 < kLeft || c.x1 > kLeft + kPlotW || c.y0 < kTop || c.y1 > kTop + kPlotH);
+      if (cost < best) best = cost, chosen = c;
+    }
+    taken.push_back(chosen);
+    s += text("label", chosen.x0, chosen.y1 - 2, "start", html_escape(p.label));
+  }
+
+  // Legend across the top: families, then the front.
+  double lx = kLeft;
+  for (const std::string& f : families) {
+    const std::string name = f.empty() ? std::string("(no family)") : f;
+    s += circle(lx + 5, 20, 5, colour(f)) + text("legend", lx + 14, 24, "start", html_escape(name));
+    lx += 28 + kCharWidth * double(name.size());
+  }
+  s += "<path class=\"front\" d=\"M" + num(lx) + " 14 H" + num(lx + 10) + " V26 H" + num(lx + 20) + "\"/>" +
+       text("legend", lx + 26, 24, "start", "Pareto front (least error for the time)");
+  return s + "</svg>\n";
+}
+
+}  // namespace duo

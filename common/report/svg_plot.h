@@ -1,0 +1,19 @@
+#pragma once
+// The speed-vs-error plot as inline SVG: log-log axes, a point per technique
+// configuration coloured by family and labelled, and the Pareto front drawn as
+// the staircase "least error reachable within this time".
+#include <string>
+#include <vector>
+
+#include "common/report/pareto.h"
+
+namespace duo {
+
+// Whether a point can sit on log axes: finite, positive time and error.
+bool plottable(const SpeedErrorPoint& p);
+
+// An <svg> element (escaped labels), or "" when no point is plottable.
+// `error_metric` names the y axis.
+std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric);
+
+}  // namespace duo

@@ -1,0 +1,69 @@
+#include "tests/support/scene_builders.h"
+
+#include <utility>
+
+namespace duo::test {
+
+std::uint32_t add_material(Scene& scene, Material material) {
+  scene.materials.push_back(std::move(material));
+  return std::uint32_t(scene.materials.size() - 1);
+}
+
+std::uint32_t add_mesh(Scene& scene, TriangleMesh mesh, std::uint32_t material, const std::string& name) {
+  mesh.name = name;
+  mesh.material = material;
+  mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
+  scene.meshes.push_back(std::move(mesh));
+  return scene.meshes.back().object_id;
+}
+
+Material diffuse(glm::vec3 albedo) {
+  return {.name = "diffuse", .type = MaterialType::Diffuse, .albedo = albedo};
+}
+
+Material mirror(glm::vec3 reflectance) {
+  return {.name = "mirror", .type = MaterialType::Mirror, .reflectance = reflectance};
+}
+
+Material emissive(glm::vec3 radiance) {
+  return {.name = "emissive", .type = MaterialType::Emissive, .radiance = radiance};
+}
+
+Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance) {
+  return {.name = name,
+          .type = LightType::Directional,
+          .direction = glm::normalize(direction),
+          .irradiance = irradiance};
+}
+
+Light point(const std::string& name, glm::vec3 position, glm::vec3 intensity) {
+  return {.name = name, .type = LightType::Point, .position = position, .intensity = intensity};
+}
+
+Light spot(const std::string& name, glm::vec3 position, glm::vec3 direction, glm::vec3 intensity, float inner_deg,
+           float outer_deg) {
+  return {.name = name,
+          .type = LightType::Spot,
+          .position = position,
+          .direction = glm::normalize(direction),
+          .intensity = intensity,
+          .inner_deg = inner_deg,
+          .outer_deg = outer_deg};
+}
+
+TriangleMesh ground(glm::vec3 c, float half) {
+  // Counter-clockwise seen from above, as the Cornell floor in scenes/cornell-box.json.
+  return make_quad({c + glm::vec3(half, 0, -half), c + glm::vec3(-half, 0, -half), c + glm::vec3(-half, 0, half),
+                    c + glm::vec3(half, 0, half)});
+}
+
+TriangleMesh translated(TriangleMesh mesh, glm::vec3 offset) {
+  for (glm::vec3& p : mesh.positions) p += offset;
+  return mesh;
+}
+
+Camera camera(glm::vec3 position, glm::vec3 look_at, int width, int height, float vfov_deg, glm::vec3 up) {
+  return {.position = position, .look_at = look_at, .up = up, .vfov_deg = vfov_deg, .width = width, .height = height};
+}
+
+}  // namespace duo::test
