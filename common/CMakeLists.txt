@@ -8,6 +8,7 @@ add_library(common STATIC
   image/image.cpp
   image/image_io.cpp
   image/channels.cpp
+  image/rgb8_image.cpp
   metrics/pixel_mask.cpp
   metrics/mae.cpp
   metrics/mse.cpp

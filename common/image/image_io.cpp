@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "common/image/rgb8_image.h"
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
 
@@ -15,6 +16,10 @@ namespace fs = std::filesystem;
 float tonemap_srgb(float linear) {
   const float c = std::clamp(std::isfinite(linear) ? linear : 0.0f, 0.0f, 1.0f);
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgb_to_linear(float encoded) {
+  return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
 Image read_image(const fs::path& path) {
@@ -29,6 +34,11 @@ Image read_image(const fs::path& path) {
   Image image(spec.width, spec.height, spec.channelnames);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data()))
     throw InputError(path.string() + ": cannot read image: " + in->geterror());
+  if (OIIO::Strutil::iequals(spec.get_string_attribute("oiio:ColorSpace"), "sRGB"))
+    for (const char* name : {"R", "G", "B"})
+      if (const int c = image.find_channel(name); c >= 0)
+        for (int y = 0; y < image.height(); ++y)
+          for (int x = 0; x < image.width(); ++x) image.at(x, y, c) = srgb_to_linear(image.at(x, y, c));
   for (const OIIO::ParamValue& p : spec.extra_attribs) {
     const std::string name = p.name().string();
     if (name.rfind("duorender:", 0) == 0) image.metadata[name.substr(10)] = p.get_string();
@@ -70,18 +80,10 @@ void write_image(const Image& image, const fs::path& path) {
     for (const auto& [key, value] : image.metadata) spec.attribute("duorender:" + key, value);
     write_atomically(path, spec, image.data().data(), OIIO::TypeDesc::FLOAT);
   } else if (ext == ".png") {
-    const int r = image.channel("R"), g = image.channel("G"), b = image.channel("B");
-    std::vector<unsigned char> rgb(std::size_t(image.width()) * image.height() * 3);
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) {
-        unsigned char* p = &rgb[(std::size_t(y) * image.width() + x) * 3];
-        p[0] = (unsigned char)std::lround(255.0f * tonemap_srgb(image.at(x, y, r)));
-        p[1] = (unsigned char)std::lround(255.0f * tonemap_srgb(image.at(x, y, g)));
-        p[2] = (unsigned char)std::lround(255.0f * tonemap_srgb(image.at(x, y, b)));
-      }
+    const Rgb8Image rgb = tonemapped_beauty(image);
     OIIO::ImageSpec spec(image.width(), image.height(), 3, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
-    write_atomically(path, spec, rgb.data(), OIIO::TypeDesc::UINT8);
+    write_atomically(path, spec, rgb.rgb.data(), OIIO::TypeDesc::UINT8);
   } else {
     throw InputError(path.string() + ": unsupported output format '" + ext + "' (.exr, .png)");
   }

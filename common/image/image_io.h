@@ -6,7 +6,9 @@
 
 namespace duo {
 
-// Reads every channel of an image file (EXR keeps layer.channel names). Throws
+// Reads every channel of an image file (EXR keeps layer.channel names). Images
+// stored sRGB-encoded (PNG, JPEG: OpenImageIO's oiio:ColorSpace "sRGB") have R, G,
+// B decoded to linear light, so every Image holds linear values. Throws
 // InputError naming the file when it is missing or unreadable.
 Image read_image(const std::filesystem::path& path);
 
@@ -20,5 +22,8 @@ void write_image(const Image& image, const std::filesystem::path& path);
 // (IEC 61966-2-1), quantised to 8 bits with rounding. No exposure, no curve: a
 // radiance of 1 is white.
 float tonemap_srgb(float linear);
+
+// The inverse of the sRGB transfer function, for values in [0, 1].
+float srgb_to_linear(float encoded);
 
 }  // namespace duo

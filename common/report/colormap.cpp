@@ -48,4 +48,13 @@ Rgb8 magma(float t) {
   return magma_table()[std::size_t(std::lround(c * 255.0f))];
 }
 
+Rgb8Image magma_image(const std::vector<float>& values, int width, int height, float max) {
+  Rgb8Image image{width, height, std::vector<std::uint8_t>(values.size() * 3)};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const Rgb8 c = magma(values[i] / max);
+    for (int k = 0; k < 3; ++k) image.rgb[i * 3 + k] = c[k];
+  }
+  return image;
+}
+
 }  // namespace duo

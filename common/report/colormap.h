@@ -5,6 +5,9 @@
 // report's heat maps read the same way as FLIP's own.
 #include <array>
 #include <cstdint>
+#include <vector>
+
+#include "common/image/rgb8_image.h"
 
 namespace duo {
 
@@ -15,5 +18,8 @@ const std::array<Rgb8, 256>& magma_table();
 
 // The colour for t in [0, 1] (clamped; NaN maps to 0), nearest table entry.
 Rgb8 magma(float t);
+
+// A per-pixel map (width·height values, row 0 at the top) coloured by magma(v / max).
+Rgb8Image magma_image(const std::vector<float>& values, int width, int height, float max);
 
 }  // namespace duo

@@ -44,12 +44,7 @@ ReportPage comparison_page(const Comparison& c, const nlohmann::json& json, cons
 }
 
 std::vector<std::uint8_t> flip_heatmap_png(const Comparison& c) {
-  Rgb8Image image{c.width, c.height, std::vector<std::uint8_t>(std::size_t(c.width) * c.height * 3)};
-  for (std::size_t i = 0; i < c.flip_map.size(); ++i) {
-    const Rgb8 colour = magma(c.flip_map[i]);
-    for (int k = 0; k < 3; ++k) image.rgb[3 * i + k] = colour[k];
-  }
-  return encode_png(image);
+  return encode_png(magma_image(c.flip_map, c.width, c.height, 1.0f));
 }
 
 }  // namespace duo

@@ -90,11 +90,7 @@ std::string heatmap(const ReportHeatmap& h) {
   for (float v : h.values)
     if (std::isfinite(v)) sum += v, largest = std::max(largest, v), ++finite;
   const float max = h.max > 0 && std::isfinite(h.max) ? h.max : (largest > 0 ? largest : 1.0f);
-  Rgb8Image image{h.width, h.height, std::vector<std::uint8_t>(h.values.size() * 3)};
-  for (std::size_t i = 0; i < h.values.size(); ++i) {
-    const Rgb8 c = magma(h.values[i] / max);
-    std::copy(c.begin(), c.end(), image.rgb.begin() + std::ptrdiff_t(i * 3));
-  }
+  const Rgb8Image image = magma_image(h.values, h.width, h.height, max);
   return "<figure><figcaption class=\"title\">" + html_escape(h.title) + "</figcaption>" + img_tag(image, h.title) +
          "<div class=\"cbar\"></div><div class=\"cbar-labels\"><span>0</span><span>" + fmt(max / 2) + "</span><span>" +
          fmt(max) + (largest > max ? " and above" : "") + "</span></div><div class=\"legend\">mean " +

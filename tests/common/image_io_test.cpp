@@ -50,19 +50,21 @@ TEST_F(ImageFiles, ExrRoundTripKeepsChannelsValuesAndMetadata) {
   EXPECT_EQ(files_in_dir(), 1u);  // no temporary left behind
 }
 
-TEST_F(ImageFiles, PngIsTheToneMappedBeauty) {
+TEST_F(ImageFiles, PngIsTheToneMappedBeautyAndReadsBackLinear) {
   Image img(2, 1, {"R", "G", "B"});
   img.pixel(0, 0)[0] = 0.5f;   // sRGB(0.5) = 0.7354 → 188
   img.pixel(0, 0)[1] = 2.0f;   // clamped → 255
   img.pixel(0, 0)[2] = -1.0f;  // clamped → 0
   img.pixel(1, 0)[0] = 0.002f; // linear segment: 12.92 · 0.002 = 0.0258 → 7
   write_image(img, dir / "a.png");
+  // Reading decodes sRGB, so the values are the linear values of the stored bytes.
   const Image back = read_image(dir / "a.png");
   ASSERT_EQ(back.channel_count(), 3);
-  EXPECT_NEAR(back.at(0, 0, 0) * 255.0f, 188.0f, 1e-3f);
-  EXPECT_NEAR(back.at(0, 0, 1) * 255.0f, 255.0f, 1e-3f);
-  EXPECT_NEAR(back.at(0, 0, 2) * 255.0f, 0.0f, 1e-3f);
-  EXPECT_NEAR(back.at(1, 0, 0) * 255.0f, 7.0f, 1e-3f);
+  EXPECT_NEAR(back.at(0, 0, 0), srgb_to_linear(188.0f / 255.0f), 1e-6f);
+  EXPECT_NEAR(back.at(0, 0, 1), 1.0f, 1e-6f);
+  EXPECT_NEAR(back.at(0, 0, 2), 0.0f, 1e-6f);
+  EXPECT_NEAR(back.at(1, 0, 0), srgb_to_linear(7.0f / 255.0f), 1e-6f);
+  EXPECT_NEAR(back.at(0, 0, 0), 0.5f, 0.003f);  // within half an 8-bit step of the original
 }
 
 TEST_F(ImageFiles, ToneMapIsTheSrgbTransferFunction) {
@@ -70,6 +72,7 @@ TEST_F(ImageFiles, ToneMapIsTheSrgbTransferFunction) {
   EXPECT_FLOAT_EQ(tonemap_srgb(1.0f), 1.0f);
   EXPECT_NEAR(tonemap_srgb(0.18f), 0.46135f, 1e-4f);
   EXPECT_FLOAT_EQ(tonemap_srgb(std::nanf("")), 0.0f);
+  for (float v : {0.001f, 0.02f, 0.18f, 0.5f, 0.9f}) EXPECT_NEAR(srgb_to_linear(tonemap_srgb(v)), v, 1e-6f);
 }
 
 TEST_F(ImageFiles, UnreadableInputsAreInputErrorsNamingTheFile) {
