@@ -184,6 +184,12 @@ Scene parse_scene(const Json& document, const Path& source) {
   if (root.string("format") != "duorender-scene") root.fail("format", "expected \"duorender-scene\"");
   if (root.integer("version") != 1) root.fail("version", "unsupported version (this build reads version 1)");
   if (root.has("purpose")) root.string("purpose");
+  if (root.has("exercises")) {  // tags such as "shadow.acne": documentation, checked for shape only
+    const Json& tags = root.required("exercises");
+    if (!tags.is_array()) root.fail("exercises", "expected an array of strings");
+    for (std::size_t i = 0; i < tags.size(); ++i)
+      if (!tags[i].is_string()) json_fail(source, "/exercises/" + std::to_string(i), "expected a string");
+  }
   scene.camera = parse_camera(root.object("camera"));
 
   std::map<std::string, std::uint32_t> material_index;

@@ -134,6 +134,30 @@ TEST_F(Cli, WithoutAGlContextRasterFailsClearlyAndRaytraceStillWorks) {
   EXPECT_EQ(files(), std::vector<std::string>{"t.exr"});
 }
 
+TEST_F(Cli, ComparesPlainRgbImagesToo) {
+  // PNGs carry only the beauty: every pixel is compared, and there is no shadow section.
+  const std::string small = " --width 48 --height 32";
+  ASSERT_EQ(run("render " + cornell + " --backend raytrace" + small + " -o " + at("a.png")).status, 0);
+  ASSERT_EQ(run("render " + cornell + " --backend raytrace" + small +
+                " --set lights.ceiling.intensity=[500000,500000,500000] -o " + at("b.png")).status, 0);
+  Outcome r = run("compare " + at("a.png") + " " + at("b.png") + " --json " + at("c.json") + " --heatmap " +
+                  at("flip.png") + " --html " + at("c.html"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json c = nlohmann::json::parse(std::ifstream(at("c.json")));
+  EXPECT_EQ(c["mask"]["pixels_compared"], 48 * 32);
+  EXPECT_GT(c["beauty"]["flip"].get<double>(), 0.0);
+  EXPECT_FALSE(c.contains("shadow"));
+  const Image heatmap = read_image(at("flip.png"));
+  EXPECT_EQ(heatmap.width(), 48);
+  EXPECT_NE(std::ifstream(at("c.html")).peek(), EOF);
+
+  // The folder's report gathers the comparison.
+  r = run("report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_EQ(run("report " + at("nowhere")).status, 2);
+}
+
 TEST_F(Cli, CompareRejectsMissingAndMismatchedImages) {
   Outcome r = run("compare " + at("nope.exr") + " " + at("nope.exr"));
   EXPECT_EQ(r.status, 2);

@@ -11,10 +11,7 @@
 #include "common/metrics/comparison.h"
 #include "common/metrics/pixel_mask.h"
 #include "common/metrics/rmse.h"
-#include "common/render/scene_description.h"
-#include "common/scene/scene_loader.h"
-#include "raster/raster_renderer.h"
-#include "raytrace/raytrace_renderer.h"
+#include "render_both.h"
 
 namespace duo {
 namespace {
@@ -22,12 +19,9 @@ namespace {
 class CornellBox : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(load_scene(std::filesystem::path(DUO_SCENES_DIR) / "cornell-box.json"));
-    Settings raster_settings, raytrace_settings;
-    raster_ = new RenderResult(raster::render(*scene_, raster_settings));
-    reference_ = new RenderResult(raytrace::render(*scene_, raytrace_settings));
-    describe_scene(*scene_, raster_->image);
-    describe_scene(*scene_, reference_->image);
+    scene_ = new Scene(test::bundled_scene("cornell-box"));
+    raster_ = new RenderResult(test::render_raster(*scene_));
+    reference_ = new RenderResult(test::render_raytrace(*scene_));
     comparison_ = new Comparison(compare_images(reference_->image, raster_->image));
     const ShadowArtefacts& s = comparison_->shadows.at(0);
     std::printf("cornell-box: objectid agreement %.4f %%, beauty RMSE %.5f, FLIP %.5f; shadow: %zu facing pixels, "
