@@ -15,5 +15,6 @@ struct Subcommand {
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_report_command(CLI::App& app);
+Subcommand add_bench_command(CLI::App& app);
 
 }  // namespace duo::app

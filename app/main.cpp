@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   CLI::App app{"duorender: the same scene rasterized and ray traced, and how they differ"};
   app.require_subcommand(1);
   const std::vector<duo::app::Subcommand> commands = {
-      duo::app::add_render_command(app), duo::app::add_compare_command(app), duo::app::add_report_command(app)};
+      duo::app::add_render_command(app), duo::app::add_compare_command(app), duo::app::add_report_command(app),
+      duo::app::add_bench_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
