@@ -5,6 +5,7 @@ add_executable(common_tests
   image_io_test.cpp
   metrics_test.cpp
   shadow_artefacts_test.cpp
+  artefact_sections_test.cpp
   html_report_test.cpp
   flip_test.cpp
 )

@@ -1,0 +1,90 @@
+// The AO and reflection sections and the masks by material and by image, on
+// hand-made images whose answers can be counted.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "common/image/image_io.h"
+#include "common/metrics/comparison.h"
+#include "common/render/scene_description.h"
+#include "common/util/error.h"
+
+namespace duo {
+namespace {
+
+// 10×1, beauty 0.5, object id 1 on pixels 0–4 and 2 on 5–9, and the given ao.
+Image with_ao(const std::vector<float>& ao) {
+  Image img(10, 1, {"R", "G", "B", "objectid", "ao"});
+  for (int x = 0; x < 10; ++x) {
+    for (int c = 0; c < 3; ++c) img.at(x, 0, c) = 0.5f;
+    img.at(x, 0, 3) = x < 5 ? 1.0f : 2.0f;
+    img.at(x, 0, 4) = ao[x];
+  }
+  return img;
+}
+
+TEST(AoSection, BiasHaloAndMissingOcclusion) {
+  const Image ref = with_ao(std::vector<float>(10, 0.8f));
+  std::vector<float> ao(10, 0.8f);
+  ao[0] = 0.6f;  // darker by 0.2: a halo
+  ao[1] = 0.75f; // darker by 0.05: within the 0.1 threshold
+  ao[2] = 1.0f;  // brighter by 0.2: occlusion missing
+  const Comparison c = compare_images(ref, with_ao(ao));
+  ASSERT_TRUE(c.ao.has_value());
+  EXPECT_EQ(c.ao->pixels, 10u);
+  EXPECT_NEAR(c.ao->bias, (-0.2 - 0.05 + 0.2) / 10, 1e-6);
+  EXPECT_NEAR(c.ao->rmse, std::sqrt((0.04 + 0.0025 + 0.04) / 10), 1e-6);
+  EXPECT_DOUBLE_EQ(c.ao->halo_rate, 0.1);
+  EXPECT_DOUBLE_EQ(c.ao->missing_occlusion_rate, 0.1);
+  EXPECT_FALSE(compare_images(Image(10, 1, {"R", "G", "B"}), Image(10, 1, {"R", "G", "B"})).ao.has_value());
+}
+
+TEST(ReflectionSection, OnlyReflectivePixelsCount) {
+  auto make = [](float value_on_mirror) {
+    Image img(16, 16, {"R", "G", "B", "reflection.R", "reflection.G", "reflection.B"});
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 4; ++x)  // a 4-pixel-wide mirror strip
+        for (int c = 3; c < 6; ++c) img.at(x, y, c) = value_on_mirror;
+    return img;
+  };
+  const Comparison same = compare_images(make(0.5f), make(0.5f));
+  ASSERT_TRUE(same.reflection.has_value());
+  EXPECT_EQ(same.reflection->pixels, 64u);
+  EXPECT_EQ(same.reflection->rmse, 0.0);
+  EXPECT_EQ(same.reflection->flip, 0.0);
+  const Comparison off = compare_images(make(0.5f), make(0.7f));
+  EXPECT_NEAR(off.reflection->rmse, double(0.7f) - double(0.5f), 1e-6);  // over the strip only
+  EXPECT_GT(off.reflection->flip, 0.0);
+}
+
+TEST(Masks, ByMaterialNeedsTheSceneDescriptionAndSelectsItsObjects) {
+  Scene scene;
+  scene.materials = {{"red", MaterialType::Diffuse, glm::vec3(0.5f)}, {"blue", MaterialType::Diffuse, glm::vec3(0.2f)}};
+  for (std::uint32_t id : {1u, 2u}) {
+    TriangleMesh m;
+    m.name = "object" + std::to_string(id);
+    m.object_id = id;
+    m.material = id - 1;
+    scene.meshes.push_back(m);
+  }
+  Image ref = with_ao(std::vector<float>(10, 1.0f)), test = ref;
+  EXPECT_THROW(compare_images(ref, test, {MaskSpec::parse("material=blue")}), InputError);  // no description
+  describe_scene(scene, ref);
+  EXPECT_EQ(compare_images(ref, test, {MaskSpec::parse("material=blue")}).mask.pixels_compared, 5u);
+  EXPECT_THROW(compare_images(ref, test, {MaskSpec::parse("material=green")}), InputError);
+}
+
+TEST(Masks, FromAnImage) {
+  const auto path = std::filesystem::temp_directory_path() / ("duo_mask_" + std::to_string(::getpid()) + ".exr");
+  Image mask(10, 1, {"Y"});
+  mask.at(3, 0, 0) = mask.at(4, 0, 0) = 1.0f;
+  write_image(mask, path);
+  const Image img = with_ao(std::vector<float>(10, 1.0f));
+  EXPECT_EQ(compare_images(img, img, {MaskSpec::parse(path.string())}).mask.pixels_compared, 2u);
+  std::filesystem::remove(path);
+  EXPECT_THROW(compare_images(img, img, {MaskSpec::parse(path.string())}), InputError);  // now missing
+}
+
+}  // namespace
+}  // namespace duo
