@@ -1,14 +1,17 @@
 #pragma once
 // Lights of the scene format. Units are radiometric and linear-light RGB:
 // directional lights give irradiance (W/m² on a surface facing them), point and
-// spot lights give radiant intensity (W/sr). Evaluated by common/shading.
+// spot lights give radiant intensity (W/sr), area lights radiance (W/(m²·sr)).
+// A light of zero size (radius, angular radius) is a hard light. Evaluated by
+// common/shading.
+#include <array>
 #include <string>
 
 #include <glm/glm.hpp>
 
 namespace duo {
 
-enum class LightType { Directional, Spot, Point };
+enum class LightType { Directional, Spot, Point, Area };
 
 struct Light {
   std::string name;
@@ -19,6 +22,11 @@ struct Light {
   glm::vec3 intensity{0.0f};            // spot, point: W/sr, RGB
   float inner_deg = 0.0f;               // spot: full intensity inside this half-angle, degrees
   float outer_deg = 0.0f;               // spot: no light outside this half-angle, degrees
+  float radius = 0.0f;                  // spot, point: radius of the emitting sphere, world units; 0 = a point
+  float angular_radius_deg = 0.0f;      // directional: angular radius of the sun's disc, degrees; 0 = hard
+  std::array<glm::vec3, 4> corners{};   // area: the emitting quad, wound like a `quad` shape
+  glm::vec3 radiance{0.0f};             // area: emitted radiance, W/(m²·sr), RGB
+  bool two_sided = false;               // area: emits on both sides (else on its Newell normal's side)
 };
 
 }  // namespace duo

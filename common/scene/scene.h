@@ -2,11 +2,13 @@
 // The flattened scene both backends consume: one camera, lights, materials, and
 // every shape turned into world-space triangles with an object id.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "common/image/image.h"
 #include "common/scene/camera.h"
 #include "common/scene/light.h"
 #include "common/scene/material.h"
@@ -14,8 +16,16 @@
 
 namespace duo {
 
+enum class EnvironmentType { Constant, Equirect, Sky };
+
+// Radiance arriving from infinitely far away; common/scene/environment.h evaluates it.
 struct Environment {
-  glm::vec3 radiance{0.0f};  // constant radiance from every direction, W/(m²·sr), RGB
+  glm::vec3 radiance{0.0f};  // constant: radiance from every direction, W/(m²·sr), RGB
+  EnvironmentType type = EnvironmentType::Constant;
+  std::shared_ptr<const Image> equirect;  // equirect: the loaded map (linear RGB), see environment.h for (u, v)
+  float rotation_deg = 0.0f;              // equirect: rotation about +y, degrees
+  float scale = 1.0f;                     // equirect: radiance multiplier
+  glm::vec3 sun_direction{0.0f, 1.0f, 0.0f};  // sky: unit, towards the sun
 };
 
 struct Scene {
