@@ -1,0 +1,198 @@
+#include "bench/embree_ceilings.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <pmmintrin.h>
+#include <tbb/parallel_for.h>
+#include <xmmintrin.h>
+
+#include "common/util/error.h"
+
+namespace duo::bench {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+struct EmbreeScene {
+  RTCDevice device = rtcNewDevice(nullptr);
+  RTCScene scene = nullptr;
+  explicit EmbreeScene(const Scene& s) {
+    if (!device) throw RuntimeFailure("bench: rtcNewDevice failed");
+    scene = rtcNewScene(device);
+    for (const TriangleMesh& m : s.meshes) {
+      if (m.triangles.empty()) continue;
+      RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                            3 * sizeof(float), m.positions.size()));
+      for (std::size_t i = 0; i < m.positions.size(); ++i)
+        for (int k = 0; k < 3; ++k) v[3 * i + k] = m.positions[i][k];
+      auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                               3 * sizeof(unsigned), m.triangles.size()));
+      for (std::size_t i = 0; i < m.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k) t[3 * i + k] = m.triangles[i][k];
+      rtcCommitGeometry(g);
+      rtcAttachGeometry(scene, g);
+      rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(scene);
+  }
+  ~EmbreeScene() {
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(device);
+  }
+};
+
+void set_ray(RTCRay& r, glm::vec3 o, glm::vec3 d, float tnear) {
+  r.org_x = o.x, r.org_y = o.y, r.org_z = o.z, r.dir_x = d.x, r.dir_y = d.y, r.dir_z = d.z;
+  r.tnear = tnear, r.tfar = kInf, r.time = 0, r.mask = 0xFFFFFFFFu, r.id = 0, r.flags = 0;
+}
+
+// One cosine-distributed direction about n from a per-pixel hash.
+glm::vec3 cosine_direction(glm::vec3 n, unsigned seed) {
+  auto hash = [](unsigned s) {
+    s ^= s >> 16, s *= 0x7feb352du, s ^= s >> 15, s *= 0x846ca68bu, s ^= s >> 16;
+    return float(s >> 8) / float(1u << 24);
+  };
+  const float u1 = hash(seed), u2 = hash(seed * 747796405u + 1u);
+  const float r = std::sqrt(u1), phi = 6.2831853f * u2;
+  const glm::vec3 t = std::abs(n.x) > 0.5f ? glm::normalize(glm::cross(n, {0, 1, 0})) : glm::normalize(glm::cross(n, {1, 0, 0}));
+  const glm::vec3 b = glm::cross(n, t);
+  return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0f, 1 - u1)) * n);
+}
+
+// Runs body over 8×8 tiles in parallel, FTZ/DAZ on, and returns Mrays/s for `rays` rays.
+double timed_tiles(int w, int h, std::size_t rays, const std::function<void(int, int)>& tile) {
+  const int tx = (w + 7) / 8, ty = (h + 7) / 8;
+  const auto start = std::chrono::steady_clock::now();
+  tbb::parallel_for(0, tx * ty, [&](int i) {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    tile((i % tx) * 8, (i / tx) * 8);
+  });
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return double(rays) / s * 1e-6;
+}
+
+}  // namespace
+
+std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
+  const EmbreeScene es(s);
+  const int w = s.camera.width, h = s.camera.height;
+  const PrimaryRays camera(s.camera);
+  std::vector<glm::vec3> dirs(std::size_t(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) dirs[std::size_t(y) * w + x] = camera.direction(x + 0.5f, y + 0.5f);
+  const glm::vec3 eye = s.camera.position;
+
+  // Primary hits and their incoherent rays, found once.
+  std::vector<glm::vec3> origins(dirs.size()), bounce(dirs.size());
+  std::vector<std::uint8_t> hit(dirs.size(), 0);
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    RTCRayHit rh;
+    set_ray(rh.ray, eye, dirs[i], 0.0f);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(es.scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    glm::vec3 n = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    if (glm::dot(n, dirs[i]) > 0) n = -n;
+    hit[i] = 1;
+    origins[i] = eye + rh.ray.tfar * dirs[i] + 1e-3f * n;
+    bounce[i] = cosine_direction(n, unsigned(i));
+  }
+  const std::size_t n_primary = dirs.size(), n_bounce = std::size_t(std::count(hit.begin(), hit.end(), 1));
+
+  auto primary_single = [&](int x0, int y0) {
+    RTCIntersectContext c;
+    rtcInitIntersectContext(&c);
+    for (int y = y0; y < std::min(y0 + 8, h); ++y)
+      for (int x = x0; x < std::min(x0 + 8, w); ++x) {
+        RTCRayHit rh;
+        set_ray(rh.ray, eye, dirs[std::size_t(y) * w + x], 0.0f);
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(es.scene, &c, &rh);
+      }
+  };
+  auto primary_packet = [&](int x0, int y0) {
+    RTCIntersectContext c;
+    rtcInitIntersectContext(&c);
+    for (int by = y0; by < std::min(y0 + 8, h); by += 2)
+      for (int bx = x0; bx < std::min(x0 + 8, w); bx += 4) {
+        alignas(32) RTCRayHit8 rh;
+        alignas(32) int valid[8];
+        for (int k = 0; k < 8; ++k) {
+          const int x = bx + k % 4, y = by + k / 4;
+          valid[k] = x < w && y < h ? -1 : 0;
+          const glm::vec3 d = valid[k] ? dirs[std::size_t(y) * w + x] : glm::vec3(0, 0, 1);
+          rh.ray.org_x[k] = eye.x, rh.ray.org_y[k] = eye.y, rh.ray.org_z[k] = eye.z;
+          rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
+          rh.ray.tnear[k] = 0, rh.ray.tfar[k] = kInf, rh.ray.time[k] = 0, rh.ray.mask[k] = 0xFFFFFFFFu;
+          rh.ray.id[k] = 0, rh.ray.flags[k] = 0, rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect8(valid, es.scene, &c, &rh);
+      }
+  };
+  auto primary_stream = [&](int x0, int y0) {
+    RTCIntersectContext c;
+    rtcInitIntersectContext(&c);
+    c.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    RTCRayHit rays[64];
+    unsigned m = 0;
+    for (int y = y0; y < std::min(y0 + 8, h); ++y)
+      for (int x = x0; x < std::min(x0 + 8, w); ++x) {
+        set_ray(rays[m].ray, eye, dirs[std::size_t(y) * w + x], 0.0f);
+        rays[m++].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      }
+    rtcIntersect1M(es.scene, &c, rays, m, sizeof(RTCRayHit));
+  };
+  auto incoherent = [&](bool occlusion) {
+    return [&, occlusion](int x0, int y0) {
+      RTCIntersectContext c;
+      rtcInitIntersectContext(&c);
+      for (int y = y0; y < std::min(y0 + 8, h); ++y)
+        for (int x = x0; x < std::min(x0 + 8, w); ++x) {
+          const std::size_t i = std::size_t(y) * w + x;
+          if (!hit[i]) continue;
+          RTCRayHit rh;
+          set_ray(rh.ray, origins[i], bounce[i], 0.0f);
+          if (occlusion) {
+            rtcOccluded1(es.scene, &c, &rh.ray);
+          } else {
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(es.scene, &c, &rh);
+          }
+        }
+    };
+  };
+
+  struct Case {
+    const char* name;
+    std::function<void(int, int)> tile;
+    std::size_t rays;
+  };
+  const std::vector<Case> cases = {
+      {"primary rtcIntersect1", primary_single, n_primary},
+      {"primary rtcIntersect8 (4x2 packets)", primary_packet, n_primary},
+      {"primary rtcIntersect1M (64-ray streams)", primary_stream, n_primary},
+      {"incoherent closest hit rtcIntersect1", incoherent(false), n_bounce},
+      {"incoherent occlusion rtcOccluded1", incoherent(true), n_bounce},
+  };
+  std::vector<RayThroughput> out;
+  for (const Case& c : cases) {
+    timed_tiles(w, h, c.rays, c.tile);  // warm-up
+    std::vector<double> m;
+    for (int r = 0; r < runs; ++r) m.push_back(timed_tiles(w, h, c.rays, c.tile));
+    std::sort(m.begin(), m.end());
+    out.push_back({c.name, m[m.size() / 2], m.front(), m.back()});
+  }
+  return out;
+}
+
+}  // namespace duo::bench
