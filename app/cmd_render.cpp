@@ -1,4 +1,4 @@
-// duorender render SCENE --backend raster|raytrace -o OUT.exr [-o OUT.png] ...
+// duorender render SCENE --backend raster|raytrace|ao|pathtrace [--spp N] -o OUT.exr [-o OUT.png] ...
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -21,6 +21,7 @@ struct RenderArgs {
   std::string backend;
   std::vector<std::string> outputs;
   int width = 0, height = 0, threads = 0;
+  int spp = 0;  // 0: the integrator's default
   std::vector<std::string> sets;
 };
 
@@ -59,6 +60,7 @@ int run_render(const RenderArgs& args) {
   std::vector<SceneOverride> overrides;
   Settings settings;
   split_sets(args.sets, overrides, settings);
+  if (args.spp > 0) settings.set("spp", args.spp);  // read by the ray tracer's integrators
   if (args.width) overrides.push_back({"camera.width", std::to_string(args.width)});
   if (args.height) overrides.push_back({"camera.height", std::to_string(args.height)});
   for (const std::string& out : args.outputs) {
@@ -73,7 +75,8 @@ int run_render(const RenderArgs& args) {
     if (args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
     result = raster::render(scene, settings);
   } else {
-    result = raytrace::render(scene, settings, {.threads = args.threads});
+    // raytrace, ao, pathtrace: integrators of the ray tracer (raytrace/integrators/registry.cpp)
+    result = raytrace::render(scene, settings, {.threads = args.threads, .integrator = args.backend});
   }
   Image& image = result.image;
   image.metadata["backend"] = args.backend;
@@ -95,9 +98,13 @@ Subcommand add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene with one backend");
   cmd->add_option("scene", args->scene, "Scene file (duorender-scene JSON)")->required();
-  cmd->add_option("--backend,-b", args->backend, "raster (OpenGL) or raytrace (Embree)")
+  cmd->add_option("--backend,-b", args->backend,
+                  "raster (OpenGL), or an Embree integrator: raytrace (Whitted), ao (ambient occlusion), "
+                  "pathtrace (path tracing)")
       ->required()
-      ->check(CLI::IsMember({"raster", "raytrace"}));
+      ->check(CLI::IsMember({"raster", "raytrace", "ao", "pathtrace"}));
+  cmd->add_option("--spp", args->spp, "Samples per pixel stratum for ao and pathtrace (the setting spp)")
+      ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("-o,--output", args->outputs,
                   "Output image; .exr keeps every channel, .png the tone-mapped beauty (repeatable)")
       ->required();

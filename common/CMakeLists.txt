@@ -4,6 +4,8 @@ add_library(common STATIC
   scene/scene_json.cpp
   scene/overrides.cpp
   scene/shapes.cpp
+  scene/area_light.cpp
+  scene/environment.cpp
   shading/shading.cpp
   image/image.cpp
   image/image_io.cpp

@@ -14,13 +14,17 @@ namespace duo::raster {
 GpuMaterial gpu_material(const Material& material) {
   switch (material.type) {
     case MaterialType::Diffuse:
-      return {glm::vec4(material.albedo, float(shading::DUO_MATERIAL_DIFFUSE)), glm::vec4(0.0f)};
+      return {glm::vec4(material.albedo, float(shading::DUO_MATERIAL_DIFFUSE)), glm::vec4(0.0f), glm::vec4(0.0f)};
     case MaterialType::Mirror:
-      return {glm::vec4(material.reflectance, float(shading::DUO_MATERIAL_MIRROR)), glm::vec4(0.0f)};
+      return {glm::vec4(material.reflectance, float(shading::DUO_MATERIAL_MIRROR)), glm::vec4(0.0f), glm::vec4(0.0f)};
+    case MaterialType::Phong:
+      return {glm::vec4(material.albedo, float(shading::DUO_MATERIAL_PHONG)), glm::vec4(0.0f),
+              glm::vec4(material.specular, material.exponent)};
     case MaterialType::Emissive:
       break;
   }
-  return {glm::vec4(glm::vec3(0.0f), float(shading::DUO_MATERIAL_EMISSIVE)), glm::vec4(material.radiance, 0.0f)};
+  return {glm::vec4(glm::vec3(0.0f), float(shading::DUO_MATERIAL_EMISSIVE)), glm::vec4(material.radiance, 0.0f),
+          glm::vec4(0.0f)};
 }
 
 GpuScene::GpuScene(const Scene& scene) {

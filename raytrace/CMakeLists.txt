@@ -2,7 +2,12 @@
 add_library(raytrace STATIC
   embree/device.cpp
   embree/scene_build.cpp
-  integrators/direct.cpp
+  integrators/registry.cpp
+  integrators/whitted.cpp
+  integrators/ao.cpp
+  integrators/path.cpp
+  lights.cpp
+  surface.cpp
   render_loop.cpp
   raytrace_renderer.cpp
 )

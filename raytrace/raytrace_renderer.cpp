@@ -1,13 +1,27 @@
 // The ray tracer's entry point: sizes the thread arena, builds the BVH, runs the
-// integrator over the frame's tiles, and reports where the time went.
+// chosen integrator over the frame's tiles, and reports where the time went.
 //
-// Settings: none are read yet (the direct integrator has no parameters).
+// The pixel loop (the same for every integrator): aa×aa subpixel strata,
+// samples_per_stratum() camera samples in each (sample index i = stratum·spp + j),
+// each with its own Rng(x, y, i, seed) and film position (stratum + jitter)/aa
+// (aa = 1: the pixel centre, no jitter, as the rasterizer samples). A sample
+// with a non-finite channel is counted and dropped; the pixel is the mean of the
+// rest (box filter) in every channel except objectid, which is the first kept
+// sample's. A "variance" channel, where the integrator has one, gets the
+// variance of that mean of (R+G+B)/3: (Σx²/n − (Σx/n)²)/(n − 1).
 #include "raytrace/raytrace_renderer.h"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
 #include <optional>
+#include <thread>
 
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -16,7 +30,7 @@
 #include "common/util/error.h"
 #include "raytrace/embree/device.h"
 #include "raytrace/embree/scene_build.h"
-#include "raytrace/integrators/direct.h"
+#include "raytrace/integrators/integrator.h"
 #include "raytrace/render_loop.h"
 
 namespace duo::raytrace {
@@ -28,20 +42,63 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// "trace  42% ETA 12 s" on stderr, rewritten in place every 0.5 s once the
+// render has run 1 s, and only when stderr is a terminal.
+class Progress {
+ public:
+  Progress(bool enabled, int total) : total_(total) {
+    if (enabled && total > 0 && ::isatty(STDERR_FILENO)) thread_ = std::thread([this] { run(); });
+  }
+  ~Progress() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void tick() { finished_.fetch_add(1, std::memory_order_relaxed); }
+
+ private:
+  void run() {
+    const Clock::time_point start = Clock::now();
+    bool printed = false;
+    std::unique_lock lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::milliseconds(500), [this] { return done_; })) {
+      const double s = ms_since(start) / 1000.0;
+      if (s < 1.0) continue;
+      const double fraction = double(finished_.load(std::memory_order_relaxed)) / total_;
+      const double eta = fraction > 0.0 ? s * (1.0 - fraction) / fraction : 0.0;
+      std::fprintf(stderr, "\rraytrace: %5.1f%%  %.0f s elapsed, ETA %.0f s   ", 100.0 * fraction, s, eta);
+      printed = true;
+    }
+    if (printed) std::fprintf(stderr, "\r%60s\r", "");
+  }
+  const int total_;
+  std::atomic<int> finished_{0};
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+};
+
 }  // namespace
 
 RenderResult render(const Scene& scene, Settings& settings, const RenderOptions& options) {
   const Clock::time_point start = Clock::now();
-  settings.require_all_used();  // the direct integrator reads none, so any setting is a typo
   const Camera& camera = scene.camera;
   if (camera.width <= 0 || camera.height <= 0)
     throw InputError("raytrace: camera size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
                      " is not positive");
   if (options.threads < 0) throw InputError("raytrace: threads must be >= 0, got " + std::to_string(options.threads));
+  const int aa = settings.get<int>("aa", 1);
+  const auto seed = std::uint32_t(settings.get<std::int64_t>("seed", 0));
+  const bool robust = settings.get<bool>("raytrace.robust", true);
+  const OffsetRule offset = OffsetRule::from_settings(settings);
+  if (aa < 1 || aa > 64) throw InputError("--set aa: must be in [1, 64], got " + std::to_string(aa));
 
   RenderResult result;
-  result.image = Image(camera.width, camera.height, channels::standard(scene));
-
   // Everything runs inside one arena of the requested size: the tile loop and
   // Embree's TBB-parallel BVH build both take their threads from it. TBB caps
   // its workers at the core count; asking for more (to test that the image does
@@ -52,25 +109,79 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     allow_more_threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(options.threads));
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   std::string integrator_name;
-  std::atomic<std::uint64_t> primary_rays{0}, shadow_rays{0};
+  std::atomic<std::uint64_t> primary_rays{0}, shadow_rays{0}, secondary_rays{0}, nonfinite{0};
+  std::uint64_t degenerate = 0;
+  int samples_per_pixel = 0;
   std::string version;
   arena.execute([&] {
     embree::Device device;
     version = device.version();
 
     Clock::time_point pass = Clock::now();
-    const SceneBvh bvh = build_scene_bvh(device, scene);
+    const SceneBvh bvh = build_scene_bvh(device, scene, robust);
+    degenerate = bvh.degenerate_triangles;
     result.passes.push_back({"bvh_build", ms_since(pass)});
 
-    const DirectIntegrator integrator(scene, bvh);
-    integrator_name = integrator.to_string();
+    const std::unique_ptr<Integrator> integrator =
+        make_integrator(options.integrator, IntegratorInputs{scene, bvh, offset}, settings);
+    settings.require_all_used();  // every technique has read its settings: the rest are typos
+    integrator_name = integrator->to_string();
+    std::vector<std::string> names = channels::standard(scene);
+    for (const std::string& extra : integrator->extra_channels()) names.push_back(extra);
+    result.image = Image(camera.width, camera.height, names);
+    const channels::StandardLayout layout = channels::standard_layout(scene);
+    const int variance_channel = result.image.find_channel("variance");
+    const int per_stratum = integrator->samples_per_stratum();
+    samples_per_pixel = aa * aa * per_stratum;
+    const PrimaryRays primary(camera);
+
     pass = Clock::now();
+    Progress progress(options.progress, tile_count(camera.width, camera.height));
     parallel_for_tiles(camera.width, camera.height, [&](const Tile& tile) {
       RayCount rays;
+      std::uint64_t bad = 0;
+      const std::size_t channel_count = names.size();
+      std::vector<float> sample(channel_count), sum(channel_count);
       for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x) integrator.render_pixel(x, y, result.image.pixel(x, y), rays);
+        for (int x = tile.x0; x < tile.x1; ++x) {
+          std::fill(sum.begin(), sum.end(), 0.0f);
+          double s1 = 0.0, s2 = 0.0;
+          int kept = 0;
+          float objectid = 0.0f;
+          for (int stratum = 0; stratum < aa * aa; ++stratum)
+            for (int j = 0; j < per_stratum; ++j) {
+              Rng rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(stratum * per_stratum + j), seed);
+              glm::vec2 film(float(x) + 0.5f, float(y) + 0.5f);
+              if (aa > 1) {
+                const glm::vec2 jitter = rng.uniform2();
+                film = glm::vec2(float(x), float(y)) +
+                       (glm::vec2(float(stratum % aa), float(stratum / aa)) + jitter) / float(aa);
+              }
+              std::fill(sample.begin(), sample.end(), 0.0f);
+              integrator->sample({camera.position, primary.direction(film.x, film.y), 0.0f, embree::kInfinity}, rng,
+                                 sample, rays);
+              if (!std::all_of(sample.begin(), sample.end(), [](float v) { return std::isfinite(v); })) {
+                ++bad;
+                continue;
+              }
+              if (kept++ == 0) objectid = sample[layout.objectid];
+              for (std::size_t c = 0; c < channel_count; ++c) sum[c] += sample[c];
+              const double grey = (double(sample[layout.beauty[0]]) + sample[layout.beauty[1]] + sample[layout.beauty[2]]) / 3.0;
+              s1 += grey;
+              s2 += grey * grey;
+            }
+          std::span<float> out = result.image.pixel(x, y);
+          for (std::size_t c = 0; c < channel_count; ++c) out[c] = kept ? sum[c] / float(kept) : 0.0f;
+          out[layout.objectid] = objectid;
+          if (variance_channel >= 0)
+            out[variance_channel] =
+                kept > 1 ? float(std::max(0.0, (s2 / kept - (s1 / kept) * (s1 / kept)) / (kept - 1))) : 0.0f;
+        }
       primary_rays.fetch_add(rays.primary, std::memory_order_relaxed);
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
+      secondary_rays.fetch_add(rays.secondary, std::memory_order_relaxed);
+      nonfinite.fetch_add(bad, std::memory_order_relaxed);
+      progress.tick();
     });
     result.passes.push_back({"trace", ms_since(pass)});
     device.check("tracing");
@@ -80,9 +191,14 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
   const int threads = std::min(arena.max_concurrency(),
                                int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
   result.device = "Embree " + version + ", " + std::to_string(threads) + (threads == 1 ? " thread" : " threads");
-  result.image.metadata["raytrace.integrator"] = integrator_name;
-  result.image.metadata["raytrace.primary_rays"] = std::to_string(primary_rays.load());
-  result.image.metadata["raytrace.shadow_rays"] = std::to_string(shadow_rays.load());
+  auto& meta = result.image.metadata;
+  meta["raytrace.integrator"] = integrator_name;
+  meta["raytrace.primary_rays"] = std::to_string(primary_rays.load());
+  meta["raytrace.shadow_rays"] = std::to_string(shadow_rays.load());
+  meta["raytrace.secondary_rays"] = std::to_string(secondary_rays.load());
+  meta["raytrace.samples_per_pixel"] = std::to_string(samples_per_pixel);
+  meta["raytrace.degenerate_triangles"] = std::to_string(degenerate);
+  meta["raytrace.nonfinite_samples"] = std::to_string(nonfinite.load());
   result.total_ms = ms_since(start);
   return result;
 }

@@ -2,10 +2,13 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/image/image_io.h"
+#include "common/scene/area_light.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/shapes.h"
@@ -16,6 +19,7 @@ namespace {
 
 constexpr int kMaxImageSide = 16384;     // pixels; larger requests are almost surely mistakes
 constexpr int kMaxSphereSubdivisions = 8;  // 20·4^8 = 1.3 M triangles
+constexpr float kMaxSunAngularRadiusDeg = 10.0f;  // degrees; the real sun is 0.27°
 
 using Json = nlohmann::json;
 using Path = std::filesystem::path;
@@ -36,6 +40,32 @@ glm::vec3 direction(JsonObject& o, const std::string& key) {
   glm::vec3 v = o.vec3(key);
   if (glm::length(v) < 1e-12f) o.fail(key, "direction has zero length");
   return glm::normalize(v);
+}
+
+bool boolean(JsonObject& o, const std::string& key, bool fallback) {
+  if (!o.has(key)) return fallback;
+  const Json& v = o.required(key);
+  if (!v.is_boolean()) o.fail(key, "expected true or false");
+  return v.get<bool>();
+}
+
+float non_negative_number(JsonObject& o, const std::string& key, float fallback) {
+  const float v = o.number(key, fallback);
+  if (!(v >= 0)) o.fail(key, "must be >= 0");
+  return v;
+}
+
+// Four points of non-zero area (a quad shape's or an area light's corners).
+std::array<glm::vec3, 4> quad_corners(JsonObject& o, const std::string& key) {
+  const Json& corners = o.required(key);
+  const std::string path = o.child_path(key);
+  if (!corners.is_array() || corners.size() != 4) o.fail(key, "expected an array of 4 points");
+  std::array<glm::vec3, 4> c;
+  for (int i = 0; i < 4; ++i) c[i] = json_vec3(corners[i], path + "/" + std::to_string(i), o.file());
+  const float area = 0.5f * glm::length(glm::cross(c[1] - c[0], c[2] - c[0])) +
+                     0.5f * glm::length(glm::cross(c[2] - c[0], c[3] - c[0]));
+  if (!(area > 0)) o.fail(key, "quad has zero area");
+  return c;
 }
 
 float positive(JsonObject& o, const std::string& key, float fallback) {
@@ -82,6 +112,9 @@ Light parse_light(JsonObject o) {
     l.type = LightType::Directional;
     l.direction = direction(o, "direction");
     l.irradiance = non_negative(o, "irradiance");
+    l.angular_radius_deg = o.number("angular_radius_deg", 0.0f);
+    if (!(l.angular_radius_deg >= 0 && l.angular_radius_deg < kMaxSunAngularRadiusDeg))
+      o.fail("angular_radius_deg", "must be in [0, 10) degrees");
   } else if (type == "spot") {
     l.type = LightType::Spot;
     l.position = o.vec3("position");
@@ -92,12 +125,19 @@ Light parse_light(JsonObject o) {
     // A spot's shadow map is one perspective frustum of fov 2·outer, so outer < 90°.
     if (!(l.outer_deg > 0 && l.outer_deg < 90)) o.fail("outer_deg", "must be in (0, 90) degrees");
     if (!(l.inner_deg >= 0 && l.inner_deg <= l.outer_deg)) o.fail("inner_deg", "must be in [0, outer_deg] degrees");
+    l.radius = non_negative_number(o, "radius", 0.0f);
   } else if (type == "point") {
     l.type = LightType::Point;
     l.position = o.vec3("position");
     l.intensity = non_negative(o, "intensity");
+    l.radius = non_negative_number(o, "radius", 0.0f);
+  } else if (type == "area") {
+    l.type = LightType::Area;
+    l.corners = quad_corners(o, "corners");
+    l.radiance = non_negative(o, "radiance");
+    l.two_sided = boolean(o, "two_sided", false);
   } else {
-    o.fail("type", "unknown light type '" + type + "' (directional, spot, point)");
+    o.fail("type", "unknown light type '" + type + "' (directional, spot, point, area)");
   }
   o.reject_unknown_keys();
   return l;
@@ -116,8 +156,15 @@ Material parse_material(JsonObject o, const std::string& name) {
   } else if (type == "emissive") {
     m.type = MaterialType::Emissive;
     m.radiance = non_negative(o, "radiance");
+  } else if (type == "phong") {
+    m.type = MaterialType::Phong;
+    m.albedo = unit_interval(o, "albedo");
+    m.specular = unit_interval(o, "specular");
+    m.exponent = positive(o, "exponent", 0.0f);
+    const glm::vec3 sum = m.albedo + m.specular;
+    if (sum.x > 1 || sum.y > 1 || sum.z > 1) o.fail("specular", "albedo + specular must be <= 1 per channel");
   } else {
-    o.fail("type", "unknown material type '" + type + "' (diffuse, mirror, emissive)");
+    o.fail("type", "unknown material type '" + type + "' (diffuse, mirror, emissive, phong)");
   }
   o.reject_unknown_keys();
   return m;
@@ -142,15 +189,7 @@ glm::mat4 parse_transform(JsonObject o) {
 
 TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& scene_dir) {
   if (type == "quad") {
-    const Json& corners = o.required("corners");
-    const std::string path = o.child_path("corners");
-    if (!corners.is_array() || corners.size() != 4) o.fail("corners", "expected an array of 4 points");
-    std::array<glm::vec3, 4> c;
-    for (int i = 0; i < 4; ++i) c[i] = json_vec3(corners[i], path + "/" + std::to_string(i), o.file());
-    const float area = 0.5f * glm::length(glm::cross(c[1] - c[0], c[2] - c[0])) +
-                       0.5f * glm::length(glm::cross(c[2] - c[0], c[3] - c[0]));
-    if (!(area > 0)) o.fail("corners", "quad has zero area");
-    return make_quad(c);
+    return make_quad(quad_corners(o, "corners"));
   }
   if (type == "box") {
     const glm::vec3 size = o.vec3("size");
@@ -173,6 +212,40 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
     }
   }
   o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, mesh)");
+}
+
+Environment parse_environment(JsonObject o, const Path& scene_dir) {
+  Environment e;
+  const std::string type = o.string("type");
+  if (type == "constant") {
+    e.type = EnvironmentType::Constant;
+    e.radiance = non_negative(o, "radiance");
+  } else if (type == "equirect") {
+    e.type = EnvironmentType::Equirect;
+    const Path file = scene_dir / o.string("file");
+    const std::string ext = file.extension().string();
+    if (ext != ".exr" && ext != ".hdr" && ext != ".EXR" && ext != ".HDR")
+      o.fail("file", "'" + file.string() + "': expected an .exr or .hdr file");
+    std::shared_ptr<Image> map;
+    try {
+      map = std::make_shared<Image>(read_image(file));
+    } catch (const InputError& error) {
+      o.fail("file", error.what());
+    }
+    if (map->width() < 1 || map->height() < 1 || map->channel_count() < 1) o.fail("file", "image is empty");
+    for (float v : map->data())
+      if (!std::isfinite(v) || v < 0) o.fail("file", "'" + file.string() + "' holds a negative or non-finite value");
+    e.equirect = std::move(map);
+    e.rotation_deg = o.number("rotation_deg", 0.0f);
+    e.scale = non_negative_number(o, "scale", 1.0f);
+  } else if (type == "sky") {
+    e.type = EnvironmentType::Sky;
+    e.sun_direction = direction(o, "sun_direction");
+  } else {
+    o.fail("type", "unknown environment type '" + type + "' (constant, equirect, sky)");
+  }
+  o.reject_unknown_keys();
+  return e;
 }
 
 }  // namespace
@@ -231,13 +304,24 @@ Scene parse_scene(const Json& document, const Path& source) {
     scene.meshes.push_back(std::move(mesh));
   }
 
-  if (root.has("environment")) {
-    JsonObject env = root.object("environment");
-    const std::string type = env.string("type");
-    if (type != "constant") env.fail("type", "unknown environment type '" + type + "' (constant)");
-    scene.environment.radiance = non_negative(env, "radiance");
-    env.reject_unknown_keys();
+  // Area lights are also surfaces the camera sees: one emissive mesh each,
+  // after the shapes, in the order of the lights (common/scene/area_light.h).
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& light = scene.lights[i];
+    if (light.type != LightType::Area) continue;
+    Material emitter;
+    emitter.name = area_light_name(light);
+    emitter.type = MaterialType::Emissive;
+    emitter.radiance = light.radiance;
+    TriangleMesh mesh = area_light_mesh(light);
+    mesh.material = std::uint32_t(scene.materials.size());
+    mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
+    mesh.area_light = std::int32_t(i);
+    scene.materials.push_back(std::move(emitter));
+    scene.meshes.push_back(std::move(mesh));
   }
+
+  if (root.has("environment")) scene.environment = parse_environment(root.object("environment"), source.parent_path());
   root.reject_unknown_keys();
   return scene;
 }

@@ -4,30 +4,36 @@
 // common subset: float literals with an f suffix, by-value parameters, structs
 // built as Type(a, b, c), and functions marked DUO_SHARED.
 //
-// Model: Lambertian diffuse lit by the scene's lights with hard shadows, plus
-// the constant environment radiance times albedo as ambient (unoccluded: the
-// AO issues add occlusion); mirrors reflect the constant environment; emitters
-// emit. Linear-light RGB throughout.
+// Model: Lambertian diffuse and normalized Blinn-Phong surfaces lit by the
+// scene's lights with hard shadows, plus the environment's mean radiance times
+// the reflectance as ambient (unoccluded: the AO issues add occlusion); mirrors
+// reflect the environment; emitters emit. Linear-light RGB throughout.
+// Environment lookups (equirect (u, v), the procedural sky) live here too, so
+// the rasterizer's shaders and common/scene/environment.cpp share them.
 
 const float DUO_PI = 3.14159265358979f;
 
 const int DUO_LIGHT_DIRECTIONAL = 0;
 const int DUO_LIGHT_SPOT = 1;
 const int DUO_LIGHT_POINT = 2;
+const int DUO_LIGHT_AREA = 3;  // evaluated at its centre as a cosine lobe: see area_point_sample
 const int DUO_MAX_LIGHTS = 8;
 
 const int DUO_MATERIAL_DIFFUSE = 0;
 const int DUO_MATERIAL_MIRROR = 1;
 const int DUO_MATERIAL_EMISSIVE = 2;
+const int DUO_MATERIAL_PHONG = 3;
 
 // A light as the shading code sees it.
 struct LightParams {
   int type;         // DUO_LIGHT_*
   vec3 position;    // spot, point: world units
-  vec3 direction;   // directional, spot: unit, the way light travels
-  vec3 color;       // directional: irradiance W/m²; spot, point: intensity W/sr
+  vec3 direction;   // directional, spot: unit, the way light travels; area: unit normal of the emitting side
+  vec3 color;       // directional: irradiance W/m²; spot, point: intensity W/sr;
+                    // area: radiance × area, W/sr (the intensity along its normal)
   float cos_inner;  // spot: cosine of the full-intensity half-angle
   float cos_outer;  // spot: cosine of the cut-off half-angle
+  int two_sided;    // area: 1 emits on both sides, 0 only towards `direction`
 };
 
 // What a light delivers to a point p.
@@ -35,7 +41,7 @@ struct LightSample {
   vec3 wi;          // unit direction from p towards the light
   float distance;   // from p to the light, world units; 1e30 for directional lights
   vec3 irradiance;  // on a surface facing wi, before visibility: W/m²
-  float cone;       // the spot's cone falloff in [0, 1]; 1 for other lights
+  float cone;       // the spot's cone falloff in [0, 1]; area: the emitter's cosine towards p; 1 for other lights
 };
 
 // Spot cone falloff: 1 inside the inner cone, 0 outside the outer cone, and
@@ -45,7 +51,29 @@ DUO_SHARED float spot_falloff(float cos_theta, float cos_inner, float cos_outer)
   return smoothstep(cos_outer, cos_inner, cos_theta);
 }
 
+// What one point q of a flat emitter (unit normal nl, `power_per_sr` = radiance
+// L × the emitter's area A) delivers to p, as if the whole area sat at q:
+//   E = L·A·cos θ_l / d²,  cos θ_l = the emitter's cosine towards p
+// (|cos θ_l| when two-sided; 0 behind a one-sided emitter). It is the cosine
+// lobe of a flat Lambertian emitter, and also the Monte Carlo estimate of the
+// area light's irradiance from one point q drawn uniformly on it (pdf 1/A, the
+// area-measure form of the rendering equation: Pharr, Jakob & Humphreys,
+// PBR 4th ed., §13.2 — cos θ_l/d² is the Jacobian from area to solid angle).
+// The rasterizer evaluates it at the quad's centre; the ray tracer at samples.
+// `cone` holds the emitter-side cosine (0: p is behind the emitter).
+DUO_SHARED LightSample area_point_sample(vec3 q, vec3 nl, vec3 power_per_sr, int two_sided, vec3 p) {
+  vec3 to_light = q - p;
+  float d2 = max(dot(to_light, to_light), 1e-12f);
+  float d = sqrt(d2);
+  vec3 wi = to_light / d;
+  float cos_l = dot(-wi, nl);
+  if (two_sided != 0) cos_l = abs(cos_l);
+  cos_l = max(cos_l, 0.0f);
+  return LightSample(wi, d, power_per_sr * (cos_l / d2), cos_l);
+}
+
 DUO_SHARED LightSample sample_light(LightParams light, vec3 p) {
+  if (light.type == DUO_LIGHT_AREA) return area_point_sample(light.position, light.direction, light.color, light.two_sided, p);
   if (light.type == DUO_LIGHT_DIRECTIONAL)
     return LightSample(-light.direction, 1e30f, light.color, 1.0f);
   vec3 to_light = light.position - p;
@@ -83,4 +111,85 @@ DUO_SHARED vec3 lambert_ambient(vec3 albedo, vec3 environment) {
 // with the Whitted integrator and the reflection issues).
 DUO_SHARED vec3 mirror_ambient(vec3 reflectance, vec3 environment) {
   return reflectance * environment;
+}
+
+// Normalized Blinn-Phong BRDF: a Lambertian part plus a specular lobe around
+// the half vector h = normalize(wi + wo),
+//   f(wi, wo) = albedo/π + specular·(exponent + 8)/(8π)·max(0, n·h)^exponent.
+// (exponent + 8)/(8π) is the normalization of Akenine-Möller, Haines & Hoffman,
+// Real-Time Rendering, 3rd ed. (2008), §7.6 (after Blinn 1977): it keeps the
+// lobe's reflected energy close to `specular` at every exponent. It is an
+// approximation: integrated numerically (tests/common/shading_test.cpp) the
+// lobe's directional albedo reaches 1.075·specular at normal incidence for
+// exponent ≈ 8 and falls well below it at grazing view, so with the loader's
+// albedo + specular <= 1 a surface reflects at most ~8 % more than it receives. n, wi (towards the light) and
+// wo (towards the viewer) are unit; 0 when either lies below the surface.
+DUO_SHARED vec3 phong_brdf(vec3 albedo, vec3 specular, float exponent, vec3 n, vec3 wi, vec3 wo) {
+  if (dot(n, wi) <= 0.0f || dot(n, wo) <= 0.0f) return vec3(0.0f);
+  vec3 h = normalize(wi + wo);
+  float lobe = (exponent + 8.0f) / (8.0f * DUO_PI) * pow(max(dot(n, h), 0.0f), exponent);
+  return albedo * (1.0f / DUO_PI) + specular * lobe;
+}
+
+// The Blinn-Phong analogue of lambert_direct: f(wi, wo)·E·max(0, n·wi)·v for
+// one light sample with visibility v in [0, 1]; wo unit, towards the viewer.
+DUO_SHARED vec3 phong_direct(vec3 albedo, vec3 specular, float exponent, vec3 n, vec3 wo, LightSample s,
+                             float visibility) {
+  return phong_brdf(albedo, specular, exponent, n, s.wi, wo) * s.irradiance * (max(dot(n, s.wi), 0.0f) * visibility);
+}
+
+// Ambient of a Blinn-Phong surface under a uniform environment L, unoccluded:
+// (albedo + specular)·L, i.e. the lobe's directional albedo taken as
+// `specular` (the normalization's aim; the integral falls below it at grazing
+// view and for wide lobes, see the shading test). A real-time approximation.
+DUO_SHARED vec3 phong_ambient(vec3 albedo, vec3 specular, vec3 environment) {
+  return (albedo + specular) * environment;
+}
+
+// Equirectangular (latitude-longitude) maps, one convention for both backends,
+// for a unit world direction d and the map's rotation about +y (radians):
+//   d' = d rotated by -rotation about +y (the map turns with +rotation),
+//   u = 0.5 + atan2(d'.x, -d'.z)/(2π)   (u = 0.5 looks down -z, u grows towards +x),
+//   v = acos(d'.y)/π                   (v = 0 straight up, v = 1 straight down).
+// Image row 0 (the top row) is v = 0; texel (i, j) of a W × H map has its
+// centre at u = (i + 0.5)/W, v = (j + 0.5)/H.
+DUO_SHARED vec2 equirect_direction_to_uv(vec3 d, float rotation) {
+  float c = cos(rotation);
+  float s = sin(rotation);
+  vec3 r = vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
+  float u = 0.5f + atan(r.x, -r.z) * (0.5f / DUO_PI);
+  float v = acos(clamp(r.y, -1.0f, 1.0f)) * (1.0f / DUO_PI);
+  return vec2(u - floor(u), v);
+}
+
+DUO_SHARED vec3 equirect_uv_to_direction(vec2 uv, float rotation) {
+  float phi = (uv.x - 0.5f) * (2.0f * DUO_PI);
+  float theta = uv.y * DUO_PI;
+  vec3 r = vec3(sin(theta) * sin(phi), cos(theta), -sin(theta) * cos(phi));
+  float c = cos(rotation);
+  float s = sin(rotation);
+  return vec3(c * r.x + s * r.z, r.y, -s * r.x + c * r.z);
+}
+
+// Procedural sky (the "sky" environment): an analytic model, smooth, finite and
+// cheap, not a physical one. For a unit direction d and unit sun direction s:
+//   t_up = 1 - (1 - max(d.y, 0))²,  t_down = 1 - (1 - max(-d.y, 0))²,
+//   base = horizon + (zenith - horizon)·t_up + (ground - horizon)·t_down,
+//   glow = sun·exp(2000·(cos γ - 1)) + halo·exp(16·(cos γ - 1)),  cos γ = d·s,
+//   L(d) = base + glow·smoothstep(-0.05, 0.05, d.y)   (no glow below the horizon),
+// with zenith (0.10, 0.25, 0.60), horizon (0.55, 0.65, 0.80), ground
+// (0.12, 0.11, 0.10), sun (50, 45, 37.5) (a disc of about 1.8° radius) and
+// halo (1.0, 0.85, 0.6), W/(m²·sr). The sun is part of the sky's radiance,
+// not a light: add a directional light along -s for its hard shadow.
+DUO_SHARED vec3 sky_radiance(vec3 sun_direction, vec3 d) {
+  vec3 zenith = vec3(0.10f, 0.25f, 0.60f);
+  vec3 horizon = vec3(0.55f, 0.65f, 0.80f);
+  vec3 ground = vec3(0.12f, 0.11f, 0.10f);
+  float up = 1.0f - max(d.y, 0.0f);
+  float down = 1.0f - max(-d.y, 0.0f);
+  vec3 base = horizon + (zenith - horizon) * (1.0f - up * up) + (ground - horizon) * (1.0f - down * down);
+  float cos_gamma = clamp(dot(d, sun_direction), -1.0f, 1.0f);
+  vec3 glow = vec3(50.0f, 45.0f, 37.5f) * exp(2000.0f * (cos_gamma - 1.0f)) +
+              vec3(1.0f, 0.85f, 0.6f) * exp(16.0f * (cos_gamma - 1.0f));
+  return base + glow * smoothstep(-0.05f, 0.05f, d.y);
 }

@@ -41,7 +41,8 @@ GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const 
   GBuffer g;
   g.width = camera.width;
   g.height = camera.height;
-  const GLenum formats[DUO_GBUFFER_COUNT] = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_R32UI};
+  const GLenum formats[DUO_GBUFFER_COUNT] = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_R32UI,
+                                             GL_RGBA32F};
   std::vector<GLuint> colors;
   for (int i = 0; i < DUO_GBUFFER_COUNT; ++i) {
     g.targets[std::size_t(i)] = gl::create_target_2d(formats[i], g.width, g.height);

@@ -1,12 +1,19 @@
 #pragma once
 // Lighting pass: one full-screen triangle resolves the G-buffer with the
 // shared shading contract (common/shading/shading.glsl):
-//   diffuse:  Σ_lights lambert_direct(albedo, n, sample_light(light, p), V) + lambert_ambient(albedo, L_env)
-//   mirror:   mirror_ambient(reflectance, L_env)
+//   diffuse:  Σ_lights lambert_direct(albedo, n, sample_light(light, p), V) + lambert_ambient(albedo, L̄_env)
+//   phong:    Σ_lights phong_direct(albedo, specular, exponent, n, wo, sample_light(light, p), V)
+//             + phong_ambient(albedo, specular, L̄_env)
+//   mirror:   mirror_ambient(reflectance, L_env(reflect(−wo, n)))  (the environment only, no geometry)
 //   emissive: the material's radiance
-//   background (no geometry): L_env
-// V is the light's hard shadow-map visibility (raster/shaders/shadow_hard.glsl),
-// also written out as the visibility.<light> channels.
+//   background (no geometry): L_env along the pixel's primary ray
+// L̄_env is environment_mean_radiance (unoccluded ambient, the real-time
+// approximation the AO/env-map issues refine); L_env(d) the environment's
+// radiance from d (constant, equirect texture, or sky), as common/scene/environment.h.
+// Lights are evaluated by sample_light: an area light as its centre with a
+// cosine lobe (area_point_sample), lights with a radius or angular radius as
+// their hard centre. V is the light's hard shadow-map visibility
+// (raster/shaders/shadow_hard.glsl), also written out as the visibility.<light> channels.
 //
 // Inputs: the G-buffer, the shadow maps, the scene's lights and environment.
 // Output: beauty (RGBA32F) and ⌈lights/4⌉ RGBA32F visibility targets.

@@ -3,6 +3,7 @@
 struct GpuMaterial {
   vec4 albedo_type;  // rgb: the albedo channel; a: DUO_MATERIAL_*
   vec4 emission;     // rgb: emitted radiance
+  vec4 specular;     // rgb: phong specular reflectance; a: phong exponent
 };
 layout(std430, binding = DUO_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial u_materials[]; };
 
@@ -18,6 +19,7 @@ layout(location = DUO_GBUFFER_NORMAL) out vec4 o_normal;
 layout(location = DUO_GBUFFER_ALBEDO) out vec4 o_albedo;
 layout(location = DUO_GBUFFER_EMISSION) out vec4 o_emission;
 layout(location = DUO_GBUFFER_OBJECT_ID) out uint o_object_id;
+layout(location = DUO_GBUFFER_SPECULAR) out vec4 o_specular;
 
 void main() {
   vec3 to_camera = u_camera_position - v_position;
@@ -34,4 +36,5 @@ void main() {
   o_albedo = material.albedo_type;
   o_emission = vec4(material.emission.rgb, 0.0);
   o_object_id = v_object_id;
+  o_specular = material.specular;
 }

@@ -6,8 +6,10 @@ layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_po
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2D u_emission;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2D u_specular;
 layout(binding = DUO_UNIT_SHADOW_2D) uniform sampler2DArray u_shadow_maps;
 layout(binding = DUO_UNIT_SHADOW_CUBE) uniform samplerCubeArray u_shadow_cubes;
+layout(binding = DUO_UNIT_ENVIRONMENT) uniform sampler2D u_equirect;
 
 struct ShadowParams {
   int kind;                // DUO_SHADOW_*
@@ -19,11 +21,30 @@ struct ShadowParams {
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
 uniform ShadowParams u_shadows[DUO_MAX_LIGHTS];
-uniform vec3 u_environment;  // constant environment radiance, W/(m²·sr)
+uniform vec3 u_ambient;                // the environment's mean radiance, W/(m²·sr): the ambient term
+uniform int u_environment_type;        // DUO_ENVIRONMENT_*
+uniform vec3 u_environment_constant;   // constant: its radiance
+uniform float u_environment_rotation;  // equirect: rotation about +y, radians
+uniform float u_environment_scale;     // equirect: radiance multiplier
+uniform vec3 u_sun_direction;          // sky: unit, towards the sun
+uniform vec3 u_camera_position;
+uniform vec3 u_camera_forward;         // unit
+uniform vec3 u_camera_right;           // unit right × tan(vfov/2)·aspect
+uniform vec3 u_camera_up;              // unit up × tan(vfov/2)
+uniform vec2 u_film_size;              // pixels
 
 layout(location = 0) out vec4 o_beauty;
 layout(location = 1) out vec4 o_visibility0;  // lights 0-3
 layout(location = 2) out vec4 o_visibility1;  // lights 4-7
+
+// Radiance arriving from direction d (common/scene/environment.h's
+// environment_radiance; the equirect map filtered by the texture unit).
+vec3 environment_radiance(vec3 d) {
+  if (u_environment_type == DUO_ENVIRONMENT_EQUIRECT)
+    return u_environment_scale * textureLod(u_equirect, equirect_direction_to_uv(d, u_environment_rotation), 0.0).rgb;
+  if (u_environment_type == DUO_ENVIRONMENT_SKY) return sky_radiance(u_sun_direction, d);
+  return u_environment_constant;
+}
 
 float light_visibility(int i, vec3 p) {
   ShadowParams s = u_shadows[i];
@@ -37,8 +58,9 @@ void main() {
   vec4 position = texelFetch(u_position, pixel, 0);
   o_visibility0 = vec4(0.0);
   o_visibility1 = vec4(0.0);
-  if (position.w <= 0.0) {  // background: the environment, every other channel 0
-    o_beauty = vec4(u_environment, 1.0);
+  if (position.w <= 0.0) {  // background: the environment along the pixel's ray, every other channel 0
+    vec2 ndc = 2.0 * gl_FragCoord.xy / u_film_size - 1.0;  // GL rows run bottom-up, as the camera's up
+    o_beauty = vec4(environment_radiance(normalize(u_camera_forward + ndc.x * u_camera_right + ndc.y * u_camera_up)), 1.0);
     return;
   }
   vec3 p = position.xyz;
@@ -46,6 +68,8 @@ void main() {
   vec4 albedo_type = texelFetch(u_albedo, pixel, 0);
   vec3 albedo = albedo_type.rgb;
   int material = int(albedo_type.a + 0.5);
+  vec4 specular = texelFetch(u_specular, pixel, 0);  // phong: rgb specular, a exponent
+  vec3 wo = normalize(u_camera_position - p);
 
   float visibility[DUO_MAX_LIGHTS] = float[](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   vec3 direct = vec3(0.0);
@@ -54,15 +78,18 @@ void main() {
     if (!light_reaches(n, s)) continue;  // visibility stays 0, no lookup
     visibility[i] = light_visibility(i, p);
     if (material == DUO_MATERIAL_DIFFUSE) direct += lambert_direct(albedo, n, s, visibility[i]);
+    if (material == DUO_MATERIAL_PHONG) direct += phong_direct(albedo, specular.rgb, specular.a, n, wo, s, visibility[i]);
   }
   o_visibility0 = vec4(visibility[0], visibility[1], visibility[2], visibility[3]);
   o_visibility1 = vec4(visibility[4], visibility[5], visibility[6], visibility[7]);
 
   vec3 radiance;
   if (material == DUO_MATERIAL_DIFFUSE)
-    radiance = direct + lambert_ambient(albedo, u_environment);
-  else if (material == DUO_MATERIAL_MIRROR)
-    radiance = mirror_ambient(albedo, u_environment);
+    radiance = direct + lambert_ambient(albedo, u_ambient);
+  else if (material == DUO_MATERIAL_PHONG)
+    radiance = direct + phong_ambient(albedo, specular.rgb, u_ambient);
+  else if (material == DUO_MATERIAL_MIRROR)  // the environment along the reflected ray (no reflected geometry)
+    radiance = mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
   else
     radiance = texelFetch(u_emission, pixel, 0).rgb;
   o_beauty = vec4(radiance, 1.0);

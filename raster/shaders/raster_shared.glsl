@@ -18,14 +18,21 @@ const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the
 const int DUO_GBUFFER_ALBEDO = 2;     // RGBA32F: albedo channel (diffuse albedo, mirror reflectance), DUO_MATERIAL_*
 const int DUO_GBUFFER_EMISSION = 3;   // RGBA32F: emitted radiance, W/(m²·sr)
 const int DUO_GBUFFER_OBJECT_ID = 4;  // R32UI: object id (0: background)
-const int DUO_GBUFFER_COUNT = 5;
+const int DUO_GBUFFER_SPECULAR = 5;   // RGBA32F: phong specular reflectance, exponent (0 for other materials)
+const int DUO_GBUFFER_COUNT = 6;
 
 // Texture units the lighting pass reads: the G-buffer attachments on
-// DUO_UNIT_GBUFFER + attachment, then the two shadow-map arrays. Seven units,
-// well inside GL 4.5's guaranteed 16 per stage.
+// DUO_UNIT_GBUFFER + attachment, then the two shadow-map arrays and the
+// environment map. Nine units, well inside GL 4.5's guaranteed 16 per stage.
 const int DUO_UNIT_GBUFFER = 0;
-const int DUO_UNIT_SHADOW_2D = 5;    // sampler2DArray: one layer per directional or spot light
-const int DUO_UNIT_SHADOW_CUBE = 6;  // samplerCubeArray: one cube per point light (and wide spot)
+const int DUO_UNIT_SHADOW_2D = 6;    // sampler2DArray: one layer per directional or spot light
+const int DUO_UNIT_SHADOW_CUBE = 7;  // samplerCubeArray: one cube per point or area light (and wide spot)
+const int DUO_UNIT_ENVIRONMENT = 8;  // sampler2D: the equirect map (RGB32F, bilinear, repeat in u, clamp in v)
+
+// Environment kinds the lighting pass evaluates (common/scene/environment.h).
+const int DUO_ENVIRONMENT_CONSTANT = 0;
+const int DUO_ENVIRONMENT_EQUIRECT = 1;
+const int DUO_ENVIRONMENT_SKY = 2;
 
 // How a light's shadow map is stored (raster/shadow/light_view.h).
 const int DUO_SHADOW_NONE = 0;  // no map: every point is visible (no geometry to cast)

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/scene/area_light.h"
 #include "raster/shaders/raster_shared.h"
 
 namespace duo::raster {
@@ -72,6 +73,14 @@ LightView cube(const Light& light, const Bounds3& bounds) {
   return result;
 }
 
+// An area light is shadowed as the point at its centre (hard shadows; the
+// emitter's own quad lies edge-on in every face there, so it casts nothing).
+Light area_light(const Light& light) {
+  Light centre = light;
+  centre.position = area_light_centre(light);
+  return centre;
+}
+
 }  // namespace
 
 LightView fit_light_view(const Light& light, const Bounds3& bounds) {
@@ -81,6 +90,8 @@ LightView fit_light_view(const Light& light, const Bounds3& bounds) {
     case LightType::Spot:
       if (light.outer_deg <= kMaxSpotHalfAngleDeg) return spot(light, bounds);
       return cube(light, bounds);
+    case LightType::Area:  // a cosine lobe reaches 90° (and both sides when two-sided): a cube at the centre
+      return cube(area_light(light), bounds);
     case LightType::Point: break;
   }
   return cube(light, bounds);

@@ -5,7 +5,11 @@
 //                depth range the bounding box seen from the light;
 //   spot:        perspective from the light with a vertical and horizontal
 //                field of view of 2·outer_deg, near/far fitted to the box;
-//   point:       a cube, six 90° perspective faces, near/far fitted to the box.
+//   point:       a cube, six 90° perspective faces, near/far fitted to the box;
+//   area:        the point light's cube at the quad's centre (its cosine lobe
+//                reaches 90°, and both sides when two-sided).
+// Lights with a size (radius, angular_radius_deg) are shadowed as their hard
+// centre; soft shadows arrive with the shadow-filter issue.
 // A spot wider than kMaxSpotHalfAngleDeg uses the cube too: one perspective
 // map of 2·80° already spends its texels at the rim (tan 80° ≈ 5.7 times the
 // centre's footprint) and cannot reach 90°.

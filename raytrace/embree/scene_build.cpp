@@ -1,6 +1,8 @@
 #include "raytrace/embree/scene_build.h"
 
+#include <span>
 #include <string>
+#include <vector>
 
 #include "common/util/error.h"
 
@@ -21,21 +23,36 @@ void validate(const Scene& scene, const TriangleMesh& mesh) {
 
 }  // namespace
 
-SceneBvh build_scene_bvh(embree::Device& device, const Scene& scene) {
+SceneBvh build_scene_bvh(embree::Device& device, const Scene& scene, bool robust) {
   // Robust (watertight) traversal. The scene's quads are two triangles sharing a
   // diagonal, and boxes and spheres share edges; Embree's default test lets rays
   // slip through such edges (6 % of rays aimed exactly at one, embree_test),
   // which in the reference image is a background pixel in the middle of a wall:
   // a difference the rasterizer would be blamed for. Measured cost on the Cornell
   // box: primary rays 12.3 instead of 15.6 Mrays/s per core, the whole trace
-  // ~15 % slower. A reference can pay that.
-  SceneBvh result{embree::Bvh(device, embree::BvhOptions{.robust = true}), {}};
+  // ~15 % slower. A reference can pay that (setting raytrace.robust=false turns
+  // it off, to measure what it buys).
+  SceneBvh result{embree::Bvh(device, embree::BvhOptions{.robust = robust}), {}, {}, 0};
   for (std::uint32_t i = 0; i < scene.meshes.size(); ++i) {
     const TriangleMesh& mesh = scene.meshes[i];
     validate(scene, mesh);
-    if (mesh.triangles.empty()) continue;  // nothing to hit: no geometry, no table entry
-    result.bvh.add_triangles(mesh.positions, mesh.triangles);
+    // Zero-area triangles (in float, as Embree sees them) are dropped.
+    std::vector<glm::uvec3> kept;
+    std::vector<std::uint32_t> original;
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+      const glm::uvec3 tri = mesh.triangles[t];
+      const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
+      const glm::vec3 n = glm::cross(b - a, c - a);
+      if (n.x == 0.0f && n.y == 0.0f && n.z == 0.0f) continue;
+      kept.push_back(tri);
+      original.push_back(t);
+    }
+    result.degenerate_triangles += mesh.triangles.size() - kept.size();
+    if (kept.empty()) continue;  // nothing to hit: no geometry, no table entry
+    const bool dropped = kept.size() != mesh.triangles.size();
+    result.bvh.add_triangles(mesh.positions, dropped ? std::span<const glm::uvec3>(kept) : mesh.triangles);
     result.mesh_of_geometry.push_back(i);
+    result.triangle_of_primitive.push_back(dropped ? std::move(original) : std::vector<std::uint32_t>{});
   }
   result.bvh.commit();
   return result;

@@ -1,5 +1,7 @@
 add_executable(common_tests
   scene_loader_test.cpp
+  scene_additions_test.cpp
+  environment_test.cpp
   shapes_test.cpp
   shading_test.cpp
   image_io_test.cpp

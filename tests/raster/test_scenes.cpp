@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "common/scene/area_light.h"
 #include "common/scene/camera.h"
 #include "common/scene/shapes.h"
 #include "common/shading/shading.h"
@@ -131,7 +132,9 @@ bool same_surface(const LightHit& a, const LightHit& b) {
 
 VisibilityComparison compare_visibility(const Scene& scene, const Image& image, std::size_t light_index, int band,
                                         int resolution) {
-  const Light& light = scene.lights[light_index];
+  // An area light is shadowed from its centre (raster/shadow/light_view.h): judge it from there.
+  Light light = scene.lights[light_index];
+  if (light.type == LightType::Area) light.position = area_light_centre(light);
   const shading::LightParams params = shading::light_params(light);
   const raster::LightView view = raster::fit_light_view(light, scene.bounds());
   const float scale = glm::length(scene.bounds().extent());

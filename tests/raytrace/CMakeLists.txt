@@ -8,6 +8,7 @@ add_executable(raytrace_tests
   shadow_test.cpp
   robustness_test.cpp
   renderer_test.cpp
+  integrators_test.cpp
 )
 # TBB directly: render_loop_test sizes its own task_arena.
 target_link_libraries(raytrace_tests PRIVATE raytrace test_support TBB::tbb GTest::gtest_main)

@@ -28,7 +28,10 @@ TEST(RaytraceChannels, AreTheStandardOnesInOrder) {
   scene.lights.push_back(directional("key", {0, 0, -1}, glm::vec3(1)));
   scene.lights.push_back(point("fill", {0, 0, 0}, glm::vec3(1)));
   const RenderResult result = render(scene);
-  EXPECT_EQ(result.image.channels(), channels::standard(scene));
+  // The standard channels first, then the Whitted integrator's own.
+  std::vector<std::string> expected = channels::standard(scene);
+  for (const char* c : {"reflection.R", "reflection.G", "reflection.B"}) expected.push_back(c);
+  EXPECT_EQ(result.image.channels(), expected);
   EXPECT_EQ(result.image.width(), 4);
   EXPECT_EQ(result.image.height(), 4);
 }

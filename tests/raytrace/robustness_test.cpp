@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "raytrace/raytrace_renderer.h"
 #include "tests/support/scene_builders.h"
 #include "tests/support/test_output.h"
 #include "test_scene.h"
@@ -77,6 +78,24 @@ TEST_P(RaytraceRobustness, GrazingLightLeavesNoAcneOnAnOpenPlane) {
   EXPECT_GE(fraction, 0.999) << (1.0 - fraction) * plane << " of " << plane << " plane pixels self-shadowed";
   RecordProperty("lit_fraction", std::to_string(fraction));
   save_if_failed(image, std::string("raytrace_acne_") + GetParam().name);
+}
+
+TEST_P(RaytraceRobustness, NaiveEpsilonSelfShadowsFarFromTheOrigin) {
+  // raytrace.offset=naive:1e-4 moves the origin 1e-4 along n. At 1e5 float
+  // spacing is 7.8e-3, so the move is rounded away and the shadow ray restarts
+  // on (or under) its own plane: bound > 10 % of the plane self-shadowed (about
+  // 50 % measured when the offset was replaced by hand, see above), while the
+  // robust default shows none (the test above). Near the origin it is skipped:
+  // 1e-4 is many ulps there.
+  if (glm::length(GetParam().offset) < 1e4f) GTEST_SKIP() << "naive epsilon is adequate near the origin";
+  Settings settings;
+  settings.set("raytrace.offset", "naive:1e-4");
+  const Image image = raytrace::render(grazing_scene(), settings, {.progress = false}).image;
+  int plane = 0;
+  const double acne = 1.0 - lit_fraction(image, &plane);
+  EXPECT_GT(plane, 30000);
+  EXPECT_GT(acne, 0.10);
+  RecordProperty("naive_acne_fraction", std::to_string(acne));
 }
 
 TEST_P(RaytraceRobustness, ContactShadowOfABoxStandingOnThePlaneIsKept) {

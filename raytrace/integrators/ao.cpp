@@ -1,0 +1,105 @@
+// Ambient occlusion ("ao"): the reference for the rasterizer's SSAO/GTAO and
+// baked AO. At the visible point of each camera sample, `spp` cosine-weighted
+// rays (Malley's method, jittered strata) test whether the hemisphere about the
+// shading normal is free of geometry within ao.radius; ao = unoccluded fraction,
+// which estimates (1/π)∫ V(ω) cos θ dω (Zhukov et al. 1998; Landis 2002).
+//
+// Channels: standard (visibility.* stays 0: no light is traced), then ao (1 =
+// unoccluded, background 1: nothing occludes the sky). Beauty = (ao, ao, ao).
+// AO rays count as shadow rays. Area lights do not occlude (they are not geometry).
+//
+// Parameters:
+//   ao.radius  float, world units, default ∞: occluders farther than this are ignored
+//   spp        int, default 16: AO rays per camera sample (one camera sample per aa stratum)
+#include <cmath>
+#include <limits>
+
+#include "common/util/error.h"
+#include "raytrace/integrators/ao.h"
+#include "raytrace/integrators/integrator.h"
+#include "raytrace/ray_offset.h"
+#include "raytrace/sampling/sampling.h"
+
+namespace duo::raytrace {
+namespace {
+
+// The shared estimator: unoccluded fraction of `samples` cosine rays from `origin_of(dir)`.
+template <class SpawnRay>
+double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rng& rng, SpawnRay spawn,
+                          RayCount* rays) {
+  const Frame frame(normal);
+  int free = 0;
+  for (int k = 0; k < samples; ++k) {
+    const glm::vec3 dir = glm::normalize(frame.to_world(cosine_hemisphere(stratified2(k, samples, rng.uniform2()))));
+    free += !bvh.bvh.occluded(spawn(dir));
+  }
+  if (rays) rays->shadow += std::uint64_t(samples);
+  return double(free) / double(samples);
+}
+
+class AoIntegrator final : public Integrator {
+ public:
+  AoIntegrator(const IntegratorInputs& in, Settings& settings)
+      : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), layout_(channels::standard_layout(in.scene)),
+        ao_channel_(int(channels::standard(in.scene).size())) {
+    radius_ = settings.get<float>("ao.radius", std::numeric_limits<float>::infinity());
+    spp_ = settings.get<int>("spp", 16);
+    if (!(radius_ > 0.0f)) throw InputError("--set ao.radius: must be > 0 (world units)");
+    if (spp_ < 1) throw InputError("--spp: must be >= 1");
+  }
+
+  std::vector<std::string> extra_channels() const override { return {"ao"}; }
+
+  void sample(const embree::Ray& ray, Rng& rng, std::span<float> out, RayCount& rays) const override {
+    ++rays.primary;
+    const embree::Hit hit = bvh_.bvh.intersect(ray);
+    float ao = 1.0f;
+    if (hit.found()) {
+      const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
+      out[layout_.depth] = hit.t;
+      for (int k = 0; k < 3; ++k) out[layout_.normal[k]] = s.n[k];
+      const TriangleMesh& mesh = scene_.meshes[s.mesh];
+      const Material& m = scene_.materials[mesh.material];
+      const glm::vec3 albedo = m.type == MaterialType::Mirror ? m.reflectance
+                               : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
+      for (int k = 0; k < 3; ++k) out[layout_.albedo[k]] = albedo[k];
+      out[layout_.objectid] = float(mesh.object_id);
+      ao = float(occlusion_estimate(bvh_, s.n, spp_, rng, [&](glm::vec3 d) { return s.spawn(offset_, d, radius_); },
+                                    &rays));
+    }
+    out[ao_channel_] = ao;
+    for (int k = 0; k < 3; ++k) out[layout_.beauty[k]] = ao;
+  }
+
+  std::string to_string() const override {
+    return "AoIntegrator[radius=" + std::to_string(radius_) + ", spp=" + std::to_string(spp_) + ", cosine-weighted, " +
+           offset_.to_string() + "]";
+  }
+
+ private:
+  const Scene& scene_;
+  const SceneBvh& bvh_;
+  const OffsetRule& offset_;
+  channels::StandardLayout layout_;
+  int ao_channel_;
+  float radius_;
+  int spp_;
+};
+
+}  // namespace
+
+double ambient_occlusion(const SceneBvh& bvh, glm::vec3 point, glm::vec3 normal, float radius, int samples,
+                         std::uint32_t seed) {
+  if (samples < 1) return 1.0;
+  Rng rng(0, 0, 0, seed);
+  const glm::vec3 n = glm::normalize(normal);
+  const glm::vec3 origin = wachter_binder_offset(point, n);
+  return occlusion_estimate(bvh, n, samples, rng, [&](glm::vec3 d) { return embree::Ray{origin, d, 0.0f, radius}; },
+                            nullptr);
+}
+
+std::unique_ptr<Integrator> make_ao_integrator(const IntegratorInputs& in, Settings& settings) {
+  return std::make_unique<AoIntegrator>(in, settings);
+}
+
+}  // namespace duo::raytrace

@@ -1,0 +1,70 @@
+#pragma once
+// The interface every ray-tracing integrator implements, and the name → factory
+// table (integrators/registry.cpp) the renderer picks from.
+//
+// The renderer (raytrace_renderer.cpp) owns the pixel loop: for every pixel it
+// takes aa×aa jittered subpixel strata (aa = 1: the pixel centre exactly),
+// samples_per_stratum() camera samples in each, seeds an Rng from (pixel, sample
+// index, seed) for each, lets the integrator fill a scratch pixel, drops samples
+// with a non-finite value, and box-filters (averages) the rest into the image.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/image/channels.h"
+#include "common/scene/scene.h"
+#include "common/util/settings.h"
+#include "raytrace/embree/device.h"
+#include "raytrace/embree/scene_build.h"
+#include "raytrace/sampling/rng.h"
+#include "raytrace/surface.h"
+
+namespace duo::raytrace {
+
+struct RayCount {
+  std::uint64_t primary = 0;    // camera rays
+  std::uint64_t shadow = 0;     // any-hit rays to lights (and AO rays)
+  std::uint64_t secondary = 0;  // closest-hit rays after the camera's (mirror, path bounces)
+};
+
+// What an integrator is built from. It reads its own settings with the default
+// beside each read.
+struct IntegratorInputs {
+  const Scene& scene;
+  const SceneBvh& bvh;
+  const OffsetRule& offset;  // how secondary rays leave surfaces (raytrace.offset)
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+
+  // Channels written after channels::standard(scene), in this order.
+  virtual std::vector<std::string> extra_channels() const { return {}; }
+  // Camera samples in each subpixel stratum (spp for the path tracer).
+  virtual int samples_per_stratum() const { return 1; }
+
+  // One camera sample: writes every channel of the image's layout into `out`
+  // (zeroed beforehand) for the camera ray `ray` (unit direction). Thread-safe;
+  // its only randomness is `rng`.
+  virtual void sample(const embree::Ray& ray, Rng& rng, std::span<float> out, RayCount& rays) const = 0;
+
+  virtual std::string to_string() const = 0;
+};
+
+using IntegratorFactory = std::unique_ptr<Integrator> (*)(const IntegratorInputs&, Settings&);
+
+// The registered names ("raytrace", "ao", "pathtrace"), in table order.
+std::vector<std::string> integrator_names();
+// Builds integrator `name`; throws InputError for an unknown name.
+std::unique_ptr<Integrator> make_integrator(const std::string& name, const IntegratorInputs& inputs,
+                                            Settings& settings);
+
+// Factories, one per integrator file.
+std::unique_ptr<Integrator> make_whitted_integrator(const IntegratorInputs&, Settings&);
+std::unique_ptr<Integrator> make_ao_integrator(const IntegratorInputs&, Settings&);
+std::unique_ptr<Integrator> make_path_integrator(const IntegratorInputs&, Settings&);
+
+}  // namespace duo::raytrace

@@ -1,0 +1,191 @@
+// Unidirectional path tracing ("pathtrace"), the reference for global
+// illumination: Kajiya, "The Rendering Equation" (1986), with next-event
+// estimation and multiple importance sampling (Veach & Guibas 1995, power
+// heuristic), as pbrt-v4's PathIntegrator.
+//
+// Depth convention: vertex 0 is the camera ray's hit. Emission found at vertex b
+// has been reflected b times; next-event estimation at vertex b adds light
+// reflected b + 1 times. pathtrace.max_depth = N keeps light reflected at most N
+// times: NEE runs and a bounce is sampled at vertices 0 … N−1, and vertex N adds
+// only its emission. So N = 0 is emission only, N = 1 direct lighting, and a
+// closed box of emission Le and albedo ρ renders Le·(1 − ρ^(N+1))/(1 − ρ).
+//
+// At each vertex:
+//   diffuse (albedo ρ): NEE to every scene light (one sample each: delta lights
+//     exactly, soft spheres by solid angle, suns by cone, area lights by area;
+//     raytrace/lights.h) and to one emissive triangle (by area × luminance);
+//     then a cosine-weighted bounce, throughput × ρ.
+//   mirror: the reflected direction, throughput × reflectance (no NEE).
+//   emissive: adds its radiance; it also reflects as a Lambertian surface of its
+//     `albedo` (0 unless the scene sets it), which the furnace test uses.
+// MIS: area lights and emissive triangles can be found both ways, so NEE weighs
+// a sample by w = p_light²/(p_light² + p_bsdf²) and a bounce that hits them by
+// p_bsdf²/(…), all per steradian; camera rays and bounces after a mirror count
+// emission in full. Delta, sphere and sun lights are not hittable (weight 1).
+// A miss adds environment_radiance (any type; not importance-sampled yet, so
+// an equirect map with a small bright sun converges slowly).
+// Russian roulette from vertex pathtrace.rr_depth on: continue with probability
+// q = min(1, max(throughput)), dividing by q.
+//
+// Channels: standard (the camera hit's; visibility.<light> = fraction of its
+// NEE shadow rays that arrive unoccluded, 0 on mirrors and emitters), then
+// `variance`: the variance of the pixel mean of (R+G+B)/3, from Σx and Σx² over
+// the pixel's samples (renderer loop).
+//
+// Parameters:
+//   spp                 int, default 16: paths per aa stratum
+//   pathtrace.max_depth int, default 16: most reflections (see above)
+//   pathtrace.rr_depth  int, default 3: first vertex where Russian roulette may end a path
+//   pathtrace.clamp     float, default 0 = off: a sample whose largest component exceeds it is scaled down to it (biased)
+#include <algorithm>
+#include <cmath>
+
+#include "common/util/error.h"
+#include "raytrace/integrators/integrator.h"
+#include "raytrace/lights.h"
+#include "raytrace/sampling/sampling.h"
+
+namespace duo::raytrace {
+namespace {
+
+class PathIntegrator final : public Integrator {
+ public:
+  PathIntegrator(const IntegratorInputs& in, Settings& settings)
+      : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene),
+        layout_(channels::standard_layout(in.scene)) {
+    spp_ = settings.get<int>("spp", 16);
+    max_depth_ = settings.get<int>("pathtrace.max_depth", 16);
+    rr_depth_ = settings.get<int>("pathtrace.rr_depth", 3);
+    clamp_ = settings.get<float>("pathtrace.clamp", 0.0f);
+    if (spp_ < 1) throw InputError("--spp: must be >= 1");
+    if (max_depth_ < 0) throw InputError("--set pathtrace.max_depth: must be >= 0");
+    if (rr_depth_ < 0) throw InputError("--set pathtrace.rr_depth: must be >= 0");
+    if (!(clamp_ >= 0.0f)) throw InputError("--set pathtrace.clamp: must be >= 0 (0 = off)");
+    for (const Material& m : scene_.materials)
+      if (m.type == MaterialType::Phong)
+        throw InputError("pathtrace: material '" + m.name + "': phong is not supported yet (waits for shading::phong_brdf)");
+  }
+
+  std::vector<std::string> extra_channels() const override { return {"variance"}; }
+  int samples_per_stratum() const override { return spp_; }
+
+  void sample(const embree::Ray& camera_ray, Rng& rng, std::span<float> out, RayCount& rays) const override {
+    ++rays.primary;
+    embree::Ray ray = camera_ray;
+    glm::vec3 radiance(0.0f), throughput(1.0f);
+    bool full_weight = true;  // camera ray, or after a mirror: emission is not also NEE-sampled
+    float bsdf_pdf = 0.0f;    // per steradian, of the bounce that made `ray`
+    glm::vec3 from(0.0f);     // where `ray` left
+    for (int vertex = 0;; ++vertex) {
+      const embree::Hit hit = bvh_.bvh.intersect(ray);
+      if (!hit.found()) {
+        radiance += throughput * environment_radiance(scene_, ray.direction);
+        break;
+      }
+      const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
+      const TriangleMesh& mesh = scene_.meshes[s.mesh];
+      const Material& material = scene_.materials[mesh.material];
+      const bool mirror = material.type == MaterialType::Mirror;
+      const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;
+      if (vertex == 0) {
+        out[layout_.depth] = hit.t;
+        for (int k = 0; k < 3; ++k) {
+          out[layout_.normal[k]] = s.n[k];
+          out[layout_.albedo[k]] = material.type == MaterialType::Emissive ? 0.0f : albedo[k];
+        }
+        out[layout_.objectid] = float(mesh.object_id);
+      }
+      if (mesh.area_light >= 0) {  // an area light's quad: NEE samples it too
+        const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t);
+        radiance += throughput * area.radiance * (full_weight ? 1.0f : power_heuristic(bsdf_pdf, area.pdf));
+        break;  // area lights absorb
+      }
+      if (material.type == MaterialType::Emissive) {
+        const float w = full_weight ? 1.0f
+                                    : power_heuristic(bsdf_pdf, lights_.emissive_pdf(s.mesh, s.triangle, from, s.p, s.ng));
+        radiance += throughput * material.radiance * w;
+      }
+      if (vertex >= max_depth_ || max_component(albedo) <= 0.0f) break;
+
+      glm::vec3 dir;
+      if (mirror) {
+        dir = glm::normalize(ray.direction - 2.0f * glm::dot(ray.direction, s.n) * s.n);
+        full_weight = true;
+      } else {
+        radiance += throughput * next_event(s, albedo, rng, rays, vertex == 0 ? &out : nullptr);
+        const glm::vec3 local = cosine_hemisphere(rng.uniform2());
+        dir = glm::normalize(Frame(s.n).to_world(local));
+        bsdf_pdf = cosine_hemisphere_pdf(local.z);
+        full_weight = false;
+      }
+      if (!(glm::dot(dir, s.ng) > 0.0f)) break;  // below the true surface (shading normal): absorbed
+      throughput *= albedo;                      // f·cos/pdf for both lobes
+      if (vertex + 1 >= rr_depth_) {
+        const float q = std::min(1.0f, max_component(throughput));
+        if (rng.uniform() >= q) break;
+        throughput /= q;
+      }
+      from = s.p;
+      ray = s.spawn(offset_, dir);
+      ++rays.secondary;
+    }
+    if (clamp_ > 0.0f && max_component(radiance) > clamp_) radiance *= clamp_ / max_component(radiance);
+    for (int k = 0; k < 3; ++k) out[layout_.beauty[k]] = radiance[k];
+  }
+
+  std::string to_string() const override {
+    return "PathIntegrator[spp=" + std::to_string(spp_) + ", max_depth=" + std::to_string(max_depth_) +
+           ", rr_depth=" + std::to_string(rr_depth_) + ", clamp=" + (clamp_ > 0.0f ? std::to_string(clamp_) : "off") +
+           ", NEE + MIS (power heuristic), " + std::to_string(lights_.size()) + " lights" +
+           (lights_.has_emissive() ? " + emissive triangles" : "") + ", " + offset_.to_string() + "]";
+  }
+
+ private:
+  // Light reflected once at diffuse point s towards the previous vertex, from
+  // every scene light and one emissive triangle, MIS-weighted where a bounce could
+  // have found the same light. `out`: the camera hit's pixel, for visibility.
+  glm::vec3 next_event(const SurfacePoint& s, glm::vec3 albedo, Rng& rng, RayCount& rays,
+                       std::span<float>* out) const {
+    const glm::vec3 f = albedo * (1.0f / kPi);
+    glm::vec3 sum(0.0f);
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+      const LightArrival a = lights_.sample(i, s.p, rng.uniform2());
+      const float cos_theta = glm::dot(s.n, a.wi);
+      if (!a.valid || !(cos_theta > 0.0f)) continue;
+      if (scene_.lights[i].type == LightType::Spot && lights_.centre_sample(i, s.p).cone <= 0.0f) continue;
+      ++rays.shadow;
+      if (bvh_.bvh.occluded(a.infinite ? s.spawn(offset_, a.wi) : s.spawn_to(offset_, a.target))) continue;
+      if (out) (*out)[layout_.visibility[i]] = 1.0f;
+      const bool hittable = scene_.lights[i].type == LightType::Area;
+      const float w = hittable ? power_heuristic(a.pdf, cosine_hemisphere_pdf(cos_theta)) : 1.0f;
+      sum += f * a.weight * (cos_theta * w);
+    }
+    if (lights_.has_emissive()) {
+      const float u = rng.uniform();
+      const LightArrival a = lights_.sample_emissive(s.p, u, rng.uniform2());
+      const float cos_theta = glm::dot(s.n, a.wi);
+      if (a.valid && cos_theta > 0.0f) {
+        ++rays.shadow;
+        if (!bvh_.bvh.occluded(s.spawn_to(offset_, a.target)))
+          sum += f * a.weight * (cos_theta * power_heuristic(a.pdf, cosine_hemisphere_pdf(cos_theta)));
+      }
+    }
+    return sum;
+  }
+
+  const Scene& scene_;
+  const SceneBvh& bvh_;
+  const OffsetRule& offset_;
+  SceneLights lights_;
+  channels::StandardLayout layout_;
+  int spp_, max_depth_, rr_depth_;
+  float clamp_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_path_integrator(const IntegratorInputs& in, Settings& settings) {
+  return std::make_unique<PathIntegrator>(in, settings);
+}
+
+}  // namespace duo::raytrace

@@ -1,0 +1,198 @@
+// Whitted ray tracing ("raytrace"): the direct integrator's lighting plus
+// perfect mirror reflections (Whitted, "An Improved Illumination Model for
+// Shaded Display", CACM 1980), the reference for the rasterizer's shadows and
+// reflections.
+//
+// Per camera sample, at the visible point:
+//   diffuse:  Σ_lights lambert_direct(albedo, n, sample, visibility) + lambert_ambient(albedo, L_env)
+//   mirror:   reflectance · L(reflected ray), the reflected ray shaded by these same
+//             rules, to raytrace.max_depth mirror bounces; past it mirror_ambient
+//   emissive: the material's radiance
+//   a miss (camera or reflected ray): environment_radiance; an area light's quad: its radiance on the emitting side.
+// L_env of the ambient terms: the constant radiance (its mean for equirect/sky).
+// With hard lights and aa = 1 this is exactly the direct integrator it replaced.
+//
+// Visibility of a hard light: one shadow ray, 1 or 0; 0 without a ray where the
+// light cannot arrive (shading::light_reaches), as the rasterizer's lighting pass.
+// Soft lights (point/spot with a radius, directional with an angular radius):
+// raytrace.light_samples shadow rays to points sampled on the light
+// (raytrace/lights.h); visibility = fraction unoccluded and above the horizon,
+// and the beauty is lambert_direct of the light's centre times that fraction.
+// Area lights: the same number of samples by area; visibility = fraction of the
+// samples that reach (front side, above the horizon) which are unoccluded, and
+// the beauty the Monte Carlo estimate (albedo/π)·(1/N)·Σ L·cos θ/pdf·V.
+//
+// Shadow rays start at the robust offset of the hit point (raytrace.offset,
+// raytrace/surface.h); rays to a point end at (1 − 1e-4) of the segment.
+//
+// Channels: standard (the visible point's, visibility per light), then
+// reflection.R/G/B: the radiance the visible point sends back via its mirror
+// bounces (reflectance × reflected radiance; equal to the beauty on mirrors, 0
+// elsewhere).
+//
+// Parameters:
+//   raytrace.max_depth      int, default 8: mirror bounces followed (0: mirrors show mirror_ambient)
+//   raytrace.light_samples  int, default 16: shadow rays per soft or area light
+//   spp                     int, default 1: camera samples per aa stratum
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "common/util/error.h"
+#include "raytrace/integrators/integrator.h"
+#include "raytrace/lights.h"
+#include "raytrace/sampling/sampling.h"
+
+namespace duo::raytrace {
+namespace {
+
+class WhittedIntegrator final : public Integrator {
+ public:
+  WhittedIntegrator(const IntegratorInputs& in, Settings& settings)
+      : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene),
+        layout_(channels::standard_layout(in.scene)), ambient_(ambient_radiance(in.scene)),
+        reflection_first_(int(channels::standard(in.scene).size())) {
+    max_depth_ = settings.get<int>("raytrace.max_depth", 8);
+    light_samples_ = settings.get<int>("raytrace.light_samples", 16);
+    spp_ = settings.get<int>("spp", 1);
+    if (max_depth_ < 0) throw InputError("--set raytrace.max_depth: must be >= 0");
+    if (light_samples_ < 1) throw InputError("--set raytrace.light_samples: must be >= 1");
+    if (spp_ < 1) throw InputError("--spp: must be >= 1");
+    for (const Material& m : scene_.materials)
+      if (m.type == MaterialType::Phong)
+        throw InputError("raytrace: material '" + m.name + "': phong is not supported yet (waits for shading::phong_brdf)");
+  }
+
+  std::vector<std::string> extra_channels() const override { return {"reflection.R", "reflection.G", "reflection.B"}; }
+  int samples_per_stratum() const override { return spp_; }
+
+  void sample(const embree::Ray& ray, Rng& rng, std::span<float> out, RayCount& rays) const override {
+    ++rays.primary;
+    const glm::vec3 beauty = shade(ray, 0, rng, &out, rays);
+    write3(out, layout_.beauty, beauty);
+  }
+
+  std::string to_string() const override {
+    return "WhittedIntegrator[max_depth=" + std::to_string(max_depth_) + ", light_samples=" +
+           std::to_string(light_samples_) + ", spp=" + std::to_string(spp_) + ", " + std::to_string(lights_.size()) +
+           " lights, " + offset_.to_string() + "]";
+  }
+
+ private:
+  // Radiance along `ray` (unit direction). `out` is the pixel at depth 0 (the
+  // visible point writes the standard channels), null deeper.
+  glm::vec3 shade(const embree::Ray& ray, int depth, Rng& rng, std::span<float>* out, RayCount& rays) const {
+    const embree::Hit hit = bvh_.bvh.intersect(ray);
+    if (!hit.found()) return environment_radiance(scene_, ray.direction);
+
+    const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
+    const Material& material = scene_.materials[scene_.meshes[s.mesh].material];
+    const glm::vec3 environment = ambient_;  // the ambient term's L
+    if (out) {
+      (*out)[layout_.depth] = hit.t;
+      write3(*out, layout_.normal, s.n);
+      (*out)[layout_.objectid] = float(scene_.meshes[s.mesh].object_id);
+    }
+    if (const int light = scene_.meshes[s.mesh].area_light; light >= 0)  // an area light's quad
+      return lights_.area_hit(std::size_t(light), ray, hit.t).radiance;
+    glm::vec3 beauty(0.0f);
+    switch (material.type) {
+      case MaterialType::Diffuse:
+      case MaterialType::Phong:  // rejected in the constructor
+        if (out) write3(*out, layout_.albedo, material.albedo);
+        beauty = shading::lambert_ambient(material.albedo, environment);
+        break;
+      case MaterialType::Mirror: {
+        if (out) write3(*out, layout_.albedo, material.reflectance);
+        if (depth >= max_depth_) {
+          beauty = shading::mirror_ambient(material.reflectance, environment);
+        } else {
+          const glm::vec3 r = glm::normalize(ray.direction - 2.0f * glm::dot(ray.direction, s.n) * s.n);
+          ++rays.secondary;
+          beauty = material.reflectance * shade(s.spawn(offset_, r), depth + 1, rng, nullptr, rays);
+        }
+        if (out) write3(*out, std::array<int, 3>{reflection_first_, reflection_first_ + 1, reflection_first_ + 2}, beauty);
+        break;
+      }
+      case MaterialType::Emissive:
+        beauty = material.radiance;
+        break;
+    }
+
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+      float visibility = 0.0f;
+      glm::vec3 direct(0.0f);
+      light(i, s, material, rng, rays, visibility, direct);
+      if (out) (*out)[layout_.visibility[i]] = visibility;
+      beauty += direct;
+    }
+    return beauty;
+  }
+
+  static void write3(std::span<float> out, std::array<int, 3> index, glm::vec3 value) {
+    for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
+  }
+  static void write3(std::span<float> out, const int (&index)[3], glm::vec3 value) {
+    for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
+  }
+
+  // Visibility of light i at s and its direct contribution to a diffuse surface.
+  void light(std::size_t i, const SurfacePoint& s, const Material& material, Rng& rng, RayCount& rays,
+             float& visibility, glm::vec3& direct) const {
+    const bool diffuse = material.type == MaterialType::Diffuse;
+    if (scene_.lights[i].type != LightType::Area) {
+      const shading::LightSample centre = lights_.centre_sample(i, s.p);
+      if (!shading::light_reaches(s.n, centre)) return;  // visibility stays 0, no ray
+      if (lights_.is_hard(i)) {
+        const glm::vec3 wi = centre.wi;
+        const embree::Ray shadow = scene_.lights[i].type == LightType::Directional
+                                       ? s.spawn(offset_, wi)
+                                       : s.spawn_to(offset_, scene_.lights[i].position);
+        ++rays.shadow;
+        visibility = bvh_.bvh.occluded(shadow) ? 0.0f : 1.0f;
+      } else {
+        int unoccluded = 0;
+        for (int k = 0; k < light_samples_; ++k) {
+          const LightArrival a = lights_.sample(i, s.p, stratified2(k, light_samples_, rng.uniform2()));
+          if (!a.valid || !(glm::dot(s.n, a.wi) > 0.0f)) continue;
+          ++rays.shadow;
+          unoccluded += !bvh_.bvh.occluded(a.infinite ? s.spawn(offset_, a.wi) : s.spawn_to(offset_, a.target));
+        }
+        visibility = float(unoccluded) / float(light_samples_);
+      }
+      if (diffuse) direct = shading::lambert_direct(material.albedo, s.n, centre, visibility);
+      return;
+    }
+    int reaching = 0, unoccluded = 0;
+    glm::vec3 sum(0.0f);
+    for (int k = 0; k < light_samples_; ++k) {
+      const LightArrival a = lights_.sample(i, s.p, stratified2(k, light_samples_, rng.uniform2()));
+      const float cos_theta = glm::dot(s.n, a.wi);
+      if (!a.valid || !(cos_theta > 0.0f)) continue;
+      ++reaching;
+      ++rays.shadow;
+      if (bvh_.bvh.occluded(s.spawn_to(offset_, a.target))) continue;
+      ++unoccluded;
+      sum += a.weight * cos_theta;
+    }
+    visibility = reaching ? float(unoccluded) / float(reaching) : 0.0f;
+    if (diffuse) direct = material.albedo * (1.0f / kPi) * sum / float(light_samples_);
+  }
+
+  const Scene& scene_;
+  const SceneBvh& bvh_;
+  const OffsetRule& offset_;
+  SceneLights lights_;
+  channels::StandardLayout layout_;
+  glm::vec3 ambient_;  // computed once: for a sky it is a 512×1024 quadrature
+  int reflection_first_;
+  int max_depth_, light_samples_, spp_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_whitted_integrator(const IntegratorInputs& in, Settings& settings) {
+  return std::make_unique<WhittedIntegrator>(in, settings);
+}
+
+}  // namespace duo::raytrace

@@ -1,0 +1,59 @@
+#pragma once
+// What every integrator needs about surfaces: the visible point of a hit, how a
+// secondary ray leaves it (raytrace.offset), and the environment seen on a miss.
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "common/scene/environment.h"
+#include "common/scene/scene.h"
+#include "common/util/settings.h"
+#include "raytrace/embree/device.h"
+#include "raytrace/embree/scene_build.h"
+
+namespace duo::raytrace {
+
+inline constexpr float kShadowEpsilon = 1e-4f;  // relative shortening of shadow rays that end at a point
+
+// How secondary rays leave a surface. Setting raytrace.offset: "robust" (default,
+// raytrace/ray_offset.h: Wächter & Binder with the extent floor) or "naive:EPS",
+// origin = p + EPS·n (world units), the classic fixed epsilon, kept to measure
+// what the robust offset buys.
+struct OffsetRule {
+  bool naive = false;
+  float epsilon = 0.0f;  // naive: world units along n
+
+  static OffsetRule from_settings(Settings& settings);
+  // The origin of a ray leaving p; `n` is the unit geometric normal flipped to the
+  // side the ray leaves through, `extent` the triangle's size (world units).
+  glm::vec3 origin(glm::vec3 p, glm::vec3 n, float extent) const;
+  std::string to_string() const;
+};
+
+// The visible point of a hit.
+struct SurfacePoint {
+  glm::vec3 p;        // interpolated from the triangle's vertices, world units
+  glm::vec3 ng;       // unit geometric normal, flipped to the side the ray came from
+  glm::vec3 n;        // unit shading normal, flipped to the side the ray came from
+  float extent;       // largest side of the triangle's bounding box, world units
+  std::uint32_t mesh;      // index into Scene::meshes
+  std::uint32_t triangle;  // index into that mesh's triangles
+
+  // A ray leaving the surface along unit `dir` (to infinity, or to tfar).
+  embree::Ray spawn(const OffsetRule& rule, glm::vec3 dir, float tfar = embree::kInfinity) const;
+  // The segment from the surface to `target`, ending at (1 − kShadowEpsilon) of it.
+  embree::Ray spawn_to(const OffsetRule& rule, glm::vec3 target) const;
+};
+
+SurfacePoint surface_point(const Scene& scene, const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction);
+
+// Radiance from the environment along unit `dir` (common/scene/environment.h:
+// constant, equirect, sky), seen by rays that miss.
+inline glm::vec3 environment_radiance(const Scene& scene, glm::vec3 dir) {
+  return duo::environment_radiance(scene.environment, dir);
+}
+// The shading contract's ambient L for the Whitted integrator: the constant
+// radiance, or the environment's mean radiance for the others.
+inline glm::vec3 ambient_radiance(const Scene& scene) { return environment_mean_radiance(scene.environment); }
+
+}  // namespace duo::raytrace
