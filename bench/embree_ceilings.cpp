@@ -25,6 +25,8 @@ struct EmbreeScene {
   explicit EmbreeScene(const Scene& s) {
     if (!device) throw RuntimeFailure("bench: rtcNewDevice failed");
     scene = rtcNewScene(device);
+    // The renderer's own build flag (watertight traversal), so ratios compare like with like.
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     for (const TriangleMesh& m : s.meshes) {
       if (m.triangles.empty()) continue;
       RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);

@@ -1,8 +1,9 @@
 #pragma once
 // Raw Embree throughput on a scene's own rays: the ceilings the project's passes
 // are measured against in `duorender bench`. Calls Embree directly (no project
-// wrapper, no shading), with the same 8×8-tile TBB loop and thread count the
-// renderer uses, so a ratio to these figures is the project's overhead.
+// wrapper, no shading), with the same 8×8-tile TBB loop, thread count and
+// RTC_SCENE_FLAG_ROBUST the renderer uses, so a ratio to these figures is the
+// project's overhead.
 #include <string>
 
 #include "common/scene/scene.h"
