@@ -1,6 +1,5 @@
 // Shadow maps against an exact CPU ray cast, for every light type, and the
 // Cornell box's spot light with the default bias.
-#include <chrono>
 #include <filesystem>
 
 #include <gtest/gtest.h>
