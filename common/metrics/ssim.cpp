@@ -13,6 +13,8 @@
 #include <array>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "common/metrics/beauty_metrics.h"
 #include "common/metrics/pixel_reduce.h"
 
@@ -49,22 +51,25 @@ std::vector<double> luminance(const Image& image) {
   return y;
 }
 
-// The Gaussian-weighted local mean of `v` (w × h), separably.
+// The Gaussian-weighted local mean of `v` (w × h), separably; rows in parallel
+// (each output is one fixed-order sum, so the result does not depend on threads).
 std::vector<double> blur(const std::vector<double>& v, int w, int h) {
   static const auto taps = gaussian_taps();
   std::vector<double> rows(v.size()), out(v.size());
-  for (int y = 0; y < h; ++y)
+  tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < w; ++x) {
       double s = 0.0;
       for (int k = -kRadius; k <= kRadius; ++k) s += taps[k + kRadius] * v[std::size_t(y) * w + reflect(x + k, w)];
       rows[std::size_t(y) * w + x] = s;
     }
-  for (int y = 0; y < h; ++y)
+  });
+  tbb::parallel_for(0, h, [&](int y) {
     for (int x = 0; x < w; ++x) {
       double s = 0.0;
       for (int k = -kRadius; k <= kRadius; ++k) s += taps[k + kRadius] * rows[std::size_t(reflect(y + k, h)) * w + x];
       out[std::size_t(y) * w + x] = s;
     }
+  });
   return out;
 }
 
