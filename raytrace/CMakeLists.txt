@@ -7,6 +7,9 @@ add_library(raytrace STATIC
   integrators/ao.cpp
   integrators/path.cpp
   lights.cpp
+  environment_light.cpp
+  bsdf.cpp
+  sampling/distribution.cpp
   surface.cpp
   render_loop.cpp
   raytrace_renderer.cpp

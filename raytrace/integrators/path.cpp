@@ -11,19 +11,26 @@
 // closed box of emission Le and albedo ρ renders Le·(1 − ρ^(N+1))/(1 − ρ).
 //
 // At each vertex:
-//   diffuse (albedo ρ): NEE to every scene light (one sample each: delta lights
-//     exactly, soft spheres by solid angle, suns by cone, area lights by area;
-//     raytrace/lights.h) and to one emissive triangle (by area × luminance);
-//     then a cosine-weighted bounce, throughput × ρ.
+//   diffuse (albedo ρ) and phong (shared phong_brdf): NEE to every scene light
+//     (one sample each: delta lights exactly, soft spheres by solid angle, suns
+//     by cone, area lights by area; raytrace/lights.h), to one emissive triangle
+//     (by area × luminance) and to an equirect environment (one sample,
+//     raytrace/environment_light.h), each weighed with the BSDF f(wi, wo);
+//     then a bounce sampled from the BSDF (raytrace/bsdf.h: cosine-weighted for
+//     diffuse, throughput × ρ; for phong one of the diffuse and Blinn lobes by
+//     luminance, throughput × f·cos/pdf with the lobes' mixture pdf).
 //   mirror: the reflected direction, throughput × reflectance (no NEE).
 //   emissive: adds its radiance; it also reflects as a Lambertian surface of its
 //     `albedo` (0 unless the scene sets it), which the furnace test uses.
-// MIS: area lights and emissive triangles can be found both ways, so NEE weighs
-// a sample by w = p_light²/(p_light² + p_bsdf²) and a bounce that hits them by
-// p_bsdf²/(…), all per steradian; camera rays and bounces after a mirror count
-// emission in full. Delta, sphere and sun lights are not hittable (weight 1).
-// A miss adds environment_radiance (any type; not importance-sampled yet, so
-// an equirect map with a small bright sun converges slowly).
+// MIS: area lights, emissive triangles and an equirect environment can be found
+// both ways, so NEE weighs a sample by w = p_light²/(p_light² + p_bsdf²) and a
+// bounce that hits them by p_bsdf²/(…), all per steradian (p_bsdf the BSDF's
+// mixture pdf); camera rays and bounces after a mirror count emission in full.
+// Delta, sphere and sun lights are not hittable (weight 1).
+// A miss adds environment_radiance (any type). Constant and sky environments
+// are found by BSDF sampling only (weight 1); an equirect map is also sampled
+// by NEE, in proportion to luminance × sin θ (raytrace/environment_light.h),
+// unless pathtrace.env_sampling is false.
 // Russian roulette from vertex pathtrace.rr_depth on: continue with probability
 // q = min(1, max(throughput)), dividing by q.
 //
@@ -37,10 +44,14 @@
 //   pathtrace.max_depth int, default 16: most reflections (see above)
 //   pathtrace.rr_depth  int, default 3: first vertex where Russian roulette may end a path
 //   pathtrace.clamp     float, default 0 = off: a sample whose largest component exceeds it is scaled down to it (biased)
+//   pathtrace.env_sampling bool, default true: importance-sample an equirect environment in NEE
+//                       (false: BSDF sampling only, the reference the tests compare against)
 #include <algorithm>
 #include <cmath>
 
 #include "common/util/error.h"
+#include "raytrace/bsdf.h"
+#include "raytrace/environment_light.h"
 #include "raytrace/integrators/integrator.h"
 #include "raytrace/lights.h"
 #include "raytrace/sampling/sampling.h"
@@ -51,19 +62,17 @@ namespace {
 class PathIntegrator final : public Integrator {
  public:
   PathIntegrator(const IntegratorInputs& in, Settings& settings)
-      : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene),
+      : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene), environment_(in.scene.environment),
         layout_(channels::standard_layout(in.scene)) {
     spp_ = settings.get<int>("spp", 16);
     max_depth_ = settings.get<int>("pathtrace.max_depth", 16);
     rr_depth_ = settings.get<int>("pathtrace.rr_depth", 3);
     clamp_ = settings.get<float>("pathtrace.clamp", 0.0f);
+    env_sampling_ = settings.get<bool>("pathtrace.env_sampling", true) && environment_.active();
     if (spp_ < 1) throw InputError("--spp: must be >= 1");
     if (max_depth_ < 0) throw InputError("--set pathtrace.max_depth: must be >= 0");
     if (rr_depth_ < 0) throw InputError("--set pathtrace.rr_depth: must be >= 0");
     if (!(clamp_ >= 0.0f)) throw InputError("--set pathtrace.clamp: must be >= 0 (0 = off)");
-    for (const Material& m : scene_.materials)
-      if (m.type == MaterialType::Phong)
-        throw InputError("pathtrace: material '" + m.name + "': phong is not supported yet (waits for shading::phong_brdf)");
   }
 
   std::vector<std::string> extra_channels() const override { return {"variance"}; }
@@ -79,14 +88,16 @@ class PathIntegrator final : public Integrator {
     for (int vertex = 0;; ++vertex) {
       const embree::Hit hit = bvh_.bvh.intersect(ray);
       if (!hit.found()) {
-        radiance += throughput * environment_radiance(scene_, ray.direction);
+        const float w = full_weight || !env_sampling_ ? 1.0f : power_heuristic(bsdf_pdf, environment_.pdf(ray.direction));
+        radiance += throughput * environment_radiance(scene_, ray.direction) * w;
         break;
       }
       const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
       const TriangleMesh& mesh = scene_.meshes[s.mesh];
       const Material& material = scene_.materials[mesh.material];
       const bool mirror = material.type == MaterialType::Mirror;
-      const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;
+      const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;  // phong: its diffuse part
+      const Bsdf bsdf = material.type == MaterialType::Phong ? Bsdf::phong(material) : Bsdf::lambertian(albedo);
       if (vertex == 0) {
         out[layout_.depth] = hit.t;
         for (int k = 0; k < 3; ++k) {
@@ -105,21 +116,24 @@ class PathIntegrator final : public Integrator {
                                     : power_heuristic(bsdf_pdf, lights_.emissive_pdf(s.mesh, s.triangle, from, s.p, s.ng));
         radiance += throughput * material.radiance * w;
       }
-      if (vertex >= max_depth_ || max_component(albedo) <= 0.0f) break;
+      if (vertex >= max_depth_ || !(mirror ? max_component(albedo) > 0.0f : bsdf.reflects())) break;
 
       glm::vec3 dir;
       if (mirror) {
         dir = glm::normalize(ray.direction - 2.0f * glm::dot(ray.direction, s.n) * s.n);
         full_weight = true;
+        throughput *= albedo;
       } else {
-        radiance += throughput * next_event(s, albedo, rng, rays, vertex == 0 ? &out : nullptr);
-        const glm::vec3 local = cosine_hemisphere(rng.uniform2());
-        dir = glm::normalize(Frame(s.n).to_world(local));
-        bsdf_pdf = cosine_hemisphere_pdf(local.z);
+        const glm::vec3 wo = -ray.direction;
+        radiance += throughput * next_event(s, bsdf, wo, rng, rays, vertex == 0 ? &out : nullptr);
+        const BsdfSample b = bsdf.sample(s.n, wo, rng);
+        if (!b.valid) break;
+        dir = b.wi;
+        bsdf_pdf = b.pdf;
         full_weight = false;
+        throughput *= b.weight;  // f·cos/pdf
       }
       if (!(glm::dot(dir, s.ng) > 0.0f)) break;  // below the true surface (shading normal): absorbed
-      throughput *= albedo;                      // f·cos/pdf for both lobes
       if (vertex + 1 >= rr_depth_) {
         const float q = std::min(1.0f, max_component(throughput));
         if (rng.uniform() >= q) break;
@@ -137,16 +151,17 @@ class PathIntegrator final : public Integrator {
     return "PathIntegrator[spp=" + std::to_string(spp_) + ", max_depth=" + std::to_string(max_depth_) +
            ", rr_depth=" + std::to_string(rr_depth_) + ", clamp=" + (clamp_ > 0.0f ? std::to_string(clamp_) : "off") +
            ", NEE + MIS (power heuristic), " + std::to_string(lights_.size()) + " lights" +
-           (lights_.has_emissive() ? " + emissive triangles" : "") + ", " + offset_.to_string() + "]";
+           (lights_.has_emissive() ? " + emissive triangles" : "") +
+           (env_sampling_ ? " + equirect environment (luminance x sin theta)" : "") + ", " + offset_.to_string() + "]";
   }
 
  private:
-  // Light reflected once at diffuse point s towards the previous vertex, from
-  // every scene light and one emissive triangle, MIS-weighted where a bounce could
-  // have found the same light. `out`: the camera hit's pixel, for visibility.
-  glm::vec3 next_event(const SurfacePoint& s, glm::vec3 albedo, Rng& rng, RayCount& rays,
+  // Light reflected once at point s towards wo (the previous vertex), from every
+  // scene light, one emissive triangle and the sampled environment, MIS-weighted
+  // where a bounce could have found the same light. `out`: the camera hit's
+  // pixel, for visibility.
+  glm::vec3 next_event(const SurfacePoint& s, const Bsdf& bsdf, glm::vec3 wo, Rng& rng, RayCount& rays,
                        std::span<float>* out) const {
-    const glm::vec3 f = albedo * (1.0f / kPi);
     glm::vec3 sum(0.0f);
     for (std::size_t i = 0; i < lights_.size(); ++i) {
       const LightArrival a = lights_.sample(i, s.p, rng.uniform2());
@@ -157,8 +172,8 @@ class PathIntegrator final : public Integrator {
       if (bvh_.bvh.occluded(a.infinite ? s.spawn(offset_, a.wi) : s.spawn_to(offset_, a.target))) continue;
       if (out) (*out)[layout_.visibility[i]] = 1.0f;
       const bool hittable = scene_.lights[i].type == LightType::Area;
-      const float w = hittable ? power_heuristic(a.pdf, cosine_hemisphere_pdf(cos_theta)) : 1.0f;
-      sum += f * a.weight * (cos_theta * w);
+      const float w = hittable ? power_heuristic(a.pdf, bsdf.pdf(s.n, a.wi, wo)) : 1.0f;
+      sum += bsdf.eval(s.n, a.wi, wo) * a.weight * (cos_theta * w);
     }
     if (lights_.has_emissive()) {
       const float u = rng.uniform();
@@ -167,7 +182,17 @@ class PathIntegrator final : public Integrator {
       if (a.valid && cos_theta > 0.0f) {
         ++rays.shadow;
         if (!bvh_.bvh.occluded(s.spawn_to(offset_, a.target)))
-          sum += f * a.weight * (cos_theta * power_heuristic(a.pdf, cosine_hemisphere_pdf(cos_theta)));
+          sum += bsdf.eval(s.n, a.wi, wo) * a.weight * (cos_theta * power_heuristic(a.pdf, bsdf.pdf(s.n, a.wi, wo)));
+      }
+    }
+    if (env_sampling_) {
+      const EnvironmentSample e = environment_.sample(rng.uniform2());
+      const float cos_theta = glm::dot(s.n, e.wi);
+      const glm::vec3 f = bsdf.eval(s.n, e.wi, wo);
+      if (e.pdf > 0.0f && cos_theta > 0.0f && max_component(f) > 0.0f) {
+        ++rays.shadow;
+        if (!bvh_.bvh.occluded(s.spawn(offset_, e.wi)))
+          sum += f * e.radiance * (cos_theta * power_heuristic(e.pdf, bsdf.pdf(s.n, e.wi, wo)) / e.pdf);
       }
     }
     return sum;
@@ -177,9 +202,11 @@ class PathIntegrator final : public Integrator {
   const SceneBvh& bvh_;
   const OffsetRule& offset_;
   SceneLights lights_;
+  EnvironmentLight environment_;  // its distribution is built once, here, per render
   channels::StandardLayout layout_;
   int spp_, max_depth_, rr_depth_;
   float clamp_;
+  bool env_sampling_;
 };
 
 }  // namespace

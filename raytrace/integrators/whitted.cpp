@@ -5,6 +5,9 @@
 //
 // Per camera sample, at the visible point:
 //   diffuse:  Σ_lights lambert_direct(albedo, n, sample, visibility) + lambert_ambient(albedo, L_env)
+//   phong:    Σ_lights phong_direct(albedo, specular, exponent, n, wo, sample, visibility)
+//             + phong_ambient(albedo, specular, L_env), wo = −(ray direction): the
+//             rasterizer's lighting pass term for term (raster/shaders/lighting_fs.glsl)
 //   mirror:   reflectance · L(reflected ray), the reflected ray shaded by these same
 //             rules, to raytrace.max_depth mirror bounces; past it mirror_ambient
 //   emissive: the material's radiance
@@ -17,10 +20,11 @@
 // Soft lights (point/spot with a radius, directional with an angular radius):
 // raytrace.light_samples shadow rays to points sampled on the light
 // (raytrace/lights.h); visibility = fraction unoccluded and above the horizon,
-// and the beauty is lambert_direct of the light's centre times that fraction.
-// Area lights: the same number of samples by area; visibility = fraction of the
-// samples that reach (front side, above the horizon) which are unoccluded, and
-// the beauty the Monte Carlo estimate (albedo/π)·(1/N)·Σ L·cos θ/pdf·V.
+// and the beauty is lambert_direct (phong_direct) of the light's centre times
+// that fraction. Area lights: the same number of samples by area; visibility =
+// fraction of the samples that reach (front side, above the horizon) which are
+// unoccluded, and the beauty the Monte Carlo estimate (1/N)·Σ f·L·cos θ/pdf·V,
+// f = albedo/π, or phong_brdf(…, wi, wo) at each sample.
 //
 // Shadow rays start at the robust offset of the hit point (raytrace.offset,
 // raytrace/surface.h); rays to a point end at (1 − 1e-4) of the segment.
@@ -58,9 +62,6 @@ class WhittedIntegrator final : public Integrator {
     if (max_depth_ < 0) throw InputError("--set raytrace.max_depth: must be >= 0");
     if (light_samples_ < 1) throw InputError("--set raytrace.light_samples: must be >= 1");
     if (spp_ < 1) throw InputError("--spp: must be >= 1");
-    for (const Material& m : scene_.materials)
-      if (m.type == MaterialType::Phong)
-        throw InputError("raytrace: material '" + m.name + "': phong is not supported yet (waits for shading::phong_brdf)");
   }
 
   std::vector<std::string> extra_channels() const override { return {"reflection.R", "reflection.G", "reflection.B"}; }
@@ -98,9 +99,12 @@ class WhittedIntegrator final : public Integrator {
     glm::vec3 beauty(0.0f);
     switch (material.type) {
       case MaterialType::Diffuse:
-      case MaterialType::Phong:  // rejected in the constructor
         if (out) write3(*out, layout_.albedo, material.albedo);
         beauty = shading::lambert_ambient(material.albedo, environment);
+        break;
+      case MaterialType::Phong:
+        if (out) write3(*out, layout_.albedo, material.albedo);
+        beauty = shading::phong_ambient(material.albedo, material.specular, environment);
         break;
       case MaterialType::Mirror: {
         if (out) write3(*out, layout_.albedo, material.reflectance);
@@ -122,7 +126,7 @@ class WhittedIntegrator final : public Integrator {
     for (std::size_t i = 0; i < lights_.size(); ++i) {
       float visibility = 0.0f;
       glm::vec3 direct(0.0f);
-      light(i, s, material, rng, rays, visibility, direct);
+      light(i, s, material, -ray.direction, rng, rays, visibility, direct);
       if (out) (*out)[layout_.visibility[i]] = visibility;
       beauty += direct;
     }
@@ -136,10 +140,12 @@ class WhittedIntegrator final : public Integrator {
     for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
   }
 
-  // Visibility of light i at s and its direct contribution to a diffuse surface.
-  void light(std::size_t i, const SurfacePoint& s, const Material& material, Rng& rng, RayCount& rays,
+  // Visibility of light i at s and its direct contribution to a diffuse or phong
+  // surface seen from unit direction wo.
+  void light(std::size_t i, const SurfacePoint& s, const Material& material, glm::vec3 wo, Rng& rng, RayCount& rays,
              float& visibility, glm::vec3& direct) const {
     const bool diffuse = material.type == MaterialType::Diffuse;
+    const bool phong = material.type == MaterialType::Phong;
     if (scene_.lights[i].type != LightType::Area) {
       const shading::LightSample centre = lights_.centre_sample(i, s.p);
       if (!shading::light_reaches(s.n, centre)) return;  // visibility stays 0, no ray
@@ -161,6 +167,8 @@ class WhittedIntegrator final : public Integrator {
         visibility = float(unoccluded) / float(light_samples_);
       }
       if (diffuse) direct = shading::lambert_direct(material.albedo, s.n, centre, visibility);
+      if (phong)
+        direct = shading::phong_direct(material.albedo, material.specular, material.exponent, s.n, wo, centre, visibility);
       return;
     }
     int reaching = 0, unoccluded = 0;
@@ -173,10 +181,15 @@ class WhittedIntegrator final : public Integrator {
       ++rays.shadow;
       if (bvh_.bvh.occluded(s.spawn_to(offset_, a.target))) continue;
       ++unoccluded;
-      sum += a.weight * cos_theta;
+      if (phong)
+        sum += shading::phong_brdf(material.albedo, material.specular, material.exponent, s.n, a.wi, wo) * a.weight *
+               cos_theta;
+      else
+        sum += a.weight * cos_theta;
     }
     visibility = reaching ? float(unoccluded) / float(reaching) : 0.0f;
     if (diffuse) direct = material.albedo * (1.0f / kPi) * sum / float(light_samples_);
+    if (phong) direct = sum / float(light_samples_);
   }
 
   const Scene& scene_;

@@ -9,6 +9,7 @@ add_executable(raytrace_tests
   robustness_test.cpp
   renderer_test.cpp
   integrators_test.cpp
+  phong_environment_test.cpp
 )
 # TBB directly: render_loop_test sizes its own task_arena.
 target_link_libraries(raytrace_tests PRIVATE raytrace test_support TBB::tbb GTest::gtest_main)

@@ -294,10 +294,14 @@ TEST(Whitted, SoftPointLightGivesPartialVisibilityAtAShadowEdge) {
 Scene busy_scene() {
   Scene scene;
   scene.camera = camera({0, 4, 8}, {0, 0.5f, 0}, 37, 21);  // not multiples of the tile
-  scene.environment.radiance = {0.1f, 0.1f, 0.15f};
+  // An equirect sky (importance-sampled by the path tracer) with one bright texel.
+  scene.environment = equirect_environment(
+      16, 8, [](int x, int y) { return x == 5 && y == 2 ? glm::vec3(40.0f) : glm::vec3(0.1f, 0.1f, 0.15f); });
   add_mesh(scene, ground({0, 0, 0}, 10), add_material(scene, diffuse(glm::vec3(0.7f))), "floor");
   add_mesh(scene, translated(make_sphere(1.0f, 3), {-1.5f, 1, 0}), add_material(scene, mirror(glm::vec3(0.9f))), "ball");
   add_mesh(scene, translated(make_box(glm::vec3(1.2f)), {1.5f, 0.6f, 0}), add_material(scene, diffuse({0.8f, 0.2f, 0.1f})), "box");
+  add_mesh(scene, translated(make_sphere(0.5f, 2), {0, 0.5f, 1.5f}),
+           add_material(scene, phong({0.4f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 40.0f)), "shiny");
   add_mesh(scene, translated(make_box({3, 0.1f, 0.5f}), {0, 3, -2}), add_material(scene, emissive({5, 5, 4})), "lamp");
   scene.lights.push_back(directional("sun", {0.4f, -1, -0.3f}, {2, 2, 1.8f}));
   scene.lights.back().angular_radius_deg = 2.0f;
@@ -319,7 +323,8 @@ bool bit_identical(const Image& a, const Image& b) {
 }
 
 TEST(Integrators, BitIdenticalForOneAndTwoThreads) {
-  // Exact: every sample's randomness is Rng(pixel, sample index, seed).
+  // Exact: every sample's randomness is Rng(pixel, sample index, seed). The
+  // scene has every material (phong included) and an equirect environment.
   const Scene scene = busy_scene();
   for (const char* name : {"raytrace", "ao", "pathtrace"}) {
     const std::vector<std::pair<std::string, nlohmann::json>> sets = {{"aa", 2}, {"spp", 2}};

@@ -1,6 +1,7 @@
 #include "test_scene.h"
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 
 #include "raytrace/raytrace_renderer.h"
@@ -46,6 +47,31 @@ Bounds3 grown(Bounds3 box, float margin) {
 RenderResult render(const Scene& scene, int threads) {
   Settings settings;
   return raytrace::render(scene, settings, {.threads = threads});
+}
+
+Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent) {
+  Material m;
+  m.name = "phong";
+  m.type = MaterialType::Phong;
+  m.albedo = albedo;
+  m.specular = specular;
+  m.exponent = exponent;
+  return m;
+}
+
+Environment equirect_environment(int width, int height, const std::function<glm::vec3(int, int)>& texel,
+                                 float rotation_deg) {
+  auto map = std::make_shared<Image>(width, height, std::vector<std::string>{"R", "G", "B"});
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const glm::vec3 t = texel(x, y);
+      for (int c = 0; c < 3; ++c) map->at(x, y, c) = t[c];
+    }
+  Environment environment;
+  environment.type = EnvironmentType::Equirect;
+  environment.equirect = map;
+  environment.rotation_deg = rotation_deg;
+  return environment;
 }
 
 float value(const Image& image, int x, int y, const std::string& channel) {

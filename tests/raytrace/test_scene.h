@@ -2,6 +2,7 @@
 // The analytic geometry the ray tracer's tests check renders against, and
 // shorthands for rendering and reading pixels. Scenes are built with
 // tests/support/scene_builders.h.
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,13 @@ Bounds3 grown(Bounds3 box, float margin);  // margin < 0 shrinks
 
 // The ray tracer with default settings and `threads` threads (0 = all).
 RenderResult render(const Scene& scene, int threads = 0);
+
+// A phong material (common/scene/material.h; albedo + specular <= 1).
+Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent);
+// An equirect environment: a width × height RGB map whose texel (x, y) is
+// texel(x, y) (row 0 at the top, v = 0), turned by rotation_deg about +y.
+Environment equirect_environment(int width, int height, const std::function<glm::vec3(int, int)>& texel,
+                                 float rotation_deg = 0.0f);
 
 // Channel value of pixel (x, y) by name.
 float value(const Image& image, int x, int y, const std::string& channel);
