@@ -1,6 +1,6 @@
 # The CLI's promises: exit codes, clear errors, outputs written whole or not at all.
 add_executable(cli_tests cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE common GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE common test_support GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE DUORENDER="$<TARGET_FILE:duorender>"
                                              DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(cli_tests duorender)

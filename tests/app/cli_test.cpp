@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
@@ -34,12 +35,9 @@ Outcome run(const std::string& args, const std::string& environment = "") {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
-class Cli : public ::testing::Test {
+class Cli : public test::TempDirTest {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("duo_cli_test_" + std::to_string(::getpid()));
   std::string cornell = std::string(DUO_SCENES_DIR) + "/cornell-box.json";
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
   std::string at(const std::string& name) const { return (dir / name).string(); }
   std::vector<std::string> files() const {
     std::vector<std::string> names;

@@ -8,17 +8,15 @@
 
 #include "common/image/image_io.h"
 #include "common/util/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ImageFiles : public ::testing::Test {
+class ImageFiles : public test::TempDirTest {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("duo_image_test_" + std::to_string(::getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
   std::size_t files_in_dir() const { return std::size_t(std::distance(fs::directory_iterator(dir), {})); }
 };
 

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/temp_dir.h"
+
 #include "common/image/image_io.h"
 #include "common/scene/area_light.h"
 #include "common/scene/scene_loader.h"
@@ -34,13 +36,8 @@ const char* kBase = R"({
      "inner_deg": 10, "outer_deg": 20, "radius": 0.05}],
   "environment": {"type": "sky", "sun_direction": [0,1,1]} })";
 
-class SceneAdditions : public ::testing::Test {
+class SceneAdditions : public test::TempDirTest {
  protected:
-  fs::path dir = fs::temp_directory_path() /
-                 ("duo_scene_add_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
 
   fs::path write(const Json& doc) {
     fs::path p = dir / "scene.json";

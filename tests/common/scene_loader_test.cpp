@@ -8,6 +8,7 @@
 
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
@@ -24,13 +25,8 @@ const char* kValid = R"({
   "lights": [ {"type": "directional", "name": "sun", "direction": [-1,-1,-0.5], "irradiance": [3,3,3]} ],
   "environment": {"type": "constant", "radiance": [0.1,0.1,0.12]} })";
 
-class SceneFile : public ::testing::Test {
+class SceneFile : public test::TempDirTest {
  protected:
-  fs::path dir = fs::temp_directory_path() /
-                 ("duo_scene_test_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
 
   fs::path write(const std::string& text, const std::string& name = "scene.json") {
     fs::path p = dir / name;
