@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raytrace/float_mode.h"
 #include "raytrace/sampling/sampling.h"
 
 namespace duo::raytrace {
@@ -33,7 +34,13 @@ SceneLights::SceneLights(const Scene& scene) : scene_(scene) {
       const glm::uvec3 tri = mesh.triangles[t];
       const float area = 0.5f * glm::length(glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
                                                        mesh.positions[tri.z] - mesh.positions[tri.x]));
-      emissive_.push_back({m, t, area, material.radiance});
+      const glm::vec3 v0 = mesh.positions[tri.x], v1 = mesh.positions[tri.y], v2 = mesh.positions[tri.z];
+      glm::vec3 ng;
+      {
+        ScopedFlushDenormals flush;  // the float mode of the tiles that used to compute it per sample
+        ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+      }
+      emissive_.push_back({m, t, area, material.radiance, v0, v1, v2, ng});
       total += double(area) * luminance(material.radiance);
       emissive_cdf_.push_back(float(total));
     }
@@ -136,12 +143,9 @@ LightArrival SceneLights::sample_emissive(glm::vec3 p, float u_select, glm::vec2
   const Emissive& e = emissive_[k];
   const float p_select = emissive_cdf_[k] - (k ? emissive_cdf_[k - 1] : 0.0f);
   if (!(p_select > 0.0f) || !(e.area > 0.0f)) return a;
-  const TriangleMesh& mesh = scene_.meshes[e.mesh];
-  const glm::uvec3 tri = mesh.triangles[e.triangle];
-  const glm::vec3 v0 = mesh.positions[tri.x], v1 = mesh.positions[tri.y], v2 = mesh.positions[tri.z];
   const glm::vec2 b = uniform_triangle(u);
-  const glm::vec3 y = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
-  const glm::vec3 ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+  const glm::vec3 y = (1.0f - b.x - b.y) * e.v0 + b.x * e.v1 + b.y * e.v2;
+  const glm::vec3& ng = e.ng;
   const glm::vec3 to = y - p;
   const float d2 = glm::dot(to, to);
   if (!(d2 > 0.0f)) return a;

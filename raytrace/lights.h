@@ -70,6 +70,8 @@ class SceneLights {
     std::uint32_t mesh, triangle;
     float area;
     glm::vec3 radiance;
+    glm::vec3 v0, v1, v2;  // the triangle's vertices
+    glm::vec3 ng;          // its unit normal, computed as sample_emissive would (FTZ/DAZ on)
   };
   struct Quad {
     glm::vec3 c[4];

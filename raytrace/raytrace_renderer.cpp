@@ -9,12 +9,17 @@
 // rest (box filter) in every channel except objectid, which is the first kept
 // sample's. A "variance" channel, where the integrator has one, gets the
 // variance of that mean of (R+G+B)/3: (Σx²/n − (Σx/n)²)/(n − 1).
+// A tile's camera rays go to Embree 64 at a time as one coherent stream
+// (Bvh::intersect_coherent, the same hits as single rays); each sample is then
+// shaded from its hit and added to its pixel in the order above.
 #include "raytrace/raytrace_renderer.h"
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -141,42 +146,82 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
       RayCount rays;
       std::uint64_t bad = 0;
       const std::size_t channel_count = names.size();
-      std::vector<float> sample(channel_count), sum(channel_count);
+      const int tile_width = tile.x1 - tile.x0;
+      const int pixels = tile_width * (tile.y1 - tile.y0);
+      // The tile's per-pixel sums. Samples are added to their pixel in the
+      // order of the single-pixel loop (stratum, then j), so the sums are the
+      // same floats whichever batch a sample was traced in.
+      struct PixelSum {
+        double s1 = 0.0, s2 = 0.0;
+        int kept = 0;
+        float objectid = 0.0f;
+      };
+      std::array<PixelSum, kTileSize * kTileSize> acc{};
+      std::vector<float> sums(std::size_t(pixels) * channel_count, 0.0f), sample(channel_count);
+      // Camera rays are traced kBatch at a time as one coherent stream, then
+      // each sample is shaded from its hit.
+      constexpr int kBatch = kTileSize * kTileSize;
+      std::array<embree::Ray, kBatch> batch_rays;
+      std::array<embree::Hit, kBatch> hits;
+      std::array<Rng, kBatch> rngs;
+      std::array<int, kBatch> pixel_of;
+      int queued = 0;
+      const auto flush = [&] {
+        bvh.bvh.intersect_coherent(std::span<const embree::Ray>(batch_rays.data(), std::size_t(queued)),
+                                   std::span<embree::Hit>(hits.data(), std::size_t(queued)));
+        rays.primary += std::uint64_t(queued);
+        for (int i = 0; i < queued; ++i) {
+          std::fill(sample.begin(), sample.end(), 0.0f);
+          integrator->sample(batch_rays[std::size_t(i)], hits[std::size_t(i)], rngs[std::size_t(i)], sample, rays);
+          // Any NaN or infinity: an all-ones exponent. Integer ORs, so the loop vectorizes.
+          std::uint32_t nonfinite_channels = 0;
+          for (const float v : sample) nonfinite_channels |= std::uint32_t((~std::bit_cast<std::uint32_t>(v) & 0x7F800000u) == 0u);
+          if (nonfinite_channels) {
+            ++bad;
+            continue;
+          }
+          PixelSum& a = acc[std::size_t(pixel_of[std::size_t(i)])];
+          float* sum = sums.data() + std::size_t(pixel_of[std::size_t(i)]) * channel_count;
+          if (a.kept++ == 0) a.objectid = sample[layout.objectid];
+          for (std::size_t c = 0; c < channel_count; ++c) sum[c] += sample[c];
+          const double grey = (double(sample[layout.beauty[0]]) + sample[layout.beauty[1]] + sample[layout.beauty[2]]) / 3.0;
+          a.s1 += grey;
+          a.s2 += grey * grey;
+        }
+        queued = 0;
+      };
       for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x) {
-          std::fill(sum.begin(), sum.end(), 0.0f);
-          double s1 = 0.0, s2 = 0.0;
-          int kept = 0;
-          float objectid = 0.0f;
+        for (int x = tile.x0; x < tile.x1; ++x)
           for (int stratum = 0; stratum < aa * aa; ++stratum)
             for (int j = 0; j < per_stratum; ++j) {
-              Rng rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(stratum * per_stratum + j), seed);
+              Rng& rng = rngs[std::size_t(queued)];
+              rng = Rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(stratum * per_stratum + j), seed);
               glm::vec2 film(float(x) + 0.5f, float(y) + 0.5f);
               if (aa > 1) {
                 const glm::vec2 jitter = rng.uniform2();
                 film = glm::vec2(float(x), float(y)) +
                        (glm::vec2(float(stratum % aa), float(stratum / aa)) + jitter) / float(aa);
               }
-              std::fill(sample.begin(), sample.end(), 0.0f);
-              integrator->sample({camera.position, primary.direction(film.x, film.y), 0.0f, embree::kInfinity}, rng,
-                                 sample, rays);
-              if (!std::all_of(sample.begin(), sample.end(), [](float v) { return std::isfinite(v); })) {
-                ++bad;
-                continue;
-              }
-              if (kept++ == 0) objectid = sample[layout.objectid];
-              for (std::size_t c = 0; c < channel_count; ++c) sum[c] += sample[c];
-              const double grey = (double(sample[layout.beauty[0]]) + sample[layout.beauty[1]] + sample[layout.beauty[2]]) / 3.0;
-              s1 += grey;
-              s2 += grey * grey;
+              batch_rays[std::size_t(queued)] = {camera.position, primary.direction(film.x, film.y), 0.0f,
+                                                 embree::kInfinity};
+              pixel_of[std::size_t(queued)] = (y - tile.y0) * tile_width + (x - tile.x0);
+              if (++queued == kBatch) flush();
             }
-          std::span<float> out = result.image.pixel(x, y);
-          for (std::size_t c = 0; c < channel_count; ++c) out[c] = kept ? sum[c] / float(kept) : 0.0f;
-          out[layout.objectid] = objectid;
-          if (variance_channel >= 0)
-            out[variance_channel] =
-                kept > 1 ? float(std::max(0.0, (s2 / kept - (s1 / kept) * (s1 / kept)) / (kept - 1))) : 0.0f;
-        }
+      if (queued > 0) flush();
+      for (int p = 0; p < pixels; ++p) {
+        const PixelSum& a = acc[std::size_t(p)];
+        const float* sum = sums.data() + std::size_t(p) * channel_count;
+        std::span<float> out = result.image.pixel(tile.x0 + p % tile_width, tile.y0 + p / tile_width);
+        if (a.kept == 1)  // x / 1 is x exactly: the mean of one sample is that sample
+          std::copy(sum, sum + channel_count, out.begin());
+        else
+          for (std::size_t c = 0; c < channel_count; ++c) out[c] = a.kept ? sum[c] / float(a.kept) : 0.0f;
+        out[layout.objectid] = a.objectid;
+        if (variance_channel >= 0)
+          out[variance_channel] =
+              a.kept > 1 ? float(std::max(0.0, (a.s2 / a.kept - (a.s1 / a.kept) * (a.s1 / a.kept)) / (a.kept - 1)))
+                         : 0.0f;
+      }
       primary_rays.fetch_add(rays.primary, std::memory_order_relaxed);
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
       secondary_rays.fetch_add(rays.secondary, std::memory_order_relaxed);

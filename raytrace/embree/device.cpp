@@ -1,5 +1,6 @@
 #include "raytrace/embree/device.h"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -103,10 +104,9 @@ void Bvh::commit() {
   device_->check("rtcCommitScene (BVH build)");
 }
 
-Hit Bvh::intersect(const Ray& ray) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit query;
+namespace {
+
+void fill_query(RTCRayHit& query, const Ray& ray) {
   query.ray.org_x = ray.origin.x;
   query.ray.org_y = ray.origin.y;
   query.ray.org_z = ray.origin.z;
@@ -122,8 +122,9 @@ Hit Bvh::intersect(const Ray& ray) const {
   query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   query.hit.primID = RTC_INVALID_GEOMETRY_ID;
   query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &context, &query);
+}
 
+Hit hit_of(const RTCRayHit& query) {
   Hit hit;
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
   hit.t = query.ray.tfar;
@@ -133,6 +134,31 @@ Hit Bvh::intersect(const Ray& ray) const {
   hit.geometry = query.hit.geomID;
   hit.primitive = query.hit.primID;
   return hit;
+}
+
+}  // namespace
+
+Hit Bvh::intersect(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query;
+  fill_query(query, ray);
+  rtcIntersect1(scene_, &context, &query);
+  return hit_of(query);
+}
+
+void Bvh::intersect_coherent(std::span<const Ray> rays, std::span<Hit> hits) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  constexpr std::size_t kStream = 64;  // one 8×8 tile of camera rays
+  alignas(64) RTCRayHit queries[kStream];
+  for (std::size_t first = 0; first < rays.size(); first += kStream) {
+    const std::size_t n = std::min(kStream, rays.size() - first);
+    for (std::size_t i = 0; i < n; ++i) fill_query(queries[i], rays[first + i]);
+    rtcIntersect1M(scene_, &context, queries, unsigned(n), sizeof(RTCRayHit));
+    for (std::size_t i = 0; i < n; ++i) hits[first + i] = hit_of(queries[i]);
+  }
 }
 
 bool Bvh::occluded(const Ray& ray) const {

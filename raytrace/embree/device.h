@@ -9,7 +9,8 @@
 // it is called from inside Embree's C API, which exceptions must not cross.
 //
 // Bvh: triangle geometries committed into one Embree scene, answering
-// closest-hit (intersect) and any-hit (occluded) queries for single rays.
+// closest-hit (intersect) and any-hit (occluded) queries for single rays, and
+// closest hits for a coherent stream of rays (intersect_coherent: camera rays).
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -94,6 +95,10 @@ class Bvh {
   // every call, as Embree requires (FACTS §2).
   Hit intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // any hit in [tnear, tfar]
+  // The closest hits of a batch of coherent rays (a tile's camera rays), traced
+  // as one rtcIntersect1M stream with RTC_INTERSECT_CONTEXT_FLAG_COHERENT.
+  // hits[i] is what intersect(rays[i]) returns. hits.size() must equal rays.size().
+  void intersect_coherent(std::span<const Ray> rays, std::span<Hit> hits) const;
 
  private:
   Device* device_;

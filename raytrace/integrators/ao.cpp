@@ -28,9 +28,10 @@ template <class SpawnRay>
 double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rng& rng, SpawnRay spawn,
                           RayCount* rays) {
   const Frame frame(normal);
+  const int strata = stratified2_grid(samples);
   int free = 0;
   for (int k = 0; k < samples; ++k) {
-    const glm::vec3 dir = glm::normalize(frame.to_world(cosine_hemisphere(stratified2(k, samples, rng.uniform2()))));
+    const glm::vec3 dir = glm::normalize(frame.to_world(cosine_hemisphere(stratified2_in(k, strata, rng.uniform2()))));
     free += !bvh.bvh.occluded(spawn(dir));
   }
   if (rays) rays->shadow += std::uint64_t(samples);
@@ -50,9 +51,8 @@ class AoIntegrator final : public Integrator {
 
   std::vector<std::string> extra_channels() const override { return {"ao"}; }
 
-  void sample(const embree::Ray& ray, Rng& rng, std::span<float> out, RayCount& rays) const override {
-    ++rays.primary;
-    const embree::Hit hit = bvh_.bvh.intersect(ray);
+  void sample(const embree::Ray& ray, const embree::Hit& hit, Rng& rng, std::span<float> out,
+              RayCount& rays) const override {
     float ao = 1.0f;
     if (hit.found()) {
       const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
@@ -64,8 +64,13 @@ class AoIntegrator final : public Integrator {
                                : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
       for (int k = 0; k < 3; ++k) out[layout_.albedo[k]] = albedo[k];
       out[layout_.objectid] = float(mesh.object_id);
-      ao = float(occlusion_estimate(bvh_, s.n, spp_, rng, [&](glm::vec3 d) { return s.spawn(offset_, d, radius_); },
-                                    &rays));
+      // s.spawn(offset_, d, radius_) with its two possible origins (the side of
+      // the geometric normal the ray leaves through) computed once, not per ray.
+      const glm::vec3 front = offset_.origin(s.p, s.ng, s.extent), back = offset_.origin(s.p, -s.ng, s.extent);
+      ao = float(occlusion_estimate(
+          bvh_, s.n, spp_, rng,
+          [&](glm::vec3 d) { return embree::Ray{glm::dot(s.ng, d) >= 0.0f ? front : back, d, 0.0f, radius_}; },
+          &rays));
     }
     out[ao_channel_] = ao;
     for (int k = 0; k < 3; ++k) out[layout_.beauty[k]] = ao;

@@ -47,9 +47,12 @@ class Integrator {
   virtual int samples_per_stratum() const { return 1; }
 
   // One camera sample: writes every channel of the image's layout into `out`
-  // (zeroed beforehand) for the camera ray `ray` (unit direction). Thread-safe;
-  // its only randomness is `rng`.
-  virtual void sample(const embree::Ray& ray, Rng& rng, std::span<float> out, RayCount& rays) const = 0;
+  // (zeroed beforehand) for the camera ray `ray` (unit direction), whose closest
+  // hit `hit` the renderer has already traced (camera rays go to Embree as one
+  // coherent stream per tile; hit is what bvh.intersect(ray) returns). The
+  // camera ray is counted by the renderer. Thread-safe; its only randomness is `rng`.
+  virtual void sample(const embree::Ray& ray, const embree::Hit& hit, Rng& rng, std::span<float> out,
+                      RayCount& rays) const = 0;
 
   virtual std::string to_string() const = 0;
 };

@@ -78,15 +78,15 @@ class PathIntegrator final : public Integrator {
   std::vector<std::string> extra_channels() const override { return {"variance"}; }
   int samples_per_stratum() const override { return spp_; }
 
-  void sample(const embree::Ray& camera_ray, Rng& rng, std::span<float> out, RayCount& rays) const override {
-    ++rays.primary;
+  void sample(const embree::Ray& camera_ray, const embree::Hit& camera_hit, Rng& rng, std::span<float> out,
+              RayCount& rays) const override {
     embree::Ray ray = camera_ray;
     glm::vec3 radiance(0.0f), throughput(1.0f);
     bool full_weight = true;  // camera ray, or after a mirror: emission is not also NEE-sampled
     float bsdf_pdf = 0.0f;    // per steradian, of the bounce that made `ray`
     glm::vec3 from(0.0f);     // where `ray` left
     for (int vertex = 0;; ++vertex) {
-      const embree::Hit hit = bvh_.bvh.intersect(ray);
+      const embree::Hit hit = vertex == 0 ? camera_hit : bvh_.bvh.intersect(ray);
       if (!hit.found()) {
         const float w = full_weight || !env_sampling_ ? 1.0f : power_heuristic(bsdf_pdf, environment_.pdf(ray.direction));
         radiance += throughput * environment_radiance(scene_, ray.direction) * w;

@@ -67,9 +67,9 @@ class WhittedIntegrator final : public Integrator {
   std::vector<std::string> extra_channels() const override { return {"reflection.R", "reflection.G", "reflection.B"}; }
   int samples_per_stratum() const override { return spp_; }
 
-  void sample(const embree::Ray& ray, Rng& rng, std::span<float> out, RayCount& rays) const override {
-    ++rays.primary;
-    const glm::vec3 beauty = shade(ray, 0, rng, &out, rays);
+  void sample(const embree::Ray& ray, const embree::Hit& hit, Rng& rng, std::span<float> out,
+              RayCount& rays) const override {
+    const glm::vec3 beauty = shade(ray, hit, 0, rng, &out, rays);
     write3(out, layout_.beauty, beauty);
   }
 
@@ -80,10 +80,10 @@ class WhittedIntegrator final : public Integrator {
   }
 
  private:
-  // Radiance along `ray` (unit direction). `out` is the pixel at depth 0 (the
-  // visible point writes the standard channels), null deeper.
-  glm::vec3 shade(const embree::Ray& ray, int depth, Rng& rng, std::span<float>* out, RayCount& rays) const {
-    const embree::Hit hit = bvh_.bvh.intersect(ray);
+  // Radiance along `ray` (unit direction), whose closest hit is `hit`. `out` is
+  // the pixel at depth 0 (the visible point writes the standard channels), null deeper.
+  glm::vec3 shade(const embree::Ray& ray, const embree::Hit& hit, int depth, Rng& rng, std::span<float>* out,
+                  RayCount& rays) const {
     if (!hit.found()) return environment_radiance(scene_, ray.direction);
 
     const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
@@ -113,7 +113,8 @@ class WhittedIntegrator final : public Integrator {
         } else {
           const glm::vec3 r = glm::normalize(ray.direction - 2.0f * glm::dot(ray.direction, s.n) * s.n);
           ++rays.secondary;
-          beauty = material.reflectance * shade(s.spawn(offset_, r), depth + 1, rng, nullptr, rays);
+          const embree::Ray reflected = s.spawn(offset_, r);
+          beauty = material.reflectance * shade(reflected, bvh_.bvh.intersect(reflected), depth + 1, rng, nullptr, rays);
         }
         if (out) write3(*out, std::array<int, 3>{reflection_first_, reflection_first_ + 1, reflection_first_ + 2}, beauty);
         break;

@@ -21,6 +21,8 @@ inline std::uint64_t mix64(std::uint64_t z) {
 
 class Rng {
  public:
+  // A placeholder (scratch arrays); assign a keyed stream before drawing from it.
+  Rng() : state_(0), increment_(1) {}
   // The stream of camera sample `sample` of pixel (x, y) under `seed`.
   Rng(std::uint32_t x, std::uint32_t y, std::uint32_t sample, std::uint32_t seed) {
     const std::uint64_t key = mix64(mix64((std::uint64_t(x) << 32) | y) ^ ((std::uint64_t(sample) << 32) | seed));

@@ -71,10 +71,14 @@ inline float power_heuristic(float pdf_f, float pdf_g) {
 
 // Sample `index` of `count` in jittered strata of [0,1)²: the first m² samples
 // (m = ⌊√count⌋) take one cell of an m×m grid each, the rest are uniform.
-inline glm::vec2 stratified2(int index, int count, glm::vec2 jitter) {
-  const int m = std::max(1, int(std::sqrt(double(count))));
+inline int stratified2_grid(int count) { return std::max(1, int(std::sqrt(double(count)))); }  // m
+// The same with m = stratified2_grid(count) computed once for a loop of samples.
+inline glm::vec2 stratified2_in(int index, int m, glm::vec2 jitter) {
   if (index >= m * m) return jitter;
   return (glm::vec2(float(index % m), float(index / m)) + jitter) / float(m);
+}
+inline glm::vec2 stratified2(int index, int count, glm::vec2 jitter) {
+  return stratified2_in(index, stratified2_grid(count), jitter);
 }
 
 inline float max_component(glm::vec3 v) { return std::max(v.x, std::max(v.y, v.z)); }

@@ -2,11 +2,18 @@
 // that is the reason the backend turns on RTC_SCENE_FLAG_ROBUST.
 #include "raytrace/embree/device.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "common/scene/camera.h"
+#include "common/scene/scene_loader.h"
 #include "common/scene/shapes.h"
 #include "tests/support/scene_builders.h"
 
@@ -75,6 +82,69 @@ TEST(EmbreeBvh, RobustModeIsWatertightAlongSharedEdges) {
   // a vertex is rare enough to accept.)
   EXPECT_EQ(edge_leaks(true, 200000), 0);
   EXPECT_GT(edge_leaks(false, 200000), 1000);
+}
+
+}  // namespace
+}  // namespace duo::raytrace
+
+namespace duo::raytrace {
+namespace {
+
+// Camera rays go to Embree as one coherent rtcIntersect1M stream per tile
+// (Bvh::intersect_coherent); the image must be the one single rays
+// (Bvh::intersect) give. The Cornell box plus a finely tessellated sphere (the
+// bench scene), every pixel centre and a jittered ray per pixel, in streams of
+// 64 and of odd lengths: every field of every hit equal bit for bit.
+TEST(EmbreeBvh, CoherentStreamGivesTheSingleRayImageBitForBit) {
+  Scene scene = load_scene(std::string(DUO_SCENES_DIR) + "/cornell-box.json");
+  const Bounds3 b = scene.bounds();
+  TriangleMesh sphere = make_sphere(0.2f * glm::length(b.extent()), 5);
+  for (glm::vec3& p : sphere.positions) p += b.center();
+  scene.meshes.push_back(std::move(sphere));
+  embree::Device device;
+  embree::Bvh bvh(device, {});
+  for (const TriangleMesh& mesh : scene.meshes) bvh.add_triangles(mesh.positions, mesh.triangles);
+  bvh.commit();
+
+  const int size = 160;
+  const PrimaryRays camera(scene.camera);
+  const float scale_x = float(scene.camera.width) / float(size), scale_y = float(scene.camera.height) / float(size);
+  std::vector<embree::Ray> rays;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      rays.push_back({scene.camera.position, camera.direction((x + 0.5f) * scale_x, (y + 0.5f) * scale_y), 0.0f,
+                      embree::kInfinity});
+      const float jx = float((x * 7919 + y * 104729) % 1000) / 1000.0f, jy = float((x * 31 + y * 1237) % 1000) / 1000.0f;
+      rays.push_back({scene.camera.position, camera.direction((x + jx) * scale_x, (y + jy) * scale_y), 0.0f,
+                      embree::kInfinity});
+    }
+  std::vector<embree::Hit> single, streamed(rays.size()), odd(rays.size());
+  for (const embree::Ray& ray : rays) single.push_back(bvh.intersect(ray));
+  bvh.intersect_coherent(rays, streamed);
+  for (std::size_t first = 0, n = 1; first < rays.size(); first += n, n = n % 61 + 3) {
+    const std::size_t count = std::min(n, rays.size() - first);
+    bvh.intersect_coherent(std::span(rays).subspan(first, count), std::span(odd).subspan(first, count));
+  }
+  device.check("the test's queries");
+
+  auto same = [](const embree::Hit& a, const embree::Hit& c) {
+    return std::bit_cast<std::uint32_t>(a.t) == std::bit_cast<std::uint32_t>(c.t) &&
+           std::bit_cast<std::uint32_t>(a.ng.x) == std::bit_cast<std::uint32_t>(c.ng.x) &&
+           std::bit_cast<std::uint32_t>(a.ng.y) == std::bit_cast<std::uint32_t>(c.ng.y) &&
+           std::bit_cast<std::uint32_t>(a.ng.z) == std::bit_cast<std::uint32_t>(c.ng.z) &&
+           std::bit_cast<std::uint32_t>(a.u) == std::bit_cast<std::uint32_t>(c.u) &&
+           std::bit_cast<std::uint32_t>(a.v) == std::bit_cast<std::uint32_t>(c.v) && a.geometry == c.geometry &&
+           a.primitive == c.primitive;
+  };
+  int found = 0, differ = 0, differ_odd = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    found += single[i].found();
+    differ += !same(single[i], streamed[i]);
+    differ_odd += !same(single[i], odd[i]);
+  }
+  EXPECT_GT(found, int(rays.size()) / 2);  // the box fills the view
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(differ_odd, 0);
 }
 
 }  // namespace
