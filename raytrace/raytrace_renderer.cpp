@@ -47,11 +47,11 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// "trace  42% ETA 12 s" on stderr, rewritten in place every 0.5 s once the
-// render has run 1 s, and only when stderr is a terminal.
+// "pathtrace:  42.0%  3 s elapsed, ETA 4 s" on stderr, rewritten in place every
+// 0.5 s once the render has run 1 s, and only when stderr is a terminal.
 class Progress {
  public:
-  Progress(bool enabled, int total) : total_(total) {
+  Progress(bool enabled, int total, std::string label) : total_(total), label_(std::move(label)) {
     if (enabled && total > 0 && ::isatty(STDERR_FILENO)) thread_ = std::thread([this] { run(); });
   }
   ~Progress() {
@@ -75,12 +75,13 @@ class Progress {
       if (s < 1.0) continue;
       const double fraction = double(finished_.load(std::memory_order_relaxed)) / total_;
       const double eta = fraction > 0.0 ? s * (1.0 - fraction) / fraction : 0.0;
-      std::fprintf(stderr, "\rraytrace: %5.1f%%  %.0f s elapsed, ETA %.0f s   ", 100.0 * fraction, s, eta);
+      std::fprintf(stderr, "\r%s: %5.1f%%  %.0f s elapsed, ETA %.0f s   ", label_.c_str(), 100.0 * fraction, s, eta);
       printed = true;
     }
     if (printed) std::fprintf(stderr, "\r%60s\r", "");
   }
   const int total_;
+  const std::string label_;
   std::atomic<int> finished_{0};
   std::thread thread_;
   std::mutex mutex_;
@@ -141,7 +142,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     const PrimaryRays primary(camera);
 
     pass = Clock::now();
-    Progress progress(options.progress, tile_count(camera.width, camera.height));
+    Progress progress(options.progress, tile_count(camera.width, camera.height), options.integrator);
     parallel_for_tiles(camera.width, camera.height, [&](const Tile& tile) {
       RayCount rays;
       std::uint64_t bad = 0;
