@@ -55,9 +55,9 @@ PixelMean pixel_mean(const Image& image, float id) {
 // the midpoint rule over 256 × 512 (θ, φ) cells of the hemisphere about n = +z,
 // in double. The lobe (exponent ≤ 32) is ≳ 0.3 rad wide in wi; the cells are
 // 0.006 × 0.012 rad, so the rule's error is far below the Monte Carlo bounds.
-double directional_albedo(float albedo, float specular, float exponent, double cos_o) {
-  const glm::vec3 n(0, 0, 1), wo(float(std::sqrt(std::max(0.0, 1 - cos_o * cos_o))), 0.0f, float(cos_o));
-  const int nt = 256, np = 512;
+// The midpoint rule for ∫ f(wi) dω over nt × np (θ, φ) cells of the hemisphere about +z, in double.
+template <class F>
+double hemisphere_integral(int nt, int np, F f) {
   double sum = 0;
   for (int i = 0; i < nt; ++i) {
     const double theta = (i + 0.5) * (M_PI / 2) / nt;
@@ -65,11 +65,17 @@ double directional_albedo(float albedo, float specular, float exponent, double c
       const double phi = (j + 0.5) * 2 * M_PI / np;
       const glm::vec3 wi(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
                          float(std::cos(theta)));
-      const float f = shading::phong_brdf(glm::vec3(albedo), glm::vec3(specular), exponent, n, wi, wo).x;
-      sum += double(f) * std::cos(theta) * std::sin(theta);
+      sum += f(wi) * std::sin(theta);
     }
   }
   return sum * (M_PI / 2 / nt) * (2 * M_PI / np);
+}
+
+double directional_albedo(float albedo, float specular, float exponent, double cos_o) {
+  const glm::vec3 n(0, 0, 1), wo(float(std::sqrt(std::max(0.0, 1 - cos_o * cos_o))), 0.0f, float(cos_o));
+  return hemisphere_integral(256, 512, [&](glm::vec3 wi) {
+    return double(shading::phong_brdf(glm::vec3(albedo), glm::vec3(specular), exponent, n, wi, wo).x) * double(wi.z);
+  });
 }
 
 // --- the BSDF's sampling density -------------------------------------------------
@@ -86,18 +92,7 @@ TEST(PhongBsdf, MixturePdfIntegratesToOneLessTheLobeBelowTheHorizon) {
   const glm::vec3 n(0, 0, 1);
   for (const double cos_o : {1.0, 0.5}) {
     const glm::vec3 wo(float(std::sqrt(1 - cos_o * cos_o)), 0.0f, float(cos_o));
-    double sum = 0;
-    const int nt = 512, np = 1024;
-    for (int i = 0; i < nt; ++i) {
-      const double theta = (i + 0.5) * (M_PI / 2) / nt;
-      for (int j = 0; j < np; ++j) {
-        const double phi = (j + 0.5) * 2 * M_PI / np;
-        const glm::vec3 wi(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
-                           float(std::cos(theta)));
-        sum += double(bsdf.pdf(n, wi, wo)) * std::sin(theta);
-      }
-    }
-    sum *= (M_PI / 2 / nt) * (2 * M_PI / np);
+    const double sum = hemisphere_integral(512, 1024, [&](glm::vec3 wi) { return double(bsdf.pdf(n, wi, wo)); });
     RecordProperty("pdf_integral_cos_o_" + std::to_string(cos_o), std::to_string(sum));
     if (cos_o == 1.0)
       EXPECT_NEAR(sum, 1.0 - p_s * std::pow(std::cos(M_PI / 4), e + 1), 2e-3);
