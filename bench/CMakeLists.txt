@@ -1,8 +1,13 @@
 # duorender bench's measurements (a library the CLI links), and Google Benchmark
 # micro-benchmarks of hot kernels. Neither runs under ctest: speed is measured
 # here, never by timed unit tests.
-add_library(duo_bench STATIC embree_ceilings.cpp tutorial_pathtracer.cpp)
-target_link_libraries(duo_bench PUBLIC common PRIVATE embree TBB::tbb)
+add_library(duo_bench STATIC
+  embree_ceilings.cpp
+  integrator_throughput.cpp
+  metric_throughput.cpp
+  tutorial_pathtracer.cpp
+)
+target_link_libraries(duo_bench PUBLIC common PRIVATE raytrace embree TBB::tbb)
 
 add_executable(micro_bench metrics_bench.cpp shading_bench.cpp)
 target_link_libraries(micro_bench PRIVATE common benchmark::benchmark_main)

@@ -191,8 +191,7 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
     timed_tiles(w, h, c.rays, c.tile);  // warm-up
     std::vector<double> m;
     for (int r = 0; r < runs; ++r) m.push_back(timed_tiles(w, h, c.rays, c.tile));
-    std::sort(m.begin(), m.end());
-    out.push_back({c.name, m[m.size() / 2], m.front(), m.back()});
+    out.push_back({c.name, run_stats(std::move(m))});
   }
   return out;
 }

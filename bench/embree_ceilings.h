@@ -5,6 +5,9 @@
 // RTC_SCENE_FLAG_ROBUST the renderer uses, so a ratio to these figures is the
 // project's overhead.
 #include <string>
+#include <vector>
+
+#include "bench/run_stats.h"
 
 #include "common/scene/scene.h"
 
@@ -12,8 +15,7 @@ namespace duo::bench {
 
 struct RayThroughput {
   std::string name;     // e.g. "primary rtcIntersect1"
-  double mrays_per_s;   // median over the runs
-  double min, max;      // over the runs
+  RunStats mrays_per_s; // over the runs
 };
 
 // Primary rays through every pixel centre (rtcIntersect1, rtcIntersect8 packets of

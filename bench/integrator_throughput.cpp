@@ -1,0 +1,96 @@
+#include "bench/integrator_throughput.h"
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "bench/tutorial_pathtracer.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/shapes.h"
+#include "raytrace/raytrace_renderer.h"
+
+namespace duo::bench {
+namespace {
+
+double ceiling(const std::vector<RayThroughput>& ceilings, const std::string& name) {
+  for (const RayThroughput& t : ceilings)
+    if (t.name == name) return t.mrays_per_s.median;
+  return 0.0;
+}
+
+double metadata_number(const Image& image, const char* key) {
+  auto it = image.metadata.find(key);
+  return it == image.metadata.end() ? 0.0 : std::stod(it->second);
+}
+
+}  // namespace
+
+Scene bench_scene(const std::string& path) {
+  Scene scene = load_scene(path);
+  const Bounds3 b = scene.bounds();
+  TriangleMesh sphere = make_sphere(0.2f * glm::length(b.extent()), 6);
+  for (glm::vec3& p : sphere.positions) p += b.center();
+  sphere.name = "bench_sphere";
+  sphere.object_id = std::uint32_t(scene.meshes.size() + 1);
+  scene.meshes.push_back(std::move(sphere));
+  return scene;
+}
+
+std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, const std::vector<RayThroughput>& ceilings,
+                                                        int spp, int runs) {
+  struct Pass {
+    const char* name;
+    const char* integrator;
+    std::vector<std::pair<std::string, nlohmann::json>> settings;
+    bool lights;
+    const char* ceiling;
+  };
+  const std::vector<Pass> passes = {
+      {"primary visibility", "raytrace", {}, false, "primary rtcIntersect1M (64-ray streams)"},
+      {"whitted", "raytrace", {}, true, "primary rtcIntersect1"},
+      {"ao", "ao", {{"spp", spp}}, true, "incoherent occlusion rtcOccluded1"},
+      {"pathtrace", "pathtrace", {{"spp", spp}, {"pathtrace.max_depth", 4}}, true, "incoherent closest hit rtcIntersect1"},
+  };
+  std::vector<IntegratorThroughput> out;
+  for (const Pass& p : passes) {
+    Scene s = scene;
+    if (!p.lights) s.lights.clear();
+    std::vector<double> mrays, msamples;
+    for (int r = 0; r < runs; ++r) {
+      Settings settings;
+      for (const auto& [k, v] : p.settings) settings.set(k, v);
+      const RenderResult result = raytrace::render(s, settings, {.integrator = p.integrator, .progress = false});
+      const double trace_ms = result.passes.back().ms;
+      const double rays = metadata_number(result.image, "raytrace.primary_rays") +
+                          metadata_number(result.image, "raytrace.shadow_rays") +
+                          metadata_number(result.image, "raytrace.secondary_rays");
+      const double samples = double(s.camera.width) * s.camera.height *
+                             std::max(1.0, metadata_number(result.image, "raytrace.samples_per_pixel"));
+      mrays.push_back(rays / (trace_ms * 1e3));
+      msamples.push_back(samples / (trace_ms * 1e3));
+    }
+    IntegratorThroughput t{p.name, run_stats(std::move(mrays)), run_stats(std::move(msamples)), p.ceiling, 0.0};
+    t.ratio = t.mrays_per_s.median / ceiling(ceilings, p.ceiling);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int spp, int max_path_length) {
+  Scene lit = scene;
+  for (Light& l : lit.lights)
+    if (l.type == LightType::Spot) l.type = LightType::Point;
+  const auto start = std::chrono::steady_clock::now();
+  Settings settings;
+  settings.set("spp", spp);
+  settings.set("pathtrace.max_depth", max_path_length);
+  settings.set("pathtrace.rr_depth", max_path_length);
+  raytrace::render(lit, settings, {.integrator = "pathtrace", .progress = false});
+  const double ours = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto tutorial = time_embree_tutorial(lit, spp, max_path_length, int(std::thread::hardware_concurrency()),
+                                             std::filesystem::temp_directory_path() / "duorender-bench");
+  if (!tutorial) return std::nullopt;
+  return TutorialComparison{spp, max_path_length, ours, tutorial->seconds, tutorial->command};
+}
+
+}  // namespace duo::bench
