@@ -34,8 +34,7 @@ void split_sets(const std::vector<std::string>& sets, std::vector<SceneOverride>
     if (is_scene_key(o.key)) {
       scene.push_back(o);
     } else {
-      nlohmann::json value = nlohmann::json::parse(o.value, nullptr, false);
-      settings.set(o.key, value.is_discarded() ? nlohmann::json(o.value) : value);
+      settings.set(o.key, Settings::parse_value(o.value));
     }
   }
 }
@@ -83,12 +82,13 @@ int run_render(const RenderArgs& args) {
   image.metadata["device"] = result.device;
   image.metadata["scene"] = args.scene;
   image.metadata["total_ms"] = milliseconds(result.total_ms);
-  image.metadata["passes_ms"] = pass_list(result);
+  const std::string passes = pass_list(result);
+  image.metadata["passes_ms"] = passes;
   describe_scene(scene, image);
   for (const std::string& out : args.outputs) write_image(image, out);
 
   std::printf("%s: %s %dx%d in %.1f ms (%s) on %s\n", args.backend.c_str(), args.scene.c_str(), image.width(),
-              image.height(), result.total_ms, pass_list(result).c_str(), result.device.c_str());
+              image.height(), result.total_ms, passes.c_str(), result.device.c_str());
   return 0;
 }
 

@@ -13,11 +13,7 @@ glm::vec3 area_light_normal(const Light& light) {
   return make_quad(light.corners).normals[0];  // Newell's method, written once in shapes.cpp
 }
 
-float area_light_area(const Light& light) {
-  const auto& c = light.corners;
-  return 0.5f * glm::length(glm::cross(c[1] - c[0], c[2] - c[0])) +
-         0.5f * glm::length(glm::cross(c[2] - c[0], c[3] - c[0]));
-}
+float area_light_area(const Light& light) { return quad_area(light.corners); }
 
 std::string area_light_name(const Light& light) { return "light." + light.name; }
 

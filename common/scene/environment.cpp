@@ -26,10 +26,14 @@ glm::vec3 bilinear(const Image& map, glm::vec2 uv) {
 
 }  // namespace
 
-glm::vec3 equirect_texel(const Image& map, int x, int y) {
-  const int r = map.find_channel("R");
-  if (r < 0 || !map.has_channel("G") || !map.has_channel("B")) return glm::vec3(map.at(x, y, 0));
-  return {map.at(x, y, r), map.at(x, y, map.channel("G")), map.at(x, y, map.channel("B"))};
+Image equirect_map(const Image& pixels) {
+  const bool rgb = pixels.has_channel("R") && pixels.has_channel("G") && pixels.has_channel("B");
+  const int c[3] = {rgb ? pixels.channel("R") : 0, rgb ? pixels.channel("G") : 0, rgb ? pixels.channel("B") : 0};
+  Image map(pixels.width(), pixels.height(), {"R", "G", "B"});
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x)
+      for (int k = 0; k < 3; ++k) map.at(x, y, k) = pixels.at(x, y, c[k]);
+  return map;
 }
 
 glm::vec2 direction_to_uv(glm::vec3 direction, float rotation_deg) {

@@ -34,8 +34,14 @@ glm::vec3 environment_radiance(const Environment& environment, glm::vec3 directi
 // solid angle × 1024 in azimuth. The rasterizer's ambient.
 glm::vec3 environment_mean_radiance(const Environment& environment);
 
-// The RGB texel (x, y) of an equirect map (the R, G, B channels; a map
-// without them reads its first channel as grey).
-glm::vec3 equirect_texel(const Image& map, int x, int y);
+// An image file's pixels as an equirect map: channels R, G, B in that order (a
+// map without them gives its first channel as grey). The loader converts once,
+// so lookups in render loops index channels 0–2 directly.
+Image equirect_map(const Image& file_pixels);
+
+// The RGB texel (x, y) of an equirect map made by equirect_map.
+inline glm::vec3 equirect_texel(const Image& map, int x, int y) {
+  return {map.at(x, y, 0), map.at(x, y, 1), map.at(x, y, 2)};
+}
 
 }  // namespace duo

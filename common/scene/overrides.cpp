@@ -4,6 +4,7 @@
 
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
+#include "common/util/settings.h"
 
 namespace duo {
 namespace {
@@ -15,11 +16,6 @@ std::vector<std::string> split_dots(const std::string& key) {
     parts.push_back(key.substr(start, dot - start));
   parts.push_back(key.substr(start));
   return parts;
-}
-
-nlohmann::json parse_value(const std::string& text) {
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  return value.is_discarded() ? nlohmann::json(text) : value;
 }
 
 nlohmann::json& array_element(nlohmann::json& array, const std::string& part, const std::string& key) {
@@ -62,7 +58,7 @@ void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>&
         throw InputError("--set " + o.key + ": '" + parts[i - 1] + "' is not an object or array");
       }
     }
-    *node = parse_value(o.value);
+    *node = Settings::parse_value(o.value);
   }
 }
 

@@ -22,7 +22,7 @@ enum class EnvironmentType { Constant, Equirect, Sky };
 struct Environment {
   glm::vec3 radiance{0.0f};  // constant: radiance from every direction, W/(m²·sr), RGB
   EnvironmentType type = EnvironmentType::Constant;
-  std::shared_ptr<const Image> equirect;  // equirect: the loaded map (linear RGB), see environment.h for (u, v)
+  std::shared_ptr<const Image> equirect;  // equirect: linear R, G, B as channels 0–2 (environment.h: equirect_map, (u, v))
   float rotation_deg = 0.0f;              // equirect: rotation about +y, degrees
   float scale = 1.0f;                     // equirect: radiance multiplier
   glm::vec3 sun_direction{0.0f, 1.0f, 0.0f};  // sky: unit, towards the sun

@@ -9,6 +9,7 @@
 
 #include "common/image/image_io.h"
 #include "common/scene/area_light.h"
+#include "common/scene/environment.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/shapes.h"
@@ -62,9 +63,7 @@ std::array<glm::vec3, 4> quad_corners(JsonObject& o, const std::string& key) {
   if (!corners.is_array() || corners.size() != 4) o.fail(key, "expected an array of 4 points");
   std::array<glm::vec3, 4> c;
   for (int i = 0; i < 4; ++i) c[i] = json_vec3(corners[i], path + "/" + std::to_string(i), o.file());
-  const float area = 0.5f * glm::length(glm::cross(c[1] - c[0], c[2] - c[0])) +
-                     0.5f * glm::length(glm::cross(c[2] - c[0], c[3] - c[0]));
-  if (!(area > 0)) o.fail(key, "quad has zero area");
+  if (!(quad_area(c) > 0)) o.fail(key, "quad has zero area");
   return c;
 }
 
@@ -228,7 +227,7 @@ Environment parse_environment(JsonObject o, const Path& scene_dir) {
       o.fail("file", "'" + file.string() + "': expected an .exr or .hdr file");
     std::shared_ptr<Image> map;
     try {
-      map = std::make_shared<Image>(read_image(file));
+      map = std::make_shared<Image>(equirect_map(read_image(file)));
     } catch (const InputError& error) {
       o.fail("file", error.what());
     }

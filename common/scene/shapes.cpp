@@ -27,6 +27,11 @@ TriangleMesh make_quad(const std::array<glm::vec3, 4>& c) {
   return mesh;
 }
 
+float quad_area(const std::array<glm::vec3, 4>& c) {
+  return 0.5f * glm::length(glm::cross(c[1] - c[0], c[2] - c[0])) +
+         0.5f * glm::length(glm::cross(c[2] - c[0], c[3] - c[0]));
+}
+
 TriangleMesh make_box(glm::vec3 size) {
   const glm::vec3 h = 0.5f * size;
   TriangleMesh mesh;

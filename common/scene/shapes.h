@@ -14,6 +14,9 @@ namespace duo {
 // Newell normal, so a slightly non-planar measured quad shades as one plane.
 TriangleMesh make_quad(const std::array<glm::vec3, 4>& corners);
 
+// Area of the two triangles make_quad splits the corners into, world units².
+float quad_area(const std::array<glm::vec3, 4>& corners);
+
 // Axis-aligned box of the given edge lengths centred at the origin; 24 vertices,
 // flat outward normals.
 TriangleMesh make_box(glm::vec3 size);

@@ -16,6 +16,13 @@ namespace duo {
 class Settings {
  public:
   void set(const std::string& key, nlohmann::json value) { entries_[key] = {std::move(value), false}; }
+
+  // A --set VALUE as JSON; text that does not parse as JSON is a string
+  // (so shadow.bias=slope and shadow.resolution=4096 both read naturally).
+  static nlohmann::json parse_value(const std::string& text) {
+    nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    return value.is_discarded() ? nlohmann::json(text) : value;
+  }
   bool contains(std::string_view key) const { return entries_.find(std::string(key)) != entries_.end(); }
 
   // The value of `key`, or `fallback` when it was not set. Throws InputError when the
