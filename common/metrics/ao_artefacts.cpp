@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/metrics/flip.h"
+#include "common/metrics/pixel_reduce.h"
 #include "common/metrics/rmse.h"
 
 namespace duo {
@@ -37,14 +38,15 @@ std::optional<ReflectionErrors> analyse_reflection(const Image& reference, const
   for (const std::string& n : names)
     if (!reference.has_channel(n) || !test.has_channel(n)) return std::nullopt;
   // The reflection channels as the beauty of two images, for the beauty metrics.
-  Image r(reference.width(), reference.height(), {"R", "G", "B"}), t = r;
+  Image r(reference.width(), reference.height(), kRgb), t = r;
   PixelMask reflective(mask.size(), 0);
+  const auto pairs = channel_pairs(reference, test, names);
   for (int y = 0; y < reference.height(); ++y)
     for (int x = 0; x < reference.width(); ++x) {
       bool nonzero = false;
       for (int c = 0; c < 3; ++c) {
-        r.at(x, y, c) = reference.at(x, y, reference.channel(names[c]));
-        t.at(x, y, c) = test.at(x, y, test.channel(names[c]));
+        r.at(x, y, c) = reference.at(x, y, pairs[c].first);
+        t.at(x, y, c) = test.at(x, y, pairs[c].second);
         nonzero = nonzero || r.at(x, y, c) != 0.0f || t.at(x, y, c) != 0.0f;
       }
       const std::size_t i = std::size_t(y) * reference.width() + x;
@@ -53,7 +55,7 @@ std::optional<ReflectionErrors> analyse_reflection(const Image& reference, const
   ReflectionErrors e;
   e.pixels = mask_count(reflective);
   if (!e.pixels) return e;
-  e.rmse = rmse(r, t, {"R", "G", "B"}, reflective);
+  e.rmse = rmse(r, t, kRgb, reflective);
   e.flip = ldr_flip({r, t, reflective, pixels_per_degree}).value;
   return e;
 }

@@ -1,6 +1,8 @@
 #include "common/metrics/comparison.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common/image/channels.h"
 #include "common/metrics/beauty_metrics.h"
@@ -9,15 +11,20 @@
 namespace duo {
 namespace {
 
-// Zeroes every non-finite value and flags the pixels that had one.
-void zero_nonfinite(Image& image, std::vector<std::uint8_t>& bad) {
-  const int channels = image.channel_count();
-  std::vector<float>& data = image.data();
+// `image` with every non-finite value zeroed, flagging the pixels that had one:
+// `image` itself when it has none, else a copy of it kept in `copy`.
+const Image& zero_nonfinite(const Image& image, std::optional<Image>& copy, std::vector<std::uint8_t>& bad) {
+  const std::vector<float>& in = image.data();
+  if (std::all_of(in.begin(), in.end(), [](float v) { return std::isfinite(v); })) return image;
+  Image& out = copy.emplace(image);
+  const int channels = out.channel_count();
+  std::vector<float>& data = out.data();
   for (std::size_t p = 0; p < bad.size(); ++p)
     for (int c = 0; c < channels; ++c) {
       float& v = data[p * channels + c];
       if (!std::isfinite(v)) v = 0.0f, bad[p] = 1;
     }
+  return out;
 }
 
 }  // namespace
@@ -36,11 +43,11 @@ Comparison compare_images(const Image& reference_in, const Image& test_in, const
   for (const std::string& c : channels::beauty)
     if (!reference_in.has_channel(c) || !test_in.has_channel(c))
       throw InputError("both images need channels R, G, B; one lacks '" + c + "'");
-  Image reference = reference_in, test = test_in;
-  const std::size_t n = std::size_t(reference.width()) * reference.height();
+  const std::size_t n = std::size_t(reference_in.width()) * reference_in.height();
   std::vector<std::uint8_t> nonfinite(n, 0);
-  zero_nonfinite(reference, nonfinite);
-  zero_nonfinite(test, nonfinite);
+  std::optional<Image> reference_copy, test_copy;  // only made when an image has a non-finite value
+  const Image& reference = zero_nonfinite(reference_in, reference_copy, nonfinite);
+  const Image& test = zero_nonfinite(test_in, test_copy, nonfinite);
 
   Comparison c;
   c.width = reference.width();

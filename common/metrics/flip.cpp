@@ -15,6 +15,7 @@
 #include <tbb/parallel_for.h>
 
 #include "common/metrics/flip_pipeline.h"
+#include "common/metrics/pixel_reduce.h"
 #include "common/util/error.h"
 
 namespace duo {
@@ -105,11 +106,8 @@ MetricResult masked_mean(std::vector<float> map, const MetricInput& input) {
   const PixelMask& mask = input.mask;
   if (!mask.empty() && mask.size() != map.size())
     throw InputError("FLIP: mask has " + std::to_string(mask.size()) + " pixels, images " + std::to_string(map.size()));
-  double sum = 0.0;  // in pixel order, so the value does not depend on threading
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < map.size(); ++i)
-    if (mask.empty() || mask[i]) sum += map[i], ++count;
-  return {count ? sum / double(count) : 0.0, std::move(map)};
+  const double mean = masked_map_mean(map, mask);  // in pixel order, so the value does not depend on threading
+  return {mean, std::move(map)};
 }
 
 FlipOptions options_for(const MetricInput& input) {

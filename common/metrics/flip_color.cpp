@@ -159,19 +159,18 @@ std::vector<float> color_difference(const Opponent& ref, const Opponent& test, d
   // 2. Vertical pass, then each pixel's colour difference.
   const float cmax = max_color_distance(), pccmax = kPc * cmax;
   std::vector<float> out(n);
-  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
-    std::vector<float> buf(8 * std::size_t(w));
-    float* col[8];
-    for (int i = 0; i < 8; ++i) col[i] = buf.data() + std::size_t(i) * w;
-    for (int y = rows.begin(); y < rows.end(); ++y) {
-      int i = 0;
-      for (const Filtered* src : {&fr, &ft}) {
-        convolve_column(src->y.data(), w, h, y, f.y, col[i++]);
-        convolve_column(src->cx.data(), w, h, y, f.cx, col[i++]);
-        convolve_column(src->cz1.data(), w, h, y, f.cz1, col[i++]);
-        convolve_column(src->cz2.data(), w, h, y, f.cz2, col[i++]);
-      }
-      for (int x = 0; x < w; ++x) {
+  vertical_pass(
+      w, h,
+      [&](int y, float* const* col) {
+        int i = 0;
+        for (const Filtered* src : {&fr, &ft}) {
+          convolve_column(src->y.data(), w, h, y, f.y, col[i++]);
+          convolve_column(src->cx.data(), w, h, y, f.cx, col[i++]);
+          convolve_column(src->cz1.data(), w, h, y, f.cz1, col[i++]);
+          convolve_column(src->cz2.data(), w, h, y, f.cz2, col[i++]);
+        }
+      },
+      [&](int y, int x, const float* const* col) {
         // 3. Filtered YCxCz → linear RGB clamped to [0, 1] → Hunt-adjusted CIELAB.
         auto lab = [&](int c) {
           const float yy = (col[c][x] + 16.0f) / 116.0f;
@@ -185,9 +184,7 @@ std::vector<float> color_difference(const Opponent& ref, const Opponent& test, d
         const float d = std::pow(hyab(lab(0), lab(4)), kQc);
         out[std::size_t(y) * w + x] =
             d < pccmax ? d * kPt / pccmax : kPt + (d - pccmax) / (cmax - pccmax) * (1.0f - kPt);
-      }
-    }
-  });
+      });
   return out;
 }
 

@@ -74,28 +74,25 @@ std::vector<float> feature_difference(const Opponent& ref, const Opponent& test,
 
   // 2. Vertical pass: the gradient (dx, dy) and the second derivatives (ddx, ddy).
   std::vector<float> out(n);
-  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
-    std::vector<float> buf(8 * std::size_t(w));
-    float* col[8];
-    for (int i = 0; i < 8; ++i) col[i] = buf.data() + std::size_t(i) * w;
-    for (int y = rows.begin(); y < rows.end(); ++y) {
-      int i = 0;
-      for (const Intermediate* src : {&ir, &it}) {
-        convolve_column(src->dx.data(), w, h, y, f.g, col[i++]);   // dx
-        convolve_column(src->g.data(), w, h, y, f.dg, col[i++]);   // dy
-        convolve_column(src->ddx.data(), w, h, y, f.g, col[i++]);  // ddx
-        convolve_column(src->g.data(), w, h, y, f.ddg, col[i++]);  // ddy
-      }
-      for (int x = 0; x < w; ++x) {
+  vertical_pass(
+      w, h,
+      [&](int y, float* const* col) {
+        int i = 0;
+        for (const Intermediate* src : {&ir, &it}) {
+          convolve_column(src->dx.data(), w, h, y, f.g, col[i++]);   // dx
+          convolve_column(src->g.data(), w, h, y, f.dg, col[i++]);   // dy
+          convolve_column(src->ddx.data(), w, h, y, f.g, col[i++]);  // ddx
+          convolve_column(src->g.data(), w, h, y, f.ddg, col[i++]);  // ddy
+        }
+      },
+      [&](int y, int x, const float* const* col) {
         // 3. Edge and point strengths are the magnitudes of those vectors.
         auto magnitude = [&](int c) { return std::sqrt(col[c][x] * col[c][x] + col[c + 1][x] * col[c + 1][x]); };
         const float edge = std::fabs(magnitude(0) - magnitude(4));
         const float point = std::fabs(magnitude(2) - magnitude(6));
         // 4. ΔEf = (max(edge, point) / √2)^qf, qf = 1/2.
         out[std::size_t(y) * w + x] = std::sqrt(std::max(edge, point) / std::sqrt(2.0f));
-      }
-    }
-  });
+      });
   return out;
 }
 

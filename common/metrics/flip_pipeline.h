@@ -5,6 +5,9 @@
 #include <span>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace duo::flip {
 
 // One image in YCxCz, the opponent space FLIP filters in (CIELAB's L*, a*, b* with
@@ -51,6 +54,22 @@ inline void convolve_column(const float* plane, int width, int height, int y, st
     const float* src = plane + std::size_t(std::clamp(y + int(k) - r, 0, height - 1)) * width;
     for (int x = 0; x < width; ++x) out[x] += t * src[x];
   }
+}
+
+// The vertical pass over two images' four planes each, rows in parallel: for
+// each row y, `fill(y, col)` writes eight rows of `width` floats (col[0..7],
+// scratch of the calling thread), then `pixel(y, x, col)` runs for every x.
+template <class Fill, class Pixel>
+void vertical_pass(int width, int height, Fill fill, Pixel pixel) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    std::vector<float> buf(8 * std::size_t(width));
+    float* col[8];
+    for (int i = 0; i < 8; ++i) col[i] = buf.data() + std::size_t(i) * width;
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      fill(y, col);
+      for (int x = 0; x < width; ++x) pixel(y, x, col);
+    }
+  });
 }
 
 }  // namespace duo::flip

@@ -78,6 +78,7 @@ TEST(Magma, EndpointsAndMonotoneLuminance) {
   EXPECT_EQ(table.front(), (Rgb8{0, 0, 4}));
   EXPECT_EQ(table.back(), (Rgb8{252, 253, 191}));
   // Its midpoint is a magenta-red: red well above green, blue between them (#b73779).
+  // ±3: the table interpolates ten stops linearly, and entry 128 is magma(128/255), just past 0.5.
   EXPECT_NEAR(table[128][0], 183, 3);
   EXPECT_NEAR(table[128][1], 55, 3);
   EXPECT_NEAR(table[128][2], 121, 3);

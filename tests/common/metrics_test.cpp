@@ -86,7 +86,7 @@ TEST(Metrics, HandComputedValues) {
   EXPECT_NEAR(metric("rmse", r, t), d, 1e-12);
   EXPECT_NEAR(metric("psnr", r, t), 20.0 * std::log10(1.0 / d), 1e-9);  // peak 1: values in [0, 1]
   EXPECT_NEAR(metric("relmse", r, t), d * d / (0.25 + 0.01), 1e-12);
-  EXPECT_NEAR(metric("smape", r, t), d / (0.6 + 0.5 + 0.01), 1e-7);
+  EXPECT_NEAR(metric("smape", r, t), d / (0.6 + 0.5 + 0.01), 1e-7);  // |t| is 0.6f, not 0.6, in the denominator
   // Uniform images: no variance, so SSIM = (2 μr μt + C1) / (μr² + μt² + C1).
   const double c1 = 1e-4, mr = 0.5, mt = double(0.6f);
   EXPECT_NEAR(metric("ssim", r, t), (2 * mr * mt + c1) / (mr * mr + mt * mt + c1), 1e-9);
