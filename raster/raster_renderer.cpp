@@ -8,6 +8,7 @@
 
 #include "common/shading/shading.h"
 #include "common/util/error.h"
+#include "raster/gl/framebuffer.h"
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
 #include "raster/shaders/raster_shared.h"
@@ -49,11 +50,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);
   gl::ErrorLog& errors = device.errors();
-  GLint max_size = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (scene.camera.width > max_size || scene.camera.height > max_size)
-    throw InputError("camera size " + std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
-                     " exceeds the GL limit of " + std::to_string(max_size));
+  gl::require_texture_size("camera size", scene.camera.width, scene.camera.height);
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
   const GpuScene gpu_scene(scene);

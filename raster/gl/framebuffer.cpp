@@ -19,6 +19,14 @@ void set_target_parameters(GLuint texture) {
 
 }  // namespace
 
+void require_texture_size(std::string_view what, int width, int height) {
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (width > max_size || height > max_size)
+    throw InputError(std::string(what) + " " + std::to_string(width) + "x" + std::to_string(height) +
+                     " exceeds the GL limit of " + std::to_string(max_size));
+}
+
 Texture create_target_2d(GLenum internal_format, int width, int height) {
   Texture texture = create_texture(GL_TEXTURE_2D);
   glTextureStorage2D(texture.get(), 1, internal_format, width, height);

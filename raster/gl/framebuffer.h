@@ -8,6 +8,10 @@
 
 namespace duo::raster::gl {
 
+// Throws InputError ("<what> WxH exceeds the GL limit of N") when a 2D texture
+// of width × height would exceed GL_MAX_TEXTURE_SIZE.
+void require_texture_size(std::string_view what, int width, int height);
+
 // A single-level 2D texture with nearest filtering (texelFetch on a texture
 // whose default minification filter wants mipmaps would read as incomplete)
 // and clamp-to-edge wrapping. internal_format: GL_RGBA32F, GL_R32UI,

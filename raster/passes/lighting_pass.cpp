@@ -6,7 +6,6 @@
 
 #include "common/scene/environment.h"
 #include "common/shading/shading.h"
-#include "common/util/error.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/shaders/shader_sources.h"
 
@@ -16,11 +15,7 @@ namespace {
 // The equirect map as an RGB32F texture, row 0 (v = 0, straight up) at t = 0,
 // filtered as environment_radiance does: bilinear, repeat in u, clamp in v, no mipmaps.
 gl::Texture upload_equirect(const Image& map) {
-  GLint max_size = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (map.width() > max_size || map.height() > max_size)
-    throw InputError("environment map " + std::to_string(map.width()) + "x" + std::to_string(map.height()) +
-                     " exceeds the GL limit of " + std::to_string(max_size));
+  gl::require_texture_size("environment map", map.width(), map.height());
   std::vector<glm::vec3> texels;
   texels.reserve(std::size_t(map.width()) * std::size_t(map.height()));
   for (int y = 0; y < map.height(); ++y)

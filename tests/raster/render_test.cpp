@@ -102,10 +102,11 @@ TEST(RasterBeauty, MirrorAndEmitterFollowTheContract) {
   const RenderResult r = render_scene(scene);
   const Image& image = r.image;
   const int albedo_r = image.channel("albedo.R");
+  const int objectid = image.channel("objectid");
   int seen[4] = {0, 0, 0, 0};
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
-      const auto id = int(image.at(x, y, image.channel("objectid")));
+      const auto id = int(image.at(x, y, objectid));
       ++seen[id];
       glm::vec3 beauty, albedo;
       if (id == 0) {
@@ -149,17 +150,20 @@ TEST(RasterChannels, DepthNormalAndIdOfKnownGeometry) {
   ASSERT_LT(scene.meshes[0].normals[0].z, 0.0f) << "the test wants a back-facing quad";
   const RenderResult r = render_scene(scene);
   const Image& image = r.image;
+  const int objectid = image.channel("objectid"), depth = image.channel("depth");
+  const int normal_x = image.channel("normal.X"), normal_y = image.channel("normal.Y"),
+            normal_z = image.channel("normal.Z");
   int covered = 0;
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
-      if (image.at(x, y, image.channel("objectid")) == 0.0f) continue;
+      if (image.at(x, y, objectid) == 0.0f) continue;
       ++covered;
-      EXPECT_EQ(image.at(x, y, image.channel("objectid")), float(id));
+      EXPECT_EQ(image.at(x, y, objectid), float(id));
       const glm::vec3 d = primary_ray_direction(scene.camera, float(x) + 0.5f, float(y) + 0.5f);
-      ASSERT_NEAR(image.at(x, y, image.channel("depth")), 6.0f / std::abs(d.z), 1e-5f * 6.0f / std::abs(d.z));
-      ASSERT_NEAR(image.at(x, y, image.channel("normal.X")), 0.0f, 1e-6f);
-      ASSERT_NEAR(image.at(x, y, image.channel("normal.Y")), 0.0f, 1e-6f);
-      ASSERT_NEAR(image.at(x, y, image.channel("normal.Z")), 1.0f, 1e-6f);
+      ASSERT_NEAR(image.at(x, y, depth), 6.0f / std::abs(d.z), 1e-5f * 6.0f / std::abs(d.z));
+      ASSERT_NEAR(image.at(x, y, normal_x), 0.0f, 1e-6f);
+      ASSERT_NEAR(image.at(x, y, normal_y), 0.0f, 1e-6f);
+      ASSERT_NEAR(image.at(x, y, normal_z), 1.0f, 1e-6f);
     }
   EXPECT_EQ(covered, image.width() * image.height()) << "the quad fills the view";
 }
@@ -177,6 +181,7 @@ TEST(RasterChannels, EdgesLandOnThePixelsThePrimaryRaysPredict) {
            add_material(scene, diffuse(glm::vec3(0.5f))), "card");
   const RenderResult r = render_scene(scene);
   const float pixel_size = 2.0f * 4.0f * std::tan(glm::radians(22.5f)) / 64.0f;  // at z = 0
+  const int objectid = r.image.channel("objectid");
   int mismatches = 0, covered = 0;
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {
@@ -186,7 +191,7 @@ TEST(RasterChannels, EdgesLandOnThePixelsThePrimaryRaysPredict) {
                                      std::abs(hit.y - 0.29f)});
       if (margin < pixel_size / 16.0f) continue;
       const bool inside = hit.x > -0.37f && hit.x < 0.53f && hit.y > -0.81f && hit.y < 0.29f;
-      const bool got = r.image.at(x, y, r.image.channel("objectid")) == 1.0f;
+      const bool got = r.image.at(x, y, objectid) == 1.0f;
       covered += got;
       mismatches += inside != got;
     }
@@ -202,10 +207,11 @@ TEST(RasterChannels, RowZeroIsTheTop) {
   add_mesh(scene, make_quad({glm::vec3(-1, 0.2f, 0), glm::vec3(1, 0.2f, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)}),
            add_material(scene, diffuse(glm::vec3(0.5f))), "upper");
   const RenderResult r = render_scene(scene);
+  const int objectid = r.image.channel("objectid");
   int upper = 0, lower = 0;
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x)
-      if (r.image.at(x, y, r.image.channel("objectid")) != 0.0f) (y < 32 ? upper : lower)++;
+      if (r.image.at(x, y, objectid) != 0.0f) (y < 32 ? upper : lower)++;
   EXPECT_GT(upper, 100);
   EXPECT_EQ(lower, 0);
 }
@@ -247,10 +253,11 @@ TEST(RasterChannels, EmptySceneIsAllBackground) {
   scene.lights.push_back(test::point("bulb", {0, 1, 0}, glm::vec3(1.0f)));
   scene.environment.radiance = glm::vec3(0.5f);
   const RenderResult r = render_scene(scene);
+  const int visibility = r.image.channel("visibility.bulb");
   for (int y = 0; y < 16; ++y)
     for (int x = 0; x < 16; ++x) {
       EXPECT_EQ(r.image.at(x, y, 0), 0.5f);
-      EXPECT_EQ(r.image.at(x, y, r.image.channel("visibility.bulb")), 0.0f);
+      EXPECT_EQ(r.image.at(x, y, visibility), 0.0f);
     }
   for (const PassTime& p : r.passes) EXPECT_NE(p.name.rfind("shadow.", 0), 0u) << "nothing to shadow: " << p.name;
 }

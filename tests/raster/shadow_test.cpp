@@ -136,6 +136,8 @@ TEST(RasterCornellBox, RendersCleanAndReportsItsPasses) {
   // visibility agrees with the ray cast on every light-facing pixel in its cone.
   const test::VisibilityComparison c = test::compare_visibility(scene, r.image, 0, kEdgeBand);
   std::printf("[cornell] visibility vs ray cast: %s\n", c.to_string().c_str());
+  // Floors under what this scene gives (llvmpipe: 109166 compared, 15286
+  // occluded): they catch a comparison that judges little or sees no shadow.
   EXPECT_GT(c.compared, 100000);
   EXPECT_GT(c.occluded, 5000);
   EXPECT_EQ(c.wrongly_shadowed, 0);
