@@ -94,6 +94,7 @@ LightArrival SceneLights::sample(std::size_t i, glm::vec3 p, glm::vec2 u) const 
     return a;
   }
   const shading::LightSample centre = shading::sample_light(lights_[i], p);
+  if (light.type == LightType::Spot && centre.cone <= 0.0f) return a;  // outside the cone: nothing arrives
   if (is_hard(i)) {
     a.valid = true;
     a.wi = centre.wi;

@@ -6,7 +6,7 @@
 // sampled uniformly within its cone), area lights (a quad of radiance L, sampled
 // uniformly by area, emitting on its normal's side, cross(c2 − c0, c3 − c1), or
 // both), and emissive triangles of meshes (sampled by area × luminance, emitting
-// on both sides, as the direct integrator shows them).
+// on both sides, as the Whitted integrator shows them).
 //
 // Area lights are seen through their emitting quad, the mesh the loader adds
 // for each (TriangleMesh::area_light): rays find it in the BVH and area_hit()
@@ -25,7 +25,7 @@ namespace duo::raytrace {
 
 // One sample of light arriving at a point.
 struct LightArrival {
-  bool valid = false;       // false: nothing arrives from this sample (back of the light, p inside it)
+  bool valid = false;       // false: nothing arrives (back of the light, p inside it, outside a spot's cone)
   glm::vec3 wi{0.0f};       // unit, from p towards the light
   bool infinite = false;    // directional: the shadow ray goes to infinity
   glm::vec3 target{0.0f};   // the sampled point on the light, when not infinite
@@ -46,7 +46,7 @@ class SceneLights {
   explicit SceneLights(const Scene& scene);
 
   std::size_t size() const { return lights_.size(); }
-  // Whether light i is a delta light (its one shadow ray decides, as in the direct integrator).
+  // Whether light i is a delta light (its one shadow ray decides, as in the Whitted integrator).
   bool is_hard(std::size_t i) const;
   // The shading contract's sample of light i at p (its centre for soft lights).
   shading::LightSample centre_sample(std::size_t i, glm::vec3 p) const;

@@ -6,7 +6,7 @@
 //
 // Channels: standard (visibility.* stays 0: no light is traced), then ao (1 =
 // unoccluded, background 1: nothing occludes the sky). Beauty = (ao, ao, ao).
-// AO rays count as shadow rays. Area lights do not occlude (they are not geometry).
+// AO rays count as shadow rays. An area light occludes through its emitting quad, a mesh like any other.
 //
 // Parameters:
 //   ao.radius  float, world units, default ∞: occluders farther than this are ignored
@@ -23,7 +23,7 @@
 namespace duo::raytrace {
 namespace {
 
-// The shared estimator: unoccluded fraction of `samples` cosine rays from `origin_of(dir)`.
+// The shared estimator: unoccluded fraction of `samples` cosine rays about `normal`, each ray spawn(dir).
 template <class SpawnRay>
 double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rng& rng, SpawnRay spawn,
                           RayCount* rays) {
@@ -56,14 +56,8 @@ class AoIntegrator final : public Integrator {
     float ao = 1.0f;
     if (hit.found()) {
       const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
-      out[layout_.depth] = hit.t;
-      for (int k = 0; k < 3; ++k) out[layout_.normal[k]] = s.n[k];
       const TriangleMesh& mesh = scene_.meshes[s.mesh];
-      const Material& m = scene_.materials[mesh.material];
-      const glm::vec3 albedo = m.type == MaterialType::Mirror ? m.reflectance
-                               : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
-      for (int k = 0; k < 3; ++k) out[layout_.albedo[k]] = albedo[k];
-      out[layout_.objectid] = float(mesh.object_id);
+      write_visible_point(out, layout_, hit.t, s, albedo_channel(scene_.materials[mesh.material]), mesh);
       // s.spawn(offset_, d, radius_) with its two possible origins (the side of
       // the geometric normal the ray leaves through) computed once, not per ray.
       const glm::vec3 front = offset_.origin(s.p, s.ng, s.extent), back = offset_.origin(s.p, -s.ng, s.extent);
@@ -73,7 +67,7 @@ class AoIntegrator final : public Integrator {
           &rays));
     }
     out[ao_channel_] = ao;
-    for (int k = 0; k < 3; ++k) out[layout_.beauty[k]] = ao;
+    write3(out, layout_.beauty, glm::vec3(ao));
   }
 
   std::string to_string() const override {

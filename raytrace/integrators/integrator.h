@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "common/image/channels.h"
 #include "common/scene/scene.h"
 #include "common/util/settings.h"
@@ -56,6 +58,25 @@ class Integrator {
 
   virtual std::string to_string() const = 0;
 };
+
+// out[index[k]] = value[k] for the three channels of a colour or vector (e.g. layout.beauty).
+inline void write3(std::span<float> out, std::span<const int, 3> index, glm::vec3 value) {
+  for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
+}
+
+// A material's albedo channel (common/image/channels.h): mirror: reflectance; emitter: 0.
+inline glm::vec3 albedo_channel(const Material& m) {
+  return m.type == MaterialType::Mirror ? m.reflectance : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
+}
+
+// The visible point's depth, normal, albedo and objectid channels.
+inline void write_visible_point(std::span<float> out, const channels::StandardLayout& layout, float depth,
+                                const SurfacePoint& s, glm::vec3 albedo, const TriangleMesh& mesh) {
+  out[layout.depth] = depth;
+  write3(out, layout.normal, s.n);
+  write3(out, layout.albedo, albedo);
+  out[layout.objectid] = float(mesh.object_id);
+}
 
 using IntegratorFactory = std::unique_ptr<Integrator> (*)(const IntegratorInputs&, Settings&);
 

@@ -98,14 +98,7 @@ class PathIntegrator final : public Integrator {
       const bool mirror = material.type == MaterialType::Mirror;
       const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;  // phong: its diffuse part
       const Bsdf bsdf = material.type == MaterialType::Phong ? Bsdf::phong(material) : Bsdf::lambertian(albedo);
-      if (vertex == 0) {
-        out[layout_.depth] = hit.t;
-        for (int k = 0; k < 3; ++k) {
-          out[layout_.normal[k]] = s.n[k];
-          out[layout_.albedo[k]] = material.type == MaterialType::Emissive ? 0.0f : albedo[k];
-        }
-        out[layout_.objectid] = float(mesh.object_id);
-      }
+      if (vertex == 0) write_visible_point(out, layout_, hit.t, s, albedo_channel(material), mesh);
       if (mesh.area_light >= 0) {  // an area light's quad: NEE samples it too
         const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t);
         radiance += throughput * area.radiance * (full_weight ? 1.0f : power_heuristic(bsdf_pdf, area.pdf));
@@ -120,7 +113,7 @@ class PathIntegrator final : public Integrator {
 
       glm::vec3 dir;
       if (mirror) {
-        dir = glm::normalize(ray.direction - 2.0f * glm::dot(ray.direction, s.n) * s.n);
+        dir = mirror_direction(ray.direction, s.n);
         full_weight = true;
         throughput *= albedo;
       } else {
@@ -144,7 +137,7 @@ class PathIntegrator final : public Integrator {
       ++rays.secondary;
     }
     if (clamp_ > 0.0f && max_component(radiance) > clamp_) radiance *= clamp_ / max_component(radiance);
-    for (int k = 0; k < 3; ++k) out[layout_.beauty[k]] = radiance[k];
+    write3(out, layout_.beauty, radiance);
   }
 
   std::string to_string() const override {
@@ -167,7 +160,6 @@ class PathIntegrator final : public Integrator {
       const LightArrival a = lights_.sample(i, s.p, rng.uniform2());
       const float cos_theta = glm::dot(s.n, a.wi);
       if (!a.valid || !(cos_theta > 0.0f)) continue;
-      if (scene_.lights[i].type == LightType::Spot && lights_.centre_sample(i, s.p).cone <= 0.0f) continue;
       ++rays.shadow;
       if (bvh_.bvh.occluded(a.infinite ? s.spawn(offset_, a.wi) : s.spawn_to(offset_, a.target))) continue;
       if (out) (*out)[layout_.visibility[i]] = 1.0f;

@@ -1,4 +1,4 @@
-// Whitted ray tracing ("raytrace"): the direct integrator's lighting plus
+// Whitted ray tracing ("raytrace"): the shading contract's direct lighting plus
 // perfect mirror reflections (Whitted, "An Improved Illumination Model for
 // Shaded Display", CACM 1980), the reference for the rasterizer's shadows and
 // reflections.
@@ -13,7 +13,6 @@
 //   emissive: the material's radiance
 //   a miss (camera or reflected ray): environment_radiance; an area light's quad: its radiance on the emitting side.
 // L_env of the ambient terms: the constant radiance (its mean for equirect/sky).
-// With hard lights and aa = 1 this is exactly the direct integrator it replaced.
 //
 // Visibility of a hard light: one shadow ray, 1 or 0; 0 without a ray where the
 // light cannot arrive (shading::light_reaches), as the rasterizer's lighting pass.
@@ -54,8 +53,9 @@ class WhittedIntegrator final : public Integrator {
  public:
   WhittedIntegrator(const IntegratorInputs& in, Settings& settings)
       : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene),
-        layout_(channels::standard_layout(in.scene)), ambient_(ambient_radiance(in.scene)),
-        reflection_first_(int(channels::standard(in.scene).size())) {
+        layout_(channels::standard_layout(in.scene)), ambient_(ambient_radiance(in.scene)) {
+    const int first = int(channels::standard(in.scene).size());  // reflection.R, after the standard channels
+    reflection_ = {first, first + 1, first + 2};
     max_depth_ = settings.get<int>("raytrace.max_depth", 8);
     light_samples_ = settings.get<int>("raytrace.light_samples", 16);
     spp_ = settings.get<int>("spp", 1);
@@ -87,36 +87,29 @@ class WhittedIntegrator final : public Integrator {
     if (!hit.found()) return environment_radiance(scene_, ray.direction);
 
     const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
-    const Material& material = scene_.materials[scene_.meshes[s.mesh].material];
-    const glm::vec3 environment = ambient_;  // the ambient term's L
-    if (out) {
-      (*out)[layout_.depth] = hit.t;
-      write3(*out, layout_.normal, s.n);
-      (*out)[layout_.objectid] = float(scene_.meshes[s.mesh].object_id);
-    }
-    if (const int light = scene_.meshes[s.mesh].area_light; light >= 0)  // an area light's quad
-      return lights_.area_hit(std::size_t(light), ray, hit.t).radiance;
+    const TriangleMesh& mesh = scene_.meshes[s.mesh];
+    const Material& material = scene_.materials[mesh.material];
+    if (out)  // an area light's quad is an emitter: albedo 0
+      write_visible_point(*out, layout_, hit.t, s, mesh.area_light >= 0 ? glm::vec3(0.0f) : albedo_channel(material),
+                          mesh);
+    if (mesh.area_light >= 0) return lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t).radiance;
     glm::vec3 beauty(0.0f);
     switch (material.type) {
       case MaterialType::Diffuse:
-        if (out) write3(*out, layout_.albedo, material.albedo);
-        beauty = shading::lambert_ambient(material.albedo, environment);
+        beauty = shading::lambert_ambient(material.albedo, ambient_);
         break;
       case MaterialType::Phong:
-        if (out) write3(*out, layout_.albedo, material.albedo);
-        beauty = shading::phong_ambient(material.albedo, material.specular, environment);
+        beauty = shading::phong_ambient(material.albedo, material.specular, ambient_);
         break;
       case MaterialType::Mirror: {
-        if (out) write3(*out, layout_.albedo, material.reflectance);
         if (depth >= max_depth_) {
-          beauty = shading::mirror_ambient(material.reflectance, environment);
+          beauty = shading::mirror_ambient(material.reflectance, ambient_);
         } else {
-          const glm::vec3 r = glm::normalize(ray.direction - 2.0f * glm::dot(ray.direction, s.n) * s.n);
           ++rays.secondary;
-          const embree::Ray reflected = s.spawn(offset_, r);
+          const embree::Ray reflected = s.spawn(offset_, mirror_direction(ray.direction, s.n));
           beauty = material.reflectance * shade(reflected, bvh_.bvh.intersect(reflected), depth + 1, rng, nullptr, rays);
         }
-        if (out) write3(*out, std::array<int, 3>{reflection_first_, reflection_first_ + 1, reflection_first_ + 2}, beauty);
+        if (out) write3(*out, reflection_, beauty);
         break;
       }
       case MaterialType::Emissive:
@@ -132,13 +125,6 @@ class WhittedIntegrator final : public Integrator {
       beauty += direct;
     }
     return beauty;
-  }
-
-  static void write3(std::span<float> out, std::array<int, 3> index, glm::vec3 value) {
-    for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
-  }
-  static void write3(std::span<float> out, const int (&index)[3], glm::vec3 value) {
-    for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
   }
 
   // Visibility of light i at s and its direct contribution to a diffuse or phong
@@ -199,7 +185,7 @@ class WhittedIntegrator final : public Integrator {
   SceneLights lights_;
   channels::StandardLayout layout_;
   glm::vec3 ambient_;  // computed once: for a sky it is a 512×1024 quadrature
-  int reflection_first_;
+  std::array<int, 3> reflection_;  // the reflection.R/G/B channels
   int max_depth_, light_samples_, spp_;
 };
 

@@ -4,7 +4,6 @@
 // and the sample loop's bookkeeping. Images are small and spp low so the whole
 // file runs in seconds on two cores.
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -20,13 +19,6 @@
 
 namespace duo::test {
 namespace {
-
-RenderResult render_with(const Scene& scene, const std::string& integrator,
-                         std::vector<std::pair<std::string, nlohmann::json>> sets, int threads = 0) {
-  Settings settings;
-  for (auto& [k, v] : sets) settings.set(k, v);
-  return raytrace::render(scene, settings, {.threads = threads, .integrator = integrator, .progress = false});
-}
 
 double grey(const Image& image, int x, int y) {
   const glm::vec3 b = beauty(image, x, y);
@@ -315,11 +307,6 @@ Scene busy_scene() {
   area.two_sided = true;
   scene.lights.push_back(area);
   return scene;
-}
-
-bool bit_identical(const Image& a, const Image& b) {
-  return a.channels() == b.channels() && a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
 TEST(Integrators, BitIdenticalForOneAndTwoThreads) {

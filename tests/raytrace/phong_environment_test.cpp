@@ -20,13 +20,6 @@
 namespace duo::test {
 namespace {
 
-RenderResult render_with(const Scene& scene, const std::string& integrator,
-                         std::vector<std::pair<std::string, nlohmann::json>> sets) {
-  Settings settings;
-  for (auto& [k, v] : sets) settings.set(k, v);
-  return raytrace::render(scene, settings, {.integrator = integrator, .progress = false});
-}
-
 double grey(glm::vec3 v) { return (double(v.x) + v.y + v.z) / 3.0; }
 
 // The mean grey beauty over the pixels that see object `id`, and its standard

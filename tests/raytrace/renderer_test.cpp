@@ -1,6 +1,5 @@
 // The renderer as a whole: determinism across thread counts, timing and device
 // report, input validation, and speed on the Cornell box.
-#include <cstring>
 #include <iostream>
 
 #include <gtest/gtest.h>
@@ -29,11 +28,6 @@ Scene busy_scene() {
   scene.lights.push_back(spot("spot", {0, 5, 2}, {0, -1, -0.4f}, {30, 25, 20}, 15, 30));
   scene.lights.push_back(point("bulb", {-2, 2.5f, 2}, {8, 8, 10}));
   return scene;
-}
-
-bool bit_identical(const Image& a, const Image& b) {
-  return a.channels() == b.channels() && a.data().size() == b.data().size() &&
-         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
 TEST(Raytrace, ImageIsBitIdenticalForAnyThreadCount) {

@@ -88,9 +88,7 @@ TEST_P(RaytraceRobustness, NaiveEpsilonSelfShadowsFarFromTheOrigin) {
   // robust default shows none (the test above). Near the origin it is skipped:
   // 1e-4 is many ulps there.
   if (glm::length(GetParam().offset) < 1e4f) GTEST_SKIP() << "naive epsilon is adequate near the origin";
-  Settings settings;
-  settings.set("raytrace.offset", "naive:1e-4");
-  const Image image = raytrace::render(grazing_scene(), settings, {.progress = false}).image;
+  const Image image = render_with(grazing_scene(), "raytrace", {{"raytrace.offset", "naive:1e-4"}}).image;
   int plane = 0;
   const double acne = 1.0 - lit_fraction(image, &plane);
   EXPECT_GT(plane, 30000);

@@ -1,6 +1,7 @@
 #include "test_scene.h"
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 #include <utility>
 
@@ -47,6 +48,18 @@ Bounds3 grown(Bounds3 box, float margin) {
 RenderResult render(const Scene& scene, int threads) {
   Settings settings;
   return raytrace::render(scene, settings, {.threads = threads});
+}
+
+RenderResult render_with(const Scene& scene, const std::string& integrator,
+                         std::vector<std::pair<std::string, nlohmann::json>> sets, int threads) {
+  Settings settings;
+  for (auto& [k, v] : sets) settings.set(k, v);
+  return raytrace::render(scene, settings, {.threads = threads, .integrator = integrator, .progress = false});
+}
+
+bool bit_identical(const Image& a, const Image& b) {
+  return a.channels() == b.channels() && a.data().size() == b.data().size() &&
+         std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
 Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent) {

@@ -5,8 +5,11 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 #include "common/render/render_result.h"
 #include "common/scene/scene.h"
@@ -25,6 +28,11 @@ Bounds3 grown(Bounds3 box, float margin);  // margin < 0 shrinks
 
 // The ray tracer with default settings and `threads` threads (0 = all).
 RenderResult render(const Scene& scene, int threads = 0);
+// Integrator `integrator` with the settings `sets` (name, value), no progress line.
+RenderResult render_with(const Scene& scene, const std::string& integrator,
+                         std::vector<std::pair<std::string, nlohmann::json>> sets, int threads = 0);
+// Same channels and every float's bits equal.
+bool bit_identical(const Image& a, const Image& b);
 
 // A phong material (common/scene/material.h; albedo + specular <= 1).
 Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent);
