@@ -3,8 +3,11 @@
 //
 // The pixel loop (the same for every integrator): aa×aa subpixel strata,
 // samples_per_stratum() camera samples in each (sample index i = stratum·spp + j),
-// each with its own Rng(x, y, i, seed) and film position (stratum + jitter)/aa
-// (aa = 1: the pixel centre, no jitter, as the rasterizer samples). A sample
+// each with its own Rng(x, y, i, seed), all at the stratum's centre
+// (x + (sx + ½)/aa, y + (sy + ½)/aa): the ordered grid the rasterizer's aa=k
+// supersampling renders, so the two agree at silhouettes (aa = 1: the pixel
+// centre). No jitter: a reference that converged to the exact box-filtered pixel
+// would differ from every raster image at edges by construction. A sample
 // with a non-finite channel is counted and dropped; the pixel is the mean of the
 // rest (box filter) in every channel except objectid, which is the first kept
 // sample's. A "variance" channel, where the integrator has one, gets the
@@ -197,12 +200,8 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
             for (int j = 0; j < per_stratum; ++j) {
               Rng& rng = rngs[std::size_t(queued)];
               rng = Rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(stratum * per_stratum + j), seed);
-              glm::vec2 film(float(x) + 0.5f, float(y) + 0.5f);
-              if (aa > 1) {
-                const glm::vec2 jitter = rng.uniform2();
-                film = glm::vec2(float(x), float(y)) +
-                       (glm::vec2(float(stratum % aa), float(stratum / aa)) + jitter) / float(aa);
-              }
+              const glm::vec2 film = glm::vec2(float(x), float(y)) +
+                                     (glm::vec2(float(stratum % aa), float(stratum / aa)) + 0.5f) / float(aa);
               batch_rays[std::size_t(queued)] = {camera.position, primary.direction(film.x, film.y), 0.0f,
                                                  embree::kInfinity};
               pixel_of[std::size_t(queued)] = (y - tile.y0) * tile_width + (x - tile.x0);

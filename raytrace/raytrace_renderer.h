@@ -22,7 +22,8 @@ struct RenderOptions {
 // integrator's file documents them).
 //
 // Settings read here (each integrator reads its own, see its file):
-//   aa               int, default 1: aa×aa jittered subpixel strata, box filter; 1 = the pixel centre exactly
+//   aa               int, default 1: aa×aa subpixel strata sampled at their centres (the
+//                    rasterizer's supersampling grid), box filter; 1 = the pixel centre exactly
 //   seed             int, default 0: the random streams are seeded from (pixel, sample index, seed)
 //   raytrace.offset  "robust" (default) or "naive:EPS" (raytrace/surface.h)
 //   raytrace.robust  bool, default true: RTC_SCENE_FLAG_ROBUST (watertight traversal)

@@ -3,7 +3,7 @@
 // table (integrators/registry.cpp) the renderer picks from.
 //
 // The renderer (raytrace_renderer.cpp) owns the pixel loop: for every pixel it
-// takes aa×aa jittered subpixel strata (aa = 1: the pixel centre exactly),
+// takes aa×aa subpixel strata at their centres (aa = 1: the pixel centre exactly),
 // samples_per_stratum() camera samples in each, seeds an Rng from (pixel, sample
 // index, seed) for each, lets the integrator fill a scratch pixel, drops samples
 // with a non-finite value, and box-filters (averages) the rest into the image.

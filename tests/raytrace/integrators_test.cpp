@@ -351,5 +351,30 @@ TEST(Integrators, AaOneIsThePixelCentreAndAaTwoAveragesFourSamples) {
   EXPECT_TRUE(bit_identical(centre, render_with(scene, "raytrace", {{"aa", 1}, {"seed", 0}}).image));
 }
 
+TEST(Integrators, AaSamplesTheStratumCentresOfTheRasterizersSupersamplingGrid) {
+  // aa = 2 at W×H must average exactly the samples of a 2W×2H render (its pixel
+  // centres are the strata's centres): the pattern raster's aa = 2 renders.
+  // Depth may differ only by the rounding of the two film → direction mappings
+  // (float ulps, ~1e-7); a jittered or shifted sample moves it by ~1e-2 on the
+  // sloped walls. Measured when written: identical (difference 0).
+  Scene scene = busy_scene();
+  const Image aa2 = render_with(scene, "raytrace", {{"aa", 2}}).image;
+  scene.camera.width *= 2;
+  scene.camera.height *= 2;
+  const Image fine = render_with(scene, "raytrace", {}).image;
+  const int depth = aa2.find_channel("depth");
+  int compared = 0;
+  for (int y = 0; y < aa2.height(); ++y)
+    for (int x = 0; x < aa2.width(); ++x) {
+      float mean = 0.0f;
+      for (int k = 0; k < 4; ++k) mean += fine.pixel(2 * x + k % 2, 2 * y + k / 2)[depth] / 4.0f;
+      const float got = aa2.pixel(x, y)[depth];
+      if (!(std::isfinite(mean) && mean > 0.0f)) continue;
+      ASSERT_NEAR(got, mean, 1e-4f * mean) << x << "," << y;
+      ++compared;
+    }
+  EXPECT_GT(compared, aa2.width() * aa2.height() / 2);
+}
+
 }  // namespace
 }  // namespace duo::test
