@@ -9,12 +9,14 @@ add_library(raster STATIC
   passes/gbuffer_pass.cpp
   passes/lighting_pass.cpp
   passes/readback.cpp
+  passes/resolve_pass.cpp
   passes/shadow_pass.cpp
   shadow/light_view.cpp
   shadow/shadow_options.cpp
   frustum_fit.cpp
   render_device.cpp
   scene_gpu.cpp
+  supersampling_options.cpp
   raster_renderer.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
@@ -33,4 +35,5 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_hard.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve_fs.glsl
 )

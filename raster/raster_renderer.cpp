@@ -1,5 +1,6 @@
 // The rasterizer's frame: validate, upload, then the passes in order,
-//   gbuffer → shadow.<light> (one per light, only when there is geometry) → lighting → readback,
+//   gbuffer → shadow.<light> (one per light, only when there is geometry) → lighting
+//   → resolve (only with aa > 1) → readback,
 // each timed and with its GL errors attributed to it.
 #include "raster/raster_renderer.h"
 
@@ -11,9 +12,11 @@
 #include "raster/gl/framebuffer.h"
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
+#include "raster/passes/resolve_pass.h"
 #include "raster/shaders/raster_shared.h"
 #include "raster/render_device.h"
 #include "raster/scene_gpu.h"
+#include "raster/supersampling_options.h"
 
 namespace duo::raster {
 namespace {
@@ -44,13 +47,20 @@ RenderResult render(const Scene& scene, Settings& settings) {
   const Clock::time_point start = Clock::now();
   // Settings and scene first: bad input is reported before any GL work.
   const ShadowOptions shadow_options = ShadowOptions::read(settings);
+  const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
+  const int aa = supersampling.aa;
   settings.require_all_used();  // a key no raster technique read is a typo
   validate(scene);
 
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);
   gl::ErrorLog& errors = device.errors();
-  gl::require_texture_size("camera size", scene.camera.width, scene.camera.height);
+  gl::require_render_target_size("camera size", scene.camera.width, scene.camera.height);
+  if (aa > 1)  // the size passed the check above, so aa (≤ 64) times it cannot overflow
+    gl::require_render_target_size("--set aa=" + std::to_string(aa) + ": the camera size " +
+                                       std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
+                                       " × " + std::to_string(aa) + " =",
+                                   aa * scene.camera.width, aa * scene.camera.height);
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
   const GpuScene gpu_scene(scene);
@@ -58,7 +68,8 @@ RenderResult render(const Scene& scene, Settings& settings) {
 
   gl::PassTimer timer;
   GBuffer gbuffer;
-  run_pass(errors, timer, "gbuffer", [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds); });
+  run_pass(errors, timer, "gbuffer",
+           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, aa); });
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options.resolution);
@@ -71,19 +82,27 @@ RenderResult render(const Scene& scene, Settings& settings) {
   Lighting lighting;
   run_pass(errors, timer, "lighting", [&] { lighting = device.lighting_pass().execute(gbuffer, shadows, scene); });
 
+  // With aa = 1 the G-buffer and lighting targets are the image; otherwise
+  // the resolve pass filters them down to it, so only the image is read back.
+  Resolved resolved;
+  if (aa > 1)
+    run_pass(errors, timer, "resolve", [&] { resolved = device.resolve_pass().execute(gbuffer, lighting, aa); });
+  const ImageTargets targets = aa > 1 ? image_targets(resolved) : image_targets(gbuffer, lighting);
+
   // Readback is timed by the wall clock from the moment the GPU is idle, so
-  // it counts the copies and not the tail of the lighting pass.
+  // it counts the copies and not the tail of the last pass.
   errors.set_pass("readback");
   glFinish();
   const Clock::time_point readback_start = Clock::now();
   RenderResult result;
-  result.image = read_back(scene, gbuffer, lighting);
+  result.image = read_back(scene, targets);
   errors.check();
   timer.add("readback", ms_since(readback_start));
 
   result.passes = timer.results();
   result.device = device.context().renderer();
   result.image.metadata["raster.shadow"] = shadow_options.to_string();
+  result.image.metadata["raster.aa"] = supersampling.to_string();
   result.image.metadata["raster.device"] = result.device;
   result.total_ms = ms_since(start);
   return result;

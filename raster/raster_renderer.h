@@ -2,12 +2,14 @@
 // The rasterizer backend: headless OpenGL 4.5 core through EGL, deferred shading.
 //
 // A frame runs the passes gbuffer → shadow.<light> (one per light, when the
-// scene has geometry) → lighting → readback; RenderResult::passes carries
-// their GL timer-query times under those names (readback: wall clock).
-// Settings read (raster/shadow/shadow_options.h): shadow.resolution,
-// shadow.polygon_offset_factor, shadow.polygon_offset_units. The GL context
-// and compiled programs are made on the first call and kept for the process
-// (raster/render_device.h); calls from several threads are serialised.
+// scene has geometry) → lighting → resolve (only with aa > 1) → readback;
+// RenderResult::passes carries their GL timer-query times under those names
+// (readback: wall clock). Settings read: shadow.resolution,
+// shadow.polygon_offset_factor, shadow.polygon_offset_units
+// (raster/shadow/shadow_options.h) and aa (raster/supersampling_options.h).
+// The GL context and compiled programs are made on the first call and kept
+// for the process (raster/render_device.h); calls from several threads are
+// serialised.
 #include "common/render/render_result.h"
 #include "common/scene/scene.h"
 #include "common/util/settings.h"

@@ -10,6 +10,7 @@
 #include "raster/gl/egl_context.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/lighting_pass.h"
+#include "raster/passes/resolve_pass.h"
 #include "raster/passes/shadow_pass.h"
 
 namespace duo::raster {
@@ -42,6 +43,7 @@ class RenderDevice {
   const GBufferPass& gbuffer_pass() const { return passes_->gbuffer; }
   const ShadowPass& shadow_pass() const { return passes_->shadow; }
   const LightingPass& lighting_pass() const { return passes_->lighting; }
+  const ResolvePass& resolve_pass() const { return passes_->resolve; }
 
   ~RenderDevice();
 
@@ -51,6 +53,7 @@ class RenderDevice {
     GBufferPass gbuffer;
     ShadowPass shadow;
     LightingPass lighting;
+    ResolvePass resolve;
   };
   std::mutex mutex_;
   gl::EglContext context_;

@@ -1,5 +1,6 @@
 #include "raster/gl/framebuffer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -17,14 +18,30 @@ void set_target_parameters(GLuint texture) {
   glTextureParameteri(texture, GL_TEXTURE_MAX_LEVEL, 0);
 }
 
+void require_size(std::string_view what, int width, int height, int max_width, int max_height) {
+  if (width <= max_width && height <= max_height) return;
+  const std::string limit =
+      max_width == max_height ? std::to_string(max_width) : std::to_string(max_width) + "x" + std::to_string(max_height);
+  throw InputError(std::string(what) + " " + std::to_string(width) + "x" + std::to_string(height) +
+                   " exceeds the GL limit of " + limit);
+}
+
 }  // namespace
 
 void require_texture_size(std::string_view what, int width, int height) {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-  if (width > max_size || height > max_size)
-    throw InputError(std::string(what) + " " + std::to_string(width) + "x" + std::to_string(height) +
-                     " exceeds the GL limit of " + std::to_string(max_size));
+  require_size(what, width, height, max_size, max_size);
+}
+
+void require_render_target_size(std::string_view what, int width, int height) {
+  GLint texture = 0, framebuffer_width = 0, framebuffer_height = 0, viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &framebuffer_width);
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &framebuffer_height);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  require_size(what, width, height, std::min({texture, framebuffer_width, viewport[0]}),
+               std::min({texture, framebuffer_height, viewport[1]}));
 }
 
 Texture create_target_2d(GLenum internal_format, int width, int height) {

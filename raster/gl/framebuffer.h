@@ -12,6 +12,12 @@ namespace duo::raster::gl {
 // of width × height would exceed GL_MAX_TEXTURE_SIZE.
 void require_texture_size(std::string_view what, int width, int height);
 
+// The same for a render target, which a pass also draws into with a viewport
+// of its size: the limit is the least of GL_MAX_TEXTURE_SIZE,
+// GL_MAX_FRAMEBUFFER_WIDTH/HEIGHT and GL_MAX_VIEWPORT_DIMS. (No renderbuffers
+// are used, so GL_MAX_RENDERBUFFER_SIZE does not bind.)
+void require_render_target_size(std::string_view what, int width, int height);
+
 // A single-level 2D texture with nearest filtering (texelFetch on a texture
 // whose default minification filter wants mipmaps would read as incomplete)
 // and clamp-to-edge wrapping. internal_format: GL_RGBA32F, GL_R32UI,

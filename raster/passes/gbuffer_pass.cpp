@@ -36,11 +36,13 @@ GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
                                               shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_fs.glsl", glsl::gbuffer_fs}})})) {}
 
-GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds) const {
+GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds, int aa) const {
   using namespace shared;
   GBuffer g;
-  g.width = camera.width;
-  g.height = camera.height;
+  // The projection depends only on the aspect ratio, which aa keeps, so a
+  // finer frame samples the same film at aa × aa points per pixel.
+  g.width = aa * camera.width;
+  g.height = aa * camera.height;
   const GLenum formats[DUO_GBUFFER_COUNT] = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_R32UI,
                                              GL_RGBA32F};
   std::vector<GLuint> colors;

@@ -16,7 +16,8 @@
 // (raster/shaders/shadow_hard.glsl), also written out as the visibility.<light> channels.
 //
 // Inputs: the G-buffer, the shadow maps, the scene's lights and environment.
-// Output: beauty (RGBA32F) and ⌈lights/4⌉ RGBA32F visibility targets.
+// Output: beauty (RGBA32F) and ⌈lights/4⌉ RGBA32F visibility targets, at the
+// G-buffer's size (aa × the image's, raster/supersampling_options.h).
 #include <vector>
 
 #include "common/scene/scene.h"

@@ -8,32 +8,46 @@
 namespace duo::raster {
 namespace {
 
-std::vector<float> read_rgba(const gl::Texture& texture, int width, int height) {
+std::vector<float> read_rgba(GLuint texture, int width, int height) {
   std::vector<float> texels(std::size_t(width) * std::size_t(height) * 4);
-  glGetTextureImage(texture.get(), 0, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
+  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
   return texels;
 }
 
-std::vector<std::uint32_t> read_uint(const gl::Texture& texture, int width, int height) {
+std::vector<std::uint32_t> read_uint(GLuint texture, int width, int height) {
   std::vector<std::uint32_t> texels(std::size_t(width) * std::size_t(height));
-  glGetTextureImage(texture.get(), 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(texels.size() * sizeof(std::uint32_t)),
+  glGetTextureImage(texture, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(texels.size() * sizeof(std::uint32_t)),
                     texels.data());
   return texels;
 }
 
 }  // namespace
 
-Image read_back(const Scene& scene, const GBuffer& gbuffer, const Lighting& lighting) {
+ImageTargets image_targets(const GBuffer& gbuffer, const Lighting& lighting) {
   using namespace shared;
-  const int w = gbuffer.width, h = gbuffer.height;
+  ImageTargets targets{gbuffer.width,
+                       gbuffer.height,
+                       lighting.beauty.get(),
+                       gbuffer.targets[DUO_GBUFFER_POSITION].get(),
+                       gbuffer.targets[DUO_GBUFFER_NORMAL].get(),
+                       gbuffer.targets[DUO_GBUFFER_ALBEDO].get(),
+                       gbuffer.targets[DUO_GBUFFER_OBJECT_ID].get(),
+                       {}};
+  for (const gl::Texture& t : lighting.visibility) targets.visibility.push_back(t.get());
+  return targets;
+}
+
+Image read_back(const Scene& scene, const ImageTargets& targets) {
+  using namespace shared;
+  const int w = targets.width, h = targets.height;
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  const std::vector<float> beauty = read_rgba(lighting.beauty, w, h);
-  const std::vector<float> position = read_rgba(gbuffer.targets[DUO_GBUFFER_POSITION], w, h);
-  const std::vector<float> normal = read_rgba(gbuffer.targets[DUO_GBUFFER_NORMAL], w, h);
-  const std::vector<float> albedo = read_rgba(gbuffer.targets[DUO_GBUFFER_ALBEDO], w, h);
-  const std::vector<std::uint32_t> ids = read_uint(gbuffer.targets[DUO_GBUFFER_OBJECT_ID], w, h);
+  const std::vector<float> beauty = read_rgba(targets.beauty, w, h);
+  const std::vector<float> position = read_rgba(targets.position, w, h);
+  const std::vector<float> normal = read_rgba(targets.normal, w, h);
+  const std::vector<float> albedo = read_rgba(targets.albedo, w, h);
+  const std::vector<std::uint32_t> ids = read_uint(targets.object_id, w, h);
   std::vector<std::vector<float>> visibility;
-  for (const gl::Texture& t : lighting.visibility) visibility.push_back(read_rgba(t, w, h));
+  for (const GLuint t : targets.visibility) visibility.push_back(read_rgba(t, w, h));
 
   Image image(w, h, channels::standard(scene));
   const channels::StandardLayout layout = channels::standard_layout(scene);

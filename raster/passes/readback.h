@@ -1,9 +1,12 @@
 #pragma once
-// Readback: copies the G-buffer and lighting targets into a duo::Image with
+// Readback: copies the image-size targets into a duo::Image with
 // channels::standard(scene). GL's row 0 is the bottom of the picture and the
 // Image's the top, so rows are flipped. The raster channels come straight
-// from the G-buffer: depth is its stored camera distance, normal its
-// camera-facing shading normal, albedo its albedo channel, objectid its id.
+// from the G-buffer (or its resolve, with aa > 1): depth is its stored camera
+// distance, normal its camera-facing shading normal, albedo its albedo
+// channel, objectid its id.
+#include <vector>
+
 #include "common/image/image.h"
 #include "common/scene/scene.h"
 #include "raster/passes/gbuffer_pass.h"
@@ -11,6 +14,18 @@
 
 namespace duo::raster {
 
-Image read_back(const Scene& scene, const GBuffer& gbuffer, const Lighting& lighting);
+// The textures readback copies, all width × height: beauty, position (a: the
+// distance to the camera), normal and albedo RGBA32F, object ids R32UI, and
+// the visibility targets, four lights each. Names only: the passes own them.
+struct ImageTargets {
+  int width = 0, height = 0;
+  GLuint beauty = 0, position = 0, normal = 0, albedo = 0, object_id = 0;
+  std::vector<GLuint> visibility;
+};
+
+// The G-buffer's and lighting pass's own targets: the image's when aa = 1.
+ImageTargets image_targets(const GBuffer& gbuffer, const Lighting& lighting);
+
+Image read_back(const Scene& scene, const ImageTargets& targets);
 
 }  // namespace duo::raster

@@ -31,7 +31,7 @@ uniform vec3 u_camera_position;
 uniform vec3 u_camera_forward;         // unit
 uniform vec3 u_camera_right;           // unit right × tan(vfov/2)·aspect
 uniform vec3 u_camera_up;              // unit up × tan(vfov/2)
-uniform vec2 u_film_size;              // pixels
+uniform vec2 u_film_size;              // pixels of the frame drawn: the G-buffer's (aa × the image's)
 
 layout(location = 0) out vec4 o_beauty;
 layout(location = 1) out vec4 o_visibility0;  // lights 0-3

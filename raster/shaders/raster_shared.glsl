@@ -29,6 +29,22 @@ const int DUO_UNIT_SHADOW_2D = 6;    // sampler2DArray: one layer per directiona
 const int DUO_UNIT_SHADOW_CUBE = 7;  // samplerCubeArray: one cube per point or area light (and wide spot)
 const int DUO_UNIT_ENVIRONMENT = 8;  // sampler2D: the equirect map (RGB32F, bilinear, repeat in u, clamp in v)
 
+// Texture units the resolve pass (aa > 1) reads besides the G-buffer's: the
+// lighting pass's beauty and visibility targets. Apart from the lighting
+// pass's units, so a unit has one meaning in every pass.
+const int DUO_UNIT_RESOLVE_BEAUTY = 9;       // sampler2D
+const int DUO_UNIT_RESOLVE_VISIBILITY = 10;  // sampler2D: 10 and 11, lights 0-3 and 4-7
+
+// Outputs of the resolve pass, in draw-buffer order: the image-size targets
+// readback copies (raster/passes/readback.h), each the block mean of its
+// supersampled source except the object id, the block's top-left sample.
+const int DUO_RESOLVED_BEAUTY = 0;      // RGBA32F
+const int DUO_RESOLVED_POSITION = 1;    // RGBA32F: as DUO_GBUFFER_POSITION (a: distance to the camera)
+const int DUO_RESOLVED_NORMAL = 2;      // RGBA32F
+const int DUO_RESOLVED_ALBEDO = 3;      // RGBA32F
+const int DUO_RESOLVED_OBJECT_ID = 4;   // R32UI
+const int DUO_RESOLVED_VISIBILITY = 5;  // RGBA32F: 5 and 6, as the lighting pass's visibility targets
+
 // Environment kinds the lighting pass evaluates (common/scene/environment.h).
 const int DUO_ENVIRONMENT_CONSTANT = 0;
 const int DUO_ENVIRONMENT_EQUIRECT = 1;

@@ -7,6 +7,7 @@ add_executable(raster_tests
   render_test.cpp
   settings_test.cpp
   shadow_test.cpp
+  supersampling_test.cpp
   scene_additions_test.cpp
   test_scenes.cpp
 )
