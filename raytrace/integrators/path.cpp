@@ -14,7 +14,7 @@
 //   diffuse (albedo ρ) and phong (shared phong_brdf): NEE to every scene light
 //     (one sample each: delta lights exactly, soft spheres by solid angle, suns
 //     by cone, area lights by area; raytrace/lights.h), to one emissive triangle
-//     (by area × luminance) and to an equirect environment (one sample,
+//     (by area × luminance) and to an equirect or sky environment (one sample,
 //     raytrace/environment_light.h), each weighed with the BSDF f(wi, wo);
 //     then a bounce sampled from the BSDF (raytrace/bsdf.h: cosine-weighted for
 //     diffuse, throughput × ρ; for phong one of the diffuse and Blinn lobes by
@@ -22,15 +22,16 @@
 //   mirror: the reflected direction, throughput × reflectance (no NEE).
 //   emissive: adds its radiance; it also reflects as a Lambertian surface of its
 //     `albedo` (0 unless the scene sets it), which the furnace test uses.
-// MIS: area lights, emissive triangles and an equirect environment can be found
+// MIS: area lights, emissive triangles and a sampled environment can be found
 // both ways, so NEE weighs a sample by w = p_light²/(p_light² + p_bsdf²) and a
 // bounce that hits them by p_bsdf²/(…), all per steradian (p_bsdf the BSDF's
 // mixture pdf); camera rays and bounces after a mirror count emission in full.
 // Delta, sphere and sun lights are not hittable (weight 1).
-// A miss adds environment_radiance (any type). Constant and sky environments
-// are found by BSDF sampling only (weight 1); an equirect map is also sampled
-// by NEE, in proportion to luminance × sin θ (raytrace/environment_light.h),
-// unless pathtrace.env_sampling is false.
+// A miss adds environment_radiance (any type). A constant environment is found
+// by BSDF sampling only (weight 1); an equirect map or the sky is also sampled
+// by NEE, in proportion to luminance × sin θ over an equirect grid (the sky
+// tabulated with its sun; raytrace/environment_light.h), unless
+// pathtrace.env_sampling is false.
 // Russian roulette from vertex pathtrace.rr_depth on: continue with probability
 // q = min(1, max(throughput)), dividing by q.
 //
@@ -44,7 +45,7 @@
 //   pathtrace.max_depth int, default 16: most reflections (see above)
 //   pathtrace.rr_depth  int, default 3: first vertex where Russian roulette may end a path
 //   pathtrace.clamp     float, default 0 = off: a sample whose largest component exceeds it is scaled down to it (biased)
-//   pathtrace.env_sampling bool, default true: importance-sample an equirect environment in NEE
+//   pathtrace.env_sampling bool, default true: importance-sample an equirect or sky environment in NEE
 //                       (false: BSDF sampling only, the reference the tests compare against)
 #include <algorithm>
 #include <cmath>
@@ -145,7 +146,7 @@ class PathIntegrator final : public Integrator {
            ", rr_depth=" + std::to_string(rr_depth_) + ", clamp=" + (clamp_ > 0.0f ? std::to_string(clamp_) : "off") +
            ", NEE + MIS (power heuristic), " + std::to_string(lights_.size()) + " lights" +
            (lights_.has_emissive() ? " + emissive triangles" : "") +
-           (env_sampling_ ? " + equirect environment (luminance x sin theta)" : "") + ", " + offset_.to_string() + "]";
+           (env_sampling_ ? " + environment " + environment_.to_string() : "") + ", " + offset_.to_string() + "]";
   }
 
  private:
