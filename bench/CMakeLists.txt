@@ -9,5 +9,6 @@ add_library(duo_bench STATIC
 )
 target_link_libraries(duo_bench PUBLIC common PRIVATE raytrace embree TBB::tbb)
 
-add_executable(micro_bench metrics_bench.cpp shading_bench.cpp)
-target_link_libraries(micro_bench PRIVATE common benchmark::benchmark_main)
+add_executable(micro_bench metrics_bench.cpp primary_pass_bench.cpp shading_bench.cpp)
+target_link_libraries(micro_bench PRIVATE common duo_bench raytrace benchmark::benchmark_main)
+target_compile_definitions(micro_bench PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

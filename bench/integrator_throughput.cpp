@@ -44,9 +44,10 @@ std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, cons
     std::vector<std::pair<std::string, nlohmann::json>> settings;
     bool lights;
     const char* ceiling;
+    bool visibility_stage = false;
   };
   const std::vector<Pass> passes = {
-      {"primary visibility", "raytrace", {}, false, "primary rtcIntersect1M (64-ray streams)"},
+      {"primary visibility", "raytrace", {}, false, "primary rtcIntersect1M (64-ray streams)", true},
       {"whitted", "raytrace", {}, true, "primary rtcIntersect1"},
       {"ao", "ao", {{"spp", spp}}, true, "incoherent occlusion rtcOccluded1"},
       {"pathtrace", "pathtrace", {{"spp", spp}, {"pathtrace.max_depth", 4}}, true, "incoherent closest hit rtcIntersect1"},
@@ -60,8 +61,13 @@ std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, cons
       Settings settings;
       for (const auto& [k, v] : p.settings) settings.set(k, v);
       const RenderResult result = raytrace::render(s, settings, {.integrator = p.integrator, .progress = false});
-      const double trace_ms = result.passes.back().ms;
-      const double rays = metadata_number(result.image, "raytrace.primary_rays") +
+      // Primary visibility: the renderer's own timing of camera-ray generation and
+      // closest hits (thread-ms / threads), shading excluded; the others: the whole trace.
+      const double trace_ms = p.visibility_stage ? metadata_number(result.image, "raytrace.primary_visibility_thread_ms") /
+                                                       metadata_number(result.image, "raytrace.threads")
+                                                 : result.passes.back().ms;
+      const double rays = p.visibility_stage ? metadata_number(result.image, "raytrace.primary_rays")
+                                             : metadata_number(result.image, "raytrace.primary_rays") +
                           metadata_number(result.image, "raytrace.shadow_rays") +
                           metadata_number(result.image, "raytrace.secondary_rays");
       const double samples = double(s.camera.width) * s.camera.height *

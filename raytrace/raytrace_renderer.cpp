@@ -119,6 +119,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   std::string integrator_name;
   std::atomic<std::uint64_t> primary_rays{0}, shadow_rays{0}, secondary_rays{0}, nonfinite{0};
+  std::atomic<long long> primary_visibility_ns{0};  // summed over threads
   std::uint64_t degenerate = 0;
   int samples_per_pixel = 0;
   std::string version;
@@ -142,6 +143,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     const int variance_channel = result.image.find_channel("variance");
     const int per_stratum = integrator->samples_per_stratum();
     samples_per_pixel = aa * aa * per_stratum;
+    const bool single = samples_per_pixel == 1;  // no sums: the mean of one sample is that sample
     const PrimaryRays primary(camera);
 
     pass = Clock::now();
@@ -149,6 +151,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     parallel_for_tiles(camera.width, camera.height, [&](const Tile& tile) {
       RayCount rays;
       std::uint64_t bad = 0;
+      long long visibility_ns = 0;
       const std::size_t channel_count = names.size();
       const int tile_width = tile.x1 - tile.x0;
       const int pixels = tile_width * (tile.y1 - tile.y0);
@@ -161,54 +164,62 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
         float objectid = 0.0f;
       };
       std::array<PixelSum, kTileSize * kTileSize> acc{};
-      std::vector<float> sums(std::size_t(pixels) * channel_count, 0.0f), sample(channel_count);
-      // Camera rays are traced kBatch at a time as one coherent stream, then
-      // each sample is shaded from its hit.
+      std::vector<float> sums(single ? 0 : std::size_t(pixels) * channel_count, 0.0f), sample(channel_count);
+      // Camera rays are generated and traced kBatch at a time as one coherent
+      // stream (the primary-visibility stage, timed), then each sample is shaded
+      // from its hit. Sample k of the tile is sample k % spp of pixel k / spp.
       constexpr int kBatch = kTileSize * kTileSize;
       std::array<embree::Ray, kBatch> batch_rays;
       std::array<embree::Hit, kBatch> hits;
-      std::array<Rng, kBatch> rngs;
-      std::array<int, kBatch> pixel_of;
-      int queued = 0;
-      const auto flush = [&] {
+      const int total = pixels * samples_per_pixel;
+      for (int first = 0; first < total; first += kBatch) {
+        const int queued = std::min(kBatch, total - first);
+        const Clock::time_point visibility_start = Clock::now();
+        for (int i = 0; i < queued; ++i) {
+          const int k = first + i, p = k / samples_per_pixel, stratum = k % samples_per_pixel / per_stratum;
+          const glm::vec2 film = glm::vec2(float(tile.x0 + p % tile_width), float(tile.y0 + p / tile_width)) +
+                                 (glm::vec2(float(stratum % aa), float(stratum / aa)) + 0.5f) / float(aa);
+          batch_rays[std::size_t(i)] = {camera.position, primary.direction(film.x, film.y), 0.0f, embree::kInfinity};
+        }
         bvh.bvh.intersect_coherent(std::span<const embree::Ray>(batch_rays.data(), std::size_t(queued)),
                                    std::span<embree::Hit>(hits.data(), std::size_t(queued)));
+        visibility_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - visibility_start).count();
         rays.primary += std::uint64_t(queued);
+        // Every hit's triangle record is fetched before any is shaded, so the
+        // cache misses overlap instead of stalling one sample each.
+        for (int i = 0; i < queued; ++i)
+          if (hits[std::size_t(i)].found()) {
+            const char* record = reinterpret_cast<const char*>(
+                &bvh.triangle(hits[std::size_t(i)].geometry, hits[std::size_t(i)].primitive));
+            __builtin_prefetch(record);
+            __builtin_prefetch(record + sizeof(HitTriangle) - 1);
+          }
         for (int i = 0; i < queued; ++i) {
-          std::fill(sample.begin(), sample.end(), 0.0f);
-          integrator->sample(batch_rays[std::size_t(i)], hits[std::size_t(i)], rngs[std::size_t(i)], sample, rays);
+          const int k = first + i, p = k / samples_per_pixel, x = tile.x0 + p % tile_width, y = tile.y0 + p / tile_width;
+          Rng rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(k % samples_per_pixel), seed);
+          // One sample per pixel: the integrator writes the image pixel itself.
+          const std::span<float> target = single ? result.image.pixel(x, y) : std::span<float>(sample);
+          std::fill(target.begin(), target.end(), 0.0f);
+          integrator->sample(batch_rays[std::size_t(i)], hits[std::size_t(i)], rng, target, rays);
           // Any NaN or infinity: an all-ones exponent. Integer ORs, so the loop vectorizes.
           std::uint32_t nonfinite_channels = 0;
-          for (const float v : sample) nonfinite_channels |= std::uint32_t((~std::bit_cast<std::uint32_t>(v) & 0x7F800000u) == 0u);
+          for (const float v : target) nonfinite_channels |= std::uint32_t((~std::bit_cast<std::uint32_t>(v) & 0x7F800000u) == 0u);
           if (nonfinite_channels) {
             ++bad;
+            if (single) std::fill(target.begin(), target.end(), 0.0f);  // no sample kept: the pixel is 0
             continue;
           }
-          PixelSum& a = acc[std::size_t(pixel_of[std::size_t(i)])];
-          float* sum = sums.data() + std::size_t(pixel_of[std::size_t(i)]) * channel_count;
+          if (single) continue;
+          PixelSum& a = acc[std::size_t(p)];
+          float* sum = sums.data() + std::size_t(p) * channel_count;
           if (a.kept++ == 0) a.objectid = sample[layout.objectid];
           for (std::size_t c = 0; c < channel_count; ++c) sum[c] += sample[c];
           const double grey = (double(sample[layout.beauty[0]]) + sample[layout.beauty[1]] + sample[layout.beauty[2]]) / 3.0;
           a.s1 += grey;
           a.s2 += grey * grey;
         }
-        queued = 0;
-      };
-      for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x)
-          for (int stratum = 0; stratum < aa * aa; ++stratum)
-            for (int j = 0; j < per_stratum; ++j) {
-              Rng& rng = rngs[std::size_t(queued)];
-              rng = Rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(stratum * per_stratum + j), seed);
-              const glm::vec2 film = glm::vec2(float(x), float(y)) +
-                                     (glm::vec2(float(stratum % aa), float(stratum / aa)) + 0.5f) / float(aa);
-              batch_rays[std::size_t(queued)] = {camera.position, primary.direction(film.x, film.y), 0.0f,
-                                                 embree::kInfinity};
-              pixel_of[std::size_t(queued)] = (y - tile.y0) * tile_width + (x - tile.x0);
-              if (++queued == kBatch) flush();
-            }
-      if (queued > 0) flush();
-      for (int p = 0; p < pixels; ++p) {
+      }
+      for (int p = 0; p < pixels && !single; ++p) {
         const PixelSum& a = acc[std::size_t(p)];
         const float* sum = sums.data() + std::size_t(p) * channel_count;
         std::span<float> out = result.image.pixel(tile.x0 + p % tile_width, tile.y0 + p / tile_width);
@@ -226,6 +237,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
       shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
       secondary_rays.fetch_add(rays.secondary, std::memory_order_relaxed);
       nonfinite.fetch_add(bad, std::memory_order_relaxed);
+      primary_visibility_ns.fetch_add(visibility_ns, std::memory_order_relaxed);
       progress.tick();
     });
     result.passes.push_back({"trace", ms_since(pass)});
@@ -239,6 +251,10 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
   auto& meta = result.image.metadata;
   meta["raytrace.integrator"] = integrator_name;
   meta["raytrace.primary_rays"] = std::to_string(primary_rays.load());
+  // The primary-visibility stage (camera-ray generation and closest hits), in
+  // thread-milliseconds: divided by the thread count, the wall time it would take alone.
+  meta["raytrace.primary_visibility_thread_ms"] = std::to_string(double(primary_visibility_ns.load()) * 1e-6);
+  meta["raytrace.threads"] = std::to_string(threads);
   meta["raytrace.shadow_rays"] = std::to_string(shadow_rays.load());
   meta["raytrace.secondary_rays"] = std::to_string(secondary_rays.load());
   meta["raytrace.samples_per_pixel"] = std::to_string(samples_per_pixel);

@@ -41,21 +41,19 @@ embree::Ray SurfacePoint::spawn_to(const OffsetRule& rule, glm::vec3 target) con
   return {origin, target - origin, 0.0f, 1.0f - kShadowEpsilon};
 }
 
-SurfacePoint surface_point(const Scene& scene, const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction) {
+SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction) {
   SurfacePoint s;
   s.mesh = bvh.mesh_of_geometry[hit.geometry];
-  s.triangle = bvh.triangle(hit.geometry, hit.primitive);
-  const TriangleMesh& mesh = scene.meshes[s.mesh];
-  const glm::uvec3 tri = mesh.triangles[s.triangle];
+  const HitTriangle& tri = bvh.triangle(hit.geometry, hit.primitive);
+  s.triangle = tri.index;
   const float w = 1.0f - hit.u - hit.v;
-  const glm::vec3 v0 = mesh.positions[tri.x], v1 = mesh.positions[tri.y], v2 = mesh.positions[tri.z];
   // The point from the vertices, not origin + t·direction: its error does not
   // grow with the distance travelled, which the ray offset relies on.
-  s.p = w * v0 + hit.u * v1 + hit.v * v2;
+  s.p = w * tri.p0 + hit.u * tri.p1 + hit.v * tri.p2;
   s.ng = glm::normalize(hit.ng);
   if (glm::dot(s.ng, direction) > 0.0f) s.ng = -s.ng;
-  s.extent = triangle_extent(v0, v1, v2);
-  const glm::vec3 n = w * mesh.normals[tri.x] + hit.u * mesh.normals[tri.y] + hit.v * mesh.normals[tri.z];
+  s.extent = tri.extent;
+  const glm::vec3 n = w * tri.n0 + hit.u * tri.n1 + hit.v * tri.n2;
   const float length = glm::length(n);
   s.n = length > 0.0f && std::isfinite(length) ? n / length : s.ng;  // opposing vertex normals can cancel
   if (glm::dot(s.n, direction) > 0.0f) s.n = -s.n;

@@ -48,7 +48,7 @@ struct SurfacePoint {
 // The perfect mirror reflection of unit direction d about unit normal n.
 inline glm::vec3 mirror_direction(glm::vec3 d, glm::vec3 n) { return glm::normalize(d - 2.0f * glm::dot(d, n) * n); }
 
-SurfacePoint surface_point(const Scene& scene, const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction);
+SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction);
 
 // Radiance from the environment along unit `dir` (common/scene/environment.h:
 // constant, equirect, sky), seen by rays that miss.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/util/error.h"
+#include "raytrace/ray_offset.h"
 
 namespace duo::raytrace {
 namespace {
@@ -38,21 +39,23 @@ SceneBvh build_scene_bvh(embree::Device& device, const Scene& scene, bool robust
     validate(scene, mesh);
     // Zero-area triangles (in float, as Embree sees them) are dropped.
     std::vector<glm::uvec3> kept;
-    std::vector<std::uint32_t> original;
+    std::vector<HitTriangle> records;
+    records.reserve(mesh.triangles.size());
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
       const glm::uvec3 tri = mesh.triangles[t];
       const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
       const glm::vec3 n = glm::cross(b - a, c - a);
       if (n.x == 0.0f && n.y == 0.0f && n.z == 0.0f) continue;
       kept.push_back(tri);
-      original.push_back(t);
+      records.push_back({a, b, c, mesh.normals[tri.x], mesh.normals[tri.y], mesh.normals[tri.z],
+                         triangle_extent(a, b, c), t});
     }
     result.degenerate_triangles += mesh.triangles.size() - kept.size();
     if (kept.empty()) continue;  // nothing to hit: no geometry, no table entry
     const bool dropped = kept.size() != mesh.triangles.size();
     result.bvh.add_triangles(mesh.positions, dropped ? std::span<const glm::uvec3>(kept) : mesh.triangles);
     result.mesh_of_geometry.push_back(i);
-    result.triangle_of_primitive.push_back(dropped ? std::move(original) : std::vector<std::uint32_t>{});
+    result.triangles.push_back(std::move(records));
   }
   result.bvh.commit();
   return result;

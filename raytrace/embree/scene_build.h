@@ -9,17 +9,24 @@
 
 namespace duo::raytrace {
 
+// What shading a hit reads about its triangle, copied out of the mesh so that
+// one hit touches one or two cache lines instead of the index, three positions
+// and three normals scattered over the mesh's arrays (80 bytes per triangle).
+struct HitTriangle {
+  glm::vec3 p0, p1, p2;  // world-space vertices
+  glm::vec3 n0, n1, n2;  // vertex normals
+  float extent;          // largest side of the bounding box (ray_offset.h: triangle_extent)
+  std::uint32_t index;   // into the mesh's triangles
+};
+
 struct SceneBvh {
   embree::Bvh bvh;
   std::vector<std::uint32_t> mesh_of_geometry;  // geometry id → index into Scene::meshes
-  // geometry id → (Embree primitive id → index into that mesh's triangles); empty
-  // for a geometry that dropped nothing (the ids are then the same).
-  std::vector<std::vector<std::uint32_t>> triangle_of_primitive;
+  std::vector<std::vector<HitTriangle>> triangles;  // geometry id → Embree primitive id → its triangle
   std::uint64_t degenerate_triangles = 0;  // zero-area triangles left out of the BVH
 
-  std::uint32_t triangle(std::uint32_t geometry, std::uint32_t primitive) const {
-    const std::vector<std::uint32_t>& map = triangle_of_primitive[geometry];
-    return map.empty() ? primitive : map[primitive];
+  const HitTriangle& triangle(std::uint32_t geometry, std::uint32_t primitive) const {
+    return triangles[geometry][primitive];
   }
 };
 

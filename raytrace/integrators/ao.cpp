@@ -55,7 +55,7 @@ class AoIntegrator final : public Integrator {
               RayCount& rays) const override {
     float ao = 1.0f;
     if (hit.found()) {
-      const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
+      const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
       const TriangleMesh& mesh = scene_.meshes[s.mesh];
       write_visible_point(out, layout_, hit.t, s, albedo_channel(scene_.materials[mesh.material]), mesh);
       // s.spawn(offset_, d, radius_) with its two possible origins (the side of

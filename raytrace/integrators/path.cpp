@@ -92,7 +92,7 @@ class PathIntegrator final : public Integrator {
         radiance += throughput * environment_radiance(scene_, ray.direction) * w;
         break;
       }
-      const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
+      const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
       const TriangleMesh& mesh = scene_.meshes[s.mesh];
       const Material& material = scene_.materials[mesh.material];
       const bool mirror = material.type == MaterialType::Mirror;

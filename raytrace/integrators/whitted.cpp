@@ -86,7 +86,7 @@ class WhittedIntegrator final : public Integrator {
                   RayCount& rays) const {
     if (!hit.found()) return environment_radiance(scene_, ray.direction);
 
-    const SurfacePoint s = surface_point(scene_, bvh_, hit, ray.direction);
+    const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
     const TriangleMesh& mesh = scene_.meshes[s.mesh];
     const Material& material = scene_.materials[mesh.material];
     if (out)  // an area light's quad is an emitter: albedo 0
