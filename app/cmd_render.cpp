@@ -1,13 +1,16 @@
-// duorender render SCENE --backend raster|raytrace|ao|pathtrace [--spp N] -o OUT.exr [-o OUT.png] ...
+// duorender render SCENE --backend raster|raytrace|ao|pathtrace [--spp N] -o OUT.exr [-o OUT.png] [--json T.json] ...
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "app/commands.h"
 #include "common/image/image_io.h"
 #include "common/render/scene_description.h"
 #include "common/scene/scene_loader.h"
+#include "common/util/atomic_file.h"
 #include "common/util/error.h"
 #include "common/util/settings.h"
 #include "raster/raster_renderer.h"
@@ -20,6 +23,7 @@ struct RenderArgs {
   std::string scene;
   std::string backend;
   std::vector<std::string> outputs;
+  std::string json;  // timing report: "-" for stdout
   int width = 0, height = 0, threads = 0;
   int spp = 0;  // 0: the integrator's default
   std::vector<std::string> sets;
@@ -43,6 +47,19 @@ std::string milliseconds(double ms) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", ms);
   return buf;
+}
+
+// The render's timing and configuration: every pass in ms (GL timer queries on
+// the rasterizer, wall clock on the ray tracer), the total, the device, and the
+// image metadata (each technique's configuration string, ray counts).
+nlohmann::json timing_json(const RenderArgs& args, const RenderResult& r) {
+  nlohmann::json passes = nlohmann::json::array();
+  for (const PassTime& p : r.passes) passes.push_back({{"name", p.name}, {"ms", p.ms}});
+  nlohmann::json metadata = nlohmann::json::object();
+  for (const auto& [key, value] : r.image.metadata) metadata[key] = value;
+  return {{"scene", args.scene},      {"backend", args.backend}, {"width", r.image.width()},
+          {"height", r.image.height()}, {"device", r.device},     {"total_ms", r.total_ms},
+          {"passes", passes},          {"metadata", metadata}};
 }
 
 std::string pass_list(const RenderResult& r) {
@@ -86,7 +103,10 @@ int run_render(const RenderArgs& args) {
   image.metadata["passes_ms"] = passes;
   describe_scene(scene, image);
   for (const std::string& out : args.outputs) write_image(image, out);
+  if (args.json == "-") std::printf("%s\n", timing_json(args, result).dump(2).c_str());
+  else if (!args.json.empty()) write_text_atomically(args.json, timing_json(args, result).dump(2) + "\n");
 
+  if (args.json == "-") return 0;  // stdout is the JSON
   std::printf("%s: %s %dx%d in %.1f ms (%s) on %s\n", args.backend.c_str(), args.scene.c_str(), image.width(),
               image.height(), result.total_ms, passes.c_str(), result.device.c_str());
   return 0;
@@ -108,6 +128,7 @@ Subcommand add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->outputs,
                   "Output image; .exr keeps every channel, .png the tone-mapped beauty (repeatable)")
       ->required();
+  cmd->add_option("--json", args->json, "Write the pass times (ms), device and configuration as JSON to this file (- : stdout)");
   cmd->add_option("--width", args->width, "Image width in pixels (overrides camera.width)")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", args->height, "Image height in pixels (overrides camera.height)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "Worker threads, 0 = all cores; the image does not depend on it")

@@ -91,7 +91,8 @@ std::vector<float> sky_weights(const Environment& environment) {
 
 }  // namespace
 
-EnvironmentLight::EnvironmentLight(const Environment& environment) : environment_(environment) {
+EnvironmentLight::EnvironmentLight(const Environment& environment, bool enabled) : environment_(environment) {
+  if (!enabled) return;
   if (environment.type == EnvironmentType::Sky) {
     width_ = kSkyWidth, height_ = kSkyHeight;
     distribution_ = Distribution2D(sky_weights(environment), width_, height_);

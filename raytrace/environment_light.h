@@ -63,7 +63,8 @@ struct EnvironmentSample {
 
 class EnvironmentLight {
  public:
-  explicit EnvironmentLight(const Environment& environment);
+  // enabled = false: never sampled (active() false), and no distribution is built.
+  explicit EnvironmentLight(const Environment& environment, bool enabled = true);
 
   // Whether the environment is importance-sampled (an equirect map with some
   // light, or the sky).

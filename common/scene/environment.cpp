@@ -8,8 +8,8 @@
 namespace duo {
 namespace {
 
-constexpr int kSkyBands = 512;     // bands of equal solid angle (uniform in cos θ) for the sky's mean
-constexpr int kSkyAzimuths = 1024; // azimuth steps per band: the sun disc (~1.8°) spans several
+constexpr int kSkyBands = 512;     // bands about the sun's axis for the sky's mean (graded: see below)
+constexpr int kSkyAzimuths = 1024; // azimuth steps per band
 
 glm::vec3 bilinear(const Image& map, glm::vec2 uv) {
   const int w = map.width(), h = map.height();
@@ -73,15 +73,24 @@ glm::vec3 environment_mean_radiance(const Environment& environment) {
       return environment.scale * glm::vec3(sum);
     }
     case EnvironmentType::Sky: {
+      // Quadrature about the sun's axis, cos γ = 1 − 2t² with t uniform in
+      // [0, 1] (dω = 4t dt dφ): bands crowd towards the sun, whose lobe
+      // exp(2000(cos γ − 1)) is 5e-4 wide in cos γ, narrower than a band of
+      // a uniform-in-cos θ grid (2/512), which missed 2.6 % of a zenith sun's sky.
+      const glm::vec3 s = glm::normalize(environment.sun_direction);
+      const glm::vec3 a = std::abs(s.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+      const glm::vec3 t1 = glm::normalize(glm::cross(s, a)), t2 = glm::cross(s, t1);
       glm::dvec3 sum(0.0);
       for (int i = 0; i < kSkyBands; ++i) {
-        const float z = 1.0f - 2.0f * (float(i) + 0.5f) / kSkyBands;
+        const double t = (i + 0.5) / kSkyBands;
+        const float z = float(1.0 - 2.0 * t * t);
         const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+        glm::dvec3 band(0.0);
         for (int j = 0; j < kSkyAzimuths; ++j) {
           const float phi = 2.0f * float(M_PI) * (float(j) + 0.5f) / kSkyAzimuths;
-          sum += glm::dvec3(shading::sky_radiance(environment.sun_direction,
-                                                  glm::vec3(r * std::cos(phi), z, r * std::sin(phi))));
+          band += glm::dvec3(shading::sky_radiance(s, z * s + r * std::cos(phi) * t1 + r * std::sin(phi) * t2));
         }
+        sum += band * (2.0 * t);  // (1/4π)·4t·(1/N)·(2π/M) = 2t/(NM)
       }
       return glm::vec3(sum / double(kSkyBands * kSkyAzimuths));
     }

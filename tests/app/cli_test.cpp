@@ -119,6 +119,33 @@ TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
   EXPECT_EQ(run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail beauty.rmse=1").status, 2);
 }
 
+TEST_F(Cli, RenderJsonListsEveryPassWithItsTime) {
+  // The file form: written atomically beside the image, every pass named with
+  // a time >= 0 whose sum does not exceed the total.
+  Outcome r = run("render " + cornell + " --backend raster --width 64 --height 64 -o " + at("r.exr") + " --json " +
+                  at("r.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(files(), (std::vector<std::string>{"r.exr", "r.json"}));
+  const nlohmann::json timing = nlohmann::json::parse(std::ifstream(at("r.json")));
+  EXPECT_EQ(timing["backend"], "raster");
+  EXPECT_EQ(timing["width"], 64);
+  std::vector<std::string> names;
+  double sum = 0.0;
+  for (const auto& p : timing["passes"]) {
+    names.push_back(p["name"]);
+    EXPECT_GE(p["ms"].get<double>(), 0.0) << p;
+    sum += p["ms"].get<double>();
+  }
+  EXPECT_NE(std::find(names.begin(), names.end(), "gbuffer"), names.end());
+  EXPECT_LE(sum, timing["total_ms"].get<double>());
+  // The stdout form is nothing but the JSON.
+  r = run("render " + cornell + " --backend raytrace --width 16 --height 16 -o " + at("t.exr") + " --json -");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json stdout_timing = nlohmann::json::parse(r.output);
+  EXPECT_EQ(stdout_timing["passes"][0]["name"], "bvh_build");
+  EXPECT_EQ(stdout_timing["metadata"]["raytrace.primary_rays"], "256");
+}
+
 TEST_F(Cli, WithoutAGlContextRasterFailsClearlyAndRaytraceStillWorks) {
   // libglvnd with no EGL vendor library: no platform can make a context.
   const std::string no_gl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json";

@@ -109,5 +109,36 @@ TEST(Environment, SkyIsFiniteSmoothAndBrightestAtTheSun) {
   EXPECT_GT(disc, 0.0f);
 }
 
+TEST(Environment, SkyMeanCatchesAZenithSun) {
+  // The sun lobe sun·exp(2000(cos γ − 1)) is 5e-4 wide in cos γ: its integral
+  // is analytic, 2π(1 − e^-4000)/2000 per unit colour, and with the sun at the
+  // zenith the horizon factor is 1 all over it. The rest of the sky is smooth
+  // (the halo is 1/16 wide), so a plain uniform-in-cos θ quadrature gets it
+  // right. Their sum within 0.2 % (a uniform grid for the whole sky was 2.6 %
+  // low; measured here with the sun-axis grid: at most 0.006 %).
+  Environment sky;
+  sky.type = EnvironmentType::Sky;
+  sky.sun_direction = glm::vec3(0, 1, 0);
+  const glm::vec3 sun_colour(50.0f, 45.0f, 37.5f);  // shading.glsl's sky_radiance
+  glm::dvec3 smooth(0.0);
+  constexpr int kBands = 1024, kAzimuths = 256;
+  for (int i = 0; i < kBands; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / kBands, r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    for (int j = 0; j < kAzimuths; ++j) {
+      const double phi = 2.0 * M_PI * (j + 0.5) / kAzimuths;
+      const glm::vec3 d(float(r * std::cos(phi)), float(z), float(r * std::sin(phi)));
+      const float horizon = glm::smoothstep(-0.05f, 0.05f, d.y);
+      smooth += glm::dvec3(environment_radiance(sky, d) - sun_colour * std::exp(2000.0f * (d.y - 1.0f)) * horizon);
+    }
+  }
+  smooth /= double(kBands * kAzimuths);
+  const double lobe = 2.0 * M_PI * (1.0 - std::exp(-4000.0)) / 2000.0 / (4.0 * M_PI);
+  const glm::vec3 mean = environment_mean_radiance(sky);
+  for (int c = 0; c < 3; ++c) {
+    const double expected = smooth[c] + sun_colour[c] * lobe;
+    EXPECT_NEAR(mean[c], expected, 2e-3 * expected) << c;
+  }
+}
+
 }  // namespace
 }  // namespace duo

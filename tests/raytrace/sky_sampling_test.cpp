@@ -142,9 +142,8 @@ TEST(SkySampling, PdfIntegratesToOneOverTheSphere) {
 }
 
 TEST(SkySampling, PdfFollowsTheSkysLuminance) {
-  // The table's purpose: pdf(ω) ≈ lum L(ω) / ∫ lum L dω (∫ by quadrature; not
-  // environment_mean_radiance, whose 512 bands uniform in cos θ are too coarse
-  // for a zenith sun: it is 3% low there). The ratio r = pdf·∫lum / lum: at the
+  // The table's purpose: pdf(ω) ≈ lum L(ω) / ∫ lum L dω (∫ by this file's own
+  // quadrature, independent of the code under test). The ratio r = pdf·∫lum / lum: at the
   // centre of the sun's cell and of a cell in the first and the last row within
   // 2% (the cell mean against its centre value; measured here: 0.993–1.000),
   // and at 2000 uniform directions the 5–95% range within [0.95, 1.05] (a
