@@ -54,13 +54,18 @@ int run_bench(const BenchArgs& args) {
   }
 
   if (const auto c = bench::compare_with_tutorial(scene, spp, 4)) {
-    const double samples = double(scene.camera.width) * scene.camera.height * c->spp;
-    std::printf("pathtrace vs Embree tutorial (%d spp, path length %d): ours %.3f Msamples/s, tutorial %.3f, ratio %.2f\n",
-                c->spp, c->max_path_length, samples / c->ours_seconds * 1e-6, samples / c->tutorial_seconds * 1e-6,
-                c->tutorial_seconds / c->ours_seconds);
-    out["tutorial_pathtracer"] = {{"spp", c->spp}, {"max_path_length", c->max_path_length},
-                                  {"ours_seconds", c->ours_seconds}, {"tutorial_seconds", c->tutorial_seconds},
-                                  {"ratio", c->tutorial_seconds / c->ours_seconds}, {"command", c->command}};
+    std::printf("pathtrace vs Embree tutorial (%d vs %d spp, path length %d, marginal): ours %.3f Msamples/s, "
+                "tutorial %.3f, ratio %.2f (whole runs at %d spp: ours %.2f s, tutorial %.2f s)\n",
+                c->spp_high, c->spp_low, c->max_path_length, c->ours_marginal() * 1e-6, c->tutorial_marginal() * 1e-6,
+                c->ours_marginal() / c->tutorial_marginal(), c->spp_high, c->ours_high_s, c->tutorial_high_s);
+    out["tutorial_pathtracer"] = {{"spp", {c->spp_low, c->spp_high}},
+                                  {"max_path_length", c->max_path_length},
+                                  {"ours_seconds", {c->ours_low_s, c->ours_high_s}},
+                                  {"tutorial_seconds", {c->tutorial_low_s, c->tutorial_high_s}},
+                                  {"ours_marginal_msamples_per_s", c->ours_marginal() * 1e-6},
+                                  {"tutorial_marginal_msamples_per_s", c->tutorial_marginal() * 1e-6},
+                                  {"ratio", c->ours_marginal() / c->tutorial_marginal()},
+                                  {"command", c->command}};
   } else {
     std::printf("embree-tools' pathtracer not found: no comparison with Embree's tutorial\n");
   }

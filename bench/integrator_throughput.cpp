@@ -86,17 +86,28 @@ std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int 
   Scene lit = scene;
   for (Light& l : lit.lights)
     if (l.type == LightType::Spot) l.type = LightType::Point;
-  const auto start = std::chrono::steady_clock::now();
-  Settings settings;
-  settings.set("spp", spp);
-  settings.set("pathtrace.max_depth", max_path_length);
-  settings.set("pathtrace.rr_depth", max_path_length);
-  raytrace::render(lit, settings, {.integrator = "pathtrace", .progress = false});
-  const double ours = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto tutorial = time_embree_tutorial(lit, spp, max_path_length, int(std::thread::hardware_concurrency()),
-                                             std::filesystem::temp_directory_path() / "duorender-bench");
-  if (!tutorial) return std::nullopt;
-  return TutorialComparison{spp, max_path_length, ours, tutorial->seconds, tutorial->command};
+  const auto ours = [&](int samples) {
+    const auto start = std::chrono::steady_clock::now();
+    Settings settings;
+    settings.set("spp", samples);
+    settings.set("pathtrace.max_depth", max_path_length);
+    settings.set("pathtrace.rr_depth", max_path_length);
+    raytrace::render(lit, settings, {.integrator = "pathtrace", .progress = false});
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto dir = std::filesystem::temp_directory_path() / "duorender-bench";
+  const int threads = int(std::thread::hardware_concurrency());
+  TutorialComparison c{.spp_low = spp, .spp_high = 4 * spp, .max_path_length = max_path_length,
+                       .pixels = scene.camera.width * scene.camera.height};
+  const auto low = time_embree_tutorial(lit, c.spp_low, max_path_length, threads, dir);
+  if (!low) return std::nullopt;
+  const auto high = time_embree_tutorial(lit, c.spp_high, max_path_length, threads, dir);
+  c.tutorial_low_s = low->seconds;
+  c.tutorial_high_s = high->seconds;
+  c.command = high->command;
+  c.ours_low_s = ours(c.spp_low);
+  c.ours_high_s = ours(c.spp_high);
+  return c;
 }
 
 }  // namespace duo::bench

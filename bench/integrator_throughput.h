@@ -28,15 +28,24 @@ std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, cons
                                                         int spp, int runs);
 
 struct TutorialComparison {
-  int spp = 0, max_path_length = 0;
-  double ours_seconds = 0.0, tutorial_seconds = 0.0;
-  std::string command;
+  int spp_low = 0, spp_high = 0, max_path_length = 0, pixels = 0;
+  double ours_low_s = 0.0, ours_high_s = 0.0;          // whole renders at spp_low and spp_high
+  double tutorial_low_s = 0.0, tutorial_high_s = 0.0;  // whole processes at spp_low and spp_high
+  std::string command;                                 // the tutorial's, at spp_high
+
+  // Samples per second of the extra (spp_high − spp_low) samples per pixel: fixed
+  // costs (the tutorial's process start, OBJ parsing and image writing; both
+  // BVH builds) cancel, leaving what each path tracer spends per sample.
+  double ours_marginal() const { return double(spp_high - spp_low) * pixels / (ours_high_s - ours_low_s); }
+  double tutorial_marginal() const {
+    return double(spp_high - spp_low) * pixels / (tutorial_high_s - tutorial_low_s);
+  }
 };
 
 // Same scene (spots made points: the tutorial knows no spots), size, spp and path
-// length, Russian roulette off (the tutorial has none), both timed whole: ours from
-// the flattened scene to the image in memory, the tutorial's process. nullopt when
-// embree-tools' `pathtracer` is absent.
+// length, Russian roulette off (the tutorial has none), each rendered at spp and
+// 4·spp, timed whole: ours from the flattened scene to the image in memory, the
+// tutorial's process. nullopt when embree-tools' `pathtracer` is absent.
 std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int spp, int max_path_length);
 
 }  // namespace duo::bench
