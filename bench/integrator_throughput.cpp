@@ -98,7 +98,7 @@ std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int 
   const auto dir = std::filesystem::temp_directory_path() / "duorender-bench";
   const int threads = int(std::thread::hardware_concurrency());
   TutorialComparison c{.spp_low = spp, .spp_high = 4 * spp, .max_path_length = max_path_length,
-                       .pixels = scene.camera.width * scene.camera.height};
+                       .pixels = scene.camera.width * scene.camera.height, .command = {}};
   const auto low = time_embree_tutorial(lit, c.spp_low, max_path_length, threads, dir);
   if (!low) return std::nullopt;
   const auto high = time_embree_tutorial(lit, c.spp_high, max_path_length, threads, dir);
