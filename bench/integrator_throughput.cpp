@@ -83,15 +83,22 @@ std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, cons
 }
 
 std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int spp, int max_path_length) {
+  // One light both path tracers sample the same way: spots become points (the
+  // tutorial has no spots) and emitters black, in our scene and in the OBJ the
+  // tutorial reads (no Ke), so neither spends rays on emissive geometry.
   Scene lit = scene;
   for (Light& l : lit.lights)
     if (l.type == LightType::Spot) l.type = LightType::Point;
+  for (Material& m : lit.materials)
+    if (m.type == MaterialType::Emissive)
+      m = Material{.name = m.name, .type = MaterialType::Diffuse, .albedo = glm::vec3(0.0f)};
   const auto ours = [&](int samples) {
     const auto start = std::chrono::steady_clock::now();
     Settings settings;
     settings.set("spp", samples);
     settings.set("pathtrace.max_depth", max_path_length);
     settings.set("pathtrace.rr_depth", max_path_length);
+    settings.set("raytrace.robust", false);  // the tutorial's traversal: Embree's default, not watertight
     raytrace::render(lit, settings, {.integrator = "pathtrace", .progress = false});
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
