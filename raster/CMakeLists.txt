@@ -1,5 +1,6 @@
 # The rasterizer backend: headless OpenGL 4.5 core through EGL (libglvnd, no
-# GLX/X11, no loader), deferred shading, one shadow map per light.
+# GLX/X11, no loader), deferred shading, one shadow map per light with the
+# configurable biases, formats and filters of raster/shadow/shadow_options.h.
 add_library(raster STATIC
   gl/debug.cpp
   gl/egl_context.cpp
@@ -8,11 +9,15 @@ add_library(raster STATIC
   gl/timer.cpp
   passes/gbuffer_pass.cpp
   passes/lighting_pass.cpp
+  passes/moment_pass.cpp
   passes/readback.cpp
   passes/resolve_pass.cpp
   passes/shadow_pass.cpp
+  shadow/cascades.cpp
   shadow/light_view.cpp
   shadow/shadow_options.cpp
+  shadow/shadow_presets.cpp
+  shadow/vsm_options.cpp
   frustum_fit.cpp
   render_device.cpp
   scene_gpu.cpp
@@ -33,7 +38,20 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_slope_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_shared.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_map.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_receiver.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_hard.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_pcf.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_poisson.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_pcss.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_cascade.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_shared.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_blur_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vsm.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve_fs.glsl
 )

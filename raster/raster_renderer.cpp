@@ -16,6 +16,7 @@
 #include "raster/shaders/raster_shared.h"
 #include "raster/render_device.h"
 #include "raster/scene_gpu.h"
+#include "raster/shadow/shadow_presets.h"
 #include "raster/supersampling_options.h"
 
 namespace duo::raster {
@@ -72,7 +73,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
            [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, aa); });
 
   errors.set_pass("shadow allocation");
-  ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options.resolution);
+  ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     if (shadows.views[i].kind == shared::DUO_SHADOW_NONE) continue;  // no geometry: nothing would read the map
     run_pass(errors, timer, "shadow." + scene.lights[i].name,
@@ -80,7 +81,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   }
 
   Lighting lighting;
-  run_pass(errors, timer, "lighting", [&] { lighting = device.lighting_pass().execute(gbuffer, shadows, scene); });
+  run_pass(errors, timer, "lighting", [&] { lighting = device.lighting_pass().execute(gbuffer, shadows, shadow_options, scene); });
 
   // With aa = 1 the G-buffer and lighting targets are the image; otherwise
   // the resolve pass filters them down to it, so only the image is read back.
@@ -102,6 +103,8 @@ RenderResult render(const Scene& scene, Settings& settings) {
   result.passes = timer.results();
   result.device = device.context().renderer();
   result.image.metadata["raster.shadow"] = shadow_options.to_string();
+  if (const ShadowPreset* preset = find_shadow_preset(shadow_options.preset))
+    result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
   result.image.metadata["raster.device"] = result.device;
   result.total_ms = ms_since(start);

@@ -4,9 +4,11 @@
 // A frame runs the passes gbuffer → shadow.<light> (one per light, when the
 // scene has geometry) → lighting → resolve (only with aa > 1) → readback;
 // RenderResult::passes carries their GL timer-query times under those names
-// (readback: wall clock). Settings read: shadow.resolution,
-// shadow.polygon_offset_factor, shadow.polygon_offset_units
-// (raster/shadow/shadow_options.h) and aa (raster/supersampling_options.h).
+// (readback: wall clock). Settings read: shadow.* (the preset, map, bias and
+// filter settings of raster/shadow/shadow_options.h) and aa
+// (raster/supersampling_options.h). The image metadata records the
+// configuration: raster.shadow (ShadowOptions::to_string), raster.shadow_preset
+// (the preset's note, with shadow.preset), raster.aa, raster.device.
 // The GL context and compiled programs are made on the first call and kept
 // for the process (raster/render_device.h); calls from several threads are
 // serialised.

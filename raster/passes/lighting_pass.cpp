@@ -8,6 +8,7 @@
 #include "common/shading/shading.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/shaders/shader_sources.h"
+#include "raster/shaders/shadow_shared.h"
 
 namespace duo::raster {
 namespace {
@@ -31,18 +32,97 @@ gl::Texture upload_equirect(const Image& map) {
   return texture;
 }
 
+int shader_filter(ShadowFilter filter) {
+  using namespace shadow_shared;
+  switch (filter) {
+    case ShadowFilter::Pcf: return DUO_SHADOW_FILTER_PCF;
+    case ShadowFilter::Poisson: return DUO_SHADOW_FILTER_POISSON;
+    case ShadowFilter::Pcss: return DUO_SHADOW_FILTER_PCSS;
+    case ShadowFilter::Hard:
+    case ShadowFilter::Vsm:   // rejected by ShadowOptions::read until the moment-map pass lands
+    case ShadowFilter::Evsm: break;
+  }
+  return DUO_SHADOW_FILTER_HARD;
+}
+
+int shader_unit(BiasLength::Unit unit) {
+  using namespace shadow_shared;
+  switch (unit) {
+    case BiasLength::Unit::World: return DUO_SHADOW_LENGTH_WORLD;
+    case BiasLength::Unit::Texels: return DUO_SHADOW_LENGTH_TEXELS;
+    case BiasLength::Unit::DepthRange: break;
+  }
+  return DUO_SHADOW_LENGTH_DEPTH;
+}
+
+int shader_angle(NormalBiasAngle angle) {
+  using namespace shadow_shared;
+  switch (angle) {
+    case NormalBiasAngle::Sin: return DUO_NORMAL_BIAS_SIN;
+    case NormalBiasAngle::OneMinusCos: return DUO_NORMAL_BIAS_ONE_MINUS_COS;
+    case NormalBiasAngle::One: break;
+  }
+  return DUO_NORMAL_BIAS_ONE;
+}
+
+// The receiver-plane bias's epsilon: 2 depth steps of the format (for
+// float32 the step of depths in [0.5, 1), the coarsest a map stores), which
+// covers the rounding of the stored depth and of the receiver's recomputed one.
+float receiver_plane_epsilon(DepthFormat format) {
+  return 2.0f * (format == DepthFormat::Unorm16 ? 0x1p-16f : 0x1p-24f);
+}
+
+// The configuration constants of a program variant (see LightingPass).
+std::string shadow_configuration(const ShadowOptions& options, bool reversed_z) {
+  auto flag = [](bool on) { return on ? "true" : "false"; };
+  return "// Shadow configuration of this program variant (raster/passes/lighting_pass.cpp).\n"
+         "const int DUO_SHADOW_FILTER = " + std::to_string(shader_filter(options.filter)) + ";\n" +
+         "const bool DUO_SHADOW_REVERSED_Z = " + flag(reversed_z) + ";\n" +
+         "const bool DUO_SHADOW_BIAS_CONSTANT = " + flag(options.bias.constant) + ";\n" +
+         "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset) + ";\n" +
+         "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n";
+}
+
 }  // namespace
 
-LightingPass::LightingPass()
-    : program_(gl::Program::build(
-          "lighting", {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
-                       shader_stage(GL_FRAGMENT_SHADER,
-                                    {{"shadow_hard.glsl", glsl::shadow_hard}, {"lighting_fs.glsl", glsl::lighting_fs}},
-                                    WithShading::Yes)})),
-      no_vertices_(gl::create_vertex_array()) {}
+const gl::Program& LightingPass::program(const ShadowOptions& options, bool reversed_z) const {
+  const std::string configuration = shadow_configuration(options, reversed_z);
+  auto found = programs_.find(configuration);
+  if (found != programs_.end()) return found->second;
+  gl::Program program = gl::Program::build(
+      "lighting (" + options.to_string() + ")",
+      {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
+       shader_stage(GL_FRAGMENT_SHADER,
+                    {{"shadow_shared.glsl", glsl::shadow_shared},
+                     {"shadow configuration", configuration},
+                     {"shadow_map.glsl", glsl::shadow_map},
+                     {"shadow_receiver.glsl", glsl::shadow_receiver},
+                     {"shadow_hard.glsl", glsl::shadow_hard},
+                     {"shadow_pcf.glsl", glsl::shadow_pcf},
+                     {"shadow_poisson.glsl", glsl::shadow_poisson},
+                     {"shadow_pcss.glsl", glsl::shadow_pcss},
+                     {"lighting_fs.glsl", glsl::lighting_fs}},
+                    WithShading::Yes)});
+  return programs_.emplace(configuration, std::move(program)).first->second;
+}
 
-Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const Scene& scene) const {
+LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
+  program(ShadowOptions{}, false);  // the default variant now, so a shader that does not build fails at startup
+  GLuint sampler = 0;
+  glCreateSamplers(1, &sampler);
+  compare_sampler_ = Sampler(sampler);
+  glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+}
+
+Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
+                               const Scene& scene) const {
   using namespace shared;
+  const gl::Program& shader = program(options, shadows.reversed_z);
   Lighting out;
   out.beauty = gl::create_target_2d(GL_RGBA32F, gbuffer.width, gbuffer.height);
   std::vector<GLuint> colors = {out.beauty.get()};
@@ -53,45 +133,66 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
   }
   out.framebuffer = gl::create_framebuffer("lighting", colors, 0);
 
-  program_.set("u_light_count", int(scene.lights.size()));
+  shader.set("u_light_count", int(scene.lights.size()));
   const Environment& environment = scene.environment;
-  program_.set("u_ambient", environment_mean_radiance(environment));
+  shader.set("u_ambient", environment_mean_radiance(environment));
   const int environment_type = environment.type == EnvironmentType::Equirect && environment.equirect
                                    ? DUO_ENVIRONMENT_EQUIRECT
                                : environment.type == EnvironmentType::Sky ? DUO_ENVIRONMENT_SKY
                                                                           : DUO_ENVIRONMENT_CONSTANT;
-  program_.set("u_environment_type", environment_type);
-  program_.set("u_environment_constant", environment.type == EnvironmentType::Constant ? environment.radiance
+  shader.set("u_environment_type", environment_type);
+  shader.set("u_environment_constant", environment.type == EnvironmentType::Constant ? environment.radiance
                                                                                         : glm::vec3(0.0f));
-  program_.set("u_environment_rotation", glm::radians(environment.rotation_deg));
-  program_.set("u_environment_scale", environment.scale);
-  program_.set("u_sun_direction", environment.sun_direction);
+  shader.set("u_environment_rotation", glm::radians(environment.rotation_deg));
+  shader.set("u_environment_scale", environment.scale);
+  shader.set("u_sun_direction", environment.sun_direction);
   const CameraFrame frame = camera_frame(scene.camera);
   const float tan_half = std::tan(glm::radians(scene.camera.vfov_deg) * 0.5f);
-  program_.set("u_camera_position", scene.camera.position);
-  program_.set("u_camera_forward", frame.forward);
-  program_.set("u_camera_right", frame.right * (tan_half * scene.camera.aspect()));
-  program_.set("u_camera_up", frame.up * tan_half);
-  program_.set("u_film_size", glm::vec2(float(gbuffer.width), float(gbuffer.height)));
+  shader.set("u_camera_position", scene.camera.position);
+  shader.set("u_camera_forward", frame.forward);
+  shader.set("u_camera_right", frame.right * (tan_half * scene.camera.aspect()));
+  shader.set("u_camera_up", frame.up * tan_half);
+  shader.set("u_film_size", glm::vec2(float(gbuffer.width), float(gbuffer.height)));
   const gl::Texture equirect = environment_type == DUO_ENVIRONMENT_EQUIRECT ? upload_equirect(*environment.equirect)
                                                                             : gl::Texture();
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const shading::LightParams light = shading::light_params(scene.lights[i]);
     const std::string l = "u_lights[" + std::to_string(i) + "].";
-    program_.set((l + "type").c_str(), light.type);
-    program_.set((l + "position").c_str(), light.position);
-    program_.set((l + "direction").c_str(), light.direction);
-    program_.set((l + "color").c_str(), light.color);
-    program_.set((l + "cos_inner").c_str(), light.cos_inner);
-    program_.set((l + "cos_outer").c_str(), light.cos_outer);
-    program_.set((l + "two_sided").c_str(), light.two_sided);
+    shader.set((l + "type").c_str(), light.type);
+    shader.set((l + "position").c_str(), light.position);
+    shader.set((l + "direction").c_str(), light.direction);
+    shader.set((l + "color").c_str(), light.color);
+    shader.set((l + "cos_inner").c_str(), light.cos_inner);
+    shader.set((l + "cos_outer").c_str(), light.cos_outer);
+    shader.set((l + "two_sided").c_str(), light.two_sided);
     const LightView& view = shadows.views[i];
     const std::string s = "u_shadows[" + std::to_string(i) + "].";
-    program_.set((s + "kind").c_str(), view.kind);
-    program_.set((s + "layer").c_str(), shadows.layers[i]);
-    program_.set((s + "view_projection").c_str(), view.view_projection);
-    program_.set((s + "near_far").c_str(), glm::vec2(view.depth.near, view.depth.far));
+    shader.set((s + "kind").c_str(), view.kind);
+    shader.set((s + "layer").c_str(), shadows.layers[i]);
+    shader.set((s + "view_projection").c_str(), view.view_projection);
+    shader.set((s + "near_far").c_str(), glm::vec2(view.depth.near, view.depth.far));
+    shader.set((s + "perspective").c_str(), int(view.perspective));
+    shader.set((s + "eye").c_str(), view.eye);
+    shader.set((s + "forward").c_str(), view.forward);
+    shader.set((s + "extent").c_str(), view.extent);
+    shader.set((s + "light_size").c_str(), view.light_size);
   }
+
+  // The shadow parameters (raster/shadow/shadow_options.h) the variant
+  // reads as uniforms; every one is set, so a frame never sees a previous
+  // frame's values.
+  shader.set("u_shadow_resolution", float(shadows.resolution));
+  shader.set("u_shadow_constant_unit", shader_unit(options.constant_bias.unit));
+  shader.set("u_shadow_constant_bias", options.constant_bias.value);
+  shader.set("u_shadow_normal_bias", options.normal_bias);
+  shader.set("u_shadow_normal_angle", shader_angle(options.normal_bias_angle));
+  shader.set("u_shadow_rpdb_epsilon", receiver_plane_epsilon(shadows.format));
+  shader.set("u_shadow_pcf_size", options.pcf_size);
+  shader.set("u_shadow_poisson_samples", options.poisson_samples);
+  shader.set("u_shadow_filter_radius", options.filter_radius);
+  shader.set("u_shadow_pcss_max_radius", options.pcss_max_radius);
+  // Standard depth: lit when the reference is at most the stored depth; reversed: at least.
+  glSamplerParameteri(compare_sampler_.get(), GL_TEXTURE_COMPARE_FUNC, shadows.reversed_z ? GL_GEQUAL : GL_LEQUAL);
 
   glBindFramebuffer(GL_FRAMEBUFFER, out.framebuffer.get());
   glViewport(0, 0, gbuffer.width, gbuffer.height);
@@ -104,13 +205,23 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), shadows.maps_2d.get());
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_CUBE), shadows.cubes.get());
+  const auto compare_2d = GLuint(shadow_shared::DUO_UNIT_SHADOW_2D_COMPARE);
+  const auto compare_cube = GLuint(shadow_shared::DUO_UNIT_SHADOW_CUBE_COMPARE);
+  glBindTextureUnit(compare_2d, shadows.maps_2d.get());
+  glBindTextureUnit(compare_cube, shadows.cubes.get());
+  glBindSampler(compare_2d, compare_sampler_.get());
+  glBindSampler(compare_cube, compare_sampler_.get());
   glBindTextureUnit(GLuint(DUO_UNIT_ENVIRONMENT), equirect.get());
-  glUseProgram(program_.get());
+  glUseProgram(shader.get());
   glBindVertexArray(no_vertices_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glUseProgram(0);
   for (int unit = 0; unit <= DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
+  for (GLuint unit : {compare_2d, compare_cube}) {
+    glBindTextureUnit(unit, 0);
+    glBindSampler(unit, 0);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return out;
 }

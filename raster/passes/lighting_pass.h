@@ -12,12 +12,17 @@
 // radiance from d (constant, equirect texture, or sky), as common/scene/environment.h.
 // Lights are evaluated by sample_light: an area light as its centre with a
 // cosine lobe (area_point_sample), lights with a radius or angular radius as
-// their hard centre. V is the light's hard shadow-map visibility
-// (raster/shaders/shadow_hard.glsl), also written out as the visibility.<light> channels.
+// their centre. V in [0, 1] is the light's shadow-map visibility by the
+// configured filter and receiver-side biases (raster/shadow/shadow_options.h;
+// raster/shaders/shadow_map.glsl, shadow_receiver.glsl, shadow_<filter>.glsl),
+// also written out as the visibility.<light> channels.
 //
-// Inputs: the G-buffer, the shadow maps, the scene's lights and environment.
+// Inputs: the G-buffer, the shadow maps, the shadow options, the scene's
+// lights and environment.
 // Output: beauty (RGBA32F) and ⌈lights/4⌉ RGBA32F visibility targets, at the
 // G-buffer's size (aa × the image's, raster/supersampling_options.h).
+#include <map>
+#include <string>
 #include <vector>
 
 #include "common/scene/scene.h"
@@ -27,20 +32,35 @@
 
 namespace duo::raster {
 
+// A GL sampler object (the gl/ layer owns textures, buffers and the like;
+// only this pass needs samplers).
+inline void delete_sampler(GLuint n) { glDeleteSamplers(1, &n); }
+using Sampler = gl::Object<delete_sampler>;
+
 struct Lighting {
   gl::Texture beauty;                   // rgb: radiance, W/(m²·sr)
   std::vector<gl::Texture> visibility;  // target k holds lights 4k … 4k+3 in r, g, b, a
   gl::Framebuffer framebuffer;
 };
 
+// The program comes in variants, one per shadow configuration (filter,
+// reversed depth, which receiver-side biases are on), compiled on first use
+// and kept: llvmpipe executes both sides of a branch on a uniform, so the
+// configuration is a set of constants the compiler folds (the default
+// variant then runs no code of the techniques it does not use).
 class LightingPass {
  public:
-  LightingPass();  // compiles the program; needs a current context
+  LightingPass();  // compiles the default variant; needs a current context
   // `shadows` holds one view per light (kind DUO_SHADOW_NONE: always visible).
-  Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const Scene& scene) const;
+  Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
+                   const Scene& scene) const;
 
  private:
-  gl::Program program_;
+  // The variant for `options` (reversed_z from the maps), built on first use.
+  const gl::Program& program(const ShadowOptions& options, bool reversed_z) const;
+
+  mutable std::map<std::string, gl::Program> programs_;  // by their configuration text; the device lock serialises use
+  Sampler compare_sampler_;  // the shadow maps read through GL_COMPARE_REF_TO_TEXTURE, bilinear
   gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
 };
 

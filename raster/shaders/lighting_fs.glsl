@@ -1,22 +1,15 @@
 // Lighting pass: resolves the G-buffer with the shared shading contract
-// (common/shading/shading.glsl, prepended) and the hard shadow lookups
-// (shadow_hard.glsl, prepended). Also writes each light's visibility, four
-// lights per target.
+// (common/shading/shading.glsl, prepended) and the shadow lookups (prepended:
+// the program variant's shadow configuration, DUO_SHADOW_FILTER and the
+// DUO_SHADOW_* switches written by raster/passes/lighting_pass.cpp, then
+// shadow_map.glsl, shadow_receiver.glsl and one file per filter). Also writes
+// each light's visibility, four lights per target.
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2D u_emission;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2D u_specular;
-layout(binding = DUO_UNIT_SHADOW_2D) uniform sampler2DArray u_shadow_maps;
-layout(binding = DUO_UNIT_SHADOW_CUBE) uniform samplerCubeArray u_shadow_cubes;
 layout(binding = DUO_UNIT_ENVIRONMENT) uniform sampler2D u_equirect;
-
-struct ShadowParams {
-  int kind;                // DUO_SHADOW_*
-  int layer;               // layer of the 2D array, or cube of the cube array
-  mat4 view_projection;    // DUO_SHADOW_2D: world to the light's clip space
-  vec2 near_far;           // DUO_SHADOW_CUBE: the faces' near and far, world units
-};
 
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
@@ -46,11 +39,17 @@ vec3 environment_radiance(vec3 d) {
   return u_environment_constant;
 }
 
-float light_visibility(int i, vec3 p) {
+// Light i's visibility from p (unit normal n, unit direction wi to the
+// light) in [0, 1], by the configured filter.
+float light_visibility(int i, vec3 p, vec3 n, vec3 wi) {
   ShadowParams s = u_shadows[i];
-  if (s.kind == DUO_SHADOW_2D) return shadow_hard_2d(u_shadow_maps, s.layer, s.view_projection, p);
-  if (s.kind == DUO_SHADOW_CUBE) return shadow_hard_cube(u_shadow_cubes, s.layer, u_lights[i].position, s.near_far, p);
-  return 1.0;
+  if (s.kind == DUO_SHADOW_NONE) return 1.0;
+  ShadowCoord c;
+  if (!shadow_coord(s, p, n, wi, c)) return 1.0;
+  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCF) return shadow_pcf(c);
+  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_POISSON) return shadow_poisson(c);
+  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCSS) return shadow_pcss(s, c);
+  return shadow_hard(c);
 }
 
 void main() {
@@ -76,7 +75,7 @@ void main() {
   for (int i = 0; i < u_light_count; ++i) {
     LightSample s = sample_light(u_lights[i], p);
     if (!light_reaches(n, s)) continue;  // visibility stays 0, no lookup
-    visibility[i] = light_visibility(i, p);
+    visibility[i] = light_visibility(i, p, n, s.wi);
     if (material == DUO_MATERIAL_DIFFUSE) direct += lambert_direct(albedo, n, s, visibility[i]);
     if (material == DUO_MATERIAL_PHONG) direct += phong_direct(albedo, specular.rgb, specular.a, n, wo, s, visibility[i]);
   }

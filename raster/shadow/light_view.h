@@ -8,8 +8,10 @@
 //   point:       a cube, six 90° perspective faces, near/far fitted to the box;
 //   area:        the point light's cube at the quad's centre (its cosine lobe
 //                reaches 90°, and both sides when two-sided).
-// Lights with a size (radius, angular_radius_deg) are shadowed as their hard
-// centre; soft shadows arrive with the shadow-filter issue.
+// Lights with a size (radius, angular_radius_deg, an area light's quad) are
+// shadowed from their centre; the PCSS filter widens the penumbra by
+// LightView::light_size (raster/shaders/shadow_pcss.glsl), the other filters
+// do not see the size.
 // A spot wider than kMaxSpotHalfAngleDeg uses the cube too: one perspective
 // map of 2·80° already spends its texels at the rim (tan 80° ≈ 5.7 times the
 // centre's footprint) and cannot reach 90°.
@@ -34,11 +36,27 @@ struct LightView {
   int kind = 0;                           // DUO_SHADOW_* (raster/shaders/raster_shared.glsl)
   glm::mat4 view_projection{1.0f};        // DUO_SHADOW_2D: world to the light's clip space
   std::array<glm::mat4, 6> faces{};       // DUO_SHADOW_CUBE: world to each face's clip space, GL face order +X −X +Y −Y +Z −Z
-  DepthRange depth;                       // DUO_SHADOW_CUBE: near/far of every face
+  DepthRange depth;                       // near/far along the view axis, world units (every face of a cube)
+  // What the receiver-side biases and PCSS need to turn texels into world
+  // units (raster/shaders/shadow_receiver.glsl):
+  bool perspective = false;               // spot and cube maps; directional maps are orthographic
+  glm::vec3 eye{0.0f};                    // perspective: the light's position (the cube's centre)
+  glm::vec3 forward{0.0f, 0.0f, -1.0f};   // DUO_SHADOW_2D: unit view axis, towards the scene
+  glm::vec2 extent{0.0f};                 // the map's width and height: world units (orthographic), or
+                                          // per unit of view depth (perspective: 2·tan(half angle))
+  // PCSS's light size: tan(angular radius) for a directional light; the
+  // emitter's radius (world units) for spot and point lights; for an area
+  // light the radius of the disk of the quad's area, √(A/π). 0: a hard light.
+  float light_size = 0.0f;
 };
 
 // The light's view of `bounds`; kind DUO_SHADOW_NONE when the box is empty
-// (no geometry casts or receives).
-LightView fit_light_view(const Light& light, const Bounds3& bounds);
+// (no geometry casts or receives). With reversed_z the projections map near
+// to clip z = w and far to 0, for glClipControl(GL_ZERO_TO_ONE): window depth
+// n·(f − d)/(d·(f − n)) for perspective maps, (f − d)/(f − n) for
+// orthographic ones, d the view depth. They are built directly rather than as
+// a remap of the standard projection: (w − z)/2 with w ≈ z cancels to a few
+// significant bits exactly where reversed float32 depth should be finest.
+LightView fit_light_view(const Light& light, const Bounds3& bounds, bool reversed_z = false);
 
 }  // namespace duo::raster

@@ -1,41 +1,280 @@
 #include "raster/shadow/shadow_options.h"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "raster/shaders/shadow_shared.h"
+#include "raster/shadow/shadow_presets.h"
 
 namespace duo::raster {
 namespace {
 
-float finite_setting(Settings& settings, const char* key, float fallback) {
+std::string number(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+[[noreturn]] void bad(std::string_view key, const std::string& value, const std::string& why) {
+  throw InputError("--set " + std::string(key) + "=" + value + ": " + why);
+}
+
+// A name from a fixed list; the message lists the choices.
+template <class Enum, std::size_t N>
+Enum named(Settings& settings, std::string_view key, Enum fallback,
+           const std::pair<std::string_view, Enum> (&names)[N]) {
+  std::string current;
+  for (const auto& [name, value] : names)
+    if (value == fallback) current = name;
+  const std::string text = settings.get<std::string>(key, current);
+  std::string choices;
+  for (const auto& [name, value] : names) {
+    if (name == text) return value;
+    choices += (choices.empty() ? "" : ", ") + std::string(name);
+  }
+  bad(key, text, "must be one of " + choices);
+}
+
+float finite(Settings& settings, std::string_view key, float fallback) {
   const float value = settings.get<float>(key, fallback);
-  if (!std::isfinite(value)) throw InputError(std::string("--set ") + key + ": must be a finite number");
+  if (!std::isfinite(value)) bad(key, number(value), "must be a finite number");
   return value;
+}
+
+float in_range(Settings& settings, std::string_view key, float fallback, float lo, float hi, bool lo_open,
+               const char* unit) {
+  const float value = settings.get<float>(key, fallback);
+  const bool above = lo_open ? value > lo : value >= lo;
+  if (!(above && value <= hi))
+    bad(key, number(value),
+        std::string("must be ") + (lo_open ? "> " : "≥ ") + number(lo) + " and ≤ " + number(hi) + " (" + unit + ")");
+  return value;
+}
+
+// Read as a number so 3.5 is rejected rather than truncated.
+int integer(Settings& settings, std::string_view key, int fallback, int lo, int hi, const char* what) {
+  const double value = settings.get<double>(key, double(fallback));
+  if (!(value >= lo && value <= hi) || value != std::floor(value))
+    bad(key, number(value), "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + " (" +
+                                what + ")");
+  return int(value);
+}
+
+// A setting that belongs to a method or filter not in use is a contradiction,
+// not a silent no-op (it is still marked read, so the message is this one).
+void require_in_use(const Settings& settings, std::string_view key, bool in_use, const std::string& needs) {
+  if (settings.contains(key) && !in_use)
+    throw InputError("--set " + std::string(key) + ": only applies with " + needs);
+}
+
+BiasMethods parse_bias(Settings& settings, const BiasMethods& fallback) {
+  constexpr std::string_view key = "shadow.bias";
+  const nlohmann::json value = settings.get<nlohmann::json>(key, nlohmann::json(fallback.to_string()));
+  std::vector<std::string> names;
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t plus = text.find('+', start);
+      names.push_back(text.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+      if (plus == std::string::npos) break;
+      start = plus + 1;
+    }
+  } else if (value.is_array()) {
+    for (const nlohmann::json& item : value) {
+      if (!item.is_string()) bad(key, value.dump(), "list items must be method names");
+      names.push_back(item.get<std::string>());
+    }
+  } else {
+    bad(key, value.dump(), "must be a '+'-joined string or a list of method names");
+  }
+  const std::string shown = value.is_string() ? value.get<std::string>() : value.dump();
+  const std::string choices = "none, constant, slope, normal_offset, receiver_plane";
+  BiasMethods methods;
+  bool none = false;
+  for (const std::string& name : names) {
+    bool* flag = name == "constant"         ? &methods.constant
+                 : name == "slope"          ? &methods.slope
+                 : name == "normal_offset"  ? &methods.normal_offset
+                 : name == "receiver_plane" ? &methods.receiver_plane
+                                            : nullptr;
+    if (name == "none") {
+      none = true;
+      continue;
+    }
+    if (!flag) bad(key, shown, "unknown bias method '" + name + "' (one of " + choices + ")");
+    if (*flag) bad(key, shown, "'" + name + "' is listed twice");
+    *flag = true;
+  }
+  if (none && (names.size() > 1)) bad(key, shown, "'none' cannot be combined with other methods");
+  if (names.empty() || (!none && !methods.any())) bad(key, shown, "no bias method given (use none for none)");
+  return methods;
+}
+
+BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fallback) {
+  const nlohmann::json value = settings.get<nlohmann::json>(key, nlohmann::json());
+  if (value.is_null()) return fallback;
+  BiasLength length;
+  std::string unit = "world";
+  if (value.is_number()) {
+    length.value = value.get<float>();
+  } else if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    std::size_t used = 0;
+    try {
+      length.value = std::stof(text, &used);
+    } catch (const std::exception&) {
+      bad(key, text, "must be a number with an optional unit: world, texel(s) or depth");
+    }
+    unit = text.substr(used);
+    unit.erase(0, unit.find_first_not_of(' '));
+    if (unit.empty()) unit = "world";
+  } else {
+    bad(key, value.dump(), "must be a number (world units) or a string such as \"1 texel\"");
+  }
+  const std::string shown = value.is_string() ? value.get<std::string>() : value.dump();
+  if (unit == "world")
+    length.unit = BiasLength::Unit::World;
+  else if (unit == "texel" || unit == "texels")
+    length.unit = BiasLength::Unit::Texels;
+  else if (unit == "depth")
+    length.unit = BiasLength::Unit::DepthRange;
+  else
+    bad(key, shown, "unknown unit '" + unit + "' (world, texels or depth)");
+  if (!(std::isfinite(length.value) && length.value >= 0.0f)) bad(key, shown, "must be a finite distance ≥ 0");
+  if (length.unit == BiasLength::Unit::DepthRange && length.value >= 1.0f)
+    bad(key, shown, "a depth-range bias must be below 1 (the whole range)");
+  return length;
+}
+
+constexpr std::pair<std::string_view, ShadowFilter> kFilters[] = {
+    {"hard", ShadowFilter::Hard}, {"pcf", ShadowFilter::Pcf}, {"poisson", ShadowFilter::Poisson},
+    {"pcss", ShadowFilter::Pcss}, {"vsm", ShadowFilter::Vsm}, {"evsm", ShadowFilter::Evsm}};
+constexpr std::pair<std::string_view, DepthFormat> kFormats[] = {
+    {"unorm16", DepthFormat::Unorm16}, {"unorm24", DepthFormat::Unorm24}, {"float32", DepthFormat::Float32}};
+constexpr std::pair<std::string_view, CullMode> kCulls[] = {
+    {"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}};
+constexpr std::pair<std::string_view, NormalBiasAngle> kAngles[] = {
+    {"sin", NormalBiasAngle::Sin}, {"1-cos", NormalBiasAngle::OneMinusCos}, {"1", NormalBiasAngle::One}};
+
+template <class Enum, std::size_t N>
+std::string name_of(Enum value, const std::pair<std::string_view, Enum> (&names)[N]) {
+  for (const auto& [name, v] : names)
+    if (v == value) return std::string(name);
+  return "?";
 }
 
 }  // namespace
 
+std::string to_string(ShadowFilter filter) { return name_of(filter, kFilters); }
+std::string to_string(DepthFormat format) { return name_of(format, kFormats); }
+std::string to_string(CullMode cull) { return name_of(cull, kCulls); }
+std::string to_string(NormalBiasAngle angle) { return name_of(angle, kAngles); }
+
+std::string BiasLength::to_string() const {
+  const char* name = unit == Unit::World ? " world" : unit == Unit::Texels ? (value == 1.0f ? " texel" : " texels")
+                                                                            : " depth";
+  return number(value) + name;
+}
+
+std::string BiasMethods::to_string() const {
+  std::string s;
+  for (auto [on, name] : {std::pair{constant, "constant"}, std::pair{slope, "slope"},
+                          std::pair{normal_offset, "normal_offset"}, std::pair{receiver_plane, "receiver_plane"}})
+    if (on) s += (s.empty() ? "" : "+") + std::string(name);
+  return s.empty() ? "none" : s;
+}
+
 ShadowOptions ShadowOptions::read(Settings& settings) {
-  ShadowOptions options;  // its member initialisers are the defaults
-  // Read as a number so 1000.5 is rejected rather than truncated.
-  const double resolution = settings.get<double>("shadow.resolution", double(options.resolution));
+  // The preset first: its values are the defaults of every read below.
+  const std::string preset = settings.get<std::string>("shadow.preset", "");
+  ShadowOptions d;  // member initialisers: the defaults without a preset
+  if (!preset.empty()) {
+    const ShadowPreset* found = find_shadow_preset(preset);
+    if (!found) {
+      std::string names;
+      for (const ShadowPreset& p : shadow_presets()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+      bad("shadow.preset", preset, "unknown engine preset (one of " + names + ")");
+    }
+    d = found->defaults();
+    d.preset = preset;
+  }
+  ShadowOptions o = d;
+
+  const double resolution = settings.get<double>("shadow.resolution", double(d.resolution));
   const bool power_of_two = resolution == std::floor(resolution) && resolution >= 1.0 &&
                             (static_cast<long long>(resolution) & (static_cast<long long>(resolution) - 1)) == 0;
-  if (!(resolution >= 128.0 && resolution <= 8192.0) || !power_of_two) {
-    std::ostringstream message;
-    message << "--set shadow.resolution=" << resolution << ": must be a power of two from 128 to 8192 (texels)";
-    throw InputError(message.str());
-  }
-  options.resolution = int(resolution);
-  options.polygon_offset_factor =
-      finite_setting(settings, "shadow.polygon_offset_factor", options.polygon_offset_factor);
-  options.polygon_offset_units = finite_setting(settings, "shadow.polygon_offset_units", options.polygon_offset_units);
-  return options;
+  if (!(resolution >= 128.0 && resolution <= 8192.0) || !power_of_two)
+    bad("shadow.resolution", number(resolution), "must be a power of two from 128 to 8192 (texels)");
+  o.resolution = int(resolution);
+  o.depth_format = named(settings, "shadow.depth_format", d.depth_format, kFormats);
+  o.reversed_z = settings.get<bool>("shadow.reversed_z", d.reversed_z);
+  o.cull = named(settings, "shadow.cull", d.cull, kCulls);
+
+  o.bias = parse_bias(settings, d.bias);
+  const BiasMethods& b = o.bias;
+  require_in_use(settings, "shadow.polygon_offset_factor", b.slope, "shadow.bias including slope");
+  require_in_use(settings, "shadow.polygon_offset_units", b.slope, "shadow.bias including slope");
+  require_in_use(settings, "shadow.slope_bias_clamp", b.slope, "shadow.bias including slope");
+  require_in_use(settings, "shadow.slope_bias_in_shader", b.slope, "shadow.bias including slope");
+  require_in_use(settings, "shadow.constant_bias", b.constant, "shadow.bias including constant");
+  require_in_use(settings, "shadow.normal_bias", b.normal_offset, "shadow.bias including normal_offset");
+  require_in_use(settings, "shadow.normal_bias_angle", b.normal_offset, "shadow.bias including normal_offset");
+  o.polygon_offset_factor = finite(settings, "shadow.polygon_offset_factor", d.polygon_offset_factor);
+  o.polygon_offset_units = finite(settings, "shadow.polygon_offset_units", d.polygon_offset_units);
+  o.slope_bias_clamp = in_range(settings, "shadow.slope_bias_clamp", d.slope_bias_clamp, 0.0f, 1.0f, false,
+                                "depth-range units, 0 = no clamp");
+  o.slope_bias_in_shader = settings.get<bool>("shadow.slope_bias_in_shader", d.slope_bias_in_shader);
+  o.constant_bias = parse_length(settings, "shadow.constant_bias", d.constant_bias);
+  o.normal_bias = in_range(settings, "shadow.normal_bias", d.normal_bias, 0.0f, 64.0f, false, "texels");
+  o.normal_bias_angle = named(settings, "shadow.normal_bias_angle", d.normal_bias_angle, kAngles);
+
+  o.filter = named(settings, "shadow.filter", d.filter, kFilters);
+  if (o.filter == ShadowFilter::Vsm || o.filter == ShadowFilter::Evsm)
+    bad("shadow.filter", raster::to_string(o.filter),
+        "not yet available (moment shadow maps arrive with the VSM/EVSM pass); use hard, pcf, poisson or pcss");
+  const bool disk = o.filter == ShadowFilter::Poisson || o.filter == ShadowFilter::Pcss;
+  require_in_use(settings, "shadow.pcf_size", o.filter == ShadowFilter::Pcf, "shadow.filter=pcf");
+  require_in_use(settings, "shadow.poisson_samples", disk, "shadow.filter=poisson or pcss");
+  require_in_use(settings, "shadow.filter_radius", o.filter == ShadowFilter::Poisson, "shadow.filter=poisson");
+  require_in_use(settings, "shadow.pcss_max_radius", o.filter == ShadowFilter::Pcss, "shadow.filter=pcss");
+  o.pcf_size = integer(settings, "shadow.pcf_size", d.pcf_size, 1, shadow_shared::DUO_PCF_MAX_SIZE, "taps per side");
+  if (o.pcf_size % 2 == 0) bad("shadow.pcf_size", std::to_string(o.pcf_size), "must be odd (taps centred on the receiver)");
+  o.poisson_samples = integer(settings, "shadow.poisson_samples", d.poisson_samples, 1,
+                              shadow_shared::DUO_POISSON_MAX_SAMPLES, "taps");
+  o.filter_radius = in_range(settings, "shadow.filter_radius", d.filter_radius, 0.0f, 64.0f, true, "texels");
+  o.pcss_max_radius = in_range(settings, "shadow.pcss_max_radius", d.pcss_max_radius, 0.0f, 128.0f, true, "texels");
+  return o;
 }
 
 std::string ShadowOptions::to_string() const {
   std::ostringstream s;
-  s << "hard, resolution " << resolution << ", polygon offset factor " << polygon_offset_factor << " units "
-    << polygon_offset_units;
+  if (!preset.empty()) s << "preset " << preset << ": ";
+  s << "filter " << raster::to_string(filter);
+  if (filter == ShadowFilter::Pcf) s << " " << pcf_size << "x" << pcf_size;
+  if (filter == ShadowFilter::Poisson) s << " " << poisson_samples << " taps radius " << filter_radius << " texels";
+  if (filter == ShadowFilter::Pcss) s << " " << poisson_samples << " taps max radius " << pcss_max_radius << " texels";
+  s << ", bias " << bias.to_string();
+  std::vector<std::string> parameters;
+  if (bias.constant) parameters.push_back("constant " + constant_bias.to_string());
+  if (bias.slope) {
+    std::string p = "polygon offset factor " + number(polygon_offset_factor) + " units " + number(polygon_offset_units);
+    if (slope_bias_clamp > 0.0f) p += " clamp " + number(slope_bias_clamp);
+    if (slope_bias_in_shader) p += " in shader";
+    parameters.push_back(p);
+  }
+  if (bias.normal_offset)
+    parameters.push_back("normal " + number(normal_bias) + " texels x " + raster::to_string(normal_bias_angle));
+  if (!parameters.empty()) {
+    s << " (";
+    for (std::size_t i = 0; i < parameters.size(); ++i) s << (i ? ", " : "") << parameters[i];
+    s << ")";
+  }
+  s << ", " << raster::to_string(depth_format) << (reversed_z ? " reversed z" : " standard z") << ", cull "
+    << raster::to_string(cull) << ", resolution " << resolution;
   return s.str();
 }
 

@@ -1,50 +1,206 @@
 #pragma once
-// How the rasterizer renders and tests shadow maps. Every field is read from
-// duo::Settings under its key (shown in brackets); the defaults here are the
-// defaults of those settings.
+// How the rasterizer renders and filters shadow maps: one named configuration,
+// every field read from duo::Settings under its key (in brackets). The
+// defaults written here are the settings' defaults, and they reproduce the
+// renderer as it was before the configurable techniques (hard lookup,
+// slope-scaled polygon offset factor 2 units 4, DEPTH_COMPONENT24, standard
+// depth, no culling) bit for bit. A preset (raster/shadow/shadow_presets.h)
+// replaces these defaults with an engine's; settings given explicitly win.
 //
-// The bias is slope-scaled depth bias on the caster side: during the shadow
-// pass, glPolygonOffset(factor, units) moves each caster's depth away from the
-// light by factor·DZ + r·units, where DZ = max(|∂z/∂x|, |∂z/∂y|) is the
-// depth slope of the polygon in the map and r the smallest resolvable depth
-// step (shadow maps are 24-bit fixed point, so r = 2⁻²⁴ of the light's depth
-// range everywhere in the map). Receivers then compare unbiased depths
-// (raster/shaders/shadow_hard.glsl).
+// Where a bias acts:
+//   caster side, in the shadow pass: slope (glPolygonOffset, or the same
+//     offset computed in the fragment shader when it must be clamped and the
+//     driver lacks glPolygonOffsetClamp);
+//   receiver side, in the lighting pass (raster/shaders/shadow_receiver.glsl):
+//     normal_offset, then constant move the receiver's point before it is
+//     projected into the map; receiver_plane tilts the compared depth along
+//     the receiver's plane for each filter tap.
+//
+// Units used below:
+//   texel        the world size of one map texel at the receiver: for
+//                directional maps width/resolution of the map's rectangle; for
+//                spot and cube maps the texel's footprint at the receiver's
+//                depth (grows linearly with it);
+//   depth range  window depth in [0, 1] of the light's map, i.e. a fraction
+//                of its near-far range (nonlinear in distance for spot/cube);
+//   depth step r the smallest resolvable window-depth step of the format
+//                (2⁻¹⁶, 2⁻²⁴, or for float32 2^(e−23) with e the exponent of
+//                the largest depth in the polygon: GL 4.5 §14.6.5).
 #include <string>
 
 #include "common/util/settings.h"
 
 namespace duo::raster {
 
+enum class ShadowFilter {
+  Hard,     // one tap, nearest texel (Williams 1978)
+  Pcf,      // N×N hardware-compared bilinear taps
+  Poisson,  // Poisson-disk PCF with per-pixel rotation
+  Pcss,     // percentage-closer soft shadows (Fernando 2005)
+  Vsm,      // variance shadow maps: not yet available (the moment-map pass lands separately)
+  Evsm,     // exponential variance shadow maps: not yet available
+};
+
+enum class DepthFormat { Unorm16, Unorm24, Float32 };
+enum class CullMode { None, Back, Front };  // which caster faces the shadow pass discards
+
+// How the normal offset scales with the angle θ between N and the light.
+enum class NormalBiasAngle {
+  Sin,          // sin θ: Holbert 2011, Filament
+  OneMinusCos,  // 1 − cos θ: Unity URP, Godot
+  One,          // no angle term: HDRP
+};
+
+// A receiver-side distance, in one of three units (see the header comment).
+struct BiasLength {
+  enum class Unit { World, Texels, DepthRange };
+  float value = 0.0f;
+  Unit unit = Unit::Texels;
+  std::string to_string() const;  // "0.001 world", "1 texel", "0.005 depth"
+};
+
+// The bias methods in use, any combination (none = all false).
+struct BiasMethods {
+  bool constant = false;
+  bool slope = false;
+  bool normal_offset = false;
+  bool receiver_plane = false;
+  bool any() const { return constant || slope || normal_offset || receiver_plane; }
+  std::string to_string() const;  // "slope+normal_offset", "none"
+};
+
 struct ShadowOptions {
+  // [shadow.preset] "" (none) or an engine's name: filament, unity-urp,
+  // unity-hdrp, godot, unreal, falcor. Sets the defaults of every setting
+  // below; settings given explicitly override them.
+  std::string preset;
+
   // [shadow.resolution] Texels per side of each shadow map, and of each face
-  // of a point light's cube (which so needs 6× the memory: 8192 → 1.5 GiB).
-  // A power of two from 128 to 8192.
+  // of a point light's cube (which so needs 6× the memory: 8192 → 1.5 GiB at
+  // 32 bits). A power of two from 128 to 8192; checked against
+  // GL_MAX_TEXTURE_SIZE / GL_MAX_CUBE_MAP_TEXTURE_SIZE and a memory budget
+  // when the maps are allocated.
   int resolution = 2048;
 
-  // [shadow.polygon_offset_factor] Slope-scaled bias, in multiples of the
-  // caster's depth slope DZ: it covers the depth a tilted surface gains across
-  // a texel, which is what the receiver's own texel gets wrong. 2.0 is
-  // Filament's polygonOffsetSlope. Any finite value (0 disables it).
+  // [shadow.depth_format] unorm16 | unorm24 | float32: GL_DEPTH_COMPONENT16,
+  // GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32F.
+  DepthFormat depth_format = DepthFormat::Unorm24;
+
+  // [shadow.reversed_z] true | false. Renders every map with
+  // glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) and a projection remapped so
+  // near → 1 and far → 0 (depth test GREATER, cleared to 0, polygon offset
+  // negated so it still pushes away from the light). With float32 this is
+  // the precise combination for perspective maps (Reed, "Depth Precision
+  // Visualized", 2015); for orthographic maps and unorm formats it changes
+  // little (FACTS.md §4). The reversed projections are built directly
+  // (raster/shadow/light_view.h), not remapped from the standard ones.
+  bool reversed_z = false;
+
+  // [shadow.cull] none | back | front: caster faces (counter-clockwise = front,
+  // as seen from the light) the shadow pass discards. front renders only back
+  // faces, the classic trick that moves the stored depth of a closed object
+  // to its far side, away from its lit faces; one-sided quads then cast only
+  // when the light sees their back.
+  CullMode cull = CullMode::None;
+
+  // [shadow.bias] The bias methods, a '+'-joined string ("slope+normal_offset")
+  // or a JSON list (["slope", "normal_offset"]) of constant, slope,
+  // normal_offset, receiver_plane; or "none". Each method's parameters follow;
+  // setting a parameter of a method not in use is an InputError.
+  // receiver_plane (Isidoro 2006) has no parameter: its plane comes from the
+  // G-buffer normal, not from screen derivatives, and its epsilon is 2 depth
+  // steps (raster/shaders/shadow_receiver.glsl says why and where it fails:
+  // curved meshes, concave creases). Wide filters (pcf ≥ 5, poisson, pcss) on
+  // grazing receivers need it, or they shadow their own receiver.
+  BiasMethods bias = {false, true, false, false};
+
+  // [shadow.polygon_offset_factor] slope: glPolygonOffset's factor, in
+  // multiples of the caster's depth slope DZ = max(|∂z/∂x|, |∂z/∂y|) in the
+  // map: it covers the depth a tilted surface gains across a texel, which is
+  // what the receiver's own texel gets wrong. 2.0 is Filament's
+  // polygonOffsetSlope. Any finite value.
   float polygon_offset_factor = 2.0f;
 
-  // [shadow.polygon_offset_units] Constant bias, in depth-resolution steps r
-  // (2⁻²⁴ of the light's depth range). It covers what the slope term cannot:
-  // surfaces facing the light squarely (DZ ≈ 0) still differ by rounding
-  // between the rasterised caster depth and the receiver's depth recomputed
-  // from its G-buffer position. Measured here (llvmpipe, factor 2, 2048²):
-  // 0 leaves acne on the ground under a point light's cube face, 0.5 is the
-  // least that renders every test scene and the Cornell box clean, so 4.0
-  // keeps an 8× margin at the cost of 4·2⁻²⁴ ≈ 2.4e-7 of the range (0.0002 mm
-  // of the Cornell box's ~670 mm). Filament's 0.5 would sit at the edge here.
-  // Any finite value.
+  // [shadow.polygon_offset_units] slope: glPolygonOffset's units, in depth
+  // steps r. It covers what the slope term cannot: surfaces facing the light
+  // squarely (DZ ≈ 0) still differ by rounding between the rasterised caster
+  // depth and the receiver's depth recomputed from its G-buffer position.
+  // Measured here (llvmpipe, factor 2, 2048², unorm24): 0 leaves acne on the
+  // ground under a point light's cube face, 0.5 is the least that renders
+  // every test scene and the Cornell box clean, so 4.0 keeps an 8× margin at
+  // the cost of 4·2⁻²⁴ ≈ 2.4e-7 of the range (0.0002 mm of the Cornell box's
+  // ~670 mm). Any finite value.
   float polygon_offset_units = 4.0f;
 
-  // Reads the settings above; throws InputError for a value out of range.
+  // [shadow.slope_bias_clamp] slope: the largest offset the slope bias may
+  // add, in depth-range units (glPolygonOffsetClamp's clamp, GL 4.6 /
+  // ARB_polygon_offset_clamp); 0 = no clamp. factor·DZ grows like tan θ
+  // towards grazing light, and the clamp keeps it from detaching shadows
+  // (peter-panning). ≥ 0.
+  float slope_bias_clamp = 0.0f;
+
+  // [shadow.slope_bias_in_shader] slope: true computes factor·DZ + units·r
+  // (clamped) in the shadow pass's fragment shader from the depth's screen
+  // derivatives and writes gl_FragDepth, instead of glPolygonOffset(Clamp).
+  // Used anyway when a clamp is asked for and the driver lacks
+  // glPolygonOffsetClamp.
+  bool slope_bias_in_shader = false;
+
+  // [shadow.constant_bias] constant: how far the receiver moves towards the
+  // light before its lookup: a number (world units) or a string with a unit,
+  // "0.5 texels" / "0.5texel" (texel world size at the receiver, see above) or
+  // "0.005 depth" (depth-range units, subtracted from the compared depth).
+  // Equivalent to pushing the caster away by as much. ≥ 0. A texel's own
+  // depth error is ½·tan θ texels at light angle θ, so the default 1 texel
+  // covers θ up to ~63°.
+  BiasLength constant_bias = {1.0f, BiasLength::Unit::Texels};
+
+  // [shadow.normal_bias] normal_offset: k in texels (Holbert, "Saying goodbye
+  // to shadow acne", GDC 2011): the receiver moves along its normal N by
+  // k·texel·s(θ) before its lookup, s from shadow.normal_bias_angle. ≥ 0.
+  float normal_bias = 1.0f;
+
+  // [shadow.normal_bias_angle] normal_offset: sin | 1-cos | 1, s(θ) above.
+  NormalBiasAngle normal_bias_angle = NormalBiasAngle::Sin;
+
+  // [shadow.filter] hard | pcf | poisson | pcss (vsm, evsm: not yet
+  // available). Every filter writes visibility.<light> in [0, 1].
+  ShadowFilter filter = ShadowFilter::Hard;
+
+  // [shadow.pcf_size] pcf: N taps per side, N odd from 1 to 9, one texel
+  // apart, each a hardware-compared bilinear tap (so N = 1 already blends
+  // 2×2 texels and the footprint is (N+1)² texels).
+  int pcf_size = 3;
+
+  // [shadow.poisson_samples] poisson, pcss: taps, 1 to 64, the first n points
+  // of a best-candidate Poisson-disk sequence (each prefix is itself well
+  // spread), rotated per pixel. PCSS uses them for the blocker search and
+  // for the filter.
+  int poisson_samples = 16;
+
+  // [shadow.filter_radius] poisson: radius of the disk, texels. > 0 and ≤ 64.
+  float filter_radius = 1.5f;
+
+  // [shadow.pcss_max_radius] pcss: the largest blocker-search and penumbra
+  // radius, texels (the search region of a point light reaches the whole map
+  // otherwise). > 0 and ≤ 128. PCSS's light size is the scene light's:
+  // radius (spot, point; an area light's √(A/π)) or tan(angular_radius_deg)
+  // (directional), see raster/shaders/shadow_pcss.glsl.
+  float pcss_max_radius = 32.0f;
+
+  // Reads the settings above (shadow.preset first); throws InputError naming
+  // the setting for a value out of range, an unknown name, a parameter of a
+  // method or filter not in use, or a filter not available yet.
   static ShadowOptions read(Settings& settings);
 
-  // "hard, resolution 2048, polygon offset factor 2 units 4", for reports.
+  // Every field that matters for the configuration, for reports:
+  // "filter hard, bias slope (polygon offset factor 2 units 4), unorm24, standard z, cull none, 2048²".
   std::string to_string() const;
 };
+
+std::string to_string(ShadowFilter filter);
+std::string to_string(DepthFormat format);
+std::string to_string(CullMode cull);
+std::string to_string(NormalBiasAngle angle);
 
 }  // namespace duo::raster

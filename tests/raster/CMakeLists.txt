@@ -1,16 +1,22 @@
 # The rasterizer's tests: most render on the process's one headless context
 # (llvmpipe here), so the whole suite runs in a few seconds.
 add_executable(raster_tests
+  cascades_test.cpp
   context_test.cpp
   debug_test.cpp
   fit_test.cpp
+  moment_pass_test.cpp
   render_test.cpp
   settings_test.cpp
+  shadow_options_test.cpp
+  shadow_techniques_test.cpp
   shadow_test.cpp
   supersampling_test.cpp
   scene_additions_test.cpp
   test_scenes.cpp
 )
 target_link_libraries(raster_tests PRIVATE raster test_support GTest::gtest_main)
+# The moment tests build probe shaders from the embedded GLSL (raster_shaders.h).
+target_include_directories(raster_tests PRIVATE ${PROJECT_BINARY_DIR}/raster/generated)
 target_compile_definitions(raster_tests PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -24,7 +24,8 @@ TEST(RasterSettings, DefaultsWhenNothingIsSet) {
   EXPECT_EQ(o.resolution, 2048);
   EXPECT_EQ(o.polygon_offset_factor, 2.0f);
   EXPECT_EQ(o.polygon_offset_units, 4.0f);
-  EXPECT_EQ(o.to_string(), "hard, resolution 2048, polygon offset factor 2 units 4");
+  EXPECT_EQ(o.to_string(),
+            "filter hard, bias slope (polygon offset factor 2 units 4), unorm24 standard z, cull none, resolution 2048");
 }
 
 TEST(RasterSettings, ValuesAreReadAndMarkedUsed) {
@@ -34,7 +35,8 @@ TEST(RasterSettings, ValuesAreReadAndMarkedUsed) {
   settings.set("shadow.polygon_offset_units", 0);
   const RenderResult r = render(small_scene(), settings);
   EXPECT_NO_THROW(settings.require_all_used());
-  EXPECT_EQ(r.image.metadata.at("raster.shadow"), "hard, resolution 512, polygon offset factor 1.5 units 0");
+  EXPECT_EQ(r.image.metadata.at("raster.shadow"),
+            "filter hard, bias slope (polygon offset factor 1.5 units 0), unorm24 standard z, cull none, resolution 512");
 }
 
 TEST(RasterSettings, ShadowSettingsAreReadEvenWithoutLights) {

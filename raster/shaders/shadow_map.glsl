@@ -1,0 +1,151 @@
+// Shadow maps as the lighting pass reads them: the samplers, each light's
+// parameters, where a world point lands in its map, and the two kinds of tap
+// the filters are built from. The receiver-side biases that move the point
+// first live in shadow_receiver.glsl; the filters in shadow_<filter>.glsl.
+//
+// The configuration switches (DUO_SHADOW_FILTER, DUO_SHADOW_REVERSED_Z,
+// DUO_SHADOW_BIAS_CONSTANT, _NORMAL, _PLANE) are constants of the program
+// variant (raster/passes/lighting_pass.cpp): llvmpipe runs both sides of a
+// branch on a uniform, so a configuration that is a uniform costs every
+// filter's code in every frame; as constants the compiler drops what is off.
+//
+// Depth values are window depths in [0, 1] as the shadow pass stored them:
+// standard depth (clip z in [-1, 1], window = 0.5·ndc + 0.5, nearer is
+// smaller) or, with shadow.reversed_z, clip z in [0, w] with near → 1 and
+// far → 0 (nearer is larger). Either way a reversed window depth is
+// 1 − the standard one, which the linearisation below uses. Points outside a
+// map count as lit: nothing there was rendered to cast.
+
+layout(binding = DUO_UNIT_SHADOW_2D) uniform sampler2DArray u_shadow_maps;                    // nearest, raw depth
+layout(binding = DUO_UNIT_SHADOW_CUBE) uniform samplerCubeArray u_shadow_cubes;               // nearest, raw depth
+layout(binding = DUO_UNIT_SHADOW_2D_COMPARE) uniform sampler2DArrayShadow u_shadow_maps_cmp;  // bilinear compare
+layout(binding = DUO_UNIT_SHADOW_CUBE_COMPARE) uniform samplerCubeArrayShadow u_shadow_cubes_cmp;
+
+struct ShadowParams {
+  int kind;              // DUO_SHADOW_*
+  int layer;             // layer of the 2D array, or cube of the cube array
+  mat4 view_projection;  // DUO_SHADOW_2D: world to the light's clip space (reversed when DUO_SHADOW_REVERSED_Z)
+  vec2 near_far;         // near and far along the view axis (every cube face), world units
+  int perspective;       // 1: spot or cube map; 0: orthographic (directional)
+  vec3 eye;              // perspective: the light's position
+  vec3 forward;          // DUO_SHADOW_2D: unit view axis
+  vec2 extent;           // map width, height: world units (orthographic) or per unit view depth (perspective)
+  float light_size;      // PCSS: tan(angular radius) (directional) or the emitter's radius (world units)
+};
+
+uniform float u_shadow_resolution;  // texels per side of every map (per face of a cube)
+
+// Whether a receiver at window depth `reference` is lit past a caster stored at `stored`.
+bool shadow_lit(float reference, float stored) {
+  return DUO_SHADOW_REVERSED_Z ? reference >= stored : reference <= stored;
+}
+
+// Moves a window depth towards the light by `amount` (depth-range units).
+float shadow_towards_light(float depth, float amount) {
+  return DUO_SHADOW_REVERSED_Z ? depth + amount : depth - amount;
+}
+
+// View depth (world units along the view axis; a cube face's axial distance)
+// of a window depth of the light's map.
+float shadow_linear_depth(ShadowParams s, float window) {
+  float z = DUO_SHADOW_REVERSED_Z ? 1.0 - window : window;
+  float n = s.near_far.x, f = s.near_far.y;
+  if (s.perspective == 0) return n + z * (f - n);
+  return 2.0 * f * n / ((f + n) - (2.0 * z - 1.0) * (f - n));
+}
+
+// The window depth of a cube face's perspective at axial distance `axial`.
+// Returns a value outside [0, 1] beyond the near and far planes.
+float shadow_cube_depth(vec2 near_far, float axial) {
+  float n = near_far.x, f = near_far.y;
+  if (DUO_SHADOW_REVERSED_Z) return n * (f - axial) / (axial * (f - n));
+  float ndc_z = (f + n) / (f - n) - 2.0 * f * n / ((f - n) * axial);
+  return ndc_z * 0.5 + 0.5;
+}
+
+// GL's cube-map face for direction d (OpenGL 4.5 core §8.13, table 8.19): the
+// major axis `axis` (unit, signed), and the world directions along which the
+// face's s and t coordinates grow.
+void shadow_cube_face(vec3 d, out vec3 axis, out vec3 s_dir, out vec3 t_dir) {
+  vec3 a = abs(d);
+  if (a.x >= a.y && a.x >= a.z) {
+    axis = vec3(sign(d.x), 0.0, 0.0);
+    s_dir = vec3(0.0, 0.0, -sign(d.x));
+    t_dir = vec3(0.0, -1.0, 0.0);
+  } else if (a.y >= a.z) {
+    axis = vec3(0.0, sign(d.y), 0.0);
+    s_dir = vec3(1.0, 0.0, 0.0);
+    t_dir = vec3(0.0, 0.0, sign(d.y));
+  } else {
+    axis = vec3(0.0, 0.0, sign(d.z));
+    s_dir = vec3(sign(d.z), 0.0, 0.0);
+    t_dir = vec3(0.0, -1.0, 0.0);
+  }
+}
+
+// Where a receiver lands in its light's map, and what the filters need there.
+struct ShadowCoord {
+  int kind;             // DUO_SHADOW_2D or DUO_SHADOW_CUBE
+  float layer;
+  vec2 uv;              // DUO_SHADOW_2D: texture coordinates of the layer
+  vec2 st;              // position on the layer (cube: on the face) in texels, set with receiver_plane only
+  vec3 dir;             // DUO_SHADOW_CUBE: the lookup direction, receiver − light
+  vec3 s_step, t_step;  // DUO_SHADOW_CUBE: one texel along the face's s and t, in units of dir
+  vec3 face_origin;     // DUO_SHADOW_CUBE, with receiver_plane: dir of the face's texel corner (0, 0)
+  float depth;          // the receiver's window depth, after the depth-range biases
+  vec2 gradient;        // receiver plane: ∂depth/∂texel along s and t (0 unless receiver_plane)
+  float texel_world;    // world size of one texel at the receiver
+};
+
+// The reference depth for a tap `offset` texels from the receiver: the
+// receiver's depth, tilted along its plane when the gradient is set.
+float shadow_reference(ShadowCoord c, vec2 offset) {
+  return c.depth + dot(c.gradient, offset);
+}
+
+// Raw stored depth of the texel nearest to the receiver moved by `offset` texels.
+float shadow_tap_depth(ShadowCoord c, vec2 offset) {
+  if (c.kind == DUO_SHADOW_2D) return texture(u_shadow_maps, vec3(c.uv + offset / u_shadow_resolution, c.layer)).r;
+  return texture(u_shadow_cubes, vec4(c.dir + offset.x * c.s_step + offset.y * c.t_step, c.layer)).r;
+}
+
+// The lookup direction of position st (texels) on the receiver's cube face.
+// A texel centre's direction has its face's axis as the strict major
+// component, so GL samples that face: the receiver-plane taps below pick
+// their texels on the face their depth gradient belongs to, also where the
+// receiver's own direction lies on an edge between two faces.
+vec3 shadow_face_direction(ShadowCoord c, vec2 st) { return c.face_origin + st.x * c.s_step + st.y * c.t_step; }
+
+// A bilinear comparison at `offset` texels: the 2×2 texels nearest the tap,
+// each compared and the results blended bilinearly. Without the receiver-
+// plane bias this is the hardware's comparison (GL_COMPARE_REF_TO_TEXTURE,
+// LINEAR), which compares all four texels with the one `reference`. With it,
+// each texel gets the plane's depth at its own centre instead (a gather of
+// the raw depths, compared and blended here): the four centres lie half a
+// texel from the tap, and at grazing light half a texel of the plane's
+// gradient is far more than any epsilon, so one reference for all four would
+// shadow the near half of every tap. On a cube the tap is kept a texel
+// inside the receiver's face, so the four texels are that face's (the
+// gradient is the face's); near face edges the footprint so shifts by up to
+// a texel.
+float shadow_tap_compare(ShadowCoord c, vec2 offset, float reference) {
+  if (c.gradient == vec2(0.0)) {
+    if (c.kind == DUO_SHADOW_2D)
+      return texture(u_shadow_maps_cmp, vec4(c.uv + offset / u_shadow_resolution, c.layer, reference));
+    return texture(u_shadow_cubes_cmp, vec4(c.dir + offset.x * c.s_step + offset.y * c.t_step, c.layer), reference);
+  }
+  vec2 st = c.st + offset;  // the tap on the layer (face), texels
+  if (c.kind == DUO_SHADOW_CUBE) st = clamp(st, vec2(1.0), vec2(u_shadow_resolution - 1.0));
+  vec2 f = fract(st - 0.5);                // bilinear weights
+  vec2 base = floor(st - 0.5) + 0.5 - st;  // centre of the gather's lower-left texel, relative to the tap
+  reference += dot(c.gradient, st - (c.st + offset));  // the plane's depth at the (clamped) tap
+  // textureGather's order: (0, 1), (1, 1), (1, 0), (0, 0) texels from the lower left.
+  vec4 stored = c.kind == DUO_SHADOW_2D ? textureGather(u_shadow_maps, vec3(st / u_shadow_resolution, c.layer))
+                                        : textureGather(u_shadow_cubes, vec4(shadow_face_direction(c, st), c.layer));
+  vec4 lit;
+  lit.x = shadow_lit(reference + dot(c.gradient, base + vec2(0.0, 1.0)), stored.x) ? 1.0 : 0.0;
+  lit.y = shadow_lit(reference + dot(c.gradient, base + vec2(1.0, 1.0)), stored.y) ? 1.0 : 0.0;
+  lit.z = shadow_lit(reference + dot(c.gradient, base + vec2(1.0, 0.0)), stored.z) ? 1.0 : 0.0;
+  lit.w = shadow_lit(reference + dot(c.gradient, base), stored.w) ? 1.0 : 0.0;
+  return mix(mix(lit.w, lit.z, f.x), mix(lit.x, lit.y, f.x), f.y);
+}

@@ -1,0 +1,191 @@
+// Engine presets. Each function starts from duorender's defaults and sets
+// what FACTS.md §4 lists for the engine, converted to duorender's units (see
+// raster/shadow/shadow_options.h: texel = world size of a map texel at the
+// receiver, depth = fraction of the map's depth range, depth step r). What
+// §4 does not list keeps duorender's default, and the note says so. Engines
+// apply some biases on the caster (moving vertices in the shadow pass) where
+// duorender moves the receiver: for the depth comparison the two are the
+// same distance in the opposite direction, but a caster moved inwards along
+// its normal also shrinks its silhouette, which a receiver offset does not.
+#include "raster/shadow/shadow_presets.h"
+
+#include <array>
+
+namespace duo::raster {
+namespace {
+
+using Unit = BiasLength::Unit;
+
+// Filament ShadowOptions (filament/include/filament/LightManager.h).
+ShadowOptions filament() {
+  ShadowOptions o;
+  o.resolution = 1024;  // mapSize 1024
+  o.bias = {.constant = true, .slope = true, .normal_offset = true, .receiver_plane = false};
+  // constantBias 0.001 "in world units (e.g. meters) by which shadows are
+  // moved away from the light": the same number in scene units, so it is
+  // 1 mm only in a scene modelled in metres.
+  o.constant_bias = {0.001f, Unit::World};
+  // polygonOffsetSlope 2.0 and polygonOffsetConstant 0.5 go to
+  // glPolygonOffset(slope, constant) unchanged: the same factor and units.
+  o.polygon_offset_factor = 2.0f;
+  o.polygon_offset_units = 0.5f;
+  // normalBias 1.0 scales "the maximum sampling error", the texel's world
+  // size, and the receiver moves along N by normalBias·texel·sin θ
+  // (computeLightSpacePosition in shaders/src/shadowing.fs): Holbert's form.
+  o.normal_bias = 1.0f;
+  o.normal_bias_angle = NormalBiasAngle::Sin;
+  // ShadowType::PCF with SHADOW_SAMPLING_PCF_LOW: 3×3 taps of hardware
+  // comparison (a 4×4-texel footprint), as shadow.pcf_size=3 does.
+  o.filter = ShadowFilter::Pcf;
+  o.pcf_size = 3;
+  return o;
+}
+
+// Unity URP (ShadowUtils.GetShadowBias, Shadows.hlsl ApplyShadowBias).
+ShadowOptions unity_urp() {
+  ShadowOptions o;
+  o.bias = {.constant = true, .slope = false, .normal_offset = true, .receiver_plane = false};
+  // URP's depth bias 1 and normal bias 1 are in texels: GetShadowBias
+  // multiplies them by the texel's world size (frustum size / resolution),
+  // and with soft shadows (on in URP's default asset) by the 5×5 kernel's
+  // radius 2.5. The caster moves by p += L·depthBias (along the direction to
+  // the light, away from it for the comparison), the same distance as our
+  // receiver moving towards the light.
+  constexpr float kSoftKernelRadius = 2.5f;
+  o.constant_bias = {1.0f * kSoftKernelRadius, Unit::Texels};
+  // p += N·(1 − saturate(N·L))·normalBias on the caster (inwards: the bias
+  // is negative): our receiver-side offset along N with the same angle term.
+  o.normal_bias = 1.0f * kSoftKernelRadius;
+  o.normal_bias_angle = NormalBiasAngle::OneMinusCos;
+  // URP soft shadows on desktop: a 5×5 tent of bilinear comparisons,
+  // approximated by 5×5 hardware-compared taps.
+  o.filter = ShadowFilter::Pcf;
+  o.pcf_size = 5;
+  return o;
+}
+
+// Unity HDRP (HDAdditionalLightData defaults).
+ShadowOptions unity_hdrp() {
+  ShadowOptions o;
+  o.bias = {.constant = false, .slope = true, .normal_offset = true, .receiver_plane = false};
+  // slopeBias 0.5 is the rasteriser's slope-scaled depth bias of the shadow
+  // pass, glPolygonOffset's factor; its constant units are not in §4 and keep
+  // duorender's 4 depth steps.
+  o.polygon_offset_factor = 0.5f;
+  // normalBias 0.75 in texels of world size, applied to the receiver along N
+  // with no angle term (HDRP's EvalShadow_NormalBias).
+  o.normal_bias = 0.75f;
+  o.normal_bias_angle = NormalBiasAngle::One;
+  // HDRP's default filtering quality (Medium) filters with a 5×5 PCF tent,
+  // approximated by 5×5 hardware-compared taps.
+  o.filter = ShadowFilter::Pcf;
+  o.pcf_size = 5;
+  return o;
+}
+
+// Godot 4 Light3D (servers/rendering/renderer_rd/storage_rd/light_storage.cpp).
+ShadowOptions godot() {
+  ShadowOptions o;
+  o.bias = {.constant = true, .slope = false, .normal_offset = true, .receiver_plane = false};
+  // shadow_bias 0.1: for a directional split Godot stores bias/100 times the
+  // split's bias scale and the blur, an offset of the light-space depth, so
+  // 0.1/100 · 1.0 = 0.001 of the map's depth range (the bias scale taken as 1:
+  // one split over the whole scene).
+  constexpr float kBlur = 1.0f;  // shadow_blur
+  o.constant_bias = {0.1f / 100.0f * kBlur, Unit::DepthRange};
+  // shadow_normal_bias 2.0 times the split's texel world size, along N
+  // scaled by 1 − N·L.
+  o.normal_bias = 2.0f;
+  o.normal_bias_angle = NormalBiasAngle::OneMinusCos;
+  // Godot's default soft-shadow quality (Soft Low) takes a rotated disk of
+  // taps, its radius the blur times the quality's radius: approximated by 8
+  // Poisson taps over 1.5 texels times the blur.
+  o.filter = ShadowFilter::Poisson;
+  o.poisson_samples = 8;
+  o.filter_radius = 1.5f * kBlur;
+  return o;
+}
+
+// Unreal Engine CSM console variables (ShadowRendering.cpp, UpdateShaderDepthBias).
+ShadowOptions unreal() {
+  ShadowOptions o;
+  o.resolution = 2048;  // r.Shadow.MaxCSMResolution
+  o.bias = {.constant = true, .slope = true, .normal_offset = false, .receiver_plane = false};
+  // r.Shadow.CSMDepthBias 10 is divided by the cascade's depth range and,
+  // with the default CascadeBiasDistribution 1, multiplied by its texel world
+  // size, then by the light's Shadow Bias 0.5: an offset of 10·0.5 = 5 texels
+  // of world size.
+  constexpr float kUserShadowBias = 0.5f, kUserSlopeBias = 0.5f;
+  o.constant_bias = {10.0f * kUserShadowBias, Unit::Texels};
+  // r.Shadow.CSMSlopeScaleDepthBias 3 times the depth bias (5 texels) times
+  // the light's Shadow Slope Bias 0.5, times tan θ: 7.5 texels·tan θ, which is
+  // what glPolygonOffset's factor gives for an orthographic map (DZ per texel
+  // = texel·tan θ / depth range), so factor 7.5 and no constant units.
+  // Unreal clamps tan θ at r.Shadow.ShadowMaxSlopeScaleDepthBias 1; that
+  // clamp depends on the map's fit and is not reproduced.
+  o.polygon_offset_factor = 3.0f * 10.0f * kUserShadowBias * kUserSlopeBias;
+  o.polygon_offset_units = 0.0f;
+  // r.Shadow.CSMReceiverBias 0.9 sets the soft transition of Unreal's depth
+  // comparison, which duorender does not model. ShadowQuality 5 filters with
+  // a wide PCF kernel: approximated by 5×5 hardware-compared taps.
+  o.filter = ShadowFilter::Pcf;
+  o.pcf_size = 5;
+  return o;
+}
+
+// Falcor's CSM render pass (CSM.cpp defaults).
+ShadowOptions falcor() {
+  ShadowOptions o;
+  o.resolution = 2048;  // map 2048²
+  o.bias = {.constant = true, .slope = false, .normal_offset = false, .receiver_plane = false};
+  // depthBias 0.005 is subtracted from the light-space depth in [0, 1]:
+  // depth-range units.
+  o.constant_bias = {0.005f, Unit::DepthRange};
+  // PCF kernel 5.
+  o.filter = ShadowFilter::Pcf;
+  o.pcf_size = 5;
+  return o;
+}
+
+const std::array<ShadowPreset, 6> kPresets = {{
+    {"filament",
+     "Filament defaults: 1024², PCF_LOW as 3x3 compared taps, constant 0.001 world, polygon offset 2/0.5, normal "
+     "bias 1 texel x sin; one map (cascades 1); depth format, reversed-Z and culling not in FACTS, duorender's "
+     "defaults kept",
+     filament},
+    {"unity-urp",
+     "Unity URP defaults with soft shadows: depth and normal bias 1 texel each x 2.5 (the 5x5 kernel), normal "
+     "x (1 - N.L); URP moves casters, duorender the receiver (same depth offset, casters not shrunk); 5x5 tent "
+     "as 5x5 compared taps; cascades not yet available: one map over the scene",
+     unity_urp},
+    {"unity-hdrp",
+     "Unity HDRP defaults: slope bias 0.5 as polygon offset factor (units: duorender's 4), normal bias 0.75 "
+     "texel without angle term, 5x5 PCF tent as 5x5 compared taps; cascades not yet available: one map",
+     unity_hdrp},
+    {"godot",
+     "Godot 4 defaults: bias 0.1/100 of the depth range, normal bias 2 texels x (1 - N.L), blur 1 as 8 Poisson "
+     "taps over 1.5 texels (Soft Low); PARALLEL_4_SPLITS needs cascades, not yet available: one map over the "
+     "scene",
+     godot},
+    {"unreal",
+     "Unreal CSM defaults: depth bias 10 x 0.5 = 5 texels, slope 3 x 5 x 0.5 = polygon offset factor 7.5 "
+     "(max-slope clamp not reproduced), receiver bias 0.9 not modelled, wide PCF as 5x5 compared taps; cascades "
+     "not yet available: one map",
+     unreal},
+    {"falcor",
+     "Falcor CSM defaults: 2048², depth bias 0.005 of the depth range, PCF kernel 5; its EVSM filter (exponents "
+     "5.54, 3.0) and cascades are not yet available, so 5x5 compared taps over one map",
+     falcor},
+}};
+
+}  // namespace
+
+std::span<const ShadowPreset> shadow_presets() { return kPresets; }
+
+const ShadowPreset* find_shadow_preset(std::string_view name) {
+  for (const ShadowPreset& p : kPresets)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+}  // namespace duo::raster
