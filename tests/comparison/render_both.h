@@ -17,9 +17,12 @@ inline Scene bundled_scene(const std::string& name) {
   return load_scene(std::filesystem::path(DUO_SCENES_DIR) / (name + ".json"));
 }
 
-inline RenderResult render_raytrace(const Scene& scene) {
-  Settings settings;
-  RenderResult r = raytrace::render(scene, settings);
+// `settings` as KEY=VALUE pairs given to --set, e.g. {{"raytrace.light_samples", 64}}.
+inline RenderResult render_raytrace(const Scene& scene,
+                                    const std::vector<std::pair<std::string, nlohmann::json>>& settings = {}) {
+  Settings s;
+  for (const auto& [key, value] : settings) s.set(key, value);
+  RenderResult r = raytrace::render(scene, s);
   describe_scene(scene, r.image);
   return r;
 }
