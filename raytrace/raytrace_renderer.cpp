@@ -145,6 +145,9 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     samples_per_pixel = aa * aa * per_stratum;
     const bool single = samples_per_pixel == 1;  // no sums: the mean of one sample is that sample
     const PrimaryRays primary(camera);
+    std::vector<glm::vec2> stratum_centre;  // offset of each stratum's centre in its pixel
+    for (int stratum = 0; stratum < aa * aa; ++stratum)
+      stratum_centre.push_back((glm::vec2(float(stratum % aa), float(stratum / aa)) + 0.5f) / float(aa));
 
     pass = Clock::now();
     Progress progress(options.progress, tile_count(camera.width, camera.height), options.integrator);
@@ -167,19 +170,31 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
       std::vector<float> sums(single ? 0 : std::size_t(pixels) * channel_count, 0.0f), sample(channel_count);
       // Camera rays are generated and traced kBatch at a time as one coherent
       // stream (the primary-visibility stage, timed), then each sample is shaded
-      // from its hit. Sample k of the tile is sample k % spp of pixel k / spp.
+      // from its hit.
       constexpr int kBatch = kTileSize * kTileSize;
       std::array<embree::Ray, kBatch> batch_rays;
       std::array<embree::Hit, kBatch> hits;
+      // Where each queued sample belongs; a cursor walks the tile's samples in
+      // order (pixel, stratum, j) by increments, without integer divisions.
+      struct SampleKey {
+        int x, y, index, pixel;  // index: stratum·per_stratum + j
+      };
+      std::array<SampleKey, kBatch> keys;
+      int cx = tile.x0, cy = tile.y0, stratum = 0, j = 0, pixel = 0;
       const int total = pixels * samples_per_pixel;
       for (int first = 0; first < total; first += kBatch) {
         const int queued = std::min(kBatch, total - first);
         const Clock::time_point visibility_start = Clock::now();
         for (int i = 0; i < queued; ++i) {
-          const int k = first + i, p = k / samples_per_pixel, stratum = k % samples_per_pixel / per_stratum;
-          const glm::vec2 film = glm::vec2(float(tile.x0 + p % tile_width), float(tile.y0 + p / tile_width)) +
-                                 (glm::vec2(float(stratum % aa), float(stratum / aa)) + 0.5f) / float(aa);
+          keys[std::size_t(i)] = {cx, cy, stratum * per_stratum + j, pixel};
+          const glm::vec2 film = glm::vec2(float(cx), float(cy)) + stratum_centre[std::size_t(stratum)];
           batch_rays[std::size_t(i)] = {camera.position, primary.direction(film.x, film.y), 0.0f, embree::kInfinity};
+          if (++j < per_stratum) continue;
+          j = 0;
+          if (++stratum < aa * aa) continue;
+          stratum = 0;
+          ++pixel;
+          if (++cx == tile.x1) cx = tile.x0, ++cy;
         }
         bvh.bvh.intersect_coherent(std::span<const embree::Ray>(batch_rays.data(), std::size_t(queued)),
                                    std::span<embree::Hit>(hits.data(), std::size_t(queued)));
@@ -195,8 +210,8 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
             __builtin_prefetch(record + sizeof(HitTriangle) - 1);
           }
         for (int i = 0; i < queued; ++i) {
-          const int k = first + i, p = k / samples_per_pixel, x = tile.x0 + p % tile_width, y = tile.y0 + p / tile_width;
-          Rng rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(k % samples_per_pixel), seed);
+          const auto [x, y, index, p] = keys[std::size_t(i)];
+          Rng rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(index), seed);
           // One sample per pixel: the integrator writes the image pixel itself.
           const std::span<float> target = single ? result.image.pixel(x, y) : std::span<float>(sample);
           std::fill(target.begin(), target.end(), 0.0f);
