@@ -10,6 +10,7 @@ add_library(raster STATIC
   passes/gbuffer_pass.cpp
   passes/lighting_pass.cpp
   passes/moment_pass.cpp
+  passes/planar_pass.cpp
   passes/readback.cpp
   passes/resolve_pass.cpp
   passes/shadow_pass.cpp
@@ -52,6 +53,8 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_blur_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vsm.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/planar_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/planar_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve_fs.glsl
 )

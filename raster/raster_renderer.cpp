@@ -10,6 +10,7 @@
 #include "common/shading/shading.h"
 #include "common/util/error.h"
 #include "raster/gl/framebuffer.h"
+#include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
 #include "raster/passes/resolve_pass.h"
@@ -74,14 +75,54 @@ RenderResult render(const Scene& scene, Settings& settings) {
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options);
-  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    if (shadows.views[i].kind == shared::DUO_SHADOW_NONE) continue;  // no geometry: nothing would read the map
-    run_pass(errors, timer, "shadow." + scene.lights[i].name,
-             [&] { device.shadow_pass().execute(gpu_scene, shadow_options, shadows, i); });
+  ShadowExtras extras;
+  MomentMaps moment_maps;
+  PlanarMasks planar_masks;
+  if (shadow_options.technique == ShadowTechnique::Planar) {
+    // Planar projected shadows: no map, a mask per light at the G-buffer's size.
+    const PlanarReceiver receiver = find_planar_receiver(scene, shadow_options.planar_receiver);
+    const glm::mat4 camera = camera_view_projection(scene.camera, bounds);
+    const PlanarPass& planar = device.planar_pass();
+    run_pass(errors, timer, "planar_stencil", [&] {
+      planar_masks = planar.prepare(gpu_scene, camera, receiver, gbuffer.width, gbuffer.height, int(scene.lights.size()));
+    });
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+      run_pass(errors, timer, "planar." + scene.lights[i].name,
+               [&] { planar.execute(gpu_scene, camera, receiver, scene.lights[i], int(i), planar_masks); });
+    extras.planar_masks = planar_masks.masks.get();
+  } else if (shadow_options.moments()) {
+    // VSM/EVSM: moment maps instead of depth maps, for the 2D views only.
+    // The views are standard depth (ShadowOptions::read turns reversed_z
+    // off for moment filters), as moment_matrix expects.
+    require_moment_views(scene.lights, shadows.views, shadow_options.vsm.kind);
+    int layers = 0;
+    for (const LightView& view : shadows.views) layers += view.kind == shared::DUO_SHADOW_2D ? 1 : 0;
+    moment_maps = allocate_moment_maps(shadow_options.vsm, shadow_options.resolution, layers);
+    const MomentPass& moments = device.moment_pass();
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      const LightView& view = shadows.views[i];
+      extras.moment_matrices.push_back(moment_matrix(view));
+      if (view.kind != shared::DUO_SHADOW_2D) continue;  // no geometry: nothing would read the map
+      const std::string& name = scene.lights[i].name;
+      run_pass(errors, timer, "moments." + name,
+               [&] { moments.render(gpu_scene, view, shadow_options.vsm, moment_maps, shadows.layers[i]); });
+      run_pass(errors, timer, "moments_blur." + name,
+               [&] { moments.blur(shadow_options.vsm, moment_maps, shadows.layers[i]); });
+    }
+    if (moment_maps.levels > 1)
+      run_pass(errors, timer, "moments_mipmaps", [&] { moments.build_mipmaps(moment_maps); });
+    extras.moments = &moment_maps;
+  } else {
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      if (shadows.views[i].kind == shared::DUO_SHADOW_NONE) continue;  // no geometry: nothing would read the map
+      run_pass(errors, timer, "shadow." + scene.lights[i].name,
+               [&] { device.shadow_pass().execute(gpu_scene, shadow_options, shadows, i); });
+    }
   }
 
   Lighting lighting;
-  run_pass(errors, timer, "lighting", [&] { lighting = device.lighting_pass().execute(gbuffer, shadows, shadow_options, scene); });
+  run_pass(errors, timer, "lighting",
+           [&] { lighting = device.lighting_pass().execute(gbuffer, shadows, shadow_options, scene, extras); });
 
   // With aa = 1 the G-buffer and lighting targets are the image; otherwise
   // the resolve pass filters them down to it, so only the image is read back.

@@ -3,6 +3,9 @@
 //
 // A frame runs the passes gbuffer → shadow.<light> (one per light, when the
 // scene has geometry) → lighting → resolve (only with aa > 1) → readback;
+// shadow.filter=vsm|evsm replaces shadow.<light> with moments.<light> and
+// moments_blur.<light> (and one moments_mipmaps with shadow.vsm_mipmaps),
+// shadow.technique=planar with planar_stencil and planar.<light>;
 // RenderResult::passes carries their GL timer-query times under those names
 // (readback: wall clock). Settings read: shadow.* (the preset, map, bias and
 // filter settings of raster/shadow/shadow_options.h) and aa

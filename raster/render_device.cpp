@@ -39,6 +39,16 @@ RenderDevice::RenderDevice() : context_(gl::EglContext::create()), errors_(std::
   context_.release();  // sessions make it current where they run
 }
 
+const MomentPass& RenderDevice::moment_pass() {
+  if (!passes_->moment) passes_->moment = std::make_unique<MomentPass>();
+  return *passes_->moment;
+}
+
+const PlanarPass& RenderDevice::planar_pass() {
+  if (!passes_->planar) passes_->planar = std::make_unique<PlanarPass>();
+  return *passes_->planar;
+}
+
 RenderDevice::~RenderDevice() {
   // The programs and vertex arrays are deleted with the context current; the
   // context itself goes last, with context_.

@@ -10,6 +10,8 @@
 #include "raster/gl/egl_context.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/lighting_pass.h"
+#include "raster/passes/moment_pass.h"
+#include "raster/passes/planar_pass.h"
 #include "raster/passes/resolve_pass.h"
 #include "raster/passes/shadow_pass.h"
 
@@ -44,6 +46,9 @@ class RenderDevice {
   const ShadowPass& shadow_pass() const { return passes_->shadow; }
   const LightingPass& lighting_pass() const { return passes_->lighting; }
   const ResolvePass& resolve_pass() const { return passes_->resolve; }
+  // Built on first use: a frame that uses neither technique compiles neither.
+  const MomentPass& moment_pass();
+  const PlanarPass& planar_pass();
 
   ~RenderDevice();
 
@@ -54,6 +59,8 @@ class RenderDevice {
     ShadowPass shadow;
     LightingPass lighting;
     ResolvePass resolve;
+    std::unique_ptr<MomentPass> moment;  // vsm, evsm
+    std::unique_ptr<PlanarPass> planar;  // shadow.technique=planar
   };
   std::mutex mutex_;
   gl::EglContext context_;

@@ -81,6 +81,7 @@ void Program::set(const char* u, unsigned v) const { glProgramUniform1ui(get(), 
 void Program::set(const char* u, float v) const { glProgramUniform1f(get(), location(u), v); }
 void Program::set(const char* u, glm::vec2 v) const { glProgramUniform2fv(get(), location(u), 1, glm::value_ptr(v)); }
 void Program::set(const char* u, glm::vec3 v) const { glProgramUniform3fv(get(), location(u), 1, glm::value_ptr(v)); }
+void Program::set(const char* u, glm::vec4 v) const { glProgramUniform4fv(get(), location(u), 1, glm::value_ptr(v)); }
 void Program::set(const char* u, const glm::mat4& v) const {
   glProgramUniformMatrix4fv(get(), location(u), 1, GL_FALSE, glm::value_ptr(v));
 }

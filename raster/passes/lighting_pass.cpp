@@ -9,6 +9,7 @@
 #include "raster/gl/framebuffer.h"
 #include "raster/shaders/shader_sources.h"
 #include "raster/shaders/shadow_shared.h"
+#include "raster/shadow/moments.h"
 
 namespace duo::raster {
 namespace {
@@ -38,9 +39,9 @@ int shader_filter(ShadowFilter filter) {
     case ShadowFilter::Pcf: return DUO_SHADOW_FILTER_PCF;
     case ShadowFilter::Poisson: return DUO_SHADOW_FILTER_POISSON;
     case ShadowFilter::Pcss: return DUO_SHADOW_FILTER_PCSS;
-    case ShadowFilter::Hard:
-    case ShadowFilter::Vsm:   // rejected by ShadowOptions::read until the moment-map pass lands
-    case ShadowFilter::Evsm: break;
+    case ShadowFilter::Vsm: return DUO_SHADOW_FILTER_VSM;
+    case ShadowFilter::Evsm: return DUO_SHADOW_FILTER_EVSM;
+    case ShadowFilter::Hard: break;
   }
   return DUO_SHADOW_FILTER_HARD;
 }
@@ -80,7 +81,9 @@ std::string shadow_configuration(const ShadowOptions& options, bool reversed_z) 
          "const bool DUO_SHADOW_REVERSED_Z = " + flag(reversed_z) + ";\n" +
          "const bool DUO_SHADOW_BIAS_CONSTANT = " + flag(options.bias.constant) + ";\n" +
          "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset) + ";\n" +
-         "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n";
+         "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n" +
+         "const bool DUO_VSM_MIPMAPS = " + flag(options.moments() && options.vsm.mipmaps) + ";\n" +
+         "const bool DUO_SHADOW_PLANAR = " + flag(options.technique == ShadowTechnique::Planar) + ";\n";
 }
 
 }  // namespace
@@ -101,6 +104,8 @@ const gl::Program& LightingPass::program(const ShadowOptions& options, bool reve
                      {"shadow_pcf.glsl", glsl::shadow_pcf},
                      {"shadow_poisson.glsl", glsl::shadow_poisson},
                      {"shadow_pcss.glsl", glsl::shadow_pcss},
+                     {"moments_shared.glsl", glsl::moments_shared},
+                     {"shadow_vsm.glsl", glsl::shadow_vsm},
                      {"lighting_fs.glsl", glsl::lighting_fs}},
                     WithShading::Yes)});
   return programs_.emplace(configuration, std::move(program)).first->second;
@@ -120,7 +125,7 @@ LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
 }
 
 Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
-                               const Scene& scene) const {
+                               const Scene& scene, const ShadowExtras& extras) const {
   using namespace shared;
   const gl::Program& shader = program(options, shadows.reversed_z);
   Lighting out;
@@ -153,6 +158,7 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
   shader.set("u_camera_right", frame.right * (tan_half * scene.camera.aspect()));
   shader.set("u_camera_up", frame.up * tan_half);
   shader.set("u_film_size", glm::vec2(float(gbuffer.width), float(gbuffer.height)));
+  shader.set("u_pixel_angle", 2.0f * tan_half / float(gbuffer.height));
   const gl::Texture equirect = environment_type == DUO_ENVIRONMENT_EQUIRECT ? upload_equirect(*environment.equirect)
                                                                             : gl::Texture();
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -176,6 +182,8 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
     shader.set((s + "forward").c_str(), view.forward);
     shader.set((s + "extent").c_str(), view.extent);
     shader.set((s + "light_size").c_str(), view.light_size);
+    const glm::mat4 moments = i < extras.moment_matrices.size() ? extras.moment_matrices[i] : glm::mat4(1.0f);
+    shader.set(("u_moment_matrices[" + std::to_string(i) + "]").c_str(), moments);
   }
 
   // The shadow parameters (raster/shadow/shadow_options.h) the variant
@@ -191,6 +199,9 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
   shader.set("u_shadow_poisson_samples", options.poisson_samples);
   shader.set("u_shadow_filter_radius", options.filter_radius);
   shader.set("u_shadow_pcss_max_radius", options.pcss_max_radius);
+  shader.set("u_vsm_min_variance", options.vsm.min_variance);
+  shader.set("u_vsm_bleed_reduction", options.vsm.bleed_reduction);
+  shader.set("u_evsm_exponents", options.vsm.exponents);
   // Standard depth: lit when the reference is at most the stored depth; reversed: at least.
   glSamplerParameteri(compare_sampler_.get(), GL_TEXTURE_COMPARE_FUNC, shadows.reversed_z ? GL_GEQUAL : GL_LEQUAL);
 
@@ -203,7 +214,10 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
   glDisable(GL_SCISSOR_TEST);
   for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_ALBEDO, DUO_GBUFFER_EMISSION, DUO_GBUFFER_SPECULAR})
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
-  glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), shadows.maps_2d.get());
+  // Planar shadows: the masks take the depth maps' unit (the variant reads no map).
+  glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), extras.planar_masks != 0 ? extras.planar_masks : shadows.maps_2d.get());
+  const auto moment_unit = GLuint(moments::DUO_UNIT_MOMENT_MAPS);
+  glBindTextureUnit(moment_unit, extras.moments != nullptr ? extras.moments->moments.get() : 0);
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_CUBE), shadows.cubes.get());
   const auto compare_2d = GLuint(shadow_shared::DUO_UNIT_SHADOW_2D_COMPARE);
   const auto compare_cube = GLuint(shadow_shared::DUO_UNIT_SHADOW_CUBE_COMPARE);
@@ -218,6 +232,7 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
   glBindVertexArray(0);
   glUseProgram(0);
   for (int unit = 0; unit <= DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
+  glBindTextureUnit(moment_unit, 0);
   for (GLuint unit : {compare_2d, compare_cube}) {
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);

@@ -28,6 +28,7 @@
 #include "common/scene/scene.h"
 #include "raster/gl/program.h"
 #include "raster/passes/gbuffer_pass.h"
+#include "raster/passes/moment_pass.h"
 #include "raster/passes/shadow_pass.h"
 
 namespace duo::raster {
@@ -43,6 +44,13 @@ struct Lighting {
   gl::Framebuffer framebuffer;
 };
 
+// What the lighting pass reads besides the depth maps, by technique.
+struct ShadowExtras {
+  const MomentMaps* moments = nullptr;     // vsm, evsm: every light's moment map (layer ShadowMaps::layers[i])
+  std::vector<glm::mat4> moment_matrices;  // vsm, evsm: per light, moment_matrix() of its standard-depth view
+  GLuint planar_masks = 0;                 // planar: GL_TEXTURE_2D_ARRAY at the G-buffer's size, layer i = light i
+};
+
 // The program comes in variants, one per shadow configuration (filter,
 // reversed depth, which receiver-side biases are on), compiled on first use
 // and kept: llvmpipe executes both sides of a branch on a uniform, so the
@@ -52,8 +60,9 @@ class LightingPass {
  public:
   LightingPass();  // compiles the default variant; needs a current context
   // `shadows` holds one view per light (kind DUO_SHADOW_NONE: always visible).
+  // `extras` carries the moment maps (vsm, evsm) or the planar masks.
   Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
-                   const Scene& scene) const;
+                   const Scene& scene, const ShadowExtras& extras = {}) const;
 
  private:
   // The variant for `options` (reversed_z from the maps), built on first use.

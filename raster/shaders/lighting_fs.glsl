@@ -2,8 +2,17 @@
 // (common/shading/shading.glsl, prepended) and the shadow lookups (prepended:
 // the program variant's shadow configuration, DUO_SHADOW_FILTER and the
 // DUO_SHADOW_* switches written by raster/passes/lighting_pass.cpp, then
-// shadow_map.glsl, shadow_receiver.glsl and one file per filter). Also writes
-// each light's visibility, four lights per target.
+// shadow_map.glsl, shadow_receiver.glsl, one file per filter, and the moment
+// lookups moments_shared.glsl and shadow_vsm.glsl). Also writes each light's
+// visibility, four lights per target.
+//
+// Techniques other than the depth-map filters (constants of the variant):
+//   DUO_SHADOW_FILTER_VSM / _EVSM: one lookup of the light's moment map
+//     (u_moment_maps, layer s.layer) through u_moment_matrices[i], no bias;
+//   DUO_SHADOW_PLANAR: planar projected shadows (raster/passes/planar_pass.h):
+//     the light's visibility mask, at this pixel, is bound in place of the
+//     depth maps on DUO_UNIT_SHADOW_2D (layer i): 0 where a caster's
+//     projection covers the receiver, 1 everywhere else.
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
@@ -26,6 +35,14 @@ uniform vec3 u_camera_right;           // unit right × tan(vfov/2)·aspect
 uniform vec3 u_camera_up;              // unit up × tan(vfov/2)
 uniform vec2 u_film_size;              // pixels of the frame drawn: the G-buffer's (aa × the image's)
 
+// Moment maps (vsm, evsm): raster/shadow/vsm_options.h.
+layout(binding = DUO_UNIT_MOMENT_MAPS) uniform sampler2DArray u_moment_maps;
+uniform mat4 u_moment_matrices[DUO_MAX_LIGHTS];  // moment_matrix() of each light's standard-depth view
+uniform float u_vsm_min_variance;                // d² units
+uniform float u_vsm_bleed_reduction;             // [0, 1)
+uniform vec2 u_evsm_exponents;                   // [c₊, c₋], clamped to the format
+uniform float u_pixel_angle;                     // 2·tan(vfov/2)/film height: a pixel's footprint per unit distance
+
 layout(location = 0) out vec4 o_beauty;
 layout(location = 1) out vec4 o_visibility0;  // lights 0-3
 layout(location = 2) out vec4 o_visibility1;  // lights 4-7
@@ -41,9 +58,24 @@ vec3 environment_radiance(vec3 d) {
 
 // Light i's visibility from p (unit normal n, unit direction wi to the
 // light) in [0, 1], by the configured filter.
-float light_visibility(int i, vec3 p, vec3 n, vec3 wi) {
+float light_visibility(int i, vec3 p, vec3 n, vec3 wi, float camera_distance) {
+  if (DUO_SHADOW_PLANAR) return texelFetch(u_shadow_maps, ivec3(ivec2(gl_FragCoord.xy), i), 0).r;
   ShadowParams s = u_shadows[i];
   if (s.kind == DUO_SHADOW_NONE) return 1.0;
+  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_VSM || DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_EVSM) {
+    if (s.kind != DUO_SHADOW_2D) return 1.0;  // cube lights are rejected before rendering
+    float lod = 0.0;
+    if (DUO_VSM_MIPMAPS) {  // the level whose texel is the pixel's footprint on the receiver
+      float texel = s.extent.x / u_shadow_resolution;
+      if (s.perspective != 0) texel *= max(dot(p - s.eye, s.forward), 0.0);
+      lod = max(log2(max(camera_distance * u_pixel_angle, 1e-30) / max(texel, 1e-30)), 0.0);
+    }
+    if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_VSM)
+      return shadow_vsm_2d_lod(u_moment_maps, s.layer, u_moment_matrices[i], p, lod, u_vsm_min_variance,
+                               u_vsm_bleed_reduction);
+    return shadow_evsm_2d_lod(u_moment_maps, s.layer, u_moment_matrices[i], p, lod, u_evsm_exponents,
+                              u_vsm_min_variance, u_vsm_bleed_reduction);
+  }
   ShadowCoord c;
   if (!shadow_coord(s, p, n, wi, c)) return 1.0;
   if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCF) return shadow_pcf(c);
@@ -75,7 +107,7 @@ void main() {
   for (int i = 0; i < u_light_count; ++i) {
     LightSample s = sample_light(u_lights[i], p);
     if (!light_reaches(n, s)) continue;  // visibility stays 0, no lookup
-    visibility[i] = light_visibility(i, p, n, s.wi);
+    visibility[i] = light_visibility(i, p, n, s.wi, position.w);
     if (material == DUO_MATERIAL_DIFFUSE) direct += lambert_direct(albedo, n, s, visibility[i]);
     if (material == DUO_MATERIAL_PHONG) direct += phong_direct(albedo, specular.rgb, specular.a, n, wo, s, visibility[i]);
   }

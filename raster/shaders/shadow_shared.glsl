@@ -4,11 +4,13 @@
 // raster_shared.glsl). Keep to plain `const int` declarations.
 
 // Shadow filters, the lighting pass's u_shadow.filter (ShadowFilter in
-// raster/shadow/shadow_options.h; vsm and evsm will take 4 and 5).
+// raster/shadow/shadow_options.h).
 const int DUO_SHADOW_FILTER_HARD = 0;
 const int DUO_SHADOW_FILTER_PCF = 1;
 const int DUO_SHADOW_FILTER_POISSON = 2;
 const int DUO_SHADOW_FILTER_PCSS = 3;
+const int DUO_SHADOW_FILTER_VSM = 4;   // moment maps (raster/passes/moment_pass.h, shadow_vsm.glsl)
+const int DUO_SHADOW_FILTER_EVSM = 5;
 
 // Units of the receiver-side constant bias (BiasLength::Unit).
 const int DUO_SHADOW_LENGTH_WORLD = 0;   // world units along the direction to the light

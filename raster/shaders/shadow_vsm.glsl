@@ -40,3 +40,24 @@ float shadow_evsm_2d(sampler2DArray moments, int layer, mat4 moment_matrix, vec3
   vec4 m = texture(moments, vec3(uvd.xy, float(layer)));
   return evsm_visibility(m, uvd.z, exponents, min_variance, bleed_reduction);
 }
+
+// The same lookups at an explicit mip level `lod` (textureLod), for callers
+// in non-uniform control flow, where texture()'s implicit derivatives are
+// undefined: the lighting pass (lighting_fs.glsl returns early per pixel and
+// per light) passes 0 without mipmaps, or the level whose texel matches the
+// pixel's footprint on the receiver with them.
+float shadow_vsm_2d_lod(sampler2DArray moments, int layer, mat4 moment_matrix, vec3 p, float lod, float min_variance,
+                        float bleed_reduction) {
+  vec3 uvd;
+  if (!moment_map_coordinates(moment_matrix, p, uvd)) return 1.0;
+  vec2 m = textureLod(moments, vec3(uvd.xy, float(layer)), lod).rg;
+  return vsm_visibility(m, uvd.z, min_variance, bleed_reduction);
+}
+
+float shadow_evsm_2d_lod(sampler2DArray moments, int layer, mat4 moment_matrix, vec3 p, float lod, vec2 exponents,
+                         float min_variance, float bleed_reduction) {
+  vec3 uvd;
+  if (!moment_map_coordinates(moment_matrix, p, uvd)) return 1.0;
+  vec4 m = textureLod(moments, vec3(uvd.xy, float(layer)), lod);
+  return evsm_visibility(m, uvd.z, exponents, min_variance, bleed_reduction);
+}

@@ -150,6 +150,8 @@ BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fal
   return length;
 }
 
+constexpr std::pair<std::string_view, ShadowTechnique> kTechniques[] = {
+    {"shadow_map", ShadowTechnique::ShadowMap}, {"planar", ShadowTechnique::Planar}};
 constexpr std::pair<std::string_view, ShadowFilter> kFilters[] = {
     {"hard", ShadowFilter::Hard}, {"pcf", ShadowFilter::Pcf}, {"poisson", ShadowFilter::Poisson},
     {"pcss", ShadowFilter::Pcss}, {"vsm", ShadowFilter::Vsm}, {"evsm", ShadowFilter::Evsm}};
@@ -170,6 +172,7 @@ std::string name_of(Enum value, const std::pair<std::string_view, Enum> (&names)
 }  // namespace
 
 std::string to_string(ShadowFilter filter) { return name_of(filter, kFilters); }
+std::string to_string(ShadowTechnique technique) { return name_of(technique, kTechniques); }
 std::string to_string(DepthFormat format) { return name_of(format, kFormats); }
 std::string to_string(CullMode cull) { return name_of(cull, kCulls); }
 std::string to_string(NormalBiasAngle angle) { return name_of(angle, kAngles); }
@@ -204,12 +207,57 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   }
   ShadowOptions o = d;
 
+  o.technique = named(settings, "shadow.technique", d.technique, kTechniques);
+  require_in_use(settings, "shadow.planar_receiver", o.technique == ShadowTechnique::Planar, "shadow.technique=planar");
+  if (o.technique == ShadowTechnique::Planar) {
+    // Planar projected shadows have no map: every shadow-map setting
+    // contradicts them (a preset's are ignored, and reset below).
+    for (const char* key : {"shadow.resolution", "shadow.depth_format", "shadow.reversed_z", "shadow.cull",
+                            "shadow.bias", "shadow.polygon_offset_factor", "shadow.polygon_offset_units",
+                            "shadow.slope_bias_clamp", "shadow.slope_bias_in_shader", "shadow.constant_bias",
+                            "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.filter", "shadow.pcf_size",
+                            "shadow.poisson_samples", "shadow.filter_radius", "shadow.pcss_max_radius",
+                            "shadow.moments_format", "shadow.vsm_blur", "shadow.vsm_mipmaps",
+                            "shadow.vsm_min_variance", "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
+      if (settings.contains(key))
+        throw InputError("--set " + std::string(key) +
+                         " contradicts --set shadow.technique=planar: planar projected shadows render no shadow map");
+    ShadowOptions planar;  // the plain defaults, so reports and program variants show no map settings
+    planar.preset = o.preset;
+    planar.technique = ShadowTechnique::Planar;
+    planar.planar_receiver = settings.get<std::string>("shadow.planar_receiver", "");
+    planar.bias = BiasMethods{};
+    return planar;
+  }
+
   const double resolution = settings.get<double>("shadow.resolution", double(d.resolution));
   const bool power_of_two = resolution == std::floor(resolution) && resolution >= 1.0 &&
                             (static_cast<long long>(resolution) & (static_cast<long long>(resolution) - 1)) == 0;
   if (!(resolution >= 128.0 && resolution <= 8192.0) || !power_of_two)
     bad("shadow.resolution", number(resolution), "must be a power of two from 128 to 8192 (texels)");
   o.resolution = int(resolution);
+  o.filter = named(settings, "shadow.filter", d.filter, kFilters);
+  // Moment maps store filtered depth moments: no depth format, no depth
+  // bias (the variance floor replaces it), no culling, no reversed depth.
+  // Given explicitly these contradict the filter; from a preset they are
+  // ignored (the preset's note says which it set).
+  const bool moments = o.moments();
+  if (moments) {
+    for (const char* key : {"shadow.depth_format", "shadow.reversed_z", "shadow.cull", "shadow.bias",
+                            "shadow.polygon_offset_factor", "shadow.polygon_offset_units", "shadow.slope_bias_clamp",
+                            "shadow.slope_bias_in_shader", "shadow.constant_bias", "shadow.normal_bias",
+                            "shadow.normal_bias_angle"})
+      if (settings.contains(key))
+        throw InputError("--set " + std::string(key) + " contradicts --set shadow.filter=" +
+                         raster::to_string(o.filter) +
+                         ": moment shadow maps have no depth format, depth bias, culling or reversed depth "
+                         "(shadow.vsm_min_variance plays the bias's part)");
+    o.vsm = VsmOptions::read(settings, o.filter == ShadowFilter::Vsm ? MomentKind::Vsm : MomentKind::Evsm);
+  } else {
+    for (const char* key : {"shadow.moments_format", "shadow.vsm_blur", "shadow.vsm_mipmaps", "shadow.vsm_min_variance",
+                            "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
+      require_in_use(settings, key, false, "shadow.filter=vsm or evsm");
+  }
   o.depth_format = named(settings, "shadow.depth_format", d.depth_format, kFormats);
   o.reversed_z = settings.get<bool>("shadow.reversed_z", d.reversed_z);
   o.cull = named(settings, "shadow.cull", d.cull, kCulls);
@@ -232,10 +280,15 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   o.normal_bias = in_range(settings, "shadow.normal_bias", d.normal_bias, 0.0f, 64.0f, false, "texels");
   o.normal_bias_angle = named(settings, "shadow.normal_bias_angle", d.normal_bias_angle, kAngles);
 
-  o.filter = named(settings, "shadow.filter", d.filter, kFilters);
-  if (o.filter == ShadowFilter::Vsm || o.filter == ShadowFilter::Evsm)
-    bad("shadow.filter", raster::to_string(o.filter),
-        "not yet available (moment shadow maps arrive with the VSM/EVSM pass); use hard, pcf, poisson or pcss");
+  if (moments) {
+    // The depth map's settings a preset may have set do not apply: reset
+    // them so reports and program variants do not show them.
+    const ShadowOptions plain;
+    o.depth_format = plain.depth_format;
+    o.reversed_z = false;
+    o.cull = CullMode::None;
+    o.bias = BiasMethods{};
+  }
   const bool disk = o.filter == ShadowFilter::Poisson || o.filter == ShadowFilter::Pcss;
   require_in_use(settings, "shadow.pcf_size", o.filter == ShadowFilter::Pcf, "shadow.filter=pcf");
   require_in_use(settings, "shadow.poisson_samples", disk, "shadow.filter=poisson or pcss");
@@ -253,10 +306,18 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
 std::string ShadowOptions::to_string() const {
   std::ostringstream s;
   if (!preset.empty()) s << "preset " << preset << ": ";
+  if (technique == ShadowTechnique::Planar) {
+    s << "technique planar, receiver " << (planar_receiver.empty() ? "the largest planar mesh" : planar_receiver);
+    return s.str();
+  }
   s << "filter " << raster::to_string(filter);
   if (filter == ShadowFilter::Pcf) s << " " << pcf_size << "x" << pcf_size;
   if (filter == ShadowFilter::Poisson) s << " " << poisson_samples << " taps radius " << filter_radius << " texels";
   if (filter == ShadowFilter::Pcss) s << " " << poisson_samples << " taps max radius " << pcss_max_radius << " texels";
+  if (moments()) {
+    s << " (" << vsm.to_string() << "), resolution " << resolution;
+    return s.str();
+  }
   s << ", bias " << bias.to_string();
   std::vector<std::string> parameters;
   if (bias.constant) parameters.push_back("constant " + constant_bias.to_string());

@@ -29,6 +29,7 @@
 #include <string>
 
 #include "common/util/settings.h"
+#include "raster/shadow/vsm_options.h"
 
 namespace duo::raster {
 
@@ -37,9 +38,13 @@ enum class ShadowFilter {
   Pcf,      // N×N hardware-compared bilinear taps
   Poisson,  // Poisson-disk PCF with per-pixel rotation
   Pcss,     // percentage-closer soft shadows (Fernando 2005)
-  Vsm,      // variance shadow maps: not yet available (the moment-map pass lands separately)
-  Evsm,     // exponential variance shadow maps: not yet available
+  Vsm,      // variance shadow maps (Donnelly & Lauritzen 2006), raster/passes/moment_pass.h
+  Evsm,     // exponential variance shadow maps (Lauritzen & McCool 2008)
 };
+
+// How shadows are made at all: shadow maps (every setting below), or planar
+// projected shadows (raster/passes/planar_pass.h), which read none of them.
+enum class ShadowTechnique { ShadowMap, Planar };
 
 enum class DepthFormat { Unorm16, Unorm24, Float32 };
 enum class CullMode { None, Back, Front };  // which caster faces the shadow pass discards
@@ -70,6 +75,22 @@ struct BiasMethods {
 };
 
 struct ShadowOptions {
+  // [shadow.technique] shadow_map | planar. planar: planar projected shadows
+  // (Blinn 1988, "Me and my (fake) shadow"): every caster is drawn flattened
+  // onto one receiver plane, from each light, into a per-light visibility
+  // mask at the camera's resolution; only the receiver can be shadowed
+  // (raster/passes/planar_pass.h). The shadow-map settings (shadow.resolution,
+  // depth_format, reversed_z, cull, bias and its parameters, filter and its
+  // parameters) do not apply: given explicitly with planar they are an
+  // InputError; from a preset they are ignored.
+  ShadowTechnique technique = ShadowTechnique::ShadowMap;
+
+  // [shadow.planar_receiver] planar: the name of the shape or mesh the
+  // shadows fall on; it must be planar (every vertex within 1e-4 of the
+  // scene's diagonal of its plane). "" (default): the scene's planar mesh of
+  // largest area (InputError when none is planar).
+  std::string planar_receiver;
+
   // [shadow.preset] "" (none) or an engine's name: filament, unity-urp,
   // unity-hdrp, godot, unreal, falcor. Sets the defaults of every setting
   // below; settings given explicitly override them.
@@ -163,9 +184,21 @@ struct ShadowOptions {
   // [shadow.normal_bias_angle] normal_offset: sin | 1-cos | 1, s(θ) above.
   NormalBiasAngle normal_bias_angle = NormalBiasAngle::Sin;
 
-  // [shadow.filter] hard | pcf | poisson | pcss (vsm, evsm: not yet
-  // available). Every filter writes visibility.<light> in [0, 1].
+  // [shadow.filter] hard | pcf | poisson | pcss | vsm | evsm. Every filter
+  // writes visibility.<light> in [0, 1]. vsm and evsm render moment maps
+  // (raster/passes/moment_pass.h) instead of depth maps: their settings are
+  // `vsm` below, and the depth map's settings (shadow.depth_format,
+  // reversed_z, cull, bias and the bias parameters) do not apply to them:
+  // given explicitly with vsm/evsm they are an InputError; from a preset they
+  // are ignored. Point and area lights (cube maps) are rejected with vsm/evsm.
   ShadowFilter filter = ShadowFilter::Hard;
+  bool moments() const { return filter == ShadowFilter::Vsm || filter == ShadowFilter::Evsm; }
+
+  // [shadow.moments_format, shadow.vsm_blur, shadow.vsm_mipmaps,
+  // shadow.vsm_min_variance, shadow.vsm_bleed_reduction, shadow.evsm_exponents]
+  // vsm, evsm: raster/shadow/vsm_options.h. Read only with those filters
+  // (given with another filter: InputError).
+  VsmOptions vsm;
 
   // [shadow.pcf_size] pcf: N taps per side, N odd from 1 to 9, one texel
   // apart, each a hardware-compared bilinear tap (so N = 1 already blends
@@ -199,6 +232,7 @@ struct ShadowOptions {
 };
 
 std::string to_string(ShadowFilter filter);
+std::string to_string(ShadowTechnique technique);
 std::string to_string(DepthFormat format);
 std::string to_string(CullMode cull);
 std::string to_string(NormalBiasAngle angle);

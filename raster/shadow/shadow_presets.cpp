@@ -141,8 +141,13 @@ ShadowOptions falcor() {
   // depthBias 0.005 is subtracted from the light-space depth in [0, 1]:
   // depth-range units.
   o.constant_bias = {0.005f, Unit::DepthRange};
-  // PCF kernel 5.
-  o.filter = ShadowFilter::Pcf;
+  // Falcor's CSM filters with EVSM, exponents (5.54, 3.0) (FACTS.md §4):
+  // VsmOptions' defaults are those exponents, in rgba32f (5.54 is also the
+  // half-float limit, so nothing is clamped). Moment maps take no depth bias,
+  // so the depthBias above shows only with --set shadow.filter=pcf, as does
+  // its PCF kernel 5. Point and area lights then fail (no cube moment maps):
+  // Falcor's CSM pass shadows directional lights only.
+  o.filter = ShadowFilter::Evsm;
   o.pcf_size = 5;
   return o;
 }
@@ -173,8 +178,9 @@ const std::array<ShadowPreset, 6> kPresets = {{
      "not yet available: one map",
      unreal},
     {"falcor",
-     "Falcor CSM defaults: 2048², depth bias 0.005 of the depth range, PCF kernel 5; its EVSM filter (exponents "
-     "5.54, 3.0) and cascades are not yet available, so 5x5 compared taps over one map",
+     "Falcor CSM defaults: 2048², EVSM with exponents 5.54, 3.0 (rgba32f, 5-texel blur, no depth bias; "
+     "directional and spot lights only); with --set shadow.filter=pcf its depth bias 0.005 of the depth range "
+     "and PCF kernel 5 as 5x5 compared taps; cascades not yet available: one map over the scene",
      falcor},
 }};
 

@@ -6,6 +6,7 @@ add_executable(raster_tests
   debug_test.cpp
   fit_test.cpp
   moment_pass_test.cpp
+  moment_planar_render_test.cpp
   render_test.cpp
   settings_test.cpp
   shadow_options_test.cpp

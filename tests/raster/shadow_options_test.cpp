@@ -124,9 +124,35 @@ TEST(ShadowOptions, OutOfRangeValuesNameTheSetting) {
   expect_error({{"shadow.filter", "blur"}}, "shadow.filter", "hard, pcf, poisson, pcss");
 }
 
-TEST(ShadowOptions, MomentFiltersAreNotYetAvailable) {
-  expect_error({{"shadow.filter", "vsm"}}, "shadow.filter", "not yet available");
-  expect_error({{"shadow.filter", "evsm"}}, "shadow.filter", "not yet available");
+// Moment maps have no depth format, bias, culling or reversed depth: asking
+// for one with vsm/evsm is a contradiction naming both settings; the moment
+// settings with another filter are as well.
+TEST(ShadowOptions, MomentFiltersRejectDepthMapSettings) {
+  for (const char* filter : {"vsm", "evsm"}) {
+    expect_error({{"shadow.filter", filter}, {"shadow.bias", "slope"}}, "shadow.bias", "shadow.filter=");
+    expect_error({{"shadow.filter", filter}, {"shadow.reversed_z", true}}, "shadow.reversed_z", filter);
+    expect_error({{"shadow.filter", filter}, {"shadow.depth_format", "float32"}}, "shadow.depth_format", filter);
+    expect_error({{"shadow.filter", filter}, {"shadow.cull", "front"}}, "shadow.cull", filter);
+    expect_error({{"shadow.filter", filter}, {"shadow.normal_bias", 1}}, "shadow.normal_bias", filter);
+  }
+  expect_error({{"shadow.vsm_blur", 3}}, "shadow.vsm_blur", "shadow.filter=vsm or evsm");
+  expect_error({{"shadow.filter", "pcf"}, {"shadow.evsm_exponents", nlohmann::json::array({5, 3})}}, "shadow.evsm_exponents", "vsm or evsm");
+  expect_error({{"shadow.filter", "vsm"}, {"shadow.evsm_exponents", nlohmann::json::array({5, 3})}}, "shadow.evsm_exponents", "evsm");
+}
+
+TEST(ShadowOptions, MomentFiltersReadTheirOptions) {
+  Settings settings;
+  settings.set("shadow.filter", "evsm");
+  settings.set("shadow.vsm_blur", 7);
+  settings.set("shadow.moments_format", "rgba16f");
+  settings.set("shadow.evsm_exponents", nlohmann::json::array({40, 3}));
+  const ShadowOptions o = ShadowOptions::read(settings);
+  EXPECT_TRUE(o.moments());
+  EXPECT_EQ(o.vsm.kind, MomentKind::Evsm);
+  EXPECT_EQ(o.vsm.blur, 7.0f);
+  EXPECT_EQ(o.vsm.exponents.x, kEvsmMaxExponent16f);  // clamped to what half floats hold
+  EXPECT_FALSE(o.bias.any());                         // no depth bias is reported for moment maps
+  EXPECT_NE(o.to_string().find("evsm rgba16f"), std::string::npos) << o.to_string();
 }
 
 // A parameter of a technique that is not in use would be silently ignored:
@@ -208,10 +234,13 @@ TEST(ShadowPresets, SetTheDocumentedValues) {
 
   const ShadowOptions falcor = read({{"shadow.preset", "falcor"}});
   EXPECT_EQ(falcor.resolution, 2048);
-  EXPECT_EQ(falcor.bias.to_string(), "constant");
-  EXPECT_EQ(falcor.constant_bias.to_string(), "0.005 depth");
-  EXPECT_EQ(falcor.filter, ShadowFilter::Pcf);
-  EXPECT_EQ(falcor.pcf_size, 5);
+  EXPECT_EQ(falcor.bias.to_string(), "none");  // moment maps take no depth bias
+  EXPECT_EQ(falcor.filter, ShadowFilter::Evsm);  // Falcor's CSM filter, exponents (5.54, 3.0)
+  EXPECT_EQ(falcor.vsm.exponents, glm::vec2(5.54f, 3.0f));
+  const ShadowOptions falcor_pcf = read({{"shadow.preset", "falcor"}, {"shadow.filter", "pcf"}});
+  EXPECT_EQ(falcor_pcf.pcf_size, 5);
+  EXPECT_EQ(falcor_pcf.bias.to_string(), "constant");
+  EXPECT_EQ(falcor_pcf.constant_bias.to_string(), "0.005 depth");
 }
 
 TEST(ShadowPresets, ExplicitSettingsWin) {

@@ -342,8 +342,12 @@ TEST(RasterShadowTechniques, ConfigurationIsRecordedInTheMetadata) {
 TEST(RasterShadowTechniques, PresetsRenderAndOversizedMapsAreRefused) {
   Scene scene = test::box_over_plane(kSun, 32);
   scene.lights.push_back(kBulb);
-  for (const char* preset : {"filament", "unity-urp", "unity-hdrp", "godot", "unreal", "falcor"})
+  for (const char* preset : {"filament", "unity-urp", "unity-hdrp", "godot", "unreal"})
     EXPECT_NO_THROW(render_with(scene, {{"shadow.preset", preset}, {"shadow.resolution", 256}})) << preset;
+  // falcor filters with EVSM, which has no cube maps: the sun alone renders,
+  // the bulb is refused by name.
+  EXPECT_NO_THROW(render_with(test::box_over_plane(kSun, 32), {{"shadow.preset", "falcor"}, {"shadow.resolution", 256}}));
+  EXPECT_THROW(render_with(scene, {{"shadow.preset", "falcor"}, {"shadow.resolution", 256}}), InputError);
 
   Scene many = test::box_over_plane(kBulb, 16);
   for (int i = 1; i < 8; ++i) {
