@@ -1,5 +1,7 @@
 // The rasterizer's frame: validate, upload, then the passes in order,
-//   gbuffer → shadow.<light> (one per light, only when there is geometry) → lighting
+//   gbuffer → shadow.<light> (one per light, only when there is geometry; with
+//   cascades shadow.<light>.c<k> per cascade of a directional light)
+//   → lighting_setup (CPU: the variant built and warmed) → lighting
 //   → resolve (only with aa > 1) → readback,
 // each timed and with its GL errors attributed to it.
 #include "raster/raster_renderer.h"
@@ -74,7 +76,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
            [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, aa); });
 
   errors.set_pass("shadow allocation");
-  ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options);
+  ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);
   ShadowExtras extras;
   MomentMaps moment_maps;
   PlanarMasks planar_masks;
@@ -99,6 +101,13 @@ RenderResult render(const Scene& scene, Settings& settings) {
     for (const LightView& view : shadows.views) layers += view.kind == shared::DUO_SHADOW_2D ? 1 : 0;
     moment_maps = allocate_moment_maps(shadow_options.vsm, shadow_options.resolution, layers);
     const MomentPass& moments = device.moment_pass();
+    // The blur's program is built here, timed on the CPU as its own entry, not in a blur pass.
+    errors.check();
+    errors.set_pass("moments_setup");
+    const Clock::time_point moments_setup = Clock::now();
+    moments.prepare_blur(shadow_options.vsm);
+    errors.check();
+    timer.add("moments_setup", ms_since(moments_setup));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       const LightView& view = shadows.views[i];
       extras.moment_matrices.push_back(moment_matrix(view));
@@ -115,10 +124,27 @@ RenderResult render(const Scene& scene, Settings& settings) {
   } else {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       if (shadows.views[i].kind == shared::DUO_SHADOW_NONE) continue;  // no geometry: nothing would read the map
+      if (shadows.cascade_count(i) > 1) {  // a cascaded directional light: one timed pass per cascade
+        for (int c = 0; c < shadows.cascade_count(i); ++c)
+          run_pass(errors, timer, "shadow." + scene.lights[i].name + ".c" + std::to_string(c),
+                   [&] { device.shadow_pass().execute(gpu_scene, shadow_options, shadows, i, c); });
+        continue;
+      }
       run_pass(errors, timer, "shadow." + scene.lights[i].name,
                [&] { device.shadow_pass().execute(gpu_scene, shadow_options, shadows, i); });
     }
   }
+
+  // The lighting variant is built and drawn once into 1×1 targets first
+  // (compile, link, first-draw code generation), timed on the CPU as its own
+  // entry, so "lighting" measures the shading alone whichever variant runs.
+  errors.check();
+  errors.set_pass("lighting_setup");
+  const Clock::time_point lighting_setup = Clock::now();
+  device.lighting_pass().prepare(gbuffer, shadows, shadow_options, scene, extras);
+  glFinish();
+  errors.check();
+  timer.add("lighting_setup", ms_since(lighting_setup));
 
   Lighting lighting;
   run_pass(errors, timer, "lighting",
@@ -129,7 +155,8 @@ RenderResult render(const Scene& scene, Settings& settings) {
   Resolved resolved;
   if (aa > 1)
     run_pass(errors, timer, "resolve", [&] { resolved = device.resolve_pass().execute(gbuffer, lighting, aa); });
-  const ImageTargets targets = aa > 1 ? image_targets(resolved) : image_targets(gbuffer, lighting);
+  ImageTargets targets = aa > 1 ? image_targets(resolved) : image_targets(gbuffer, lighting);
+  if (aa > 1) add_cascade_targets(targets, lighting, aa);
 
   // Readback is timed by the wall clock from the moment the GPU is idle, so
   // it counts the copies and not the tail of the last pass.

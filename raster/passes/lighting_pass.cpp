@@ -83,8 +83,19 @@ std::string shadow_configuration(const ShadowOptions& options, bool reversed_z) 
          "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset) + ";\n" +
          "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n" +
          "const bool DUO_VSM_MIPMAPS = " + flag(options.moments() && options.vsm.mipmaps) + ";\n" +
-         "const bool DUO_SHADOW_PLANAR = " + flag(options.technique == ShadowTechnique::Planar) + ";\n";
+         "const bool DUO_SHADOW_PLANAR = " + flag(options.technique == ShadowTechnique::Planar) + ";\n" +
+         "const bool DUO_SHADOW_CASCADES = " + flag(options.cascades.count > 1) + ";\n";
 }
+
+// One light's entry of lighting_fs.glsl's CascadeBlock, std140: every
+// member a vec4 or mat4, so the C++ layout is the GLSL one.
+struct CascadeBlockEntry {
+  glm::mat4 matrix[4];
+  glm::vec4 far_splits;
+  glm::vec4 extent_depth[4];
+  glm::vec4 misc;
+};
+static_assert(sizeof(CascadeBlockEntry) == 4 * 64 + 16 + 4 * 16 + 16, "std140 layout");
 
 }  // namespace
 
@@ -106,6 +117,7 @@ const gl::Program& LightingPass::program(const ShadowOptions& options, bool reve
                      {"shadow_pcss.glsl", glsl::shadow_pcss},
                      {"moments_shared.glsl", glsl::moments_shared},
                      {"shadow_vsm.glsl", glsl::shadow_vsm},
+                     {"shadow_cascade.glsl", glsl::shadow_cascade},
                      {"lighting_fs.glsl", glsl::lighting_fs}},
                     WithShading::Yes)});
   return programs_.emplace(configuration, std::move(program)).first->second;
@@ -126,15 +138,35 @@ LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
 
 Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                                const Scene& scene, const ShadowExtras& extras) const {
+  return draw(gbuffer, shadows, options, scene, extras, gbuffer.width, gbuffer.height);
+}
+
+void LightingPass::prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
+                           const Scene& scene, const ShadowExtras& extras) const {
+  draw(gbuffer, shadows, options, scene, extras, 1, 1);
+}
+
+Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
+                            const Scene& scene, const ShadowExtras& extras, int target_width,
+                            int target_height) const {
   using namespace shared;
   const gl::Program& shader = program(options, shadows.reversed_z);
   Lighting out;
-  out.beauty = gl::create_target_2d(GL_RGBA32F, gbuffer.width, gbuffer.height);
+  out.beauty = gl::create_target_2d(GL_RGBA32F, target_width, target_height);
   std::vector<GLuint> colors = {out.beauty.get()};
   const std::size_t targets = (scene.lights.size() + DUO_VISIBILITY_PER_TARGET - 1) / DUO_VISIBILITY_PER_TARGET;
   for (std::size_t k = 0; k < targets; ++k) {
-    out.visibility.push_back(gl::create_target_2d(GL_RGBA32F, gbuffer.width, gbuffer.height));
+    out.visibility.push_back(gl::create_target_2d(GL_RGBA32F, target_width, target_height));
     colors.push_back(out.visibility.back().get());
+  }
+  const bool cascaded = options.cascades.count > 1;
+  if (cascaded) {
+    // The cascade targets take locations 3 and 4: with one visibility target, an unused location 2 first.
+    if (targets < 2) colors.push_back(0);
+    for (std::size_t k = 0; k < targets; ++k) {
+      out.cascade.push_back(gl::create_target_2d(GL_RGBA32F, target_width, target_height));
+      colors.push_back(out.cascade.back().get());
+    }
   }
   out.framebuffer = gl::create_framebuffer("lighting", colors, 0);
 
@@ -202,6 +234,26 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
   shader.set("u_vsm_min_variance", options.vsm.min_variance);
   shader.set("u_vsm_bleed_reduction", options.vsm.bleed_reduction);
   shader.set("u_evsm_exponents", options.vsm.exponents);
+  if (cascaded) {
+    std::vector<CascadeBlockEntry> block(static_cast<std::size_t>(shading::DUO_MAX_LIGHTS));
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      CascadeBlockEntry& e = block[i];
+      const Cascades& c = shadows.cascades[i];
+      e.misc = glm::vec4(c.splits.empty() ? 0.0f : c.splits.front(), float(c.cascades.size()), 0.0f, 0.0f);
+      if (c.cascades.size() < 2) continue;
+      e.far_splits = c.far_splits();
+      for (std::size_t k = 0; k < c.cascades.size(); ++k) {
+        const LightView& v = c.cascades[k].view;
+        e.matrix[k] = v.view_projection;
+        e.extent_depth[k] = glm::vec4(v.extent, v.depth.near, v.depth.far);
+      }
+    }
+    if (!cascade_block_) cascade_block_ = gl::create_buffer();
+    glNamedBufferData(cascade_block_.get(), GLsizeiptr(block.size() * sizeof(CascadeBlockEntry)), block.data(),
+                      GL_DYNAMIC_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(shadow_shared::DUO_BINDING_CASCADES), cascade_block_.get());
+    shader.set("u_cascade_blend", options.cascades.blend);
+  }
   // Standard depth: lit when the reference is at most the stored depth; reversed: at least.
   glSamplerParameteri(compare_sampler_.get(), GL_TEXTURE_COMPARE_FUNC, shadows.reversed_z ? GL_GEQUAL : GL_LEQUAL);
 
@@ -237,6 +289,7 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);
   }
+  if (cascaded) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(shadow_shared::DUO_BINDING_CASCADES), 0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return out;
 }

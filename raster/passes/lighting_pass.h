@@ -19,8 +19,16 @@
 //
 // Inputs: the G-buffer, the shadow maps, the shadow options, the scene's
 // lights and environment.
+// Cascaded shadow maps (shadow.cascades > 1, a program variant): a
+// directional light with cascades reads the cascade of the point's view depth
+// z = dot(p − camera position, camera forward) (cascade_index,
+// raster/shaders/shadow_cascade.glsl) at layer layers[i] + c with that
+// cascade's matrix, extent (so texel-unit biases use its texel) and depth
+// range, and cross-fades into cascade c + 1 by cascade_blend_weight.
 // Output: beauty (RGBA32F) and ⌈lights/4⌉ RGBA32F visibility targets, at the
-// G-buffer's size (aa × the image's, raster/supersampling_options.h).
+// G-buffer's size (aa × the image's, raster/supersampling_options.h); with
+// cascades also ⌈lights/4⌉ cascade targets (c + blend weight, −1 for a light
+// without cascades), read back as the cascade.<light> channels.
 #include <map>
 #include <string>
 #include <vector>
@@ -41,6 +49,9 @@ using Sampler = gl::Object<delete_sampler>;
 struct Lighting {
   gl::Texture beauty;                   // rgb: radiance, W/(m²·sr)
   std::vector<gl::Texture> visibility;  // target k holds lights 4k … 4k+3 in r, g, b, a
+  // shadow.cascades > 1 only: RGBA32F, target k lights 4k … 4k+3's cascade
+  // index plus blend weight (−1: the light has no cascades, or background).
+  std::vector<gl::Texture> cascade;
   gl::Framebuffer framebuffer;
 };
 
@@ -63,12 +74,22 @@ class LightingPass {
   // `extras` carries the moment maps (vsm, evsm) or the planar masks.
   Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                    const Scene& scene, const ShadowExtras& extras = {}) const;
+  // Builds the variant execute() will use and draws it once into 1×1
+  // targets, so its compile, link and the driver's first-draw code
+  // generation (llvmpipe JITs on first draw) happen here, outside the timed
+  // lighting pass. Same arguments as execute(); writes nothing execute() reads.
+  void prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options, const Scene& scene,
+               const ShadowExtras& extras = {}) const;
 
  private:
+  // execute() with targets of target_width × target_height (the viewport stays the G-buffer's).
+  Lighting draw(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options, const Scene& scene,
+                const ShadowExtras& extras, int target_width, int target_height) const;
   // The variant for `options` (reversed_z from the maps), built on first use.
   const gl::Program& program(const ShadowOptions& options, bool reversed_z) const;
 
   mutable std::map<std::string, gl::Program> programs_;  // by their configuration text; the device lock serialises use
+  mutable gl::Buffer cascade_block_;  // the CascadeBlock uniform buffer of cascaded variants
   Sampler compare_sampler_;  // the shadow maps read through GL_COMPARE_REF_TO_TEXTURE, bilinear
   gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
 };

@@ -176,6 +176,11 @@ const gl::Program& MomentPass::blur_program(const std::vector<float>& weights) c
   return it->second;
 }
 
+void MomentPass::prepare_blur(const VsmOptions& options) const {
+  const std::vector<float> weights = moment_blur_weights(options.blur);
+  if (weights.size() >= 2) blur_program(weights);
+}
+
 void MomentPass::blur(const VsmOptions& options, MomentMaps& maps, int layer) const {
   const std::vector<float> weights = moment_blur_weights(options.blur);
   if (weights.size() < 2) return;

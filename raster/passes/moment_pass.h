@@ -73,6 +73,9 @@ class MomentPass {
               int layer) const;
   // Filters `layer` with the options. Gaussian (nothing when it is < 2 texels).
   void blur(const VsmOptions& options, MomentMaps& maps, int layer) const;
+  // Builds the blur program blur() will use (a no-op without blur), so its
+  // compile and link are not timed as part of a blur pass.
+  void prepare_blur(const VsmOptions& options) const;
   // render, then blur.
   void execute(const GpuScene& scene, const LightView& view, const VsmOptions& options, MomentMaps& maps,
                int layer) const {

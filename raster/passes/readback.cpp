@@ -1,6 +1,7 @@
 #include "raster/passes/readback.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/image/channels.h"
@@ -34,7 +35,13 @@ ImageTargets image_targets(const GBuffer& gbuffer, const Lighting& lighting) {
                        gbuffer.targets[DUO_GBUFFER_OBJECT_ID].get(),
                        {}};
   for (const gl::Texture& t : lighting.visibility) targets.visibility.push_back(t.get());
+  add_cascade_targets(targets, lighting, 1);
   return targets;
+}
+
+void add_cascade_targets(ImageTargets& targets, const Lighting& lighting, int scale) {
+  for (const gl::Texture& t : lighting.cascade) targets.cascade.push_back(t.get());
+  targets.cascade_scale = scale;
 }
 
 Image read_back(const Scene& scene, const ImageTargets& targets) {
@@ -49,7 +56,17 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
   std::vector<std::vector<float>> visibility;
   for (const GLuint t : targets.visibility) visibility.push_back(read_rgba(t, w, h));
 
-  Image image(w, h, channels::standard(scene));
+  std::vector<std::string> names = channels::standard(scene);
+  const std::size_t first_cascade = names.size();
+  // cascade.<light>: the lighting pass's cascade index (+ blend weight), the
+  // mean over the scale × scale samples of each pixel.
+  std::vector<std::vector<float>> cascade;
+  const int k = targets.cascade_scale;
+  if (!targets.cascade.empty()) {
+    for (const Light& light : scene.lights) names.push_back("cascade." + light.name);
+    for (const GLuint t : targets.cascade) cascade.push_back(read_rgba(t, k * w, k * h));
+  }
+  Image image(w, h, names);
   const channels::StandardLayout layout = channels::standard_layout(scene);
   for (int y = 0; y < h; ++y) {
     const std::size_t gl_row = std::size_t(h - 1 - y) * std::size_t(w);
@@ -66,6 +83,16 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
       for (std::size_t l = 0; l < layout.visibility.size(); ++l)
         out[std::size_t(layout.visibility[l])] =
             visibility[l / DUO_VISIBILITY_PER_TARGET][4 * t + l % DUO_VISIBILITY_PER_TARGET];
+      for (std::size_t l = 0; l < cascade.size() * DUO_VISIBILITY_PER_TARGET && l < scene.lights.size(); ++l) {
+        float sum = 0.0f;
+        const int gy = h - 1 - y;
+        for (int sy = 0; sy < k; ++sy)
+          for (int sx = 0; sx < k; ++sx) {
+            const std::size_t s = std::size_t(k * gy + sy) * std::size_t(k * w) + std::size_t(k * x + sx);
+            sum += cascade[l / DUO_VISIBILITY_PER_TARGET][4 * s + l % DUO_VISIBILITY_PER_TARGET];
+          }
+        out[first_cascade + l] = sum / float(k * k);
+      }
     }
   }
   return image;

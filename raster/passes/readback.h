@@ -21,10 +21,19 @@ struct ImageTargets {
   int width = 0, height = 0;
   GLuint beauty = 0, position = 0, normal = 0, albedo = 0, object_id = 0;
   std::vector<GLuint> visibility;
+  // Cascaded shadow maps only (shadow.cascades > 1): the cascade targets, four
+  // lights each, at cascade_scale × the image's size (the lighting pass's,
+  // so aa when the image is resolved), box-averaged on readback into the
+  // cascade.<light> channels. Empty: no cascade channels.
+  std::vector<GLuint> cascade;
+  int cascade_scale = 1;
 };
 
 // The G-buffer's and lighting pass's own targets: the image's when aa = 1.
 ImageTargets image_targets(const GBuffer& gbuffer, const Lighting& lighting);
+// Adds the lighting pass's cascade targets (none without cascades), drawn at
+// `scale` × the image's size.
+void add_cascade_targets(ImageTargets& targets, const Lighting& lighting, int scale);
 
 Image read_back(const Scene& scene, const ImageTargets& targets);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include <EGL/egl.h>
@@ -73,7 +74,8 @@ PFNGLPOLYGONOFFSETCLAMPPROC find_polygon_offset_clamp() {
 
 }  // namespace
 
-ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3& bounds, const ShadowOptions& options) {
+ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3& bounds, const ShadowOptions& options,
+                                const Camera* camera) {
   ShadowMaps maps;
   maps.resolution = options.resolution;
   maps.format = options.depth_format;
@@ -81,10 +83,24 @@ ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3&
   int count_2d = 0, count_cube = 0;
   for (const Light& light : lights) {
     const LightView view = fit_light_view(light, bounds, options.reversed_z);
-    maps.layers.push_back(view.kind == shared::DUO_SHADOW_2D ? count_2d++
+    Cascades cascades;
+    if (options.cascades.count > 1 && light.type == LightType::Directional && view.kind == shared::DUO_SHADOW_2D) {
+      if (camera == nullptr) throw std::logic_error("allocate_shadow_maps: cascades need the camera");
+      cascades = fit_cascades(*camera, light.direction, bounds, options.cascades, options.resolution,
+                              options.reversed_z);
+      for (Cascade& c : cascades.cascades) {  // what the receiver biases and PCSS read, as fit_light_view's
+        c.view.extent = c.extent;
+        c.view.forward = view.forward;
+        c.view.light_size = view.light_size;
+        c.view.perspective = false;
+      }
+    }
+    const int layers = cascades.cascades.empty() ? 1 : int(cascades.cascades.size());
+    maps.layers.push_back(view.kind == shared::DUO_SHADOW_2D     ? (count_2d += layers) - layers
                           : view.kind == shared::DUO_SHADOW_CUBE ? count_cube++
                                                                  : -1);
     maps.views.push_back(view);
+    maps.cascades.push_back(std::move(cascades));
   }
 
   // GL limits are queried, never assumed.
@@ -123,8 +139,8 @@ ShadowPass::ShadowPass()
       polygon_offset_clamp_(find_polygon_offset_clamp()) {}
 
 void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, ShadowMaps& maps,
-                         std::size_t light) const {
-  const LightView& view = maps.views[light];
+                         std::size_t light, int cascade) const {
+  const LightView& view = cascade < 0 ? maps.views[light] : maps.cascades[light].cascades[std::size_t(cascade)].view;
   if (view.kind == shared::DUO_SHADOW_NONE) return;
 
   // Pushing "away from the light" is towards larger depth in standard depth
@@ -178,7 +194,7 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
     scene.draw();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   };
-  const int layer = maps.layers[light];
+  const int layer = maps.layers[light] + std::max(cascade, 0);
   if (view.kind == shared::DUO_SHADOW_2D) {
     draw_layer(maps.maps_2d.get(), layer, view.view_projection);
   } else {

@@ -43,9 +43,23 @@ uniform float u_vsm_bleed_reduction;             // [0, 1)
 uniform vec2 u_evsm_exponents;                   // [c₊, c₋], clamped to the format
 uniform float u_pixel_angle;                     // 2·tan(vfov/2)/film height: a pixel's footprint per unit distance
 
+// Cascaded shadow maps (DUO_SHADOW_CASCADES variants; raster/shadow/cascades.h,
+// shadow_cascade.glsl): per light, std140, mirrored by CascadeBlockEntry in
+// raster/passes/lighting_pass.cpp. A light with count ≤ 1 reads its one map.
+struct CascadeParams {
+  mat4 matrix[DUO_MAX_CASCADES];        // world → cascade c's clip space (reversed when DUO_SHADOW_REVERSED_Z)
+  vec4 far_splits;                      // Cascades::far_splits(): view depths, world units
+  vec4 extent_depth[DUO_MAX_CASCADES];  // xy: the map's width, height; zw: its near, far along the light; world units
+  vec4 misc;                            // x: the first cascade's near view depth; y: cascade count
+};
+layout(std140, binding = DUO_BINDING_CASCADES) uniform CascadeBlock { CascadeParams u_cascades[DUO_MAX_LIGHTS]; };
+uniform float u_cascade_blend;  // shadow.cascade_blend: fraction of each cascade's depth extent
+
 layout(location = 0) out vec4 o_beauty;
 layout(location = 1) out vec4 o_visibility0;  // lights 0-3
 layout(location = 2) out vec4 o_visibility1;  // lights 4-7
+layout(location = 3) out vec4 o_cascade0;     // DUO_SHADOW_CASCADES: lights 0-3's cascade (+ blend weight), −1 none
+layout(location = 4) out vec4 o_cascade1;     // lights 4-7
 
 // Radiance arriving from direction d (common/scene/environment.h's
 // environment_radiance; the equirect map filtered by the texture unit).
@@ -56,12 +70,8 @@ vec3 environment_radiance(vec3 d) {
   return u_environment_constant;
 }
 
-// Light i's visibility from p (unit normal n, unit direction wi to the
-// light) in [0, 1], by the configured filter.
-float light_visibility(int i, vec3 p, vec3 n, vec3 wi, float camera_distance) {
-  if (DUO_SHADOW_PLANAR) return texelFetch(u_shadow_maps, ivec3(ivec2(gl_FragCoord.xy), i), 0).r;
-  ShadowParams s = u_shadows[i];
-  if (s.kind == DUO_SHADOW_NONE) return 1.0;
+// The visibility of map `s` (light i's, or one of its cascades), by the configured filter.
+float map_visibility(int i, ShadowParams s, vec3 p, vec3 n, vec3 wi, float camera_distance) {
   if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_VSM || DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_EVSM) {
     if (s.kind != DUO_SHADOW_2D) return 1.0;  // cube lights are rejected before rendering
     float lod = 0.0;
@@ -84,11 +94,59 @@ float light_visibility(int i, vec3 p, vec3 n, vec3 wi, float camera_distance) {
   return shadow_hard(c);
 }
 
+// Light i's cascade count (DUO_SHADOW_CASCADES variants; 1 otherwise).
+int cascade_count(int i) {
+  if (!DUO_SHADOW_CASCADES || u_shadows[i].kind != DUO_SHADOW_2D) return 1;
+  return int(u_cascades[i].misc.y + 0.5);
+}
+
+// Cascade c of light i as a map of its own: its layer, matrix, extent and depth range.
+ShadowParams cascade_map(int i, int c) {
+  ShadowParams s = u_shadows[i];
+  s.layer += c;
+  s.view_projection = u_cascades[i].matrix[c];
+  s.extent = u_cascades[i].extent_depth[c].xy;
+  s.near_far = u_cascades[i].extent_depth[c].zw;
+  return s;
+}
+
+// The cascade (+ blend weight) light i reads at p: −1 for a light without cascades.
+float cascade_channel(int i, vec3 p) {
+  int count = cascade_count(i);
+  if (count <= 1) return -1.0;
+  float z = dot(p - u_camera_position, u_camera_forward);
+  vec4 far_splits = u_cascades[i].far_splits;
+  return float(cascade_index(far_splits, count, z)) +
+         cascade_blend_weight(far_splits, u_cascades[i].misc.x, count, u_cascade_blend, z);
+}
+
+// Light i's visibility from p (unit normal n, unit direction wi to the
+// light) in [0, 1], by the configured filter; a cascaded light reads the
+// cascade of p's view depth and blends into the next in the blend band.
+float light_visibility(int i, vec3 p, vec3 n, vec3 wi, float camera_distance) {
+  if (DUO_SHADOW_PLANAR) return texelFetch(u_shadow_maps, ivec3(ivec2(gl_FragCoord.xy), i), 0).r;
+  ShadowParams s = u_shadows[i];
+  if (s.kind == DUO_SHADOW_NONE) return 1.0;
+  int count = cascade_count(i);
+  if (count <= 1) return map_visibility(i, s, p, n, wi, camera_distance);
+  float z = dot(p - u_camera_position, u_camera_forward);
+  vec4 far_splits = u_cascades[i].far_splits;
+  int c = cascade_index(far_splits, count, z);
+  float w = cascade_blend_weight(far_splits, u_cascades[i].misc.x, count, u_cascade_blend, z);
+  float v = map_visibility(i, cascade_map(i, c), p, n, wi, camera_distance);
+  if (w > 0.0) v = mix(v, map_visibility(i, cascade_map(i, c + 1), p, n, wi, camera_distance), w);
+  return v;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 position = texelFetch(u_position, pixel, 0);
   o_visibility0 = vec4(0.0);
   o_visibility1 = vec4(0.0);
+  if (DUO_SHADOW_CASCADES) {
+    o_cascade0 = vec4(-1.0);
+    o_cascade1 = vec4(-1.0);
+  }
   if (position.w <= 0.0) {  // background: the environment along the pixel's ray, every other channel 0
     vec2 ndc = 2.0 * gl_FragCoord.xy / u_film_size - 1.0;  // GL rows run bottom-up, as the camera's up
     o_beauty = vec4(environment_radiance(normalize(u_camera_forward + ndc.x * u_camera_right + ndc.y * u_camera_up)), 1.0);
@@ -113,6 +171,12 @@ void main() {
   }
   o_visibility0 = vec4(visibility[0], visibility[1], visibility[2], visibility[3]);
   o_visibility1 = vec4(visibility[4], visibility[5], visibility[6], visibility[7]);
+  if (DUO_SHADOW_CASCADES) {
+    float cascade[DUO_MAX_LIGHTS] = float[](-1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0);
+    for (int i = 0; i < u_light_count; ++i) cascade[i] = cascade_channel(i, p);
+    o_cascade0 = vec4(cascade[0], cascade[1], cascade[2], cascade[3]);
+    o_cascade1 = vec4(cascade[4], cascade[5], cascade[6], cascade[7]);
+  }
 
   vec3 radiance;
   if (material == DUO_MATERIAL_DIFFUSE)

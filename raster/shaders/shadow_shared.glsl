@@ -39,3 +39,7 @@ const int DUO_UNIT_SHADOW_CUBE_COMPARE = 13;  // samplerCubeArrayShadow
 // Limits of the filters' settings, checked by ShadowOptions::read.
 const int DUO_PCF_MAX_SIZE = 9;          // taps per side
 const int DUO_POISSON_MAX_SAMPLES = 64;  // entries of the disk table (shadow_poisson.glsl)
+
+// Cascaded shadow maps: the uniform-block binding of the per-light cascade
+// parameters (lighting_fs.glsl's CascadeBlock, std140).
+const int DUO_BINDING_CASCADES = 0;

@@ -93,7 +93,8 @@ void snap_to_texels(Window& w, int resolution) {
 }
 
 Cascade fit_cascade(const Frustum& f, float near, float far, const glm::mat4& view, float scene_radius,
-                    float bounds_depth_lo, float bounds_depth_hi, const CascadeOptions& options, int resolution) {
+                    float bounds_depth_lo, float bounds_depth_hi, const CascadeOptions& options, int resolution,
+                    bool reversed_z) {
   Window w = options.fit == CascadeFit::Sphere ? sphere_window(f, near, far, view, options.snap)
                                                : box_window(f, near, far, view);
   if (options.snap) snap_to_texels(w, resolution);
@@ -109,7 +110,13 @@ Cascade fit_cascade(const Frustum& f, float near, float far, const glm::mat4& vi
   cascade.near = near;
   cascade.far = far;
   cascade.view.kind = shared::DUO_SHADOW_2D;
-  cascade.view.view_projection = glm::ortho(w.lo.x, w.hi.x, w.lo.y, w.hi.y, depth_near, depth_far) * view;
+  glm::mat4 projection = glm::ortho(w.lo.x, w.hi.x, w.lo.y, w.hi.y, depth_near, depth_far);
+  if (reversed_z) {  // clip z = (f + z_view)/(f − n), as light_view.cpp's orthographic maps
+    const double n = depth_near, f_ = depth_far;
+    projection[2][2] = float(1.0 / (f_ - n));
+    projection[3][2] = float(f_ / (f_ - n));
+  }
+  cascade.view.view_projection = projection * view;
   cascade.view.depth = {depth_near, depth_far};
   cascade.extent = w.hi - w.lo;
   const glm::vec2 texel = cascade.extent / float(resolution);
@@ -155,7 +162,7 @@ float view_depth(const Camera& camera, glm::vec3 p) {
 }
 
 Cascades fit_cascades(const Camera& camera, glm::vec3 direction, const Bounds3& bounds, const CascadeOptions& options,
-                      int resolution) {
+                      int resolution, bool reversed_z) {
   Cascades result;
   const DepthRange range = cascade_depth_range(camera, bounds);
   result.splits = cascade_splits(range.near, range.far, options.count, options.lambda);
@@ -180,7 +187,8 @@ Cascades fit_cascades(const Camera& camera, glm::vec3 direction, const Bounds3& 
   const Frustum f = frustum(camera);
   for (int i = 0; i < options.count; ++i)
     result.cascades[std::size_t(i)] = fit_cascade(f, result.splits[std::size_t(i)], result.splits[std::size_t(i) + 1],
-                                                  view, scene_radius, depth_lo, depth_hi, options, resolution);
+                                                  view, scene_radius, depth_lo, depth_hi, options, resolution,
+                                                  reversed_z);
   return result;
 }
 
@@ -198,8 +206,10 @@ float Cascades::blend_weight(float depth, float band) const {
   return cascade_glsl::cascade_blend_weight(far_splits(), splits.front(), int(cascades.size()), band, depth);
 }
 
-CascadeOptions CascadeOptions::read(Settings& settings) {
-  CascadeOptions options;  // its member initialisers are the defaults
+CascadeOptions CascadeOptions::read(Settings& settings) { return read(settings, CascadeOptions()); }
+
+CascadeOptions CascadeOptions::read(Settings& settings, const CascadeOptions& defaults) {
+  CascadeOptions options = defaults;  // member initialisers, or a preset's values
   // Read as a number so 2.5 is rejected rather than truncated.
   const double count = settings.get<double>("shadow.cascades", double(options.count));
   if (!(count >= 1.0 && count <= double(cascade_glsl::DUO_MAX_CASCADES)) || count != std::floor(count)) {
@@ -211,7 +221,7 @@ CascadeOptions CascadeOptions::read(Settings& settings) {
   options.count = int(count);
   options.lambda =
       finite_setting(settings, "shadow.cascade_lambda", options.lambda, 0.0f, 1.0f, "0 uniform, 1 logarithmic splits");
-  const std::string fit = settings.get<std::string>("shadow.cascade_fit", "sphere");
+  const std::string fit = settings.get<std::string>("shadow.cascade_fit", options.fit == CascadeFit::Sphere ? "sphere" : "box");
   if (fit == "sphere")
     options.fit = CascadeFit::Sphere;
   else if (fit == "box")

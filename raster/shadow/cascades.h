@@ -70,9 +70,10 @@ struct CascadeOptions {
   // extent, in [0, 0.5]; 0 switches cascades abruptly.
   float blend = 0.1f;
 
-  // Reads the settings above; throws InputError naming the setting for a
-  // value out of range.
-  static CascadeOptions read(Settings& settings);
+  // Reads the settings above, `defaults` (a preset's) where one is not
+  // given; throws InputError naming the setting for a value out of range.
+  static CascadeOptions read(Settings& settings, const CascadeOptions& defaults);
+  static CascadeOptions read(Settings& settings);  // with the member initialisers as defaults
 
   // "4 cascades, lambda 0.5, sphere fit, snapped, blend 0.1", for reports.
   std::string to_string() const;
@@ -116,8 +117,10 @@ float view_depth(const Camera& camera, glm::vec3 p);
 
 // The cascades of a directional light travelling along `direction` (need not
 // be unit), each fitted to its slice of the camera's frustum within `bounds`
-// for a map of `resolution`² texels.
+// for a map of `resolution`² texels. With reversed_z the projections map the
+// near side to clip z = w and the far side to 0 (glClipControl GL_ZERO_TO_ONE),
+// as fit_light_view's.
 Cascades fit_cascades(const Camera& camera, glm::vec3 direction, const Bounds3& bounds, const CascadeOptions& options,
-                      int resolution);
+                      int resolution, bool reversed_z = false);
 
 }  // namespace duo::raster

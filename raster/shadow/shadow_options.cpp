@@ -218,7 +218,9 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
                             "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.filter", "shadow.pcf_size",
                             "shadow.poisson_samples", "shadow.filter_radius", "shadow.pcss_max_radius",
                             "shadow.moments_format", "shadow.vsm_blur", "shadow.vsm_mipmaps",
-                            "shadow.vsm_min_variance", "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
+                            "shadow.vsm_min_variance", "shadow.vsm_bleed_reduction", "shadow.evsm_exponents",
+                            "shadow.cascades", "shadow.cascade_lambda", "shadow.cascade_fit", "shadow.cascade_snap",
+                            "shadow.cascade_blend"})
       if (settings.contains(key))
         throw InputError("--set " + std::string(key) +
                          " contradicts --set shadow.technique=planar: planar projected shadows render no shadow map");
@@ -300,6 +302,10 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
                               shadow_shared::DUO_POISSON_MAX_SAMPLES, "taps");
   o.filter_radius = in_range(settings, "shadow.filter_radius", d.filter_radius, 0.0f, 64.0f, true, "texels");
   o.pcss_max_radius = in_range(settings, "shadow.pcss_max_radius", d.pcss_max_radius, 0.0f, 128.0f, true, "texels");
+  o.cascades = CascadeOptions::read(settings, moments ? CascadeOptions{} : d.cascades);
+  if (moments && o.cascades.count > 1)
+    throw InputError("--set shadow.cascades=" + std::to_string(o.cascades.count) + " contradicts --set shadow.filter=" +
+                     raster::to_string(o.filter) + ": cascaded moment maps are not implemented (use a depth-map filter)");
   return o;
 }
 
@@ -336,6 +342,7 @@ std::string ShadowOptions::to_string() const {
   }
   s << ", " << raster::to_string(depth_format) << (reversed_z ? " reversed z" : " standard z") << ", cull "
     << raster::to_string(cull) << ", resolution " << resolution;
+  if (cascades.count > 1) s << ", " << cascades.to_string();
   return s.str();
 }
 

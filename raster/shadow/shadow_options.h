@@ -29,6 +29,7 @@
 #include <string>
 
 #include "common/util/settings.h"
+#include "raster/shadow/cascades.h"
 #include "raster/shadow/vsm_options.h"
 
 namespace duo::raster {
@@ -199,6 +200,15 @@ struct ShadowOptions {
   // vsm, evsm: raster/shadow/vsm_options.h. Read only with those filters
   // (given with another filter: InputError).
   VsmOptions vsm;
+
+  // [shadow.cascades, shadow.cascade_lambda, shadow.cascade_fit,
+  // shadow.cascade_snap, shadow.cascade_blend] Cascaded shadow maps
+  // (raster/shadow/cascades.h): directional lights only; spot, point and area
+  // lights keep their single map whatever shadow.cascades says. With
+  // cascades > 1 each directional light renders `count` maps, each at
+  // shadow.resolution², fitted to slices of the camera's frustum. Not with
+  // vsm/evsm (InputError) nor the planar technique.
+  CascadeOptions cascades;
 
   // [shadow.pcf_size] pcf: N taps per side, N odd from 1 to 9, one texel
   // apart, each a hardware-compared bilinear tap (so N = 1 already blends

@@ -103,6 +103,15 @@ ShadowOptions godot() {
   o.filter = ShadowFilter::Poisson;
   o.poisson_samples = 8;
   o.filter_radius = 1.5f * kBlur;
+  // Directional shadow mode PARALLEL_4_SPLITS with splits 0.1/0.2/0.5 of the
+  // shadow distance: 4 cascades. duorender has no explicit split fractions,
+  // so the splits are the practical scheme's with λ = 0.6, which, when the
+  // depth range starts at far/1000 (the cascades' near floor), puts the first
+  // two at 0.10/0.22 of the range and the third at 0.41 instead of 0.5 (no
+  // single λ fits all three: 0.55 minimises the squared error, 0.12/0.24/0.44). Scenes whose
+  // geometry starts farther from the camera get somewhat different fractions.
+  o.cascades.count = 4;
+  o.cascades.lambda = 0.6f;
   return o;
 }
 
@@ -161,26 +170,27 @@ const std::array<ShadowPreset, 6> kPresets = {{
     {"unity-urp",
      "Unity URP defaults with soft shadows: depth and normal bias 1 texel each x 2.5 (the 5x5 kernel), normal "
      "x (1 - N.L); URP moves casters, duorender the receiver (same depth offset, casters not shrunk); 5x5 tent "
-     "as 5x5 compared taps; cascades not yet available: one map over the scene",
+     "as 5x5 compared taps; URP's cascade count is not in FACTS: one map (cascades 1)",
      unity_urp},
     {"unity-hdrp",
      "Unity HDRP defaults: slope bias 0.5 as polygon offset factor (units: duorender's 4), normal bias 0.75 "
-     "texel without angle term, 5x5 PCF tent as 5x5 compared taps; cascades not yet available: one map",
+     "texel without angle term, 5x5 PCF tent as 5x5 compared taps; HDRP's cascade count is not in FACTS: one map "
+     "(cascades 1)",
      unity_hdrp},
     {"godot",
      "Godot 4 defaults: bias 0.1/100 of the depth range, normal bias 2 texels x (1 - N.L), blur 1 as 8 Poisson "
-     "taps over 1.5 texels (Soft Low); PARALLEL_4_SPLITS needs cascades, not yet available: one map over the "
-     "scene",
+     "taps over 1.5 texels (Soft Low); PARALLEL_4_SPLITS as 4 cascades with lambda 0.6 (splits 0.10/0.22/0.41 of "
+     "the depth range at near = far/1000 for Godot's 0.1/0.2/0.5; no explicit split fractions)",
      godot},
     {"unreal",
      "Unreal CSM defaults: depth bias 10 x 0.5 = 5 texels, slope 3 x 5 x 0.5 = polygon offset factor 7.5 "
-     "(max-slope clamp not reproduced), receiver bias 0.9 not modelled, wide PCF as 5x5 compared taps; cascades "
-     "not yet available: one map",
+     "(max-slope clamp not reproduced), receiver bias 0.9 not modelled, wide PCF as 5x5 compared taps; the "
+     "default cascade count is not in FACTS: one map (cascades 1; try --set shadow.cascades=4)",
      unreal},
     {"falcor",
      "Falcor CSM defaults: 2048², EVSM with exponents 5.54, 3.0 (rgba32f, 5-texel blur, no depth bias; "
      "directional and spot lights only); with --set shadow.filter=pcf its depth bias 0.005 of the depth range "
-     "and PCF kernel 5 as 5x5 compared taps; cascades not yet available: one map over the scene",
+     "and PCF kernel 5 as 5x5 compared taps; cascaded moment maps are not implemented: one map over the scene",
      falcor},
 }};
 

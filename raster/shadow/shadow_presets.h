@@ -4,7 +4,7 @@
 // and units, so one scene shows how each engine's defaults fare. A preset
 // only sets defaults: ShadowOptions::read lets settings given explicitly win.
 // Every conversion is written beside its value in shadow_presets.cpp; what an
-// engine does that duorender cannot yet reproduce (cascades, VSM/EVSM, caster-
+// engine does that duorender cannot yet reproduce (explicit cascade split fractions, caster-
 // side normal offset, soft comparisons) is said in the preset's note, which
 // the renderer writes into the image metadata as raster.shadow_preset.
 #include <span>

@@ -1,6 +1,7 @@
 # The rasterizer's tests: most render on the process's one headless context
 # (llvmpipe here), so the whole suite runs in a few seconds.
 add_executable(raster_tests
+  cascade_render_test.cpp
   cascades_test.cpp
   context_test.cpp
   debug_test.cpp

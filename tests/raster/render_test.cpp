@@ -241,10 +241,10 @@ TEST(RasterPasses, OnlyPassesWhoseOutputIsReadRun) {
     for (const PassTime& p : r.passes) n.push_back(p.name);
     return n;
   };
-  EXPECT_EQ(names(render_scene(scene)), (std::vector<std::string>{"gbuffer", "lighting", "readback"}));
+  EXPECT_EQ(names(render_scene(scene)), (std::vector<std::string>{"gbuffer", "lighting_setup", "lighting", "readback"}));
   scene.lights = {test::directional("sun", {0, -1, 0}, glm::vec3(1.0f)), test::point("bulb", {0, 4, 0}, glm::vec3(1.0f))};
   EXPECT_EQ(names(render_scene(scene)),
-            (std::vector<std::string>{"gbuffer", "shadow.sun", "shadow.bulb", "lighting", "readback"}));
+            (std::vector<std::string>{"gbuffer", "shadow.sun", "shadow.bulb", "lighting_setup", "lighting", "readback"}));
 }
 
 TEST(RasterChannels, EmptySceneIsAllBackground) {

@@ -333,7 +333,9 @@ TEST(RasterShadowTechniques, ConfigurationIsRecordedInTheMetadata) {
   EXPECT_EQ(render_with(scene, {}).image.metadata.count("raster.shadow_preset"), 0u);
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.sun", "lighting", "readback"}));
+  // Godot's PARALLEL_4_SPLITS: four cascades, one timed shadow pass each.
+  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.sun.c0", "shadow.sun.c1", "shadow.sun.c2",
+                                             "shadow.sun.c3", "lighting_setup", "lighting", "readback"}));
 }
 
 // Every preset renders (with cube and 2D maps), and the maps' memory is

@@ -125,7 +125,7 @@ TEST(RasterCornellBox, RendersCleanAndReportsItsPasses) {
 
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.ceiling", "lighting", "readback"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.ceiling", "lighting_setup", "lighting", "readback"}));
   for (const PassTime& p : r.passes) {
     EXPECT_GE(p.ms, 0.0) << p.name;
     EXPECT_LT(p.ms, r.total_ms) << p.name << ": a pass cannot outlast the frame";

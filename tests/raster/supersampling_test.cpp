@@ -200,7 +200,7 @@ TEST(RasterSupersampling, ResolveIsItsOwnPass) {
   const RenderResult r = render_with_aa(Cards().scene, 4);
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.sun", "lighting", "resolve", "readback"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.sun", "lighting_setup", "lighting", "resolve", "readback"}));
   EXPECT_EQ(r.image.metadata.at("raster.aa"), "4x4 stratum centres, box filter");
 }
 

@@ -1,0 +1,170 @@
+// Cascaded shadow maps rendered (raster/shadow/cascades.h wired into the
+// shadow and lighting passes): the settings' errors, the cascade.<light>
+// debug channel along the image's centre column, the shadow boundary near
+// the camera against an exact CPU ray cast, and shadow.cascades=1 bit for
+// bit the default frame. Bounds were measured on llvmpipe (Mesa 22.3.6).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/scene/camera.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "raster/raster_renderer.h"
+#include "raster/shadow/cascades.h"
+#include "tests/support/scene_builders.h"
+#include "tests/support/test_output.h"
+#include "test_scenes.h"
+
+namespace duo::raster {
+namespace {
+
+using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
+
+RenderResult render_with(const Scene& scene, const SettingList& list) {
+  Settings settings;
+  for (const auto& [key, value] : list) settings.set(key, value);
+  return render(scene, settings);
+}
+
+Scene grazing(int size) {
+  Scene scene = load_scene(std::filesystem::path(DUO_SOURCE_DIR) / "scenes/acne-grazing.json");
+  scene.camera.width = size;
+  scene.camera.height = size;
+  return scene;
+}
+
+TEST(RasterCascades, SettingsAreCheckedBeforeRendering) {
+  const Scene scene = test::box_over_plane(test::directional("sun", {1.0f, -1.0f, 0.2f}, glm::vec3(3.0f)), 32);
+  // Each is an InputError (exit 2), not a silently ignored key.
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 5}}), InputError);
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 0}}), InputError);
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2.5}}), InputError);
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.cascade_fit", "disc"}}), InputError);
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.cascade_blend", 0.7}}), InputError);
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.filter", "vsm"}}), InputError);
+  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.technique", "planar"}}), InputError);
+  // Accepted: the report names the cascades, one timed shadow pass per cascade, and the debug channel exists.
+  const RenderResult r = render_with(scene, {{"shadow.cascades", 3}, {"shadow.cascade_fit", "box"}});
+  EXPECT_NE(r.image.metadata.at("raster.shadow").find("3 cascades"), std::string::npos)
+      << r.image.metadata.at("raster.shadow");
+  std::vector<std::string> names;
+  for (const auto& p : r.passes) names.push_back(p.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.sun.c0", "shadow.sun.c1", "shadow.sun.c2",
+                                             "lighting_setup", "lighting", "readback"}));
+  EXPECT_TRUE(r.image.has_channel("cascade.sun"));
+  // Supersampled, the channel is the mean of each pixel's samples: still within [0, count) on the lit scene.
+  const RenderResult ss = render_with(scene, {{"shadow.cascades", 2}, {"aa", 2}});
+  const int sc = ss.image.channel("cascade.sun");
+  float lo = 10.0f, hi = -10.0f;
+  for (int y = 0; y < ss.image.height(); ++y)
+    for (int x = 0; x < ss.image.width(); ++x) {
+      lo = std::min(lo, ss.image.at(x, y, sc));
+      hi = std::max(hi, ss.image.at(x, y, sc));
+    }
+  EXPECT_GE(lo, -1.0f);  // −1: background (the ground does not reach the corners)
+  EXPECT_LT(hi, 2.0f);
+  EXPECT_GE(ss.image.at(16, 16, sc), 0.0f);  // the box top at the centre reads a cascade
+  // A point light has no cascades: its channel is −1 everywhere.
+  const Scene bulb = test::box_over_plane(test::point("bulb", {-2.5f, 5.0f, 0.3f}, glm::vec3(50.0f)), 32);
+  const RenderResult p = render_with(bulb, {{"shadow.cascades", 4}});
+  const int c = p.image.channel("cascade.bulb");
+  for (int y = 0; y < p.image.height(); ++y)
+    for (int x = 0; x < p.image.width(); ++x) ASSERT_EQ(p.image.at(x, y, c), -1.0f) << x << "," << y;
+}
+
+// shadow.cascades=1 is the frame without the setting, bit for bit, and adds no channel.
+TEST(RasterCascades, OneCascadeIsTheDefaultFrame) {
+  const Scene scene = grazing(96);
+  const RenderResult plain = render_with(scene, {});
+  const RenderResult one = render_with(scene, {{"shadow.cascades", 1}});
+  ASSERT_EQ(plain.image.channel_count(), one.image.channel_count());
+  EXPECT_FALSE(one.image.has_channel("cascade.sun"));
+  int differing = 0;
+  for (int y = 0; y < plain.image.height(); ++y)
+    for (int x = 0; x < plain.image.width(); ++x)
+      for (int c = 0; c < plain.image.channel_count(); ++c) differing += plain.image.at(x, y, c) != one.image.at(x, y, c);
+  EXPECT_EQ(differing, 0);
+}
+
+// Sorted by view depth, the centre column's cascade channel never decreases
+// (c + w is continuous and rising, shadow_cascade.glsl), and each of the 4
+// cascades is read somewhere in the image.
+TEST(RasterCascades, CascadeChannelRisesWithDepth) {
+  const Scene scene = grazing(128);
+  const RenderResult r = render_with(scene, {{"shadow.cascades", 4}, {"shadow.resolution", 512}});
+  test::save_if_failed(r.image, "cascades_channel");
+  const int channel = r.image.channel("cascade.sun");
+  std::vector<std::pair<float, float>> column;  // (view depth, cascade channel)
+  const int x = r.image.width() / 2;
+  for (int y = 0; y < r.image.height(); ++y)
+    if (const auto p = test::pixel_position(scene, r.image, x, y))
+      column.emplace_back(view_depth(scene.camera, *p), r.image.at(x, y, channel));
+  ASSERT_GT(column.size(), 64u);  // the floor and casters fill the column below the horizon (96 of 128 measured)
+  std::sort(column.begin(), column.end());
+  for (std::size_t i = 1; i < column.size(); ++i)
+    EXPECT_GE(column[i].second, column[i - 1].second - 1e-4f)  // float rounding of the blend weight only
+        << "depth " << column[i - 1].first << " → " << column[i].first;
+  std::set<int> cascades;
+  for (int y = 0; y < r.image.height(); ++y)
+    for (int xx = 0; xx < r.image.width(); ++xx)
+      if (r.image.at(xx, y, channel) >= 0.0f) cascades.insert(int(std::floor(r.image.at(xx, y, channel))));
+  EXPECT_EQ(cascades, (std::set<int>{0, 1, 2, 3}));
+}
+
+// Near the camera (pixels that read cascades 0 and 1: on this camera cascade
+// 0 covers only lit floor, 3456 of 27343 pixels at 192², no shadow boundary)
+// the map's texels are a fraction of the single map's, so the shadow boundary
+// disagrees with an exact ray cast on fewer pixels: 4 cascades against 1 at
+// the same 512² map. Measured: 369 against 154 of 18280 pixels.
+TEST(RasterCascades, NearShadowsAreSharperWithCascades) {
+  const Scene scene = grazing(192);
+  const SettingList common = {{"shadow.resolution", 512}, {"shadow.bias", "slope+normal_offset"}};
+  SettingList four = common;
+  four.emplace_back("shadow.cascades", 4);
+  const RenderResult one = render_with(scene, common);
+  const RenderResult cascaded = render_with(scene, four);
+  const int channel = cascaded.image.channel("cascade.sun");
+  const int v1 = one.image.channel("visibility.sun"), v4 = cascaded.image.channel("visibility.sun");
+  const Light& sun = scene.lights[0];
+  int pixels = 0, wrong_one = 0, wrong_four = 0;
+  int by_cascade[4][3] = {};
+  for (int y = 0; y < scene.camera.height; ++y)
+    for (int x = 0; x < scene.camera.width; ++x) {
+      const float cc = cascaded.image.at(x, y, channel);
+      if (cc < 0.0f) continue;
+      const auto p = test::pixel_position(scene, cascaded.image, x, y);
+      if (!p) continue;
+      const glm::vec3 n(cascaded.image.at(x, y, cascaded.image.channel("normal.X")),
+                        cascaded.image.at(x, y, cascaded.image.channel("normal.Y")),
+                        cascaded.image.at(x, y, cascaded.image.channel("normal.Z")));
+      if (glm::dot(n, -sun.direction) <= 0.05f) continue;  // facing away: both say 0
+      const bool lit = test::ray_cast_visibility(scene, sun, *p, n) > 0.5f;
+      const int k = std::min(int(cc), 3);
+      by_cascade[k][0]++;
+      by_cascade[k][1] += (one.image.at(x, y, v1) > 0.5f) != lit;
+      by_cascade[k][2] += (cascaded.image.at(x, y, v4) > 0.5f) != lit;
+      if (cc >= 2.0f) continue;  // the near half: cascades 0 and 1 (0 alone holds only lit floor here)
+      ++pixels;
+      wrong_one += (one.image.at(x, y, v1) > 0.5f) != lit;
+      wrong_four += (cascaded.image.at(x, y, v4) > 0.5f) != lit;
+    }
+  for (int k = 0; k < 4; ++k) std::printf("cascade %d: %d px, wrong 1c %d, 4c %d\n", k, by_cascade[k][0], by_cascade[k][1], by_cascade[k][2]);
+  test::save_if_failed(cascaded.image, "cascades_near");
+  std::printf("near pixels %d: disagreeing with the ray cast, 1 cascade %d, 4 cascades %d\n", pixels, wrong_one,
+              wrong_four);
+  ASSERT_GT(pixels, 10000);  // cascades 0 and 1 cover the near floor and the crate's and slab's shadows
+  EXPECT_GT(wrong_one, 100);  // the single 512² map's texels show on the boundary
+  // At most 60 % of the single map's errors (measured 42 %): the texels are smaller, not just different.
+  EXPECT_LT(double(wrong_four), 0.6 * double(wrong_one));
+}
+
+}  // namespace
+}  // namespace duo::raster
