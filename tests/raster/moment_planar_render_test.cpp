@@ -21,13 +21,8 @@
 namespace duo::raster {
 namespace {
 
-using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
-
-RenderResult render_with(const Scene& scene, const SettingList& list) {
-  Settings settings;
-  for (const auto& [key, value] : list) settings.set(key, value);
-  return render(scene, settings);
-}
+using test::SettingList;
+RenderResult render_with(const Scene& scene, const SettingList& list) { return test::render_raster(scene, list); }
 
 std::string error_of(const Scene& scene, const SettingList& list) {
   try {

@@ -26,13 +26,8 @@
 namespace duo::raster {
 namespace {
 
-using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
-
-RenderResult render_with(const Scene& scene, const SettingList& list) {
-  Settings settings;
-  for (const auto& [key, value] : list) settings.set(key, value);
-  return render(scene, settings);
-}
+using test::SettingList;
+RenderResult render_with(const Scene& scene, const SettingList& list) { return test::render_raster(scene, list); }
 
 // Pixels of `image` whose visibility.<light> lies strictly between 0 and 1.
 int fractional_pixels(const Image& image, const std::string& light) {

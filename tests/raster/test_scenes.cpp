@@ -9,11 +9,19 @@
 #include "common/scene/camera.h"
 #include "common/scene/shapes.h"
 #include "common/shading/shading.h"
+#include "common/util/settings.h"
+#include "raster/raster_renderer.h"
 #include "raster/shaders/raster_shared.h"
 #include "raster/shadow/light_view.h"
 #include "tests/support/scene_builders.h"
 
 namespace duo::test {
+
+RenderResult render_raster(const Scene& scene, const SettingList& list) {
+  Settings settings;
+  for (const auto& [key, value] : list) settings.set(key, value);
+  return raster::render(scene, settings);
+}
 
 Scene box_over_plane(const Light& light, int size) {
   Scene scene;

@@ -4,13 +4,22 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "common/image/image.h"
+#include "common/render/render_result.h"
 #include "common/scene/scene.h"
 
 namespace duo::test {
+
+// --set KEY=VALUE pairs, e.g. {{"shadow.filter", "pcf"}, {"shadow.pcf_size", 5}}.
+using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
+// raster::render with those settings.
+RenderResult render_raster(const Scene& scene, const SettingList& settings);
 
 // A 10 × 10 ground quad at y = 0 (normal +y, object id 1) and a unit box whose
 // bottom is at y = 1 (object id 2) over the origin, seen from straight above
