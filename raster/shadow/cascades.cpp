@@ -46,6 +46,42 @@ std::array<glm::vec3, 8> slice_corners(const Frustum& f, float near, float far) 
   return c;
 }
 
+// frustum_fit's margin on the far depth, so rounding does not clip the farthest geometry.
+constexpr float kFarMargin = 1.01f;
+
+// The largest view depth of `bounds` inside the frustum's four side planes
+// (no near or far plane: the depth range is what is being fitted), or 0 when
+// none of the box is in view. Each face of the box is clipped by the planes
+// (Sutherland–Hodgman); depth is linear, so its maximum is at a vertex.
+float farthest_in_view(const Frustum& f, const Bounds3& b) {
+  const glm::vec3 planes[4] = {  // inward normals through the eye: dot(n, p − eye) ≥ 0 inside
+      f.tan_x * f.frame.forward + f.frame.right, f.tan_x * f.frame.forward - f.frame.right,
+      f.tan_y * f.frame.forward + f.frame.up, f.tan_y * f.frame.forward - f.frame.up};
+  const glm::vec3 lo = b.min, hi = b.max;
+  auto corner = [&](int i) {
+    return glm::vec3((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+  };
+  // The six faces, as corner indices in order around each.
+  constexpr int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+  float farthest = 0.0f;
+  for (const auto& face : faces) {
+    std::vector<glm::vec3> polygon = {corner(face[0]), corner(face[1]), corner(face[2]), corner(face[3])};
+    for (glm::vec3 n : planes) {
+      std::vector<glm::vec3> clipped;
+      for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const glm::vec3 a = polygon[i], c = polygon[(i + 1) % polygon.size()];
+        const float da = glm::dot(n, a - f.position), dc = glm::dot(n, c - f.position);
+        if (da >= 0.0f) clipped.push_back(a);
+        if ((da >= 0.0f) != (dc >= 0.0f)) clipped.push_back(a + (c - a) * (da / (da - dc)));
+      }
+      polygon = std::move(clipped);
+      if (polygon.empty()) break;
+    }
+    for (glm::vec3 p : polygon) farthest = std::max(farthest, glm::dot(p - f.position, f.frame.forward));
+  }
+  return farthest;
+}
+
 // A cascade's window in the light's view space: x, y and depth (−z), world units.
 struct Window {
   glm::vec2 lo, hi;
@@ -83,29 +119,51 @@ Window box_window(const Frustum& f, float near, float far, const glm::mat4& view
   return w;
 }
 
-// Whole texels of a grid fixed in light space: the texel is the window's
-// width over resolution − 1, so `resolution` texels from the snapped origin
-// (at most one texel before the old one) still reach past the old far edge.
-void snap_to_texels(Window& w, int resolution) {
-  const glm::vec2 texel = (w.hi - w.lo) / float(resolution - 1);
-  w.lo = glm::floor(w.lo / texel) * texel;
-  w.hi = w.lo + float(resolution) * texel;
+// Clips a window to the scene's light-space rectangle: texels spent beyond
+// the scene would see nothing. Snapped, the clipped window is moved to whole
+// texels of a grid fixed in light space, and its texel is the smaller of
+//   the window's own (for a sphere, its quantised diameter over resolution − 1:
+//   stable while the camera moves and turns), and
+//   the scene's (its light-space extent over resolution − 1: fixed).
+// The trade-off: where the sphere hangs over the scene's edge the clipped
+// window is smaller than the sphere, and a texel fitted to it would be finer,
+// but it would change with every camera move and the edges would crawl; so
+// only a slice wider than the whole scene gets the scene's (finer) texel.
+// A window is `resolution` texels from its snapped origin (at most one texel
+// before the clipped one), so it reaches past the clipped far edge, and it is
+// pulled back so it ends within one texel past the scene's far edge: it never
+// exceeds the scene's extent by more than one texel.
+void clip_to_scene(Window& w, const Window& scene, int resolution, bool snap) {
+  glm::vec2 lo = glm::max(w.lo, scene.lo), hi = glm::min(w.hi, scene.hi);
+  hi = glm::max(hi, lo);  // a slice beside the scene: an empty window at its edge
+  if (!snap) {
+    w.lo = lo;
+    w.hi = glm::max(hi, lo + 1e-6f * glm::max(scene.hi - scene.lo, glm::vec2(1e-6f)));
+    return;
+  }
+  const glm::vec2 texel = glm::min(w.hi - w.lo, scene.hi - scene.lo) / float(resolution - 1);
+  const glm::vec2 size = float(resolution) * texel;
+  w.lo = glm::min(glm::floor(lo / texel) * texel, glm::ceil(scene.hi / texel) * texel - size);
+  w.hi = w.lo + size;
 }
 
 Cascade fit_cascade(const Frustum& f, float near, float far, const glm::mat4& view, float scene_radius,
-                    float bounds_depth_lo, float bounds_depth_hi, const CascadeOptions& options, int resolution,
-                    bool reversed_z) {
+                    const Window& scene, const CascadeOptions& options, int resolution, bool reversed_z) {
   Window w = options.fit == CascadeFit::Sphere ? sphere_window(f, near, far, view, options.snap)
                                                : box_window(f, near, far, view);
-  if (options.snap) snap_to_texels(w, resolution);
+  clip_to_scene(w, scene, resolution, options.snap);
+  // Every cascade's depth range is the scene's along the light, as the
+  // single map's (light_view.cpp), with its 1 % margin of the scene radius.
   // Casters anywhere between the light and the slice cast into it, so the
-  // range starts at the scene's nearest point; receivers lie in the slice, so
-  // it ends at the slice's far side or the scene's, whichever comes first.
-  // A margin of 1 % of the scene radius keeps both off the clip planes (as
-  // light_view.cpp's).
+  // range must start at the scene's nearest point; ending it at the slice's
+  // far side instead would buy near cascades finer depth steps, but every
+  // bias given in depth steps (constant bias in depth units, polygon-offset
+  // units, the receiver-plane epsilon) would then shrink in world units with
+  // the cascade: on scenes/acne-grazing.json receiver-plane acne went from
+  // 0.8 % (one map) to 3.0 % (four cascades) at 256²; 1.7 % with this range.
   const float margin = 0.01f * scene_radius;
-  const float depth_near = std::min(bounds_depth_lo, w.depth_lo) - margin;
-  const float depth_far = std::max(std::min(bounds_depth_hi, w.depth_hi), depth_near + margin) + margin;
+  const float depth_near = scene.depth_lo - margin;
+  const float depth_far = scene.depth_hi + margin;
   Cascade cascade;
   cascade.near = near;
   cascade.far = far;
@@ -154,7 +212,20 @@ DepthRange cascade_depth_range(const Camera& camera, const Bounds3& bounds) {
   const Frustum f = frustum(camera);
   const float tan_corner = std::sqrt(f.tan_x * f.tan_x + f.tan_y * f.tan_y);
   const float cos_corner = 1.0f / std::sqrt(1.0f + tan_corner * tan_corner);
-  return fit_perspective_depth(camera.position, f.frame.forward, cos_corner, bounds, kCascadeMinNearOverFar);
+  DepthRange range =
+      fit_perspective_depth(camera.position, f.frame.forward, cos_corner, bounds, kCascadeMinNearOverFar);
+  // fit_perspective_depth's far is the box's farthest corner, which may lie
+  // well outside the view (a floor's far corners, off to the side): the
+  // farthest depth actually in view is that of the box clipped by the
+  // frustum's four side planes, and splitting beyond it wastes the far
+  // cascades on nothing.
+  const float farthest = farthest_in_view(f, bounds);
+  if (farthest > 0.0f && farthest * kFarMargin < range.far) {
+    range.far = farthest * kFarMargin;
+    range.near = std::min(range.near, range.far * 0.5f);
+    range.near = std::max(range.near, range.far * kCascadeMinNearOverFar);
+  }
+  return range;
 }
 
 float view_depth(const Camera& camera, glm::vec3 p) {
@@ -176,19 +247,22 @@ Cascades fit_cascades(const Camera& camera, glm::vec3 direction, const Bounds3& 
   const glm::vec3 centre = bounds.center();
   const float scene_radius = std::max(0.5f * glm::length(bounds.extent()), 1e-6f);
   const glm::mat4 view = glm::lookAt(centre - forward * (2.0f * scene_radius), centre, up_for(forward));
-  float depth_lo = std::numeric_limits<float>::infinity(), depth_hi = -depth_lo;
+  // The scene's light-space bounds: its box's corners' rectangle and depths.
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  Window scene{glm::vec2(inf), glm::vec2(-inf), inf, -inf};
   for (int i = 0; i < 8; ++i) {
     const glm::vec3 c = {(i & 1) ? bounds.max.x : bounds.min.x, (i & 2) ? bounds.max.y : bounds.min.y,
                          (i & 4) ? bounds.max.z : bounds.min.z};
-    const float depth = -(view * glm::vec4(c, 1.0f)).z;
-    depth_lo = std::min(depth_lo, depth);
-    depth_hi = std::max(depth_hi, depth);
+    const glm::vec3 v = glm::vec3(view * glm::vec4(c, 1.0f));
+    scene.lo = glm::min(scene.lo, glm::vec2(v));
+    scene.hi = glm::max(scene.hi, glm::vec2(v));
+    scene.depth_lo = std::min(scene.depth_lo, -v.z);
+    scene.depth_hi = std::max(scene.depth_hi, -v.z);
   }
   const Frustum f = frustum(camera);
   for (int i = 0; i < options.count; ++i)
     result.cascades[std::size_t(i)] = fit_cascade(f, result.splits[std::size_t(i)], result.splits[std::size_t(i) + 1],
-                                                  view, scene_radius, depth_lo, depth_hi, options, resolution,
-                                                  reversed_z);
+                                                  view, scene_radius, scene, options, resolution, reversed_z);
   return result;
 }
 

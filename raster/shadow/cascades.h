@@ -14,9 +14,20 @@
 //            Cascaded Shadow Maps", ShaderX⁶, 2008); box: the slice's tight
 //            rectangle in light space, more texels on the slice, but its size
 //            changes as the camera turns, so edges shimmer.
-//   depth    every cascade's depth range starts at the scene's nearest point
-//            to the light, so casters outside the slice but between it and the
-//            light still cast into it.
+//   clip     either window is then clipped to the scene's light-space
+//            rectangle (texels beyond the scene see nothing; without it the
+//            far slices' spheres, wider than the scene, got coarser texels
+//            than the single scene-fitted map). Snapped, the texel stays the
+//            sphere's (stable) unless the scene is smaller, whose (fixed)
+//            texel is then used: a window never exceeds the scene by more
+//            than one texel, but one that hangs over the scene's edge keeps
+//            the sphere's texel rather than a finer one that would shimmer.
+//   depth    every cascade's depth range is the scene's along the light: it
+//            starts at the scene's nearest point, so casters between the
+//            slice and the light still cast into it, and biases given in
+//            depth steps mean the same world distance in every cascade.
+//   range    the depth range split is the camera's over the scene bounds
+//            clipped by the frustum's side planes (cascade_depth_range).
 //   snap     moves each window's origin to whole texels of a grid fixed in
 //            light space (and, for spheres, rounds the radius up to one of 8
 //            steps per octave, so the texel size survives small changes of
@@ -106,7 +117,8 @@ struct Cascades {
 std::vector<float> cascade_splits(float near, float far, int count, float lambda);
 
 // The camera's depth range over `bounds`, as frustum_fit fits the camera, but
-// with near at least far/1000: the logarithmic term is undefined at 0, and
+// with far that of the part of `bounds` inside the frustum's side planes, and
+// near at least far/1000: the logarithmic term is undefined at 0, and
 // the camera's own floor, far·10⁻⁵, would put the first of 4 logarithmic
 // splits at far/5600 (far/178 with this one). Geometry nearer than near
 // reads cascade 0 and may fall outside its map (then lit).

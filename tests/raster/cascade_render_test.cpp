@@ -166,5 +166,43 @@ TEST(RasterCascades, NearShadowsAreSharperWithCascades) {
   EXPECT_LT(double(wrong_four), 0.6 * double(wrong_one));
 }
 
+TEST(RasterCascades, ReceiverPlaneAcneStaysNearTheSingleMaps) {
+  // The receiver-plane epsilon is a number of depth steps: with each
+  // cascade's depth range ending at its slice, a near cascade's steps were
+  // shorter in world units and the floor of the grazing scene got speckled
+  // acne (3.0 % of lit pixels at 256² against 0.8 % with one map). With the
+  // scene's range in every cascade (raster/shadow/cascades.cpp) it halves.
+  // Acne counts pixels the exact ray cast lights but the rasterizer shadows.
+  const Scene scene = grazing(192);
+  const SettingList common = {{"shadow.bias", "receiver_plane"}};
+  SettingList four = common;
+  four.emplace_back("shadow.cascades", 4);
+  const RenderResult one = render_with(scene, common), cascaded = render_with(scene, four);
+  const int v1 = one.image.channel("visibility.sun"), v4 = cascaded.image.channel("visibility.sun");
+  const Light& sun = scene.lights[0];
+  int lit = 0, acne_one = 0, acne_four = 0;
+  for (int y = 0; y < scene.camera.height; ++y)
+    for (int x = 0; x < scene.camera.width; ++x) {
+      const auto p = test::pixel_position(scene, cascaded.image, x, y);
+      if (!p) continue;
+      const glm::vec3 n(cascaded.image.at(x, y, cascaded.image.channel("normal.X")),
+                        cascaded.image.at(x, y, cascaded.image.channel("normal.Y")),
+                        cascaded.image.at(x, y, cascaded.image.channel("normal.Z")));
+      if (glm::dot(n, -sun.direction) <= 0.05f) continue;
+      if (test::ray_cast_visibility(scene, sun, *p, n) <= 0.5f) continue;
+      ++lit;
+      acne_one += one.image.at(x, y, v1) < 0.5f;
+      acne_four += cascaded.image.at(x, y, v4) < 0.5f;
+    }
+  std::printf("receiver_plane acne: one map %d, 4 cascades %d of %d lit pixels\n", acne_one, acne_four, lit);
+  // Measured: one map 230, 4 cascades 454 of 25 560 lit pixels (838 with
+  // each slice's own depth range). Four cascades still have ~2× one map's
+  // acne (finer near texels; see the report on issue 5); 2.5× catches the
+  // per-slice range coming back.
+  ASSERT_GT(lit, 1000);
+  ASSERT_GT(acne_one, 50);
+  EXPECT_LE(double(acne_four), 2.5 * double(acne_one));
+}
+
 }  // namespace
 }  // namespace duo::raster

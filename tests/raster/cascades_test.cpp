@@ -3,6 +3,7 @@
 // selection (compiled from the same GLSL).
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -96,26 +97,52 @@ TEST(RasterCascades, DepthRangeCoversTheSceneInView) {
   EXPECT_NEAR(range.near, range.far * 1e-3f, range.far * 1e-6f);
 }
 
+// Points spread through the camera frustum between view depths near and far:
+// 5 × 5 × 5 steps from corner to corner.
+std::vector<glm::vec3> slice_points(const Camera& camera, float near, float far) {
+  const CameraFrame frame = camera_frame(camera);
+  const float tan_y = std::tan(glm::radians(camera.vfov_deg) * 0.5f), tan_x = tan_y * camera.aspect();
+  std::vector<glm::vec3> points;
+  for (int k = 0; k <= 4; ++k)
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i) {
+        const float d = near + (far - near) * float(k) / 4.0f;
+        const float sx = float(i) / 2.0f - 1.0f, sy = float(j) / 2.0f - 1.0f;
+        points.push_back(camera.position + d * (frame.forward + sx * tan_x * frame.right + sy * tan_y * frame.up));
+      }
+  return points;
+}
+
+bool inside(const Bounds3& b, glm::vec3 p) {
+  return glm::all(glm::greaterThanEqual(p, b.min)) && glm::all(glm::lessThanEqual(p, b.max));
+}
+
+const Camera kCameras[] = {walker(), test::camera({0, 150, -250}, {0, 0, 0}, 256, 256, 40.0f),
+                           test::camera({30, 5, 30}, {-50, 10, -20}, 100, 300, 80.0f)};
+
 TEST(RasterCascades, EverySliceLiesInsideItsCascadeAndEveryCasterInFrontOfIt) {
+  // Each window is clipped to the scene, so what must lie inside it is the
+  // part of the slice inside the scene's bounds (where anything receives).
   // 1e-5 of NDC is float rounding in the matrices.
-  const Camera cameras[] = {walker(), test::camera({0, 150, -250}, {0, 0, 0}, 256, 256, 40.0f),
-                            test::camera({30, 5, 30}, {-50, 10, -20}, 100, 300, 80.0f)};
-  for (const Camera& camera : cameras)
+  for (const Camera& camera : kCameras)
     for (glm::vec3 sun : {kSun, glm::vec3(0, -1, 0), glm::vec3(1, -0.2f, 0)})
       for (CascadeFit fit : {CascadeFit::Sphere, CascadeFit::Box})
         for (bool snap : {false, true})
           for (int count = 1; count <= 4; ++count) {
             const Cascades cascades = fit_cascades(camera, sun, kScene, options(count, fit, snap), 1024);
             ASSERT_EQ(cascades.cascades.size(), std::size_t(count));
+            int checked = 0;
             for (const Cascade& c : cascades.cascades) {
               ASSERT_EQ(c.view.kind, shared::DUO_SHADOW_2D);
-              for (glm::vec3 corner : slice_corners(camera, c.near, c.far)) {
-                const glm::vec3 p = ndc(c.view.view_projection, corner);
-                // x, y: inside the map; z: not past the far plane (the
-                // slice may reach beyond the scene, where nothing receives).
+              std::vector<glm::vec3> points = slice_points(camera, c.near, c.far);
+              for (glm::vec3 corner : slice_corners(camera, c.near, c.far)) points.push_back(corner);
+              for (glm::vec3 point : points) {
+                if (!inside(kScene, point)) continue;
+                ++checked;
+                const glm::vec3 p = ndc(c.view.view_projection, point);
                 EXPECT_LE(std::abs(p.x), 1.0f + 1e-5f) << count << " cascades, fit " << int(fit) << " snap " << snap;
-                EXPECT_LE(std::abs(p.y), 1.0f + 1e-5f);
-                EXPECT_GE(p.z, -1.0f - 1e-5f);
+                EXPECT_LE(std::abs(p.y), 1.0f + 1e-5f) << count << " cascades, fit " << int(fit) << " snap " << snap;
+                EXPECT_LE(std::abs(p.z), 1.0f + 1e-5f);
               }
               // No caster of the scene lies between the light and the near plane.
               for (int i = 0; i < 8; ++i) {
@@ -124,7 +151,67 @@ TEST(RasterCascades, EverySliceLiesInsideItsCascadeAndEveryCasterInFrontOfIt) {
                 EXPECT_GE(ndc(c.view.view_projection, corner).z, -1.0f);
               }
             }
+            EXPECT_GT(checked, 0) << count << " cascades: the slices must reach into the scene";
           }
+}
+
+TEST(RasterCascades, DepthRangeEndsAtTheFarthestSceneDepthInView) {
+  // Looking along a wall of the box with a narrow field of view: its
+  // farthest corner (100, ·, 100) is far off to the side, and the farthest
+  // depth in view is on the face x = 100, near z = 20.
+  const Camera camera = test::camera({0, 10, 0}, {1, 10, 0.2f}, 100, 100, 20.0f);
+  const DepthRange range = cascade_depth_range(camera, kScene);
+  float corner_far = 0.0f;
+  for (int i = 0; i < 8; ++i)
+    corner_far = std::max(corner_far, view_depth(camera, {(i & 1) ? 100.0f : -100.0f, (i & 2) ? 20.0f : 0.0f,
+                                                          (i & 4) ? 100.0f : -100.0f}));
+  EXPECT_LT(range.far, 0.95f * corner_far);
+  // Still every point of the scene in view: the 5 × 5 × 5 grid up to the corner's depth.
+  float in_view = 0.0f;
+  for (glm::vec3 p : slice_points(camera, 1.0f, corner_far))
+    if (inside(kScene, p)) in_view = std::max(in_view, view_depth(camera, p));
+  EXPECT_GT(in_view, 0.0f);
+  EXPECT_GE(range.far, in_view);
+}
+
+TEST(RasterCascades, EveryCascadeHasTheSingleMapsDepthRange) {
+  // Biases in depth steps (the receiver-plane epsilon, constant depth bias,
+  // polygon-offset units) then mean the same world distance in every
+  // cascade as in the single map: a near cascade's shorter range made
+  // receiver-plane acne 2× worse on scenes/acne-grazing.json.
+  Light sun;
+  sun.direction = glm::normalize(kSun);
+  const LightView single = fit_light_view(sun, kScene);
+  for (const Cascade& c : fit_cascades(walker(), kSun, kScene, options(4, CascadeFit::Sphere, true), 1024).cascades) {
+    EXPECT_NEAR(c.view.depth.near, single.depth.near, 1e-3f);
+    EXPECT_NEAR(c.view.depth.far, single.depth.far, 1e-3f);
+  }
+}
+
+TEST(RasterCascades, WindowsNeverExceedTheSceneByMoreThanATexel) {
+  // In a cascade's NDC the map is [−1, 1]² and a texel 2/resolution; the
+  // scene's light-space rectangle is its box corners' extent there. 1e-4 of
+  // NDC is float rounding of coordinates ~100 through the matrices.
+  const int resolution = 1024;
+  const float texel = 2.0f / float(resolution);
+  for (const Camera& camera : kCameras)
+    for (glm::vec3 sun : {kSun, glm::vec3(0, -1, 0), glm::vec3(1, -0.2f, 0)})
+      for (CascadeFit fit : {CascadeFit::Sphere, CascadeFit::Box})
+        for (bool snap : {false, true})
+          for (int count = 2; count <= 4; ++count)
+            for (const Cascade& c : fit_cascades(camera, sun, kScene, options(count, fit, snap), resolution).cascades) {
+              glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+              for (int i = 0; i < 8; ++i) {
+                const glm::vec3 p = ndc(c.view.view_projection, {(i & 1) ? 100.0f : -100.0f, (i & 2) ? 20.0f : 0.0f,
+                                                                 (i & 4) ? 100.0f : -100.0f});
+                lo = glm::min(lo, glm::vec2(p));
+                hi = glm::max(hi, glm::vec2(p));
+              }
+              for (int axis = 0; axis < 2; ++axis) {
+                EXPECT_GE(-1.0f, lo[axis] - texel - 1e-4f) << count << " cascades, fit " << int(fit) << " " << snap;
+                EXPECT_LE(1.0f, hi[axis] + texel + 1e-4f) << count << " cascades, fit " << int(fit) << " " << snap;
+              }
+            }
 }
 
 TEST(RasterCascades, ReceiversOfTheSceneInsideTheSliceAreNotClippedInDepth) {
@@ -198,14 +285,18 @@ TEST(RasterCascades, SphereCascadesKeepTheirTexelSizeWhenTheCameraTurns) {
 }
 
 TEST(RasterCascades, TexelsAreSmallestNearTheCamera) {
+  // The farther cascades may all be clipped to the scene and share its
+  // texel: no cascade's texel is larger than the next one's.
   const Cascades c = fit_cascades(walker(), kSun, kScene, options(4, CascadeFit::Sphere, true), 1024);
-  for (std::size_t i = 1; i < 4; ++i) EXPECT_LT(c.cascades[i - 1].texel_world, c.cascades[i].texel_world) << i;
-  // A sphere's window is square, and its extent is what the matrix maps to NDC [−1, 1].
+  for (std::size_t i = 1; i < 4; ++i) EXPECT_LE(c.cascades[i - 1].texel_world, c.cascades[i].texel_world) << i;
+  EXPECT_LT(c.cascades[0].texel_world, c.cascades[3].texel_world);
+  // The extent is what the matrix maps to NDC [−1, 1], per axis (a sphere's
+  // window is square until the scene clips it).
   for (const Cascade& cascade : c.cascades) {
-    EXPECT_EQ(cascade.extent.x, cascade.extent.y);
-    EXPECT_FLOAT_EQ(cascade.texel_world, cascade.extent.x / 1024.0f);
-    const glm::vec3 right = glm::vec3(glm::inverse(cascade.view.view_projection) * glm::vec4(2, 0, 0, 0));
-    EXPECT_NEAR(glm::length(right), cascade.extent.x, 1e-4f * cascade.extent.x);
+    EXPECT_FLOAT_EQ(cascade.texel_world, std::max(cascade.extent.x, cascade.extent.y) / 1024.0f);
+    const glm::mat4 inverse = glm::inverse(cascade.view.view_projection);
+    EXPECT_NEAR(glm::length(glm::vec3(inverse * glm::vec4(2, 0, 0, 0))), cascade.extent.x, 1e-4f * cascade.extent.x);
+    EXPECT_NEAR(glm::length(glm::vec3(inverse * glm::vec4(0, 2, 0, 0))), cascade.extent.y, 1e-4f * cascade.extent.y);
   }
 }
 
