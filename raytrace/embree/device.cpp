@@ -161,27 +161,6 @@ void Bvh::intersect_coherent(std::span<const Ray> rays, std::span<Hit> hits) con
   }
 }
 
-int Bvh::count_unoccluded(std::span<const Ray> rays) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  constexpr std::size_t kStream = 64;
-  alignas(64) RTCRay queries[kStream];
-  int unoccluded = 0;
-  for (std::size_t first = 0; first < rays.size(); first += kStream) {
-    const std::size_t n = std::min(kStream, rays.size() - first);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Ray& ray = rays[first + i];
-      RTCRay& q = queries[i];
-      q.org_x = ray.origin.x, q.org_y = ray.origin.y, q.org_z = ray.origin.z;
-      q.dir_x = ray.direction.x, q.dir_y = ray.direction.y, q.dir_z = ray.direction.z;
-      q.tnear = ray.tnear, q.tfar = ray.tfar, q.time = 0.0f, q.mask = 0xFFFFFFFFu, q.id = 0, q.flags = 0;
-    }
-    rtcOccluded1M(scene_, &context, queries, unsigned(n), sizeof(RTCRay));
-    for (std::size_t i = 0; i < n; ++i) unoccluded += queries[i].tfar != -kInfinity;
-  }
-  return unoccluded;
-}
-
 bool Bvh::occluded(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

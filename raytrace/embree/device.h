@@ -95,9 +95,6 @@ class Bvh {
   // every call, as Embree requires (FACTS §2).
   Hit intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // any hit in [tnear, tfar]
-  // How many of `rays` are not occluded, traced as rtcOccluded1M streams of up to
-  // 64 (the AO rays of one sample: a shared origin, so Embree may reorder them).
-  int count_unoccluded(std::span<const Ray> rays) const;
   // The closest hits of a batch of coherent rays (a tile's camera rays), traced
   // as one rtcIntersect1M stream with RTC_INTERSECT_CONTEXT_FLAG_COHERENT.
   // hits[i] is what intersect(rays[i]) returns. hits.size() must equal rays.size().

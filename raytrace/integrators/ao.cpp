@@ -11,7 +11,6 @@
 // Parameters:
 //   ao.radius  float, world units, default ∞: occluders farther than this are ignored
 //   spp        int, default 16: AO rays per camera sample (one camera sample per aa stratum)
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -30,15 +29,10 @@ double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rn
                           RayCount* rays) {
   const Frame frame(normal);
   const int strata = stratified2_grid(samples);
-  constexpr int kChunk = 64;  // rays per occlusion stream
-  std::array<embree::Ray, kChunk> chunk;
   int free = 0;
-  for (int first = 0; first < samples; first += kChunk) {
-    const int n = std::min(kChunk, samples - first);
-    for (int k = 0; k < n; ++k)
-      chunk[std::size_t(k)] =
-          spawn(glm::normalize(frame.to_world(cosine_hemisphere(stratified2_in(first + k, strata, rng.uniform2())))));
-    free += bvh.bvh.count_unoccluded(std::span<const embree::Ray>(chunk.data(), std::size_t(n)));
+  for (int k = 0; k < samples; ++k) {
+    const glm::vec3 dir = glm::normalize(frame.to_world(cosine_hemisphere(stratified2_in(k, strata, rng.uniform2()))));
+    free += !bvh.bvh.occluded(spawn(dir));
   }
   if (rays) rays->shadow += std::uint64_t(samples);
   return double(free) / double(samples);
