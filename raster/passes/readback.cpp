@@ -33,7 +33,9 @@ ImageTargets image_targets(const GBuffer& gbuffer, const Lighting& lighting) {
                        gbuffer.targets[DUO_GBUFFER_NORMAL].get(),
                        gbuffer.targets[DUO_GBUFFER_ALBEDO].get(),
                        gbuffer.targets[DUO_GBUFFER_OBJECT_ID].get(),
-                       {}};
+                       {},
+                       {},
+                       1};
   for (const gl::Texture& t : lighting.visibility) targets.visibility.push_back(t.get());
   add_cascade_targets(targets, lighting, 1);
   return targets;

@@ -7,7 +7,8 @@ namespace duo::raster {
 
 ImageTargets image_targets(const Resolved& r) {
   ImageTargets targets{r.width,        r.height,       r.beauty.get(),    r.position.get(),
-                       r.normal.get(), r.albedo.get(), r.object_id.get(), {}};
+                       r.normal.get(), r.albedo.get(), r.object_id.get(), {},
+                       {},             1};
   for (const gl::Texture& t : r.visibility) targets.visibility.push_back(t.get());
   return targets;
 }
