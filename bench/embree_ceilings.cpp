@@ -190,7 +190,8 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
   for (const Case& c : cases) {
     timed_tiles(w, h, c.rays, c.tile);  // warm-up
     std::vector<double> m;
-    for (int r = 0; r < runs; ++r) m.push_back(timed_tiles(w, h, c.rays, c.tile));
+    const int repeats = c.rays == n_primary ? std::max(runs, kShortRuns) : runs;
+    for (int r = 0; r < repeats; ++r) m.push_back(timed_tiles(w, h, c.rays, c.tile));
     out.push_back({c.name, run_stats(std::move(m))});
   }
   return out;

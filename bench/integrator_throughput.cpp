@@ -57,7 +57,8 @@ std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, cons
     Scene s = scene;
     if (!p.lights) s.lights.clear();
     std::vector<double> mrays, msamples;
-    for (int r = 0; r < runs; ++r) {
+    const int repeats = p.visibility_stage ? std::max(runs, kShortRuns) : runs;  // as the primary ceilings
+    for (int r = 0; r < repeats; ++r) {
       Settings settings;
       for (const auto& [k, v] : p.settings) settings.set(k, v);
       const RenderResult result = raytrace::render(s, settings, {.integrator = p.integrator, .progress = false});

@@ -6,6 +6,10 @@
 
 namespace duo::bench {
 
+// Repeats of a measurement that lasts a few ms (primary rays of one frame), so
+// its median is not one noisy sample.
+inline constexpr int kShortRuns = 15;
+
 struct RunStats {
   double median = 0.0, min = 0.0, max = 0.0;
 };
