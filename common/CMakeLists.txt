@@ -29,6 +29,7 @@ add_library(common STATIC
   metrics/ao_artefacts.cpp
   metrics/comparison.cpp
   render/scene_description.cpp
+  render/supersampling.cpp
   report/comparison_report.cpp
   report/base64.cpp
   report/colormap.cpp

@@ -35,6 +35,7 @@
 #include <tbb/task_arena.h>
 
 #include "common/image/channels.h"
+#include "common/render/supersampling.h"
 #include "common/util/error.h"
 #include "raytrace/embree/device.h"
 #include "raytrace/embree/scene_build.h"
@@ -101,11 +102,10 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     throw InputError("raytrace: camera size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
                      " is not positive");
   if (options.threads < 0) throw InputError("raytrace: threads must be >= 0, got " + std::to_string(options.threads));
-  const int aa = settings.get<int>("aa", 1);
+  const int aa = read_supersampling(settings);
   const auto seed = std::uint32_t(settings.get<std::int64_t>("seed", 0));
   const bool robust = settings.get<bool>("raytrace.robust", true);
   const OffsetRule offset = OffsetRule::from_settings(settings);
-  if (aa < 1 || aa > 64) throw InputError("--set aa: must be in [1, 64], got " + std::to_string(aa));
 
   RenderResult result;
   // Everything runs inside one arena of the requested size: the tile loop and

@@ -328,6 +328,7 @@ TEST(Integrators, RegistryAndSettingsAreChecked) {
   EXPECT_THROW(render_with(scene, "pathtrace", {{"pathtrace.maxdepth", 3}}), InputError);  // a typo
   EXPECT_THROW(render_with(scene, "raytrace", {{"raytrace.offset", "naive:"}}), InputError);
   EXPECT_THROW(render_with(scene, "raytrace", {{"aa", 0}}), InputError);
+  EXPECT_THROW(render_with(scene, "raytrace", {{"aa", 2.5}}), InputError);  // not truncated to 2, as the rasterizer
   EXPECT_NO_THROW(render_with(scene, "raytrace", {{"raytrace.robust", false}, {"raytrace.offset", "naive:1e-3"}}));
 }
 
