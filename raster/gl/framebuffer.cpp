@@ -88,4 +88,14 @@ Framebuffer create_framebuffer(std::string_view what, const std::vector<GLuint>&
   return fbo;
 }
 
+void bind_fullscreen_target(GLuint framebuffer, int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, width, height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace duo::raster::gl

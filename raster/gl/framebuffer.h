@@ -35,4 +35,9 @@ Texture create_target_layers(GLenum target, GLenum internal_format, int size, in
 Framebuffer create_framebuffer(std::string_view what, const std::vector<GLuint>& colors, GLuint depth,
                                int depth_layer = -1);
 
+// Binds `framebuffer` at width × height for a fullscreen pass: one triangle
+// over every pixel, so depth test, culling, polygon offset, blending and
+// scissor are off, whatever an earlier pass left.
+void bind_fullscreen_target(GLuint framebuffer, int width, int height);
+
 }  // namespace duo::raster::gl

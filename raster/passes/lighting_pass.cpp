@@ -257,13 +257,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   // Standard depth: lit when the reference is at most the stored depth; reversed: at least.
   glSamplerParameteri(compare_sampler_.get(), GL_TEXTURE_COMPARE_FUNC, shadows.reversed_z ? GL_GEQUAL : GL_LEQUAL);
 
-  glBindFramebuffer(GL_FRAMEBUFFER, out.framebuffer.get());
-  glViewport(0, 0, gbuffer.width, gbuffer.height);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  glDisable(GL_BLEND);
-  glDisable(GL_SCISSOR_TEST);
+  gl::bind_fullscreen_target(out.framebuffer.get(), gbuffer.width, gbuffer.height);
   for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_ALBEDO, DUO_GBUFFER_EMISSION, DUO_GBUFFER_SPECULAR})
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
   // Planar shadows: the masks take the depth maps' unit (the variant reads no map).

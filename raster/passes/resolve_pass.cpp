@@ -44,13 +44,7 @@ Resolved ResolvePass::execute(const GBuffer& gbuffer, const Lighting& lighting, 
   program_.set("u_aa", aa);
   program_.set("u_visibility_targets", int(lighting.visibility.size()));
 
-  glBindFramebuffer(GL_FRAMEBUFFER, out.framebuffer.get());
-  glViewport(0, 0, out.width, out.height);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  glDisable(GL_BLEND);
-  glDisable(GL_SCISSOR_TEST);
+  gl::bind_fullscreen_target(out.framebuffer.get(), out.width, out.height);
   for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_ALBEDO, DUO_GBUFFER_OBJECT_ID})
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
   glBindTextureUnit(GLuint(DUO_UNIT_RESOLVE_BEAUTY), lighting.beauty.get());

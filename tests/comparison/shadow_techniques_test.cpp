@@ -30,13 +30,16 @@ class ShadowTechniques : public ::testing::Test {
   static void SetUpTestSuite() {
     scene_ = new Scene(test::bundled_scene("acne-grazing"));
     reference_ = new RenderResult(test::render_raytrace(*scene_));
+    no_bias_ = new ShadowArtefacts(sun_artefacts(*reference_, *scene_, {{"shadow.bias", "none"}}, "none"));
   }
   static void TearDownTestSuite() {
+    delete no_bias_;
     delete reference_;
     delete scene_;
   }
   static inline Scene* scene_ = nullptr;
   static inline RenderResult* reference_ = nullptr;
+  static inline ShadowArtefacts* no_bias_ = nullptr;  // shadow.bias=none, which two tests judge against
 };
 
 // No bias at all: every receiver compares its depth with its own surface's
@@ -44,7 +47,7 @@ class ShadowTechniques : public ::testing::Test {
 // the floor shadows itself about half the time. Bound: over a quarter of the
 // light-facing pixels. Measured when written: 46.3 %.
 TEST_F(ShadowTechniques, NoBiasShowsHeavyAcne) {
-  EXPECT_GT(sun_artefacts(*reference_, *scene_, {{"shadow.bias", "none"}}, "none").acne_rate, 0.25);
+  EXPECT_GT(no_bias_->acne_rate, 0.25);
 }
 
 // Slope-scaled polygon offset plus normal offset: the slope term covers the
@@ -55,7 +58,7 @@ TEST_F(ShadowTechniques, NoBiasShowsHeavyAcne) {
 // Measured when written (480×320, 2048² map): acne 0.050 %, leak 0.320 % (the
 // normal offset's peter-panning: slope alone leaks 0.042 %).
 TEST_F(ShadowTechniques, SlopeAndNormalOffsetRemoveAcneWithoutLeaking) {
-  const ShadowArtefacts none = sun_artefacts(*reference_, *scene_, {{"shadow.bias", "none"}}, "none");
+  const ShadowArtefacts& none = *no_bias_;
   const ShadowArtefacts both =
       sun_artefacts(*reference_, *scene_, {{"shadow.bias", "slope+normal_offset"}}, "slope+normal_offset");
   const double boundary = double(none.by_boundary_distance[0].pixels) / double(none.facing_pixels);

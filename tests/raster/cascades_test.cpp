@@ -17,12 +17,6 @@
 namespace duo::raster {
 namespace {
 
-Bounds3 box(glm::vec3 lo, glm::vec3 hi) {
-  Bounds3 b;
-  b.extend(lo);
-  b.extend(hi);
-  return b;
-}
 
 glm::vec3 ndc(const glm::mat4& m, glm::vec3 p) {
   const glm::vec4 c = m * glm::vec4(p, 1.0f);
@@ -44,7 +38,7 @@ std::array<glm::vec3, 8> slice_corners(const Camera& camera, float near, float f
 
 // A 200 × 200 ground with some height, seen from a person's height at a
 // shallow angle: the configuration cascades are for.
-const Bounds3 kScene = box({-100, 0, -100}, {100, 20, 100});
+const Bounds3 kScene{{-100, 0, -100}, {100, 20, 100}};
 Camera walker() { return test::camera({-60, 2, -50}, {40, 0, 30}, 320, 180, 60.0f); }
 const glm::vec3 kSun = {0.4f, -1.0f, 0.3f};
 
