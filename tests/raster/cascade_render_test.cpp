@@ -26,13 +26,7 @@
 namespace duo::raster {
 namespace {
 
-using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
-
-RenderResult render_with(const Scene& scene, const SettingList& list) {
-  Settings settings;
-  for (const auto& [key, value] : list) settings.set(key, value);
-  return render(scene, settings);
-}
+using test::SettingList;
 
 Scene grazing(int size) {
   Scene scene = load_scene(std::filesystem::path(DUO_SOURCE_DIR) / "scenes/acne-grazing.json");
@@ -44,15 +38,15 @@ Scene grazing(int size) {
 TEST(RasterCascades, SettingsAreCheckedBeforeRendering) {
   const Scene scene = test::box_over_plane(test::directional("sun", {1.0f, -1.0f, 0.2f}, glm::vec3(3.0f)), 32);
   // Each is an InputError (exit 2), not a silently ignored key.
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 5}}), InputError);
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 0}}), InputError);
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2.5}}), InputError);
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.cascade_fit", "disc"}}), InputError);
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.cascade_blend", 0.7}}), InputError);
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.filter", "vsm"}}), InputError);
-  EXPECT_THROW(render_with(scene, {{"shadow.cascades", 2}, {"shadow.technique", "planar"}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 5}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 0}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 2.5}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 2}, {"shadow.cascade_fit", "disc"}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 2}, {"shadow.cascade_blend", 0.7}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 2}, {"shadow.filter", "vsm"}}), InputError);
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.cascades", 2}, {"shadow.technique", "planar"}}), InputError);
   // Accepted: the report names the cascades, one timed shadow pass per cascade, and the debug channel exists.
-  const RenderResult r = render_with(scene, {{"shadow.cascades", 3}, {"shadow.cascade_fit", "box"}});
+  const RenderResult r = test::render_raster(scene, {{"shadow.cascades", 3}, {"shadow.cascade_fit", "box"}});
   EXPECT_NE(r.image.metadata.at("raster.shadow").find("3 cascades"), std::string::npos)
       << r.image.metadata.at("raster.shadow");
   std::vector<std::string> names;
@@ -61,7 +55,7 @@ TEST(RasterCascades, SettingsAreCheckedBeforeRendering) {
                                              "lighting_setup", "lighting", "readback"}));
   EXPECT_TRUE(r.image.has_channel("cascade.sun"));
   // Supersampled, the channel is the mean of each pixel's samples: still within [0, count) on the lit scene.
-  const RenderResult ss = render_with(scene, {{"shadow.cascades", 2}, {"aa", 2}});
+  const RenderResult ss = test::render_raster(scene, {{"shadow.cascades", 2}, {"aa", 2}});
   const int sc = ss.image.channel("cascade.sun");
   float lo = 10.0f, hi = -10.0f;
   for (int y = 0; y < ss.image.height(); ++y)
@@ -74,7 +68,7 @@ TEST(RasterCascades, SettingsAreCheckedBeforeRendering) {
   EXPECT_GE(ss.image.at(16, 16, sc), 0.0f);  // the box top at the centre reads a cascade
   // A point light has no cascades: its channel is −1 everywhere.
   const Scene bulb = test::box_over_plane(test::point("bulb", {-2.5f, 5.0f, 0.3f}, glm::vec3(50.0f)), 32);
-  const RenderResult p = render_with(bulb, {{"shadow.cascades", 4}});
+  const RenderResult p = test::render_raster(bulb, {{"shadow.cascades", 4}});
   const int c = p.image.channel("cascade.bulb");
   for (int y = 0; y < p.image.height(); ++y)
     for (int x = 0; x < p.image.width(); ++x) ASSERT_EQ(p.image.at(x, y, c), -1.0f) << x << "," << y;
@@ -83,8 +77,8 @@ TEST(RasterCascades, SettingsAreCheckedBeforeRendering) {
 // shadow.cascades=1 is the frame without the setting, bit for bit, and adds no channel.
 TEST(RasterCascades, OneCascadeIsTheDefaultFrame) {
   const Scene scene = grazing(96);
-  const RenderResult plain = render_with(scene, {});
-  const RenderResult one = render_with(scene, {{"shadow.cascades", 1}});
+  const RenderResult plain = test::render_raster(scene, {});
+  const RenderResult one = test::render_raster(scene, {{"shadow.cascades", 1}});
   ASSERT_EQ(plain.image.channel_count(), one.image.channel_count());
   EXPECT_FALSE(one.image.has_channel("cascade.sun"));
   int differing = 0;
@@ -99,7 +93,7 @@ TEST(RasterCascades, OneCascadeIsTheDefaultFrame) {
 // cascades is read somewhere in the image.
 TEST(RasterCascades, CascadeChannelRisesWithDepth) {
   const Scene scene = grazing(128);
-  const RenderResult r = render_with(scene, {{"shadow.cascades", 4}, {"shadow.resolution", 512}});
+  const RenderResult r = test::render_raster(scene, {{"shadow.cascades", 4}, {"shadow.resolution", 512}});
   test::save_if_failed(r.image, "cascades_channel");
   const int channel = r.image.channel("cascade.sun");
   std::vector<std::pair<float, float>> column;  // (view depth, cascade channel)
@@ -129,8 +123,8 @@ TEST(RasterCascades, NearShadowsAreSharperWithCascades) {
   const SettingList common = {{"shadow.resolution", 512}, {"shadow.bias", "slope+normal_offset"}};
   SettingList four = common;
   four.emplace_back("shadow.cascades", 4);
-  const RenderResult one = render_with(scene, common);
-  const RenderResult cascaded = render_with(scene, four);
+  const RenderResult one = test::render_raster(scene, common);
+  const RenderResult cascaded = test::render_raster(scene, four);
   const int channel = cascaded.image.channel("cascade.sun");
   const int v1 = one.image.channel("visibility.sun"), v4 = cascaded.image.channel("visibility.sun");
   const Light& sun = scene.lights[0];
@@ -177,7 +171,7 @@ TEST(RasterCascades, ReceiverPlaneAcneStaysNearTheSingleMaps) {
   const SettingList common = {{"shadow.bias", "receiver_plane"}};
   SettingList four = common;
   four.emplace_back("shadow.cascades", 4);
-  const RenderResult one = render_with(scene, common), cascaded = render_with(scene, four);
+  const RenderResult one = test::render_raster(scene, common), cascaded = test::render_raster(scene, four);
   const int v1 = one.image.channel("visibility.sun"), v4 = cascaded.image.channel("visibility.sun");
   const Light& sun = scene.lights[0];
   int lit = 0, acne_one = 0, acne_four = 0;

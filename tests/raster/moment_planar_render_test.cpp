@@ -22,11 +22,10 @@ namespace duo::raster {
 namespace {
 
 using test::SettingList;
-RenderResult render_with(const Scene& scene, const SettingList& list) { return test::render_raster(scene, list); }
 
 std::string error_of(const Scene& scene, const SettingList& list) {
   try {
-    render_with(scene, list);
+    test::render_raster(scene, list);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -67,14 +66,14 @@ VisibilityStats stats(const Image& image, const std::string& light) {
 // are "some" and "at least twice as many".
 TEST(RasterMomentFilters, RenderSoftBoundedShadows) {
   const Scene scene = test::box_over_plane(kSun, 96);
-  const VisibilityStats hard = stats(render_with(scene, {{"shadow.resolution", 512}}).image, "sun");
+  const VisibilityStats hard = stats(test::render_raster(scene, {{"shadow.resolution", 512}}).image, "sun");
   EXPECT_EQ(hard.edge, 0);
   for (const char* filter : {"vsm", "evsm"}) {
     SCOPED_TRACE(filter);
-    const RenderResult r = render_with(scene, {{"shadow.filter", filter}, {"shadow.resolution", 512}});
+    const RenderResult r = test::render_raster(scene, {{"shadow.filter", filter}, {"shadow.resolution", 512}});
     const VisibilityStats s = stats(r.image, "sun");
     const VisibilityStats wide =
-        stats(render_with(scene, {{"shadow.filter", filter}, {"shadow.resolution", 512}, {"shadow.vsm_blur", 31}}).image,
+        stats(test::render_raster(scene, {{"shadow.filter", filter}, {"shadow.resolution", 512}, {"shadow.vsm_blur", 31}}).image,
               "sun");
     EXPECT_EQ(s.outside, 0);
     EXPECT_EQ(wide.outside, 0);
@@ -101,7 +100,7 @@ TEST(RasterMomentFilters, RenderSoftBoundedShadows) {
 TEST(RasterMomentFilters, MipmapsRender) {
   const Scene scene = test::box_over_plane(kSun, 96);
   const RenderResult r =
-      render_with(scene, {{"shadow.filter", "vsm"}, {"shadow.resolution", 512}, {"shadow.vsm_mipmaps", true}});
+      test::render_raster(scene, {{"shadow.filter", "vsm"}, {"shadow.resolution", 512}, {"shadow.vsm_mipmaps", true}});
   const VisibilityStats s = stats(r.image, "sun");
   EXPECT_EQ(s.outside, 0);
   EXPECT_GT(s.shadowed, 40);
@@ -170,7 +169,7 @@ PlanarAgreement planar_agreement(const Scene& scene, const Image& image) {
 // caster pixels lit), and no caster pixel is ever darkened.
 TEST(RasterPlanarShadows, ExactOnTheReceiverBlindElsewhere) {
   const Scene scene = two_boxes(96);
-  const RenderResult r = render_with(scene, {{"shadow.technique", "planar"}});
+  const RenderResult r = test::render_raster(scene, {{"shadow.technique", "planar"}});
   EXPECT_EQ(stats(r.image, "sun").outside, 0);
   const PlanarAgreement a = planar_agreement(scene, r.image);
   ASSERT_GT(a.ground, 4000);
@@ -188,7 +187,7 @@ TEST(RasterPlanarShadows, CastersBelowThePlaneDoNotProject) {
   scene.meshes[1] = test::translated(make_box(glm::vec3(1.0f)), {0.0f, -3.0f, 0.0f});
   scene.meshes[1].name = "box";
   scene.meshes[1].object_id = 2;
-  const RenderResult r = render_with(scene, {{"shadow.technique", "planar"}});
+  const RenderResult r = test::render_raster(scene, {{"shadow.technique", "planar"}});
   const int id = r.image.channel("objectid"), vis = r.image.channel("visibility.sun");
   int ground = 0, shadowed = 0;
   for (int y = 0; y < r.image.height(); ++y)

@@ -27,7 +27,6 @@ namespace duo::raster {
 namespace {
 
 using test::SettingList;
-RenderResult render_with(const Scene& scene, const SettingList& list) { return test::render_raster(scene, list); }
 
 // Pixels of `image` whose visibility.<light> lies strictly between 0 and 1.
 int fractional_pixels(const Image& image, const std::string& light) {
@@ -52,8 +51,8 @@ const Light kBulb = test::point("bulb", {-2.5f, 5.0f, 0.3f}, glm::vec3(50.0f));
 TEST(RasterShadowTechniques, DefaultsAreTheLegacyConfiguration) {
   for (const Light& light : {kSun, kBulb}) {
     const Scene scene = test::box_over_plane(light, 64);
-    const RenderResult implicit = render_with(scene, {});
-    const RenderResult explicit_ = render_with(scene, {{"shadow.bias", "slope"},
+    const RenderResult implicit = test::render_raster(scene, {});
+    const RenderResult explicit_ = test::render_raster(scene, {{"shadow.bias", "slope"},
                                                        {"shadow.polygon_offset_factor", 2},
                                                        {"shadow.polygon_offset_units", 4},
                                                        {"shadow.filter", "hard"},
@@ -81,7 +80,7 @@ TEST(RasterShadowTechniques, EveryDepthFormatAndReversedZRendersClean) {
                                       {"shadow.reversed_z", reversed},
                                       {"shadow.resolution", kResolution}};
         const Scene scene = test::box_over_plane(light, 96);
-        const RenderResult r = render_with(scene, settings);
+        const RenderResult r = test::render_raster(scene, settings);
         const test::VisibilityComparison c = test::compare_visibility(scene, r.image, 0, 1, kResolution);
         SCOPED_TRACE(c.to_string());
         // The box's shadow is ~2 units² of ground: ~100 judged pixels at 96²
@@ -93,7 +92,7 @@ TEST(RasterShadowTechniques, EveryDepthFormatAndReversedZRendersClean) {
 
         Scene plane = scene;
         plane.meshes.pop_back();  // the box: nothing left to cast but the ground itself
-        const RenderResult lit = render_with(plane, settings);
+        const RenderResult lit = test::render_raster(plane, settings);
         const int v = lit.image.channel("visibility." + light.name);
         const int id = lit.image.channel("objectid");
         int ground = 0, shadowed = 0;
@@ -131,7 +130,7 @@ TEST(RasterShadowTechniques, PointLightUnderTheCeilingIsCleanInEveryDepthFormat)
   for (const char* format : {"unorm16", "unorm24", "float32"})
     for (bool reversed : {false, true}) {
       const std::string name = std::string(format) + (reversed ? " reversed" : " standard");
-      const RenderResult r = render_with(
+      const RenderResult r = test::render_raster(
           scene, {{"shadow.depth_format", format}, {"shadow.reversed_z", reversed}, {"shadow.resolution", 1024}});
       const test::VisibilityComparison c = test::compare_visibility(scene, r.image, 0, 1, 1024);
       std::printf("[cornell point] %-17s %s\n", name.c_str(), c.to_string().c_str());
@@ -157,7 +156,7 @@ TEST(RasterShadowTechniques, FrontFaceCullingRemovesAcneOnAClosedBoxAtGrazingLig
   scene.environment.radiance = glm::vec3(0.1f);
 
   auto top_face_shadowed = [&](const char* cull) {
-    const RenderResult r = render_with(scene, {{"shadow.bias", "none"}, {"shadow.cull", cull}, {"shadow.resolution", 512}});
+    const RenderResult r = test::render_raster(scene, {{"shadow.bias", "none"}, {"shadow.cull", cull}, {"shadow.resolution", 512}});
     const int v = r.image.channel("visibility.sun"), ny = r.image.channel("normal.Y");
     int top = 0, shadowed = 0;
     for (int y = 0; y < r.image.height(); ++y)
@@ -192,7 +191,7 @@ TEST(RasterShadowTechniques, EachBiasMethodAloneRemovesGrazingAcne) {
   auto acne = [&](const SettingList& settings, const char* label) {
     SettingList all = settings;
     all.emplace_back("shadow.resolution", kResolution);
-    const RenderResult r = render_with(scene, all);
+    const RenderResult r = test::render_raster(scene, all);
     const test::VisibilityComparison c = test::compare_visibility(scene, r.image, 0, 1, kResolution);
     std::printf("[grazing plane] %-28s %s\n", label, c.to_string().c_str());
     EXPECT_GT(c.compared, 96 * 96 / 3) << label;
@@ -225,7 +224,7 @@ TEST(RasterShadowTechniques, SlopeBiasClampStopsPeterPanningOnBothPaths) {
     SettingList all = settings;
     all.emplace_back("shadow.resolution", 512);
     all.emplace_back("shadow.polygon_offset_factor", 400);
-    const RenderResult r = render_with(scene, all);
+    const RenderResult r = test::render_raster(scene, all);
     const test::VisibilityComparison c = test::compare_visibility(scene, r.image, 0, 1, 512);
     std::printf("[clamp] %-28s %s\n", label, c.to_string().c_str());
     if (out) *out = r.image;
@@ -270,7 +269,7 @@ TEST(RasterShadowTechniques, FiltersGiveFractionalVisibilityAtShadowEdgesHardDoe
   bulb.radius = 0.2f;
   const Scene scene = test::box_over_plane(bulb, 96);
   auto fractional = [&](const SettingList& settings, const char* label) {
-    const RenderResult r = render_with(scene, settings);
+    const RenderResult r = test::render_raster(scene, settings);
     const test::VisibilityComparison c = test::compare_visibility(scene, r.image, 0, 2, 256);
     const int n = fractional_pixels(r.image, "bulb");
     std::printf("[filters] %-8s %d fractional pixels; %s\n", label, n, c.to_string().c_str());
@@ -297,7 +296,7 @@ TEST(RasterShadowTechniques, PcssPenumbraGrowsWithTheLightSize) {
   auto penumbra = [](Light light, float size) {
     (light.type == LightType::Directional ? light.angular_radius_deg : light.radius) = size;
     const Scene scene = test::box_over_plane(light, 128);
-    const RenderResult r = render_with(scene, {{"shadow.filter", "pcss"}, {"shadow.resolution", 1024}});
+    const RenderResult r = test::render_raster(scene, {{"shadow.filter", "pcss"}, {"shadow.resolution", 1024}});
     const int n = fractional_pixels(r.image, light.name);
     std::printf("[pcss] %s size %g: %d fractional pixels\n", light.name.c_str(), size, n);
     return n;
@@ -319,13 +318,13 @@ TEST(RasterShadowTechniques, PcssPenumbraGrowsWithTheLightSize) {
 
 TEST(RasterShadowTechniques, ConfigurationIsRecordedInTheMetadata) {
   const Scene scene = test::box_over_plane(kSun, 32);
-  const RenderResult r = render_with(scene, {{"shadow.preset", "godot"}, {"shadow.resolution", 256}});
+  const RenderResult r = test::render_raster(scene, {{"shadow.preset", "godot"}, {"shadow.resolution", 256}});
   Settings settings;
   settings.set("shadow.preset", "godot");
   settings.set("shadow.resolution", 256);
   EXPECT_EQ(r.image.metadata.at("raster.shadow"), ShadowOptions::read(settings).to_string());
   EXPECT_NE(r.image.metadata.at("raster.shadow_preset").find("Godot"), std::string::npos);
-  EXPECT_EQ(render_with(scene, {}).image.metadata.count("raster.shadow_preset"), 0u);
+  EXPECT_EQ(test::render_raster(scene, {}).image.metadata.count("raster.shadow_preset"), 0u);
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
   // Godot's PARALLEL_4_SPLITS: four cascades, one timed shadow pass each.
@@ -340,11 +339,11 @@ TEST(RasterShadowTechniques, PresetsRenderAndOversizedMapsAreRefused) {
   Scene scene = test::box_over_plane(kSun, 32);
   scene.lights.push_back(kBulb);
   for (const char* preset : {"filament", "unity-urp", "unity-hdrp", "godot", "unreal"})
-    EXPECT_NO_THROW(render_with(scene, {{"shadow.preset", preset}, {"shadow.resolution", 256}})) << preset;
+    EXPECT_NO_THROW(test::render_raster(scene, {{"shadow.preset", preset}, {"shadow.resolution", 256}})) << preset;
   // falcor filters with EVSM, which has no cube maps: the sun alone renders,
   // the bulb is refused by name.
-  EXPECT_NO_THROW(render_with(test::box_over_plane(kSun, 32), {{"shadow.preset", "falcor"}, {"shadow.resolution", 256}}));
-  EXPECT_THROW(render_with(scene, {{"shadow.preset", "falcor"}, {"shadow.resolution", 256}}), InputError);
+  EXPECT_NO_THROW(test::render_raster(test::box_over_plane(kSun, 32), {{"shadow.preset", "falcor"}, {"shadow.resolution", 256}}));
+  EXPECT_THROW(test::render_raster(scene, {{"shadow.preset", "falcor"}, {"shadow.resolution", 256}}), InputError);
 
   Scene many = test::box_over_plane(kBulb, 16);
   for (int i = 1; i < 8; ++i) {
@@ -353,7 +352,7 @@ TEST(RasterShadowTechniques, PresetsRenderAndOversizedMapsAreRefused) {
     many.lights.push_back(l);
   }
   try {
-    render_with(many, {{"shadow.resolution", 8192}});
+    test::render_raster(many, {{"shadow.resolution", 8192}});
     FAIL() << "12 GiB of shadow maps should be refused";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("shadow.resolution=8192"), std::string::npos) << e.what();
