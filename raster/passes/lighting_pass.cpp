@@ -143,6 +143,7 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
 
 void LightingPass::prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                            const Scene& scene, const ShadowExtras& extras) const {
+  if (!warmed_.emplace(shadow_configuration(options, shadows.reversed_z), scene.lights.size()).second) return;
   draw(gbuffer, shadows, options, scene, extras, 1, 1);
 }
 

@@ -30,6 +30,7 @@
 // cascades also ⌈lights/4⌉ cascade targets (c + blend weight, −1 for a light
 // without cascades), read back as the cascade.<light> channels.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,7 @@ class LightingPass {
   // targets, so its compile, link and the driver's first-draw code
   // generation (llvmpipe JITs on first draw) happen here, outside the timed
   // lighting pass. Same arguments as execute(); writes nothing execute() reads.
+  // Once per variant and light count (the draw's outputs): later calls return at once.
   void prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options, const Scene& scene,
                const ShadowExtras& extras = {}) const;
 
@@ -89,6 +91,7 @@ class LightingPass {
   const gl::Program& program(const ShadowOptions& options, bool reversed_z) const;
 
   mutable std::map<std::string, gl::Program> programs_;  // by their configuration text; the device lock serialises use
+  mutable std::set<std::pair<std::string, std::size_t>> warmed_;  // (configuration, lights) prepare() has drawn
   mutable gl::Buffer cascade_block_;  // the CascadeBlock uniform buffer of cascaded variants
   Sampler compare_sampler_;  // the shadow maps read through GL_COMPARE_REF_TO_TEXTURE, bilinear
   gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
