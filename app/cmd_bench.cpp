@@ -34,8 +34,8 @@ int run_bench(const BenchArgs& args) {
   std::printf("Embree ceilings: %s + sphere, %zu triangles, %dx%d, %d runs\n", args.scene.c_str(),
               scene.triangle_count(), scene.camera.width, scene.camera.height, runs);
   std::printf("%-42s %10s %10s %10s\n", "rays", "Mrays/s", "min", "max");
-  const std::vector<bench::RayThroughput> ceilings = bench::embree_ceilings(scene, runs);
-  for (const bench::RayThroughput& t : ceilings) {
+  const bench::RayBench rays = bench::ray_bench(scene, spp, runs);
+  for (const bench::RayThroughput& t : rays.ceilings) {
     std::printf("%-42s %10.2f %10.2f %10.2f\n", t.name.c_str(), t.mrays_per_s.median, t.mrays_per_s.min,
                 t.mrays_per_s.max);
     out["embree_ceilings"][t.name] = {{"mrays_per_s", stats_json(t.mrays_per_s)}};
@@ -44,7 +44,7 @@ int run_bench(const BenchArgs& args) {
   out["embree_ceilings"]["triangles"] = scene.triangle_count();
 
   std::printf("%-20s %10s %12s %10s  %s\n", "pass", "Mrays/s", "Msamples/s", "ratio", "to the ceiling");
-  for (const bench::IntegratorThroughput& t : bench::integrator_throughput(scene, ceilings, spp, runs)) {
+  for (const bench::IntegratorThroughput& t : rays.passes) {
     std::printf("%-20s %10.2f %12.3f %10.2f  %s\n", t.pass.c_str(), t.mrays_per_s.median, t.msamples_per_s.median,
                 t.ratio, t.ceiling.c_str());
     out["integrators"][t.pass] = {{"mrays_per_s", stats_json(t.mrays_per_s)},
@@ -53,18 +53,19 @@ int run_bench(const BenchArgs& args) {
                                   {"ceiling", t.ceiling}};
   }
 
-  if (const auto c = bench::compare_with_tutorial(scene, spp, 4)) {
-    std::printf("pathtrace vs Embree tutorial (%d vs %d spp, path length %d, marginal): ours %.3f Msamples/s, "
-                "tutorial %.3f, ratio %.2f (whole runs at %d spp: ours %.2f s, tutorial %.2f s)\n",
-                c->spp_high, c->spp_low, c->max_path_length, c->ours_marginal() * 1e-6, c->tutorial_marginal() * 1e-6,
-                c->ours_marginal() / c->tutorial_marginal(), c->spp_high, c->ours_high_s, c->tutorial_high_s);
+  if (const auto c = bench::compare_with_tutorial(scene, spp, 4, runs)) {
+    std::printf("pathtrace vs Embree tutorial (%d vs %d spp, path length %d, marginal, median of %d): ours %.3f "
+                "Msamples/s, tutorial %.3f, ratio %.2f (min %.2f, max %.2f; last whole runs at %d spp: ours %.2f s, "
+                "tutorial %.2f s)\n",
+                c->spp_high, c->spp_low, c->max_path_length, c->repeats, c->ours_msamples_per_s.median,
+                c->tutorial_msamples_per_s.median, c->ratio.median, c->ratio.min, c->ratio.max, c->spp_high,
+                c->ours_high_s, c->tutorial_high_s);
     out["tutorial_pathtracer"] = {{"spp", {c->spp_low, c->spp_high}},
                                   {"max_path_length", c->max_path_length},
-                                  {"ours_seconds", {c->ours_low_s, c->ours_high_s}},
-                                  {"tutorial_seconds", {c->tutorial_low_s, c->tutorial_high_s}},
-                                  {"ours_marginal_msamples_per_s", c->ours_marginal() * 1e-6},
-                                  {"tutorial_marginal_msamples_per_s", c->tutorial_marginal() * 1e-6},
-                                  {"ratio", c->ours_marginal() / c->tutorial_marginal()},
+                                  {"repeats", c->repeats},
+                                  {"ours_marginal_msamples_per_s", stats_json(c->ours_msamples_per_s)},
+                                  {"tutorial_marginal_msamples_per_s", stats_json(c->tutorial_msamples_per_s)},
+                                  {"ratio", stats_json(c->ratio)},
                                   {"command", c->command}};
   } else {
     std::printf("embree-tools' pathtracer not found: no comparison with Embree's tutorial\n");

@@ -83,7 +83,7 @@ double timed_tiles(int w, int h, std::size_t rays, const std::function<void(int,
 
 }  // namespace
 
-std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
+std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs, const std::function<void(int round)>& after_round) {
   const EmbreeScene es(s);
   const int w = s.camera.width, h = s.camera.height;
   const PrimaryRays camera(s.camera);
@@ -141,6 +141,25 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
         rtcIntersect8(valid, es.scene, &c, &rh);
       }
   };
+  auto primary_packet16 = [&](int x0, int y0) {
+    RTCIntersectContext c;
+    rtcInitIntersectContext(&c);
+    for (int by = y0; by < std::min(y0 + 8, h); by += 4)
+      for (int bx = x0; bx < std::min(x0 + 8, w); bx += 4) {
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[16];
+        for (int k = 0; k < 16; ++k) {
+          const int x = bx + k % 4, y = by + k / 4;
+          valid[k] = x < w && y < h ? -1 : 0;
+          const glm::vec3 d = valid[k] ? dirs[std::size_t(y) * w + x] : glm::vec3(0, 0, 1);
+          rh.ray.org_x[k] = eye.x, rh.ray.org_y[k] = eye.y, rh.ray.org_z[k] = eye.z;
+          rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
+          rh.ray.tnear[k] = 0, rh.ray.tfar[k] = kInf, rh.ray.time[k] = 0, rh.ray.mask[k] = 0xFFFFFFFFu;
+          rh.ray.id[k] = 0, rh.ray.flags[k] = 0, rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, es.scene, &c, &rh);
+      }
+  };
   auto primary_stream = [&](int x0, int y0) {
     RTCIntersectContext c;
     rtcInitIntersectContext(&c);
@@ -153,6 +172,29 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
         rays[m++].hit.geomID = RTC_INVALID_GEOMETRY_ID;
       }
     rtcIntersect1M(es.scene, &c, rays, m, sizeof(RTCRayHit));
+  };
+  auto primary_soa_stream = [&](int x0, int y0) {
+    RTCIntersectContext c;
+    rtcInitIntersectContext(&c);
+    c.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    struct Soa {
+      alignas(64) float ox[64], oy[64], oz[64], tnear[64], dx[64], dy[64], dz[64], time[64], tfar[64];
+      alignas(64) unsigned mask[64], id[64], flags[64];
+      alignas(64) float ngx[64], ngy[64], ngz[64], u[64], v[64];
+      alignas(64) unsigned prim[64], geom[64], inst[64];
+    } soa;
+    unsigned m = 0;
+    for (int y = y0; y < std::min(y0 + 8, h); ++y)
+      for (int x = x0; x < std::min(x0 + 8, w); ++x, ++m) {
+        const glm::vec3 d = dirs[std::size_t(y) * w + x];
+        soa.ox[m] = eye.x, soa.oy[m] = eye.y, soa.oz[m] = eye.z, soa.tnear[m] = 0.0f;
+        soa.dx[m] = d.x, soa.dy[m] = d.y, soa.dz[m] = d.z, soa.time[m] = 0.0f, soa.tfar[m] = kInf;
+        soa.mask[m] = 0xFFFFFFFFu, soa.id[m] = 0, soa.flags[m] = 0, soa.geom[m] = RTC_INVALID_GEOMETRY_ID;
+      }
+    RTCRayHitNp rh{{soa.ox, soa.oy, soa.oz, soa.tnear, soa.dx, soa.dy, soa.dz, soa.time, soa.tfar, soa.mask, soa.id,
+                    soa.flags},
+                   {soa.ngx, soa.ngy, soa.ngz, soa.u, soa.v, soa.prim, soa.geom, {soa.inst}}};
+    rtcIntersectNp(es.scene, &c, &rh, m);
   };
   auto incoherent = [&](bool occlusion) {
     return [&, occlusion](int x0, int y0) {
@@ -182,18 +224,27 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs) {
   const std::vector<Case> cases = {
       {"primary rtcIntersect1", primary_single, n_primary},
       {"primary rtcIntersect8 (4x2 packets)", primary_packet, n_primary},
+      {"primary rtcIntersect16 (4x4 packets)", primary_packet16, n_primary},
       {"primary rtcIntersect1M (64-ray streams)", primary_stream, n_primary},
+      {"primary rtcIntersectNp (64-ray SoA streams)", primary_soa_stream, n_primary},
       {"incoherent closest hit rtcIntersect1", incoherent(false), n_bounce},
       {"incoherent occlusion rtcOccluded1", incoherent(true), n_bounce},
   };
   std::vector<RayThroughput> out;
+  std::vector<int> repeats;
   for (const Case& c : cases) {
     timed_tiles(w, h, c.rays, c.tile);  // warm-up
-    std::vector<double> m;
-    const int repeats = c.rays == n_primary ? std::max(runs, kShortRuns) : runs;
-    for (int r = 0; r < repeats; ++r) m.push_back(timed_tiles(w, h, c.rays, c.tile));
-    out.push_back({c.name, run_stats(std::move(m))});
+    out.push_back({c.name, {}, {}});
+    repeats.push_back(c.rays == n_primary ? std::max(runs, kShortRuns) : runs);
   }
+  // Round r times each case that still has runs to do, then hands over to after_round(r).
+  const int rounds = *std::max_element(repeats.begin(), repeats.end());
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t k = 0; k < cases.size(); ++k)
+      if (r < repeats[k]) out[k].runs.push_back(timed_tiles(w, h, cases[k].rays, cases[k].tile));
+    if (after_round) after_round(r);
+  }
+  for (RayThroughput& t : out) t.mrays_per_s = run_stats(t.runs);
   return out;
 }
 

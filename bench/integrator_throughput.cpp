@@ -12,10 +12,21 @@
 namespace duo::bench {
 namespace {
 
-double ceiling(const std::vector<RayThroughput>& ceilings, const std::string& name) {
+const RayThroughput* find_ceiling(const std::vector<RayThroughput>& ceilings, const std::string& name) {
   for (const RayThroughput& t : ceilings)
-    if (t.name == name) return t.mrays_per_s.median;
-  return 0.0;
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+// The fastest of the packet and stream primary ceilings in this run: whichever
+// way of batching camera rays Embree serves best on this machine is the bar.
+std::string best_coherent_primary(const std::vector<RayThroughput>& ceilings) {
+  const RayThroughput* best = nullptr;
+  for (const RayThroughput& t : ceilings)
+    if (t.name.starts_with("primary ") && t.name != "primary rtcIntersect1" &&
+        (!best || t.mrays_per_s.median > best->mrays_per_s.median))
+      best = &t;
+  return best ? best->name : std::string();
 }
 
 double metadata_number(const Image& image, const char* key) {
@@ -36,31 +47,31 @@ Scene bench_scene(const std::string& path) {
   return scene;
 }
 
-std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, const std::vector<RayThroughput>& ceilings,
-                                                        int spp, int runs) {
+RayBench ray_bench(const Scene& scene, int spp, int runs) {
   struct Pass {
     const char* name;
     const char* integrator;
     std::vector<std::pair<std::string, nlohmann::json>> settings;
     bool lights;
-    const char* ceiling;
+    const char* ceiling;  // null: the best coherent primary ceiling
     bool visibility_stage = false;
   };
   const std::vector<Pass> passes = {
-      {"primary visibility", "raytrace", {}, false, "primary rtcIntersect1M (64-ray streams)", true},
+      {"primary visibility", "raytrace", {}, false, nullptr, true},
       {"whitted", "raytrace", {}, true, "primary rtcIntersect1"},
       {"ao", "ao", {{"spp", spp}}, true, "incoherent occlusion rtcOccluded1"},
       {"pathtrace", "pathtrace", {{"spp", spp}, {"pathtrace.max_depth", 4}}, true, "incoherent closest hit rtcIntersect1"},
   };
-  std::vector<IntegratorThroughput> out;
-  for (const Pass& p : passes) {
-    Scene s = scene;
-    if (!p.lights) s.lights.clear();
-    std::vector<double> mrays, msamples;
-    const int repeats = p.visibility_stage ? std::max(runs, kShortRuns) : runs;  // as the primary ceilings
-    for (int r = 0; r < repeats; ++r) {
+  std::vector<std::vector<double>> mrays(passes.size()), msamples(passes.size());
+  const auto run_passes = [&](int round) {
+    for (std::size_t k = 0; k < passes.size(); ++k) {
+      const Pass& p = passes[k];
+      const int repeats = p.visibility_stage ? std::max(runs, kShortRuns) : runs;  // as the primary ceilings
+      if (round >= repeats) continue;
+      Scene s = scene;
+      if (!p.lights) s.lights.clear();
       Settings settings;
-      for (const auto& [k, v] : p.settings) settings.set(k, v);
+      for (const auto& [key, value] : p.settings) settings.set(key, value);
       const RenderResult result = raytrace::render(s, settings, {.integrator = p.integrator, .progress = false});
       // Primary visibility: the renderer's own timing of camera-ray generation and
       // closest hits (thread-ms / threads), shading excluded; the others: the whole trace.
@@ -73,17 +84,27 @@ std::vector<IntegratorThroughput> integrator_throughput(const Scene& scene, cons
                           metadata_number(result.image, "raytrace.secondary_rays");
       const double samples = double(s.camera.width) * s.camera.height *
                              std::max(1.0, metadata_number(result.image, "raytrace.samples_per_pixel"));
-      mrays.push_back(rays / (trace_ms * 1e3));
-      msamples.push_back(samples / (trace_ms * 1e3));
+      mrays[k].push_back(rays / (trace_ms * 1e3));
+      msamples[k].push_back(samples / (trace_ms * 1e3));
     }
-    IntegratorThroughput t{p.name, run_stats(std::move(mrays)), run_stats(std::move(msamples)), p.ceiling, 0.0};
-    t.ratio = t.mrays_per_s.median / ceiling(ceilings, p.ceiling);
-    out.push_back(std::move(t));
+  };
+  RayBench bench{embree_ceilings(scene, runs, run_passes), {}};
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    const Pass& p = passes[k];
+    const std::string ceiling = p.ceiling ? p.ceiling : best_coherent_primary(bench.ceilings);
+    IntegratorThroughput t{p.name, run_stats(mrays[k]), run_stats(msamples[k]), ceiling, 0.0};
+    // Each run against the ceiling's run of the same round.
+    if (const RayThroughput* bar = find_ceiling(bench.ceilings, ceiling)) {
+      std::vector<double> ratios;
+      for (std::size_t r = 0; r < mrays[k].size() && r < bar->runs.size(); ++r) ratios.push_back(mrays[k][r] / bar->runs[r]);
+      t.ratio = run_stats(std::move(ratios)).median;
+    }
+    bench.passes.push_back(std::move(t));
   }
-  return out;
+  return bench;
 }
 
-std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int spp, int max_path_length) {
+std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int spp, int max_path_length, int repeats) {
   // One light both path tracers sample the same way: spots become points (the
   // tutorial has no spots) and emitters black, in our scene and in the OBJ the
   // tutorial reads (no Ke), so neither spends rays on emissive geometry.
@@ -105,16 +126,26 @@ std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int 
   };
   const auto dir = std::filesystem::temp_directory_path() / "duorender-bench";
   const int threads = int(std::thread::hardware_concurrency());
-  TutorialComparison c{.spp_low = spp, .spp_high = 4 * spp, .max_path_length = max_path_length,
-                       .pixels = scene.camera.width * scene.camera.height, .command = {}};
-  const auto low = time_embree_tutorial(lit, c.spp_low, max_path_length, threads, dir);
-  if (!low) return std::nullopt;
-  const auto high = time_embree_tutorial(lit, c.spp_high, max_path_length, threads, dir);
-  c.tutorial_low_s = low->seconds;
-  c.tutorial_high_s = high->seconds;
-  c.command = high->command;
-  c.ours_low_s = ours(c.spp_low);
-  c.ours_high_s = ours(c.spp_high);
+  TutorialComparison c;
+  c.spp_low = spp, c.spp_high = 4 * spp, c.max_path_length = max_path_length, c.repeats = repeats;
+  const double extra_samples = double(c.spp_high - c.spp_low) * scene.camera.width * scene.camera.height;
+  std::vector<double> ours_rate, tutorial_rate, ratio;
+  for (int r = 0; r < repeats; ++r) {
+    const auto low = time_embree_tutorial(lit, c.spp_low, max_path_length, threads, dir);
+    if (!low) return std::nullopt;
+    const double ours_low = ours(c.spp_low);
+    const auto high = time_embree_tutorial(lit, c.spp_high, max_path_length, threads, dir);
+    if (!high) return std::nullopt;
+    c.ours_high_s = ours(c.spp_high);
+    c.tutorial_high_s = high->seconds;
+    c.command = high->command;
+    ours_rate.push_back(extra_samples / (c.ours_high_s - ours_low) * 1e-6);
+    tutorial_rate.push_back(extra_samples / (high->seconds - low->seconds) * 1e-6);
+    ratio.push_back(ours_rate.back() / tutorial_rate.back());
+  }
+  c.ours_msamples_per_s = run_stats(ours_rate);
+  c.tutorial_msamples_per_s = run_stats(tutorial_rate);
+  c.ratio = run_stats(ratio);
   return c;
 }
 

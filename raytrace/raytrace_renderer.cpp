@@ -13,7 +13,7 @@
 // sample's. A "variance" channel, where the integrator has one, gets the
 // variance of that mean of (R+G+B)/3: (Σx²/n − (Σx/n)²)/(n − 1).
 // A tile's camera rays go to Embree 64 at a time as one coherent stream
-// (Bvh::intersect_coherent, the same hits as single rays); each sample is then
+// (Bvh::intersect on CoherentRays, the same hits as single rays); each sample is then
 // shaded from its hit and added to its pixel in the order above.
 #include "raytrace/raytrace_renderer.h"
 
@@ -172,8 +172,8 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
       // stream (the primary-visibility stage, timed), then each sample is shaded
       // from its hit.
       constexpr int kBatch = kTileSize * kTileSize;
-      std::array<embree::Ray, kBatch> batch_rays;
-      std::array<embree::Hit, kBatch> hits;
+      static_assert(kBatch <= embree::CoherentRays::kCapacity);
+      embree::CoherentRays batch(camera.position);
       // Where each queued sample belongs; a cursor walks the tile's samples in
       // order (pixel, stratum, j) by increments, without integer divisions.
       struct SampleKey {
@@ -188,7 +188,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
         for (int i = 0; i < queued; ++i) {
           keys[std::size_t(i)] = {cx, cy, stratum * per_stratum + j, pixel};
           const glm::vec2 film = glm::vec2(float(cx), float(cy)) + stratum_centre[std::size_t(stratum)];
-          batch_rays[std::size_t(i)] = {camera.position, primary.direction(film.x, film.y), 0.0f, embree::kInfinity};
+          batch.set_direction(i, primary.direction(film.x, film.y));
           if (++j < per_stratum) continue;
           j = 0;
           if (++stratum < aa * aa) continue;
@@ -196,14 +196,14 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
           ++pixel;
           if (++cx == tile.x1) cx = tile.x0, ++cy;
         }
-        bvh.bvh.intersect_coherent(std::span<const embree::Ray>(batch_rays.data(), std::size_t(queued)),
-                                   std::span<embree::Hit>(hits.data(), std::size_t(queued)));
+        bvh.bvh.intersect(batch, queued);
         visibility_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - visibility_start).count();
         rays.primary += std::uint64_t(queued);
         // Every hit's triangle record is fetched before any is shaded, so the
         // cache misses overlap instead of stalling one sample each.
+        std::array<embree::Hit, kBatch> hits;
         for (int i = 0; i < queued; ++i)
-          if (hits[std::size_t(i)].found()) {
+          if ((hits[std::size_t(i)] = batch.hit(i)).found()) {
             const char* record = reinterpret_cast<const char*>(
                 &bvh.triangle(hits[std::size_t(i)].geometry, hits[std::size_t(i)].primitive));
             __builtin_prefetch(record);
@@ -215,7 +215,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
           // One sample per pixel: the integrator writes the image pixel itself.
           const std::span<float> target = single ? result.image.pixel(x, y) : std::span<float>(sample);
           std::fill(target.begin(), target.end(), 0.0f);
-          integrator->sample(batch_rays[std::size_t(i)], hits[std::size_t(i)], rng, target, rays);
+          integrator->sample(batch.ray(i), hits[std::size_t(i)], rng, target, rays);
           // Any NaN or infinity: an all-ones exponent. Integer ORs, so the loop vectorizes.
           std::uint32_t nonfinite_channels = 0;
           for (const float v : target) nonfinite_channels |= std::uint32_t((~std::bit_cast<std::uint32_t>(v) & 0x7F800000u) == 0u);

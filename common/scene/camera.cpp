@@ -12,16 +12,12 @@ CameraFrame camera_frame(const Camera& camera) {
   return {forward, right, glm::cross(right, forward)};
 }
 
-PrimaryRays::PrimaryRays(const Camera& camera)
-    : frame_(camera_frame(camera)), width_(float(camera.width)), height_(float(camera.height)) {
-  scale_y_ = std::tan(glm::radians(camera.vfov_deg) * 0.5f);
-  scale_x_ = scale_y_ * camera.aspect();
-}
-
-glm::vec3 PrimaryRays::direction(float px, float py) const {
-  const float ndc_x = 2.0f * px / width_ - 1.0f;
-  const float ndc_y = 1.0f - 2.0f * py / height_;
-  return glm::normalize(frame_.forward + (ndc_x * scale_x_) * frame_.right + (ndc_y * scale_y_) * frame_.up);
+PrimaryRays::PrimaryRays(const Camera& camera) {
+  const CameraFrame frame = camera_frame(camera);
+  const float scale_y = std::tan(glm::radians(camera.vfov_deg) * 0.5f), scale_x = scale_y * camera.aspect();
+  corner_ = frame.forward - scale_x * frame.right + scale_y * frame.up;
+  step_x_ = (2.0f * scale_x / float(camera.width)) * frame.right;
+  step_y_ = (-2.0f * scale_y / float(camera.height)) * frame.up;
 }
 
 glm::mat4 view_matrix(const Camera& camera) {

@@ -32,12 +32,14 @@ class PrimaryRays {
   explicit PrimaryRays(const Camera& camera);
   // Unit direction of the ray through film position (px, py) in pixels, measured
   // from the top-left corner of the image (so a pixel centre is x + 0.5, y + 0.5).
-  glm::vec3 direction(float px, float py) const;
+  // The unnormalized direction is affine in (px, py), so it is the top-left
+  // corner's plus px and py steps: no division per ray (render loops call this
+  // for every camera sample).
+  glm::vec3 direction(float px, float py) const { return glm::normalize(corner_ + px * step_x_ + py * step_y_); }
 
  private:
-  CameraFrame frame_;
-  float width_, height_;
-  float scale_x_, scale_y_;  // tan(vfov/2)·aspect and tan(vfov/2)
+  glm::vec3 corner_;          // forward − tan(vfov/2)·aspect·right + tan(vfov/2)·up
+  glm::vec3 step_x_, step_y_; // film-plane offset of one pixel right, one pixel down
 };
 
 inline glm::vec3 primary_ray_direction(const Camera& camera, float px, float py) {

@@ -147,18 +147,25 @@ Hit Bvh::intersect(const Ray& ray) const {
   return hit_of(query);
 }
 
-void Bvh::intersect_coherent(std::span<const Ray> rays, std::span<Hit> hits) const {
+CoherentRays::CoherentRays(glm::vec3 origin) {
+  for (int i = 0; i < kCapacity; ++i) {
+    org_x_[i] = origin.x, org_y_[i] = origin.y, org_z_[i] = origin.z;
+    tnear_[i] = 0.0f, time_[i] = 0.0f;
+    mask_[i] = 0xFFFFFFFFu, id_[i] = 0, flags_[i] = 0;
+    instance_[i] = kInvalidId;
+    set_direction(i, {0.0f, 0.0f, -1.0f});
+  }
+}
+
+void Bvh::intersect(CoherentRays& rays, int count) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  constexpr std::size_t kStream = 64;  // one 8×8 tile of camera rays
-  alignas(64) RTCRayHit queries[kStream];
-  for (std::size_t first = 0; first < rays.size(); first += kStream) {
-    const std::size_t n = std::min(kStream, rays.size() - first);
-    for (std::size_t i = 0; i < n; ++i) fill_query(queries[i], rays[first + i]);
-    rtcIntersect1M(scene_, &context, queries, unsigned(n), sizeof(RTCRayHit));
-    for (std::size_t i = 0; i < n; ++i) hits[first + i] = hit_of(queries[i]);
-  }
+  RTCRayHitNp stream{{rays.org_x_, rays.org_y_, rays.org_z_, rays.tnear_, rays.dir_x_, rays.dir_y_, rays.dir_z_,
+                      rays.time_, rays.tfar_, rays.mask_, rays.id_, rays.flags_},
+                     {rays.ng_x_, rays.ng_y_, rays.ng_z_, rays.u_, rays.v_, rays.primitive_, rays.geometry_,
+                      {rays.instance_}}};
+  rtcIntersectNp(scene_, &context, &stream, unsigned(count));
 }
 
 bool Bvh::occluded(const Ray& ray) const {

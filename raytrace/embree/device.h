@@ -10,7 +10,7 @@
 //
 // Bvh: triangle geometries committed into one Embree scene, answering
 // closest-hit (intersect) and any-hit (occluded) queries for single rays, and
-// closest hits for a coherent stream of rays (intersect_coherent: camera rays).
+// closest hits for a coherent stream of rays (CoherentRays: camera rays).
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -46,6 +46,36 @@ struct Hit {
   std::uint32_t primitive = kInvalidId;  // triangle index within that geometry
 
   bool found() const { return geometry != kInvalidId; }
+};
+
+// Up to 64 rays from one origin (a tile's camera rays) in the structure-of-arrays
+// layout Embree's ray streams read, so a batch is filled and its hits are read
+// with no conversion. Origin, tnear, time, mask, id and flags are written once,
+// here: Embree writes only tfar and the hit fields.
+class CoherentRays {
+ public:
+  static constexpr int kCapacity = 64;
+  explicit CoherentRays(glm::vec3 origin);
+  // Ray i goes from the origin along d over [0, ∞).
+  void set_direction(int i, glm::vec3 d) {
+    dir_x_[i] = d.x, dir_y_[i] = d.y, dir_z_[i] = d.z;
+    tfar_[i] = kInfinity;
+    geometry_[i] = kInvalidId;
+  }
+  Ray ray(int i) const { return {{org_x_[i], org_y_[i], org_z_[i]}, {dir_x_[i], dir_y_[i], dir_z_[i]}, 0.0f, kInfinity}; }
+  // After Bvh::intersect: ray i's closest hit.
+  Hit hit(int i) const {
+    if (geometry_[i] == kInvalidId) return {};
+    return {tfar_[i], {ng_x_[i], ng_y_[i], ng_z_[i]}, u_[i], v_[i], geometry_[i], primitive_[i]};
+  }
+
+ private:
+  friend class Bvh;
+  alignas(64) float org_x_[kCapacity], org_y_[kCapacity], org_z_[kCapacity], tnear_[kCapacity];
+  alignas(64) float dir_x_[kCapacity], dir_y_[kCapacity], dir_z_[kCapacity], time_[kCapacity], tfar_[kCapacity];
+  alignas(64) std::uint32_t mask_[kCapacity], id_[kCapacity], flags_[kCapacity];
+  alignas(64) float ng_x_[kCapacity], ng_y_[kCapacity], ng_z_[kCapacity], u_[kCapacity], v_[kCapacity];
+  alignas(64) std::uint32_t primitive_[kCapacity], geometry_[kCapacity], instance_[kCapacity];
 };
 
 class Device {
@@ -95,10 +125,10 @@ class Bvh {
   // every call, as Embree requires (FACTS §2).
   Hit intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // any hit in [tnear, tfar]
-  // The closest hits of a batch of coherent rays (a tile's camera rays), traced
-  // as one rtcIntersect1M stream with RTC_INTERSECT_CONTEXT_FLAG_COHERENT.
-  // hits[i] is what intersect(rays[i]) returns. hits.size() must equal rays.size().
-  void intersect_coherent(std::span<const Ray> rays, std::span<Hit> hits) const;
+  // The closest hits of the first `count` rays of a coherent batch (a tile's
+  // camera rays), traced as one rtcIntersectNp stream with
+  // RTC_INTERSECT_CONTEXT_FLAG_COHERENT. rays.hit(i) is what intersect(rays.ray(i)) returns.
+  void intersect(CoherentRays& rays, int count) const;
 
  private:
   Device* device_;

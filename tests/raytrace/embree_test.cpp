@@ -90,8 +90,8 @@ TEST(EmbreeBvh, RobustModeIsWatertightAlongSharedEdges) {
 namespace duo::raytrace {
 namespace {
 
-// Camera rays go to Embree as one coherent rtcIntersect1M stream per tile
-// (Bvh::intersect_coherent); the image must be the one single rays
+// Camera rays go to Embree as one coherent rtcIntersectNp stream per tile
+// (Bvh::intersect on CoherentRays); the image must be the one single rays
 // (Bvh::intersect) give. The Cornell box plus a finely tessellated sphere (the
 // bench scene), every pixel centre and a jittered ray per pixel, in streams of
 // 64 and of odd lengths: every field of every hit equal bit for bit.
@@ -120,11 +120,18 @@ TEST(EmbreeBvh, CoherentStreamGivesTheSingleRayImageBitForBit) {
     }
   std::vector<embree::Hit> single, streamed(rays.size()), odd(rays.size());
   for (const embree::Ray& ray : rays) single.push_back(bvh.intersect(ray));
-  bvh.intersect_coherent(rays, streamed);
-  for (std::size_t first = 0, n = 1; first < rays.size(); first += n, n = n % 61 + 3) {
-    const std::size_t count = std::min(n, rays.size() - first);
-    bvh.intersect_coherent(std::span(rays).subspan(first, count), std::span(odd).subspan(first, count));
-  }
+  // Streams of `length` rays (0: the odd lengths 1, 5, 9, …, 61, 1, …), the hits copied out.
+  auto stream = [&](std::vector<embree::Hit>& hits, std::size_t length) {
+    embree::CoherentRays batch(scene.camera.position);
+    for (std::size_t first = 0, n = length ? length : 1; first < rays.size(); first += n, n = length ? length : (n + 3) % 64 + 1) {
+      const int count = int(std::min(n, rays.size() - first));
+      for (int i = 0; i < count; ++i) batch.set_direction(i, rays[first + std::size_t(i)].direction);
+      bvh.intersect(batch, count);
+      for (int i = 0; i < count; ++i) hits[first + std::size_t(i)] = batch.hit(i);
+    }
+  };
+  stream(streamed, embree::CoherentRays::kCapacity);
+  stream(odd, 0);
   device.check("the test's queries");
 
   auto same = [](const embree::Hit& a, const embree::Hit& c) {
