@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "common/util/error.h"
-#include "raytrace/ray_offset.h"
 
 namespace duo::raytrace {
 
@@ -21,24 +20,8 @@ OffsetRule OffsetRule::from_settings(Settings& settings) {
   throw InputError("--set raytrace.offset=" + value + ": expected robust or naive:EPS (EPS >= 0, world units)");
 }
 
-glm::vec3 OffsetRule::origin(glm::vec3 p, glm::vec3 n, float extent) const {
-  return naive ? p + epsilon * n : offset_ray_origin(p, n, extent);
-}
-
 std::string OffsetRule::to_string() const {
   return naive ? "naive epsilon " + std::to_string(epsilon) : "Wächter-Binder origins with extent floor";
-}
-
-embree::Ray SurfacePoint::spawn(const OffsetRule& rule, glm::vec3 dir, float tfar) const {
-  return {rule.origin(p, glm::dot(ng, dir) >= 0.0f ? ng : -ng, extent), dir, 0.0f, tfar};
-}
-
-embree::Ray SurfacePoint::spawn_to(const OffsetRule& rule, glm::vec3 target) const {
-  // Aimed from the moved origin, not along the direction from p: a parallel ray
-  // would pass the target at the offset's distance. The direction is left
-  // unnormalized, so t = 1 is the target (as pbrt-v4's SpawnRayTo).
-  const glm::vec3 origin = rule.origin(p, glm::dot(ng, target - p) >= 0.0f ? ng : -ng, extent);
-  return {origin, target - origin, 0.0f, 1.0f - kShadowEpsilon};
 }
 
 SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction) {

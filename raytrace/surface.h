@@ -10,6 +10,7 @@
 #include "common/util/settings.h"
 #include "raytrace/embree/device.h"
 #include "raytrace/embree/scene_build.h"
+#include "raytrace/ray_offset.h"
 
 namespace duo::raytrace {
 
@@ -26,7 +27,10 @@ struct OffsetRule {
   static OffsetRule from_settings(Settings& settings);
   // The origin of a ray leaving p; `n` is the unit geometric normal flipped to the
   // side the ray leaves through, `extent` the triangle's size (world units).
-  glm::vec3 origin(glm::vec3 p, glm::vec3 n, float extent) const;
+  // Inline: every secondary and shadow ray of every integrator starts here.
+  glm::vec3 origin(glm::vec3 p, glm::vec3 n, float extent) const {
+    return naive ? p + epsilon * n : offset_ray_origin(p, n, extent);
+  }
   std::string to_string() const;
 };
 
@@ -40,9 +44,17 @@ struct SurfacePoint {
   std::uint32_t triangle;  // index into that mesh's triangles
 
   // A ray leaving the surface along unit `dir` (to infinity, or to tfar).
-  embree::Ray spawn(const OffsetRule& rule, glm::vec3 dir, float tfar = embree::kInfinity) const;
+  embree::Ray spawn(const OffsetRule& rule, glm::vec3 dir, float tfar = embree::kInfinity) const {
+    return {rule.origin(p, glm::dot(ng, dir) >= 0.0f ? ng : -ng, extent), dir, 0.0f, tfar};
+  }
   // The segment from the surface to `target`, ending at (1 − kShadowEpsilon) of it.
-  embree::Ray spawn_to(const OffsetRule& rule, glm::vec3 target) const;
+  // Aimed from the moved origin, not along the direction from p: a parallel ray
+  // would pass the target at the offset's distance. The direction is left
+  // unnormalized, so t = 1 is the target (as pbrt-v4's SpawnRayTo).
+  embree::Ray spawn_to(const OffsetRule& rule, glm::vec3 target) const {
+    const glm::vec3 origin = rule.origin(p, glm::dot(ng, target - p) >= 0.0f ? ng : -ng, extent);
+    return {origin, target - origin, 0.0f, 1.0f - kShadowEpsilon};
+  }
 };
 
 // The perfect mirror reflection of unit direction d about unit normal n.
