@@ -56,16 +56,6 @@ int shader_unit(BiasLength::Unit unit) {
   return DUO_SHADOW_LENGTH_DEPTH;
 }
 
-int shader_angle(NormalBiasAngle angle) {
-  using namespace shadow_shared;
-  switch (angle) {
-    case NormalBiasAngle::Sin: return DUO_NORMAL_BIAS_SIN;
-    case NormalBiasAngle::OneMinusCos: return DUO_NORMAL_BIAS_ONE_MINUS_COS;
-    case NormalBiasAngle::One: break;
-  }
-  return DUO_NORMAL_BIAS_ONE;
-}
-
 // The receiver-plane bias's epsilon: 2 depth steps of the format (for
 // float32 the step of depths in [0.5, 1), the coarsest a map stores), which
 // covers the rounding of the stored depth and of the receiver's recomputed one.
@@ -79,8 +69,9 @@ std::string shadow_configuration(const ShadowOptions& options, bool reversed_z) 
   return "// Shadow configuration of this program variant (raster/passes/lighting_pass.cpp).\n"
          "const int DUO_SHADOW_FILTER = " + std::to_string(shader_filter(options.filter)) + ";\n" +
          "const bool DUO_SHADOW_REVERSED_Z = " + flag(reversed_z) + ";\n" +
-         "const bool DUO_SHADOW_BIAS_CONSTANT = " + flag(options.bias.constant) + ";\n" +
-         "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset) + ";\n" +
+         // With shadow.bias_side=caster the shadow pass has applied these two.
+         "const bool DUO_SHADOW_BIAS_CONSTANT = " + flag(options.bias.constant && options.receiver_moves()) + ";\n" +
+         "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset && options.receiver_moves()) + ";\n" +
          "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n" +
          "const bool DUO_VSM_MIPMAPS = " + flag(options.moments() && options.vsm.mipmaps) + ";\n" +
          "const bool DUO_SHADOW_PLANAR = " + flag(options.technique == ShadowTechnique::Planar) + ";\n" +
@@ -226,7 +217,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   shader.set("u_shadow_constant_unit", shader_unit(options.constant_bias.unit));
   shader.set("u_shadow_constant_bias", options.constant_bias.value);
   shader.set("u_shadow_normal_bias", options.normal_bias);
-  shader.set("u_shadow_normal_angle", shader_angle(options.normal_bias_angle));
+  shader.set("u_shadow_normal_angle", shader_code(options.normal_bias_angle));
   shader.set("u_shadow_rpdb_epsilon", receiver_plane_epsilon(shadows.format));
   shader.set("u_shadow_pcf_size", options.pcf_size);
   shader.set("u_shadow_poisson_samples", options.poisson_samples);

@@ -72,6 +72,37 @@ PFNGLPOLYGONOFFSETCLAMPPROC find_polygon_offset_clamp() {
   return reinterpret_cast<PFNGLPOLYGONOFFSETCLAMPPROC>(eglGetProcAddress(name));
 }
 
+// The slope bias's cap for this map, in depth-range units (0: none). A cap in
+// texels becomes that many texels of depth along an orthographic map's axis;
+// perspective maps are left uncapped by it (shadow_options.h).
+float slope_clamp(const ShadowOptions& options, const LightView& view) {
+  const BiasLength& c = options.slope_bias_clamp;
+  if (!options.slope_clamped()) return 0.0f;
+  if (c.unit == BiasLength::Unit::DepthRange) return c.value;
+  if (view.perspective) return 0.0f;
+  const float texel = std::max(view.extent.x, view.extent.y) / float(options.resolution);
+  return c.value * texel / (view.depth.far - view.depth.near);
+}
+
+// shadow_vs.glsl's caster-side constant and normal offsets (shadow.bias_side=caster).
+void set_caster_bias(const gl::Program& program, const ShadowOptions& options, const LightView& view) {
+  const bool on = !options.receiver_moves() && (options.bias.constant || options.bias.normal_offset);
+  program.set("u_caster_bias", on);
+  if (!on) return;
+  const bool texels = options.constant_bias.unit == BiasLength::Unit::Texels;
+  const float constant = options.bias.constant ? options.constant_bias.value : 0.0f;
+  program.set("u_caster_kind", view.kind);
+  program.set("u_caster_perspective", view.perspective);
+  program.set("u_caster_eye", view.eye);
+  program.set("u_caster_forward", view.forward);
+  program.set("u_caster_texel", (view.perspective ? view.extent.x : std::max(view.extent.x, view.extent.y)) /
+                                    float(options.resolution));
+  program.set("u_caster_constant", texels ? 0.0f : constant);
+  program.set("u_caster_constant_texels", texels ? constant : 0.0f);
+  program.set("u_caster_normal_bias", options.bias.normal_offset ? options.normal_bias : 0.0f);
+  program.set("u_caster_normal_angle", shader_code(options.normal_bias_angle));
+}
+
 }  // namespace
 
 ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3& bounds, const ShadowOptions& options,
@@ -129,11 +160,12 @@ ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3&
 }
 
 ShadowPass::ShadowPass()
-    : program_(gl::Program::build("shadow", {shader_stage(GL_VERTEX_SHADER, {{"shadow_vs.glsl", glsl::shadow_vs}}),
+    : program_(gl::Program::build("shadow", {shader_stage(GL_VERTEX_SHADER, {{"shadow_shared.glsl", glsl::shadow_shared},
+                                                                             {"shadow_vs.glsl", glsl::shadow_vs}}),
                                              shader_stage(GL_FRAGMENT_SHADER, {{"shadow_fs.glsl", glsl::shadow_fs}})})),
       slope_program_(gl::Program::build(
           "shadow (slope bias in shader)",
-          {shader_stage(GL_VERTEX_SHADER, {{"shadow_vs.glsl", glsl::shadow_vs}}),
+          {shader_stage(GL_VERTEX_SHADER, {{"shadow_shared.glsl", glsl::shadow_shared}, {"shadow_vs.glsl", glsl::shadow_vs}}),
            shader_stage(GL_FRAGMENT_SHADER, {{"shadow_shared.glsl", glsl::shadow_shared},
                                              {"shadow_slope_fs.glsl", glsl::shadow_slope_fs}})})),
       polygon_offset_clamp_(find_polygon_offset_clamp()) {}
@@ -147,8 +179,8 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
   // and towards smaller depth in reversed depth, so every offset flips sign.
   const float away = maps.reversed_z ? -1.0f : 1.0f;
   const bool slope = options.bias.slope;
-  const bool slope_in_shader =
-      slope && (options.slope_bias_in_shader || (options.slope_bias_clamp > 0.0f && !has_polygon_offset_clamp()));
+  const float clamp = slope_clamp(options, view);
+  const bool slope_in_shader = slope && (options.slope_bias_in_shader || (clamp > 0.0f && !has_polygon_offset_clamp()));
 
   glViewport(0, 0, maps.resolution, maps.resolution);
   glClipControl(GL_LOWER_LEFT, maps.reversed_z ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
@@ -164,9 +196,8 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
   }
   if (slope && !slope_in_shader) {
     glEnable(GL_POLYGON_OFFSET_FILL);
-    if (options.slope_bias_clamp > 0.0f)
-      polygon_offset_clamp_(away * options.polygon_offset_factor, away * options.polygon_offset_units,
-                            away * options.slope_bias_clamp);
+    if (clamp > 0.0f)
+      polygon_offset_clamp_(away * options.polygon_offset_factor, away * options.polygon_offset_units, away * clamp);
     else
       glPolygonOffset(away * options.polygon_offset_factor, away * options.polygon_offset_units);
   } else {
@@ -178,10 +209,11 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
   if (slope_in_shader) {
     program.set("u_slope_factor", options.polygon_offset_factor);
     program.set("u_slope_units", options.polygon_offset_units);
-    program.set("u_slope_clamp", options.slope_bias_clamp);
+    program.set("u_slope_clamp", clamp);
     program.set("u_depth_format", shader_format(maps.format));
     program.set("u_away", away);
   }
+  set_caster_bias(program, options, view);
   glUseProgram(program.get());
 
   // One framebuffer per layer drawn: attaching a layer is cheap next to the draw.

@@ -114,11 +114,13 @@ BiasMethods parse_bias(Settings& settings, const BiasMethods& fallback) {
   return methods;
 }
 
-BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fallback) {
+// A number with an optional unit; a bare number is in `bare_unit`.
+BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fallback,
+                        const std::string& bare_unit = "world") {
   const nlohmann::json value = settings.get<nlohmann::json>(key, nlohmann::json());
   if (value.is_null()) return fallback;
   BiasLength length;
-  std::string unit = "world";
+  std::string unit = bare_unit;
   if (value.is_number()) {
     length.value = value.get<float>();
   } else if (value.is_string()) {
@@ -131,9 +133,9 @@ BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fal
     }
     unit = text.substr(used);
     unit.erase(0, unit.find_first_not_of(' '));
-    if (unit.empty()) unit = "world";
+    if (unit.empty()) unit = bare_unit;
   } else {
-    bad(key, value.dump(), "must be a number (world units) or a string such as \"1 texel\"");
+    bad(key, value.dump(), "must be a number (" + bare_unit + " units) or a string such as \"1 texel\"");
   }
   const std::string shown = value.is_string() ? value.get<std::string>() : value.dump();
   if (unit == "world")
@@ -159,6 +161,8 @@ constexpr std::pair<std::string_view, DepthFormat> kFormats[] = {
     {"unorm16", DepthFormat::Unorm16}, {"unorm24", DepthFormat::Unorm24}, {"float32", DepthFormat::Float32}};
 constexpr std::pair<std::string_view, CullMode> kCulls[] = {
     {"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}};
+constexpr std::pair<std::string_view, BiasSide> kSides[] = {{"receiver", BiasSide::Receiver},
+                                                            {"caster", BiasSide::Caster}};
 constexpr std::pair<std::string_view, NormalBiasAngle> kAngles[] = {
     {"sin", NormalBiasAngle::Sin}, {"1-cos", NormalBiasAngle::OneMinusCos}, {"1", NormalBiasAngle::One}};
 
@@ -176,6 +180,17 @@ std::string to_string(ShadowTechnique technique) { return name_of(technique, kTe
 std::string to_string(DepthFormat format) { return name_of(format, kFormats); }
 std::string to_string(CullMode cull) { return name_of(cull, kCulls); }
 std::string to_string(NormalBiasAngle angle) { return name_of(angle, kAngles); }
+std::string to_string(BiasSide side) { return name_of(side, kSides); }
+
+int shader_code(NormalBiasAngle angle) {
+  using namespace shadow_shared;
+  switch (angle) {
+    case NormalBiasAngle::Sin: return DUO_NORMAL_BIAS_SIN;
+    case NormalBiasAngle::OneMinusCos: return DUO_NORMAL_BIAS_ONE_MINUS_COS;
+    case NormalBiasAngle::One: break;
+  }
+  return DUO_NORMAL_BIAS_ONE;
+}
 
 std::string BiasLength::to_string() const {
   const char* name = unit == Unit::World ? " world" : unit == Unit::Texels ? (value == 1.0f ? " texel" : " texels")
@@ -215,7 +230,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     for (const char* key : {"shadow.resolution", "shadow.depth_format", "shadow.reversed_z", "shadow.cull",
                             "shadow.bias", "shadow.polygon_offset_factor", "shadow.polygon_offset_units",
                             "shadow.slope_bias_clamp", "shadow.slope_bias_in_shader", "shadow.constant_bias",
-                            "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.filter", "shadow.pcf_size",
+                            "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.bias_side", "shadow.filter", "shadow.pcf_size",
                             "shadow.poisson_samples", "shadow.filter_radius", "shadow.pcss_max_radius",
                             "shadow.moments_format", "shadow.vsm_blur", "shadow.vsm_mipmaps",
                             "shadow.vsm_min_variance", "shadow.vsm_bleed_reduction", "shadow.evsm_exponents",
@@ -248,7 +263,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     for (const char* key : {"shadow.depth_format", "shadow.reversed_z", "shadow.cull", "shadow.bias",
                             "shadow.polygon_offset_factor", "shadow.polygon_offset_units", "shadow.slope_bias_clamp",
                             "shadow.slope_bias_in_shader", "shadow.constant_bias", "shadow.normal_bias",
-                            "shadow.normal_bias_angle"})
+                            "shadow.normal_bias_angle", "shadow.bias_side"})
       if (settings.contains(key))
         throw InputError("--set " + std::string(key) + " contradicts --set shadow.filter=" +
                          raster::to_string(o.filter) +
@@ -273,14 +288,22 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   require_in_use(settings, "shadow.constant_bias", b.constant, "shadow.bias including constant");
   require_in_use(settings, "shadow.normal_bias", b.normal_offset, "shadow.bias including normal_offset");
   require_in_use(settings, "shadow.normal_bias_angle", b.normal_offset, "shadow.bias including normal_offset");
+  require_in_use(settings, "shadow.bias_side", b.constant || b.normal_offset,
+                 "shadow.bias including constant or normal_offset");
   o.polygon_offset_factor = finite(settings, "shadow.polygon_offset_factor", d.polygon_offset_factor);
   o.polygon_offset_units = finite(settings, "shadow.polygon_offset_units", d.polygon_offset_units);
-  o.slope_bias_clamp = in_range(settings, "shadow.slope_bias_clamp", d.slope_bias_clamp, 0.0f, 1.0f, false,
-                                "depth-range units, 0 = no clamp");
+  o.slope_bias_clamp = parse_length(settings, "shadow.slope_bias_clamp", d.slope_bias_clamp, "depth");
+  if (o.slope_bias_clamp.unit == BiasLength::Unit::World)
+    bad("shadow.slope_bias_clamp", o.slope_bias_clamp.to_string(),
+        "must be in depth-range units (a number) or texels (\"7.5 texels\")");
   o.slope_bias_in_shader = settings.get<bool>("shadow.slope_bias_in_shader", d.slope_bias_in_shader);
   o.constant_bias = parse_length(settings, "shadow.constant_bias", d.constant_bias);
   o.normal_bias = in_range(settings, "shadow.normal_bias", d.normal_bias, 0.0f, 64.0f, false, "texels");
   o.normal_bias_angle = named(settings, "shadow.normal_bias_angle", d.normal_bias_angle, kAngles);
+  o.bias_side = named(settings, "shadow.bias_side", d.bias_side, kSides);
+  if (o.bias_side == BiasSide::Caster && b.constant && o.constant_bias.unit == BiasLength::Unit::DepthRange)
+    throw InputError("--set shadow.bias_side=caster: shadow.constant_bias " + o.constant_bias.to_string() +
+                     " is a depth offset with no caster-side form (give it in world units or texels)");
 
   if (moments) {
     // The depth map's settings a preset may have set do not apply: reset
@@ -290,6 +313,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     o.reversed_z = false;
     o.cull = CullMode::None;
     o.bias = BiasMethods{};
+    o.bias_side = BiasSide::Receiver;
   }
   const bool disk = o.filter == ShadowFilter::Poisson || o.filter == ShadowFilter::Pcss;
   require_in_use(settings, "shadow.pcf_size", o.filter == ShadowFilter::Pcf, "shadow.filter=pcf");
@@ -329,12 +353,13 @@ std::string ShadowOptions::to_string() const {
   if (bias.constant) parameters.push_back("constant " + constant_bias.to_string());
   if (bias.slope) {
     std::string p = "polygon offset factor " + number(polygon_offset_factor) + " units " + number(polygon_offset_units);
-    if (slope_bias_clamp > 0.0f) p += " clamp " + number(slope_bias_clamp);
+    if (slope_bias_clamp.value > 0.0f) p += " clamp " + slope_bias_clamp.to_string();
     if (slope_bias_in_shader) p += " in shader";
     parameters.push_back(p);
   }
   if (bias.normal_offset)
     parameters.push_back("normal " + number(normal_bias) + " texels x " + raster::to_string(normal_bias_angle));
+  if ((bias.constant || bias.normal_offset) && bias_side == BiasSide::Caster) parameters.push_back("on the caster");
   if (!parameters.empty()) {
     s << " (";
     for (std::size_t i = 0; i < parameters.size(); ++i) s << (i ? ", " : "") << parameters[i];

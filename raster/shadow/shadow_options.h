@@ -57,7 +57,10 @@ enum class NormalBiasAngle {
   One,          // no angle term: HDRP
 };
 
-// A receiver-side distance, in one of three units (see the header comment).
+// Where the constant and normal-offset biases act (shadow.bias_side).
+enum class BiasSide { Receiver, Caster };
+
+// A bias distance, in one of three units (see the header comment).
 struct BiasLength {
   enum class Unit { World, Texels, DepthRange };
   float value = 0.0f;
@@ -155,11 +158,18 @@ struct ShadowOptions {
   float polygon_offset_units = 4.0f;
 
   // [shadow.slope_bias_clamp] slope: the largest offset the slope bias may
-  // add, in depth-range units (glPolygonOffsetClamp's clamp, GL 4.6 /
-  // ARB_polygon_offset_clamp); 0 = no clamp. factor·DZ grows like tan θ
-  // towards grazing light, and the clamp keeps it from detaching shadows
-  // (peter-panning). ≥ 0.
-  float slope_bias_clamp = 0.0f;
+  // add (glPolygonOffsetClamp's clamp, GL 4.6 / ARB_polygon_offset_clamp);
+  // 0 = no clamp. factor·DZ grows like tan θ towards grazing light, and the
+  // clamp keeps it from detaching shadows (peter-panning). A number is in
+  // depth-range units, below 1; "N texels" is N texels of world distance
+  // along the light's axis, converted for each orthographic map (directional
+  // lights, each cascade its own) to N·texel/(far − near): with factor F,
+  // "F texels" caps the slope term at what a 45° caster gets, as Unreal's
+  // tan θ ≤ 1 does. Perspective maps (spot, cube), where depth is not linear
+  // in distance, are left unclamped by a texel clamp, as Unreal's CSM clamp
+  // leaves its other lights. ≥ 0.
+  BiasLength slope_bias_clamp = {0.0f, BiasLength::Unit::DepthRange};
+  bool slope_clamped() const { return bias.slope && slope_bias_clamp.value > 0.0f; }
 
   // [shadow.slope_bias_in_shader] slope: true computes factor·DZ + units·r
   // (clamped) in the shadow pass's fragment shader from the depth's screen
@@ -184,6 +194,19 @@ struct ShadowOptions {
 
   // [shadow.normal_bias_angle] normal_offset: sin | 1-cos | 1, s(θ) above.
   NormalBiasAngle normal_bias_angle = NormalBiasAngle::Sin;
+
+  // [shadow.bias_side] constant or normal_offset: receiver | caster, where
+  // those two act. receiver: the lighting pass moves the receiver's point
+  // (raster/shaders/shadow_receiver.glsl). caster: the shadow pass moves each
+  // caster vertex instead (raster/shaders/shadow_vs.glsl), away from the
+  // light by the constant bias and inwards along its normal N by
+  // k·texel·s(θ), as Unity URP's ApplyShadowBias does; "texel" is then the
+  // map texel's world size at the vertex. The depth comparison sees the same
+  // distance either way, but casters moved inwards shrink, so thin casters
+  // lose their shadows first, which a receiver offset does not reproduce. A
+  // constant bias in depth units has no caster-side form and is refused.
+  BiasSide bias_side = BiasSide::Receiver;
+  bool receiver_moves() const { return bias_side == BiasSide::Receiver; }
 
   // [shadow.filter] hard | pcf | poisson | pcss | vsm | evsm. Every filter
   // writes visibility.<light> in [0, 1]. vsm and evsm render moment maps
@@ -246,5 +269,7 @@ std::string to_string(ShadowTechnique technique);
 std::string to_string(DepthFormat format);
 std::string to_string(CullMode cull);
 std::string to_string(NormalBiasAngle angle);
+std::string to_string(BiasSide side);
+int shader_code(NormalBiasAngle angle);  // its DUO_NORMAL_BIAS_* (raster/shaders/shadow_shared.glsl)
 
 }  // namespace duo::raster

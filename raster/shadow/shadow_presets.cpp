@@ -2,11 +2,10 @@
 // what FACTS.md §4 lists for the engine, converted to duorender's units (see
 // raster/shadow/shadow_options.h: texel = world size of a map texel at the
 // receiver, depth = fraction of the map's depth range, depth step r). What
-// §4 does not list keeps duorender's default, and the note says so. Engines
-// apply some biases on the caster (moving vertices in the shadow pass) where
-// duorender moves the receiver: for the depth comparison the two are the
-// same distance in the opposite direction, but a caster moved inwards along
-// its normal also shrinks its silhouette, which a receiver offset does not.
+// §4 does not list keeps duorender's default, and the note says so. Where an engine moves
+// the caster's vertices in the shadow pass rather than the receiver (Unity
+// URP), the preset does too (shadow.bias_side=caster): a caster moved inwards
+// along its normal shrinks its silhouette, which a receiver offset would not.
 #include "raster/shadow/shadow_presets.h"
 
 #include <array>
@@ -48,15 +47,15 @@ ShadowOptions unity_urp() {
   // URP's depth bias 1 and normal bias 1 are in texels: GetShadowBias
   // multiplies them by the texel's world size (frustum size / resolution),
   // and with soft shadows (on in URP's default asset) by the 5×5 kernel's
-  // radius 2.5. The caster moves by p += L·depthBias (along the direction to
-  // the light, away from it for the comparison), the same distance as our
-  // receiver moving towards the light.
+  // radius 2.5. The caster moves by p += L·depthBias (along the light's
+  // rays, away from it) and p += N·(1 − saturate(N·L))·normalBias (inwards:
+  // the bias is negative), in the shadow pass's vertex stage, as
+  // shadow.bias_side=caster does.
   constexpr float kSoftKernelRadius = 2.5f;
   o.constant_bias = {1.0f * kSoftKernelRadius, Unit::Texels};
-  // p += N·(1 − saturate(N·L))·normalBias on the caster (inwards: the bias
-  // is negative): our receiver-side offset along N with the same angle term.
   o.normal_bias = 1.0f * kSoftKernelRadius;
   o.normal_bias_angle = NormalBiasAngle::OneMinusCos;
+  o.bias_side = BiasSide::Caster;
   // URP soft shadows on desktop: a 5×5 tent of bilinear comparisons,
   // approximated by 5×5 hardware-compared taps.
   o.filter = ShadowFilter::Pcf;
@@ -130,10 +129,12 @@ ShadowOptions unreal() {
   // the light's Shadow Slope Bias 0.5, times tan θ: 7.5 texels·tan θ, which is
   // what glPolygonOffset's factor gives for an orthographic map (DZ per texel
   // = texel·tan θ / depth range), so factor 7.5 and no constant units.
-  // Unreal clamps tan θ at r.Shadow.ShadowMaxSlopeScaleDepthBias 1; that
-  // clamp depends on the map's fit and is not reproduced.
+  // Unreal clamps tan θ at r.Shadow.ShadowMaxSlopeScaleDepthBias 1: the
+  // slope term stops at what a 45° caster gets, 7.5 texels of depth, which
+  // shadow.slope_bias_clamp="7.5 texels" converts for each map.
   o.polygon_offset_factor = 3.0f * 10.0f * kUserShadowBias * kUserSlopeBias;
   o.polygon_offset_units = 0.0f;
+  o.slope_bias_clamp = {o.polygon_offset_factor, Unit::Texels};
   // r.Shadow.CSMReceiverBias 0.9 sets the soft transition of Unreal's depth
   // comparison, which duorender does not model. ShadowQuality 5 filters with
   // a wide PCF kernel: approximated by 5×5 hardware-compared taps.
@@ -169,7 +170,7 @@ const std::array<ShadowPreset, 6> kPresets = {{
      filament},
     {"unity-urp",
      "Unity URP defaults with soft shadows: depth and normal bias 1 texel each x 2.5 (the 5x5 kernel), normal "
-     "x (1 - N.L); URP moves casters, duorender the receiver (same depth offset, casters not shrunk); 5x5 tent "
+     "x (1 - N.L), both on the caster as URP applies them; 5x5 tent "
      "as 5x5 compared taps; URP's cascade count is not in FACTS: one map (cascades 1)",
      unity_urp},
     {"unity-hdrp",
@@ -184,7 +185,7 @@ const std::array<ShadowPreset, 6> kPresets = {{
      godot},
     {"unreal",
      "Unreal CSM defaults: depth bias 10 x 0.5 = 5 texels, slope 3 x 5 x 0.5 = polygon offset factor 7.5 "
-     "(max-slope clamp not reproduced), receiver bias 0.9 not modelled, wide PCF as 5x5 compared taps; the "
+     "clamped at tan 45 degrees (7.5 texels), receiver bias 0.9 not modelled, wide PCF as 5x5 compared taps; the "
      "default cascade count is not in FACTS: one map (cascades 1; try --set shadow.cascades=4)",
      unreal},
     {"falcor",

@@ -10,6 +10,7 @@ add_executable(raster_tests
   moment_planar_render_test.cpp
   render_test.cpp
   settings_test.cpp
+  shadow_bias_side_test.cpp
   shadow_options_test.cpp
   shadow_techniques_test.cpp
   shadow_test.cpp

@@ -55,7 +55,7 @@ TEST(ShadowOptions, DefaultsAreTheRendererBeforeTheTechniques) {
   EXPECT_EQ(o.bias.to_string(), "slope");
   EXPECT_EQ(o.polygon_offset_factor, 2.0f);
   EXPECT_EQ(o.polygon_offset_units, 4.0f);
-  EXPECT_EQ(o.slope_bias_clamp, 0.0f);
+  EXPECT_EQ(o.slope_bias_clamp.value, 0.0f);
   EXPECT_FALSE(o.slope_bias_in_shader);
   EXPECT_EQ(o.constant_bias.to_string(), "1 texel");
   EXPECT_EQ(o.normal_bias, 1.0f);
@@ -185,7 +185,7 @@ TEST(ShadowOptions, ToStringNamesEveryActiveParameter) {
                                 {"shadow.resolution", 1024}});
   EXPECT_EQ(o.to_string(),
             "filter poisson 12 taps radius 1.5 texels, bias constant+slope+normal_offset (constant 0.5 texels, polygon "
-            "offset factor 2 units 4 clamp 0.001, normal 1.5 texels x 1-cos), float32 reversed z, cull front, "
+            "offset factor 2 units 4 clamp 0.001 depth, normal 1.5 texels x 1-cos), float32 reversed z, cull front, "
             "resolution 1024");
 }
 
@@ -210,6 +210,7 @@ TEST(ShadowPresets, SetTheDocumentedValues) {
   EXPECT_EQ(urp.normal_bias_angle, NormalBiasAngle::OneMinusCos);
   EXPECT_EQ(urp.filter, ShadowFilter::Pcf);
   EXPECT_EQ(urp.pcf_size, 5);
+  EXPECT_EQ(urp.bias_side, BiasSide::Caster);  // ApplyShadowBias moves the caster's vertices
 
   const ShadowOptions hdrp = read({{"shadow.preset", "unity-hdrp"}});
   EXPECT_EQ(hdrp.bias.to_string(), "slope+normal_offset");
@@ -231,6 +232,7 @@ TEST(ShadowPresets, SetTheDocumentedValues) {
   EXPECT_EQ(unreal.constant_bias.to_string(), "5 texels");  // CSMDepthBias 10 × Shadow Bias 0.5
   EXPECT_EQ(unreal.polygon_offset_factor, 7.5f);            // 3 × 5 × Shadow Slope Bias 0.5
   EXPECT_EQ(unreal.polygon_offset_units, 0.0f);
+  EXPECT_EQ(unreal.slope_bias_clamp.to_string(), "7.5 texels");  // tan θ ≤ 1: the slope term at 45°
 
   const ShadowOptions falcor = read({{"shadow.preset", "falcor"}});
   EXPECT_EQ(falcor.resolution, 2048);
