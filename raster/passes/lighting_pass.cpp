@@ -257,6 +257,8 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   const auto moment_unit = GLuint(moments::DUO_UNIT_MOMENT_MAPS);
   glBindTextureUnit(moment_unit, extras.moments != nullptr ? extras.moments->moments.get() : 0);
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_CUBE), shadows.cubes.get());
+  // Filtered cube taps cross face edges (shadow_map.glsl): bilinear footprints there take the neighbour face's texels.
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   const auto compare_2d = GLuint(shadow_shared::DUO_UNIT_SHADOW_2D_COMPARE);
   const auto compare_cube = GLuint(shadow_shared::DUO_UNIT_SHADOW_CUBE_COMPARE);
   glBindTextureUnit(compare_2d, shadows.maps_2d.get());

@@ -37,8 +37,8 @@ struct ShadowMaps {
   int resolution = 0;             // texels per side (per face for cubes)
   DepthFormat format = DepthFormat::Unorm24;
   bool reversed_z = false;        // views' matrices are remapped to near → 1, far → 0 in clip [0, w]
-  gl::Texture maps_2d;            // GL_TEXTURE_2D_ARRAY, empty when no light needs one
-  gl::Texture cubes;              // GL_TEXTURE_CUBE_MAP_ARRAY, empty when no light needs one
+  gl::Texture maps_2d;            // GL_TEXTURE_2D_ARRAY, empty when no light needs one (or moments, planar)
+  gl::Texture cubes;              // GL_TEXTURE_CUBE_MAP_ARRAY, empty when no light needs one (or moments, planar)
   std::vector<LightView> views;   // per light, in scene order (matrices as the maps were rendered)
   std::vector<int> layers;        // per light: its (first) layer of maps_2d or its cube of cubes
   // Per light: a directional light's cascades when options.cascades.count > 1
@@ -60,6 +60,8 @@ inline constexpr double kShadowMemoryBudgetBytes = 4.0 * 1024 * 1024 * 1024;
 // or kShadowMemoryBudgetBytes.
 // With options.cascades.count > 1 a directional light gets that many
 // layers, fitted by fit_cascades to `camera`'s frustum (required then).
+// With a moment filter (vsm, evsm) or shadow.technique=planar only the views
+// and layers are filled: maps_2d and cubes stay empty, as nothing reads them.
 ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3& bounds, const ShadowOptions& options,
                                 const Camera* camera = nullptr);
 

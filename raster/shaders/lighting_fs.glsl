@@ -88,8 +88,8 @@ float map_visibility(int i, ShadowParams s, vec3 p, vec3 n, vec3 wi, float camer
   }
   ShadowCoord c;
   if (!shadow_coord(s, p, n, wi, c)) return 1.0;
-  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCF) return shadow_pcf(c);
-  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_POISSON) return shadow_poisson(c);
+  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCF) return shadow_pcf(s, c);
+  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_POISSON) return shadow_poisson(s, c);
   if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCSS) return shadow_pcss(s, c);
   return shadow_hard(c);
 }

@@ -6,10 +6,13 @@
 // is (N+1)² texels. Each tap compares the receiver plane's depth at the tap
 // when receiver_plane is on, else the receiver's own depth, whose error grows
 // with the kernel on a tilted receiver (the acne wide kernels are known for).
+// On a cube the grid lies perpendicular to the lookup direction and crosses
+// face edges (shadow_prepare_taps, shadow_map.glsl).
 
 uniform int u_shadow_pcf_size;  // N, odd, 1 … DUO_PCF_MAX_SIZE
 
-float shadow_pcf(ShadowCoord c) {
+float shadow_pcf(ShadowParams s, ShadowCoord c) {
+  c = shadow_prepare_taps(s, c);
   int half_size = u_shadow_pcf_size / 2;
   float sum = 0.0;
   for (int j = -half_size; j <= half_size; ++j)

@@ -32,6 +32,7 @@ float shadow_pcss_radius(ShadowParams s, ShadowCoord c, float d_r, float d_b) {
 }
 
 float shadow_pcss(ShadowParams s, ShadowCoord c) {
+  c = shadow_prepare_taps(s, c);  // cube taps cross face edges (shadow_map.glsl)
   mat2 rotation = shadow_disk_rotation();
   float d_r = shadow_linear_depth(s, c.depth);
   float search = clamp(shadow_pcss_radius(s, c, d_r, s.near_far.x), 1.0, u_shadow_pcss_max_radius);
@@ -42,7 +43,7 @@ float shadow_pcss(ShadowParams s, ShadowCoord c) {
   for (int i = 0; i < u_shadow_poisson_samples; ++i) {
     vec2 offset = rotation * DUO_POISSON_DISK[i] * search;
     float stored = shadow_tap_depth(c, offset);
-    if (!shadow_lit(shadow_reference(c, offset), stored)) {
+    if (!shadow_lit(shadow_tap_reference(c, offset), stored)) {
       blocker_depth += stored;
       blockers += 1.0;
     }

@@ -41,7 +41,9 @@ mat2 shadow_disk_rotation() {
   return mat2(c, s, -s, c);
 }
 
-// The mean of n compared taps over a disk of `radius` texels.
+// The mean of n compared taps over a disk of `radius` texels (on a cube, in
+// the plane perpendicular to the lookup direction, across face edges; c
+// prepared by shadow_prepare_taps).
 float shadow_disk_pcf(ShadowCoord c, float radius, mat2 rotation) {
   float sum = 0.0;
   for (int i = 0; i < u_shadow_poisson_samples; ++i) {
@@ -51,4 +53,6 @@ float shadow_disk_pcf(ShadowCoord c, float radius, mat2 rotation) {
   return sum / float(u_shadow_poisson_samples);
 }
 
-float shadow_poisson(ShadowCoord c) { return shadow_disk_pcf(c, u_shadow_filter_radius, shadow_disk_rotation()); }
+float shadow_poisson(ShadowParams s, ShadowCoord c) {
+  return shadow_disk_pcf(shadow_prepare_taps(s, c), u_shadow_filter_radius, shadow_disk_rotation());
+}

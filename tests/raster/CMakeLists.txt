@@ -4,6 +4,7 @@ add_executable(raster_tests
   cascade_render_test.cpp
   cascades_test.cpp
   context_test.cpp
+  cube_seam_test.cpp
   debug_test.cpp
   fit_test.cpp
   moment_pass_test.cpp
@@ -11,6 +12,7 @@ add_executable(raster_tests
   render_test.cpp
   settings_test.cpp
   shadow_bias_side_test.cpp
+  shadow_allocation_cube_test.cpp
   shadow_options_test.cpp
   shadow_techniques_test.cpp
   shadow_test.cpp
