@@ -23,6 +23,7 @@ add_library(raster STATIC
   render_device.cpp
   scene_gpu.cpp
   supersampling_options.cpp
+  ao/ao_options.cpp
   raster_renderer.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 
 #include "common/shading/shading.h"
 #include "common/util/error.h"
+#include "raster/ao/ao_options.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/pass_scope.h"
@@ -52,6 +53,9 @@ RenderResult render(const Scene& scene, Settings& settings) {
   // Settings and scene first: bad input is reported before any GL work.
   const ShadowOptions shadow_options = ShadowOptions::read(settings);
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
+  const AoOptions ao_options = AoOptions::read(settings);
+  if (ao_options.enabled())  // until the techniques land
+    throw InputError("--set ao.technique=" + ao_options.to_string() + ": not implemented yet");
   const int aa = supersampling.aa;
   settings.require_all_used();  // a key no raster technique read is a typo
   validate(scene);
@@ -77,7 +81,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);
-  ShadowExtras extras;
+  LightingExtras extras;
   MomentMaps moment_maps;
   PlanarMasks planar_masks;
   if (shadow_options.technique == ShadowTechnique::Planar) {
@@ -135,6 +139,11 @@ RenderResult render(const Scene& scene, Settings& settings) {
     }
   }
 
+  // Ambient occlusion (ao.technique): each technique's passes fill one
+  // R32F texture at the G-buffer's size, read by the lighting pass.
+  gl::Texture ambient_occlusion;
+  extras.ambient_occlusion = ambient_occlusion.get();
+
   // The lighting variant is built and drawn once into 1×1 targets first
   // (compile, link, first-draw code generation), timed on the CPU as its own
   // entry, so "lighting" measures the shading alone whichever variant runs.
@@ -157,6 +166,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
     run_pass(errors, timer, "resolve", [&] { resolved = device.resolve_pass().execute(gbuffer, lighting, aa); });
   ImageTargets targets = aa > 1 ? image_targets(resolved) : image_targets(gbuffer, lighting);
   if (aa > 1) add_cascade_targets(targets, lighting, aa);
+  targets.ambient_occlusion = ao_options.enabled();
 
   // Readback is timed by the wall clock from the moment the GPU is idle, so
   // it counts the copies and not the tail of the last pass.
@@ -174,6 +184,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   if (const ShadowPreset* preset = find_shadow_preset(shadow_options.preset))
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
+  if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   result.image.metadata["raster.device"] = result.device;
   result.total_ms = ms_since(start);
   return result;

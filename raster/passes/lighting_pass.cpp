@@ -128,18 +128,18 @@ LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
 }
 
 Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
-                               const Scene& scene, const ShadowExtras& extras) const {
+                               const Scene& scene, const LightingExtras& extras) const {
   return draw(gbuffer, shadows, options, scene, extras, gbuffer.width, gbuffer.height);
 }
 
 void LightingPass::prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
-                           const Scene& scene, const ShadowExtras& extras) const {
+                           const Scene& scene, const LightingExtras& extras) const {
   if (!warmed_.emplace(shadow_configuration(options, shadows.reversed_z), scene.lights.size()).second) return;
   draw(gbuffer, shadows, options, scene, extras, 1, 1);
 }
 
 Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
-                            const Scene& scene, const ShadowExtras& extras, int target_width,
+                            const Scene& scene, const LightingExtras& extras, int target_width,
                             int target_height) const {
   using namespace shared;
   const gl::Program& shader = program(options, shadows.reversed_z);
@@ -266,6 +266,8 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glBindSampler(compare_2d, compare_sampler_.get());
   glBindSampler(compare_cube, compare_sampler_.get());
   glBindTextureUnit(GLuint(DUO_UNIT_ENVIRONMENT), equirect.get());
+  glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), extras.ambient_occlusion);
+  shader.set("u_ambient_occlusion_on", extras.ambient_occlusion != 0);
   glUseProgram(shader.get());
   glBindVertexArray(no_vertices_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -273,6 +275,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glUseProgram(0);
   for (int unit = 0; unit <= DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
   glBindTextureUnit(moment_unit, 0);
+  glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), 0);
   for (GLuint unit : {compare_2d, compare_cube}) {
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);

@@ -56,11 +56,15 @@ struct Lighting {
   gl::Framebuffer framebuffer;
 };
 
-// What the lighting pass reads besides the depth maps, by technique.
-struct ShadowExtras {
+// What the lighting pass reads besides the G-buffer and the depth maps, by technique.
+struct LightingExtras {
   const MomentMaps* moments = nullptr;     // vsm, evsm: every light's moment map (layer ShadowMaps::layers[i])
   std::vector<glm::mat4> moment_matrices;  // vsm, evsm: per light, moment_matrix() of its standard-depth view
   GLuint planar_masks = 0;                 // planar: GL_TEXTURE_2D_ARRAY at the G-buffer's size, layer i = light i
+  // ao.technique ≠ none (raster/ao/ao_options.h): R32F at the G-buffer's size,
+  // the occlusion that scales each pixel's ambient term; also written to the
+  // beauty's alpha (1 without it), which readback turns into the `ao` channel.
+  GLuint ambient_occlusion = 0;
 };
 
 // The program comes in variants, one per shadow configuration (filter,
@@ -74,19 +78,19 @@ class LightingPass {
   // `shadows` holds one view per light (kind DUO_SHADOW_NONE: always visible).
   // `extras` carries the moment maps (vsm, evsm) or the planar masks.
   Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
-                   const Scene& scene, const ShadowExtras& extras = {}) const;
+                   const Scene& scene, const LightingExtras& extras = {}) const;
   // Builds the variant execute() will use and draws it once into 1×1
   // targets, so its compile, link and the driver's first-draw code
   // generation (llvmpipe JITs on first draw) happen here, outside the timed
   // lighting pass. Same arguments as execute(); writes nothing execute() reads.
   // Once per variant and light count (the draw's outputs): later calls return at once.
   void prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options, const Scene& scene,
-               const ShadowExtras& extras = {}) const;
+               const LightingExtras& extras = {}) const;
 
  private:
   // execute() with targets of target_width × target_height (the viewport stays the G-buffer's).
   Lighting draw(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options, const Scene& scene,
-                const ShadowExtras& extras, int target_width, int target_height) const;
+                const LightingExtras& extras, int target_width, int target_height) const;
   // The variant for `options` (reversed_z from the maps), built on first use.
   const gl::Program& program(const ShadowOptions& options, bool reversed_z) const;
 

@@ -59,6 +59,7 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
   for (const GLuint t : targets.visibility) visibility.push_back(read_rgba(t, w, h));
 
   std::vector<std::string> names = channels::standard(scene);
+  if (targets.ambient_occlusion) names.push_back("ao");
   const std::size_t first_cascade = names.size();
   // cascade.<light>: the lighting pass's cascade index (+ blend weight), the
   // mean over the scale × scale samples of each pixel.
@@ -82,6 +83,7 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
       }
       out[std::size_t(layout.depth)] = position[4 * t + 3];  // distance to the camera
       out[std::size_t(layout.objectid)] = float(ids[t]);
+      if (targets.ambient_occlusion) out[first_cascade - 1] = beauty[4 * t + 3];
       for (std::size_t l = 0; l < layout.visibility.size(); ++l)
         out[std::size_t(layout.visibility[l])] =
             visibility[l / DUO_VISIBILITY_PER_TARGET][4 * t + l % DUO_VISIBILITY_PER_TARGET];

@@ -27,6 +27,8 @@ struct ImageTargets {
   // cascade.<light> channels. Empty: no cascade channels.
   std::vector<GLuint> cascade;
   int cascade_scale = 1;
+  // ao.technique ≠ none: the beauty's alpha (the lighting pass's occlusion) becomes the `ao` channel.
+  bool ambient_occlusion = false;
 };
 
 // The G-buffer's and lighting pass's own targets: the image's when aa = 1.

@@ -19,6 +19,8 @@ layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albe
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2D u_emission;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2D u_specular;
 layout(binding = DUO_UNIT_ENVIRONMENT) uniform sampler2D u_equirect;
+layout(binding = DUO_UNIT_AMBIENT_OCCLUSION) uniform sampler2D u_ambient_occlusion;
+uniform bool u_ambient_occlusion_on;   // ao.technique ≠ none: the ambient term is scaled by u_ambient_occlusion
 
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
@@ -178,14 +180,17 @@ void main() {
     o_cascade1 = vec4(cascade[4], cascade[5], cascade[6], cascade[7]);
   }
 
+  // The occlusion of the ambient term (1 = open); mirrors reflect the environment unscaled.
+  float ao = u_ambient_occlusion_on ? texelFetch(u_ambient_occlusion, pixel, 0).r : 1.0;
   vec3 radiance;
   if (material == DUO_MATERIAL_DIFFUSE)
-    radiance = direct + lambert_ambient(albedo, u_ambient);
+    radiance = direct + ao * lambert_ambient(albedo, u_ambient);
   else if (material == DUO_MATERIAL_PHONG)
-    radiance = direct + phong_ambient(albedo, specular.rgb, u_ambient);
+    radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
   else if (material == DUO_MATERIAL_MIRROR)  // the environment along the reflected ray (no reflected geometry)
     radiance = mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
   else
     radiance = texelFetch(u_emission, pixel, 0).rgb;
-  o_beauty = vec4(radiance, 1.0);
+  // alpha: the occlusion, box-filtered with the beauty by the resolve pass and read back as `ao`.
+  o_beauty = vec4(radiance, ao);
 }

@@ -27,6 +27,7 @@ const int DUO_GBUFFER_COUNT = 6;
 const int DUO_UNIT_GBUFFER = 0;
 const int DUO_UNIT_SHADOW_2D = 6;    // sampler2DArray: one layer per directional or spot light
 const int DUO_UNIT_SHADOW_CUBE = 7;  // samplerCubeArray: one cube per point or area light (and wide spot)
+const int DUO_UNIT_AMBIENT_OCCLUSION = 16;  // sampler2D: R32F at the G-buffer's size (raster/ao/ao_options.h)
 const int DUO_UNIT_ENVIRONMENT = 8;  // sampler2D: the equirect map (RGB32F, bilinear, repeat in u, clamp in v)
 
 // Texture units the resolve pass (aa > 1) reads besides the G-buffer's: the

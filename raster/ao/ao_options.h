@@ -1,0 +1,37 @@
+#pragma once
+// Which ambient-occlusion technique the rasterizer runs, read from
+// duo::Settings under its key (in brackets); the default is the setting's.
+//
+// Every technique produces one R32F texture at the G-buffer's size, the
+// occlusion A in [0, 1] of each pixel's surface (1 = unoccluded, as the ray
+// tracer's `ao` channel), which the lighting pass multiplies into the ambient
+// term of diffuse and phong surfaces (mirrors reflect the environment,
+// unscaled) and writes as the `ao` channel. Without a technique no AO pass
+// runs, the image has no `ao` channel and the ambient is unoccluded.
+#include <string>
+
+#include "common/util/settings.h"
+
+namespace duo::raster {
+
+enum class AoTechnique {
+  None,   // no occlusion: ambient × 1, no pass, no channel
+  Baked,  // depth maps from many directions, per vertex or per lightmap texel (raster/ao/baked_ao.h)
+  Ssao,   // screen-space hemisphere kernel (raster/ao/screen_space_ao.h)
+  Gtao,   // ground-truth AO, horizon based (Jimenez et al. 2016; raster/ao/screen_space_ao.h)
+};
+
+struct AoOptions {
+  // [ao.technique] none | baked | ssao | gtao.
+  AoTechnique technique = AoTechnique::None;
+
+  bool enabled() const { return technique != AoTechnique::None; }
+
+  // Reads the settings above; throws InputError naming the key for a bad value.
+  static AoOptions read(Settings& settings);
+  std::string to_string() const;  // for the image's raster.ao metadata
+};
+
+std::string to_string(AoTechnique technique);
+
+}  // namespace duo::raster
