@@ -142,6 +142,12 @@ RenderResult render(const Scene& scene, Settings& settings) {
   // Ambient occlusion (ao.technique): each technique's passes fill one
   // R32F texture at the G-buffer's size, read by the lighting pass.
   gl::Texture ambient_occlusion;
+  switch (ao_options.technique) {
+    case AoTechnique::None: break;
+    case AoTechnique::Baked: break;  // raster/ao/baked_ao.h
+    case AoTechnique::Ssao:          // raster/ao/screen_space_ao.h
+    case AoTechnique::Gtao: break;
+  }
   extras.ambient_occlusion = ambient_occlusion.get();
 
   // The lighting variant is built and drawn once into 1×1 targets first
