@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -122,14 +123,16 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs, const std::
         rtcIntersect1(es.scene, &c, &rh);
       }
   };
-  auto primary_packet = [&](int x0, int y0) {
+  // Packets of 4 × (N/4) pixels, N = 8 or 16.
+  auto primary_packets = [&]<int N>(int x0, int y0) {
+    using RayHitN = std::conditional_t<N == 8, RTCRayHit8, RTCRayHit16>;
     RTCIntersectContext c;
     rtcInitIntersectContext(&c);
-    for (int by = y0; by < std::min(y0 + 8, h); by += 2)
+    for (int by = y0; by < std::min(y0 + 8, h); by += N / 4)
       for (int bx = x0; bx < std::min(x0 + 8, w); bx += 4) {
-        alignas(32) RTCRayHit8 rh;
-        alignas(32) int valid[8];
-        for (int k = 0; k < 8; ++k) {
+        alignas(64) RayHitN rh;
+        alignas(64) int valid[N];
+        for (int k = 0; k < N; ++k) {
           const int x = bx + k % 4, y = by + k / 4;
           valid[k] = x < w && y < h ? -1 : 0;
           const glm::vec3 d = valid[k] ? dirs[std::size_t(y) * w + x] : glm::vec3(0, 0, 1);
@@ -138,26 +141,10 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs, const std::
           rh.ray.tnear[k] = 0, rh.ray.tfar[k] = kInf, rh.ray.time[k] = 0, rh.ray.mask[k] = 0xFFFFFFFFu;
           rh.ray.id[k] = 0, rh.ray.flags[k] = 0, rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         }
-        rtcIntersect8(valid, es.scene, &c, &rh);
-      }
-  };
-  auto primary_packet16 = [&](int x0, int y0) {
-    RTCIntersectContext c;
-    rtcInitIntersectContext(&c);
-    for (int by = y0; by < std::min(y0 + 8, h); by += 4)
-      for (int bx = x0; bx < std::min(x0 + 8, w); bx += 4) {
-        alignas(64) RTCRayHit16 rh;
-        alignas(64) int valid[16];
-        for (int k = 0; k < 16; ++k) {
-          const int x = bx + k % 4, y = by + k / 4;
-          valid[k] = x < w && y < h ? -1 : 0;
-          const glm::vec3 d = valid[k] ? dirs[std::size_t(y) * w + x] : glm::vec3(0, 0, 1);
-          rh.ray.org_x[k] = eye.x, rh.ray.org_y[k] = eye.y, rh.ray.org_z[k] = eye.z;
-          rh.ray.dir_x[k] = d.x, rh.ray.dir_y[k] = d.y, rh.ray.dir_z[k] = d.z;
-          rh.ray.tnear[k] = 0, rh.ray.tfar[k] = kInf, rh.ray.time[k] = 0, rh.ray.mask[k] = 0xFFFFFFFFu;
-          rh.ray.id[k] = 0, rh.ray.flags[k] = 0, rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-        }
-        rtcIntersect16(valid, es.scene, &c, &rh);
+        if constexpr (N == 8)
+          rtcIntersect8(valid, es.scene, &c, &rh);
+        else
+          rtcIntersect16(valid, es.scene, &c, &rh);
       }
   };
   auto primary_stream = [&](int x0, int y0) {
@@ -223,8 +210,8 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs, const std::
   };
   const std::vector<Case> cases = {
       {"primary rtcIntersect1", primary_single, n_primary},
-      {"primary rtcIntersect8 (4x2 packets)", primary_packet, n_primary},
-      {"primary rtcIntersect16 (4x4 packets)", primary_packet16, n_primary},
+      {"primary rtcIntersect8 (4x2 packets)", [&](int x, int y) { primary_packets.operator()<8>(x, y); }, n_primary},
+      {"primary rtcIntersect16 (4x4 packets)", [&](int x, int y) { primary_packets.operator()<16>(x, y); }, n_primary},
       {"primary rtcIntersect1M (64-ray streams)", primary_stream, n_primary},
       {"primary rtcIntersectNp (64-ray SoA streams)", primary_soa_stream, n_primary},
       {"incoherent closest hit rtcIntersect1", incoherent(false), n_bounce},
