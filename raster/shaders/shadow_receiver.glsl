@@ -70,14 +70,6 @@ vec3 shadow_receiver_point(ShadowParams s, vec3 p, vec3 n, vec3 wi, float texel_
   return q;
 }
 
-// (s, t) in texels and window depth of x in a 2D map, without range checks.
-vec3 shadow_map_point_2d(ShadowParams s, vec3 x) {
-  vec4 clip = s.view_projection * vec4(x, 1.0);
-  vec3 ndc = clip.xyz / clip.w;
-  float depth = DUO_SHADOW_REVERSED_Z ? ndc.z : ndc.z * 0.5 + 0.5;
-  return vec3((ndc.xy * 0.5 + 0.5) * u_shadow_resolution, depth);
-}
-
 // The same on the cube face with major axis `axis` and s, t directions.
 vec3 shadow_map_point_cube(ShadowParams s, vec3 x, vec3 axis, vec3 s_dir, vec3 t_dir) {
   vec3 d = x - s.eye;
@@ -88,25 +80,40 @@ vec3 shadow_map_point_cube(ShadowParams s, vec3 x, vec3 axis, vec3 s_dir, vec3 t
   return vec3((vec2(dot(d, s_dir), dot(d, t_dir)) / axial * 0.5 + 0.5) * u_shadow_resolution, depth);
 }
 
+// The derivative of x's position in a 2D map, (s, t) in texels and window
+// depth, along the world vector d. Analytic rather than a
+// difference of two projected points: at a texel-sized step the difference
+// cancels all but a few bits of coordinates ~10³ texels and depths ~0.5
+// (float32), and the plane gradient it feeds lost enough to shadow a flat
+// floor: on scenes/acne-grazing.json at 1024² the floor's acne in the
+// region of cascade 1 of 4 (texel 0.009 world units against the single
+// map's 0.027) was 5604 pixels against 246 with one map; 199 with this.
+vec3 shadow_map_derivative_2d(ShadowParams s, vec3 x, vec3 d) {
+  vec4 clip = s.view_projection * vec4(x, 1.0);
+  vec4 dclip = s.view_projection * vec4(d, 0.0);  // no translation: no large terms to cancel
+  vec3 dndc = (dclip.xyz - (clip.xyz / clip.w) * dclip.w) / clip.w;  // the quotient rule; dclip.w = 0 orthographic
+  float dz = DUO_SHADOW_REVERSED_Z ? dndc.z : dndc.z * 0.5;
+  return vec3(dndc.xy * (0.5 * u_shadow_resolution), dz);
+}
+
 // ∂depth/∂(s, t) of the plane through q with normal n (see the top): Isidoro's
-// 2×2 solve, fed with two tangent steps of about a texel.
+// 2×2 solve, fed with the map's images of two tangents of a texel's length
+// (the solve is scale-free; the length keeps det's threshold in texels²).
 vec2 shadow_plane_gradient(ShadowParams s, vec3 q, vec3 n, float texel_world) {
   vec3 helper = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
   vec3 t1 = normalize(cross(n, helper)) * texel_world;
   vec3 t2 = cross(n, t1);
-  vec3 m0, m1, m2;
+  vec3 a, b;
   if (s.kind == DUO_SHADOW_2D) {
-    m0 = shadow_map_point_2d(s, q);
-    m1 = shadow_map_point_2d(s, q + t1);
-    m2 = shadow_map_point_2d(s, q + t2);
+    a = shadow_map_derivative_2d(s, q, t1);
+    b = shadow_map_derivative_2d(s, q, t2);
   } else {
     vec3 axis, s_dir, t_dir;
     shadow_cube_face(q - s.eye, axis, s_dir, t_dir);
-    m0 = shadow_map_point_cube(s, q, axis, s_dir, t_dir);
-    m1 = shadow_map_point_cube(s, q + t1, axis, s_dir, t_dir);
-    m2 = shadow_map_point_cube(s, q + t2, axis, s_dir, t_dir);
+    vec3 m0 = shadow_map_point_cube(s, q, axis, s_dir, t_dir);
+    a = shadow_map_point_cube(s, q + t1, axis, s_dir, t_dir) - m0;
+    b = shadow_map_point_cube(s, q + t2, axis, s_dir, t_dir) - m0;
   }
-  vec3 a = m1 - m0, b = m2 - m0;
   float det = a.x * b.y - a.y * b.x;
   // A plane edge-on to the light has no gradient in the map: its depth is
   // not a function of (s, t) there.

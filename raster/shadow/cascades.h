@@ -22,6 +22,15 @@
 //            texel is then used: a window never exceeds the scene by more
 //            than one texel, but one that hangs over the scene's edge keeps
 //            the sphere's texel rather than a finer one that would shimmer.
+//            The texels are then not square where only one axis is clipped:
+//            on scenes/acne-grazing.json every cascade spans the scene's
+//            7.2 units of light-space height, so t texels stay the single
+//            map's and only s texels shrink (aspect 7.2:1 one map, 1.6–6.3:1
+//            cascades). Slope bias alone then leaves acne at lit convex
+//            edges (the slab's): a grazing top face whose nearest texel is
+//            the side face's is up to tan 85°/2 ≈ 5.7 t texels deeper,
+//            and the side face's offset, 2·tan 30° ≈ 1.2 s texels, covers
+//            that only at aspect ≥ 4.9. Normal offset removes it.
 //   depth    every cascade's depth range is the scene's along the light: it
 //            starts at the scene's nearest point, so casters between the
 //            slice and the light still cast into it, and biases given in

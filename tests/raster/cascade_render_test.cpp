@@ -165,7 +165,12 @@ TEST(RasterCascades, ReceiverPlaneAcneStaysNearTheSingleMaps) {
   // cascade's depth range ending at its slice, a near cascade's steps were
   // shorter in world units and the floor of the grazing scene got speckled
   // acne (3.0 % of lit pixels at 256² against 0.8 % with one map). With the
-  // scene's range in every cascade (raster/shadow/cascades.cpp) it halves.
+  // scene's range in every cascade (raster/shadow/cascades.cpp) it halved,
+  // and the rest was the plane gradient's precision: taken as a difference
+  // of two points projected a texel apart, it lost most of its bits in
+  // float32, and the more the smaller the texel (shadow_receiver.glsl's
+  // shadow_map_derivative_2d). The flat floor shows both; the ball's acne
+  // is the shading normal's (shadow_receiver.glsl) and is counted apart.
   // Acne counts pixels the exact ray cast lights but the rasterizer shadows.
   const Scene scene = grazing(192);
   const SettingList common = {{"shadow.bias", "receiver_plane"}};
@@ -173,8 +178,10 @@ TEST(RasterCascades, ReceiverPlaneAcneStaysNearTheSingleMaps) {
   four.emplace_back("shadow.cascades", 4);
   const RenderResult one = test::render_raster(scene, common), cascaded = test::render_raster(scene, four);
   const int v1 = one.image.channel("visibility.sun"), v4 = cascaded.image.channel("visibility.sun");
+  const int id = cascaded.image.channel("objectid");
+  const float floor_id = 1.0f;  // the scene's first shape
   const Light& sun = scene.lights[0];
-  int lit = 0, acne_one = 0, acne_four = 0;
+  int lit = 0, acne_one = 0, acne_four = 0, floor_lit = 0, floor_one = 0, floor_four = 0;
   for (int y = 0; y < scene.camera.height; ++y)
     for (int x = 0; x < scene.camera.width; ++x) {
       const auto p = test::pixel_position(scene, cascaded.image, x, y);
@@ -184,18 +191,27 @@ TEST(RasterCascades, ReceiverPlaneAcneStaysNearTheSingleMaps) {
                         cascaded.image.at(x, y, cascaded.image.channel("normal.Z")));
       if (glm::dot(n, -sun.direction) <= 0.05f) continue;
       if (test::ray_cast_visibility(scene, sun, *p, n) <= 0.5f) continue;
+      const bool on_floor = cascaded.image.at(x, y, id) == floor_id;
+      const bool a1 = one.image.at(x, y, v1) < 0.5f, a4 = cascaded.image.at(x, y, v4) < 0.5f;
       ++lit;
-      acne_one += one.image.at(x, y, v1) < 0.5f;
-      acne_four += cascaded.image.at(x, y, v4) < 0.5f;
+      acne_one += a1;
+      acne_four += a4;
+      floor_lit += on_floor;
+      floor_one += on_floor && a1;
+      floor_four += on_floor && a4;
     }
-  std::printf("receiver_plane acne: one map %d, 4 cascades %d of %d lit pixels\n", acne_one, acne_four, lit);
-  // Measured: one map 230, 4 cascades 454 of 25 560 lit pixels (838 with
-  // each slice's own depth range). Four cascades still have ~2× one map's
-  // acne (finer near texels; see the report on issue 5); 2.5× catches the
-  // per-slice range coming back.
-  ASSERT_GT(lit, 1000);
+  std::printf("receiver_plane acne: one map %d, 4 cascades %d of %d lit pixels; on the floor %d, %d of %d\n",
+              acne_one, acne_four, lit, floor_one, floor_four, floor_lit);
+  ASSERT_GT(floor_lit, 10000);
   ASSERT_GT(acne_one, 50);
-  EXPECT_LE(double(acne_four), 2.5 * double(acne_one));
+  // Measured: on the floor, one map 31 and 4 cascades 33 of 22 998 lit
+  // pixels, against 69 and 239 with the differenced gradient; everywhere
+  // 188 and 237 of 25 560, against 230 and 454 (838 with each slice's own
+  // depth range). 1.6× on the floor (a floor of 20 pixels keeps a handful
+  // of speckles from failing it) and 1.5× everywhere both fail on the
+  // differenced gradient.
+  EXPECT_LE(double(floor_four), 1.6 * double(std::max(floor_one, 20)));
+  EXPECT_LE(double(acne_four), 1.5 * double(acne_one));
 }
 
 }  // namespace
