@@ -24,6 +24,18 @@ add_library(raster STATIC
   scene_gpu.cpp
   supersampling_options.cpp
   ao/ao_options.cpp
+  ao/baked_ao.cpp
+  ao/baked_ao_directions.cpp
+  ao/baked_ao_export.cpp
+  ao/baked_ao_options.cpp
+  ao/lightmap_atlas.cpp
+  reflection/env_cube.cpp
+  reflection/mirror_geometry.cpp
+  reflection/reflection_frame.cpp
+  reflection/reflection_options.cpp
+  reflection/reflection_pass.cpp
+  ao/screen_space_ao.cpp
+  ao/screen_space_ao_pass.cpp
   raster_renderer.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
@@ -56,6 +68,27 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vsm.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/planar_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/planar_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_shared.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_environment.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_apply_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_forward_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_forward_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_sky_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_shared.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_depth_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_depth_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_vertex_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_vertex_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_lightmap_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_lightmap_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_dilate_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_apply_vs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_apply_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/screen_space_ao_shared.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_noise.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ssao_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gtao_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_blur_fs.glsl
 )

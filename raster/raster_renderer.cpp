@@ -1,6 +1,8 @@
 // The rasterizer's frame: validate, upload, then the passes in order,
 //   gbuffer → shadow.<light> (one per light, only when there is geometry; with
 //   cascades shadow.<light>.c<k> per cascade of a directional light)
+//   → ao_setup, ssao | gtao, ao_blur (ao.technique=ssao | gtao: raster/ao/screen_space_ao_pass.h)
+//   → the reflection passes (a mirror in the scene: raster/reflection/reflection_frame.h)
 //   → lighting_setup (CPU: the variant built and warmed) → lighting
 //   → resolve (only with aa > 1) → readback,
 // each timed and with its GL errors attributed to it.
@@ -17,6 +19,7 @@
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
 #include "raster/passes/resolve_pass.h"
+#include "raster/reflection/reflection_frame.h"
 #include "raster/shaders/raster_shared.h"
 #include "raster/render_device.h"
 #include "raster/scene_gpu.h"
@@ -54,8 +57,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   const ShadowOptions shadow_options = ShadowOptions::read(settings);
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
   const AoOptions ao_options = AoOptions::read(settings);
-  if (ao_options.enabled())  // until the techniques land
-    throw InputError("--set ao.technique=" + ao_options.to_string() + ": not implemented yet");
+  const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
   const int aa = supersampling.aa;
   settings.require_all_used();  // a key no raster technique read is a typo
   validate(scene);
@@ -144,11 +146,35 @@ RenderResult render(const Scene& scene, Settings& settings) {
   gl::Texture ambient_occlusion;
   switch (ao_options.technique) {
     case AoTechnique::None: break;
-    case AoTechnique::Baked: break;  // raster/ao/baked_ao.h
+    case AoTechnique::Baked: {  // raster/ao/baked_ao.h: ao_bake_* (the bake) and ao_apply (the frame)
+      errors.check();
+      errors.set_pass("ao_bake_setup");  // the programs are built on first use, outside the timed passes
+      const BakedAoPass& baked = device.baked_ao_pass();
+      ambient_occlusion = baked.render(errors, timer, scene, gbuffer, bounds, ao_options.baked);
+      break;
+    }
     case AoTechnique::Ssao:          // raster/ao/screen_space_ao.h
-    case AoTechnique::Gtao: break;
+    case AoTechnique::Gtao: {
+      // Programs built (first use) and warmed up outside the timed passes, timed as ao_setup.
+      errors.check();
+      errors.set_pass("ao_setup");
+      const Clock::time_point ao_setup = Clock::now();
+      const ScreenSpaceAoPass& ao_pass = device.screen_space_ao_pass();
+      ao_pass.warm_up(gbuffer, scene.camera, bounds, ao_options.screen_space);
+      errors.check();
+      timer.add("ao_setup", ms_since(ao_setup));
+      ambient_occlusion = ao_pass.render(errors, timer, gbuffer, scene.camera, bounds, ao_options.screen_space);
+      break;
+    }
   }
   extras.ambient_occlusion = ambient_occlusion.get();
+
+  // Mirrors (reflection.technique): the radiance each mirror pixel sends back, read by the lighting pass.
+  Reflection reflection;
+  if (!scene_mirrors(scene).empty())
+    reflection = render_reflections(device.reflection_pass(), errors, timer, reflection_options, scene, gpu_scene,
+                                    gbuffer);
+  extras.reflection = reflection.radiance.get();
 
   // The lighting variant is built and drawn once into 1×1 targets first
   // (compile, link, first-draw code generation), timed on the CPU as its own
@@ -173,6 +199,8 @@ RenderResult render(const Scene& scene, Settings& settings) {
   ImageTargets targets = aa > 1 ? image_targets(resolved) : image_targets(gbuffer, lighting);
   if (aa > 1) add_cascade_targets(targets, lighting, aa);
   targets.ambient_occlusion = ao_options.enabled();
+  targets.reflection = reflection.radiance.get();
+  targets.reflection_scale = aa;
 
   // Readback is timed by the wall clock from the moment the GPU is idle, so
   // it counts the copies and not the tail of the last pass.
@@ -191,6 +219,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
+  if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();
   result.image.metadata["raster.device"] = result.device;
   result.total_ms = ms_since(start);
   return result;

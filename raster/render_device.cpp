@@ -49,6 +49,21 @@ const PlanarPass& RenderDevice::planar_pass() {
   return *passes_->planar;
 }
 
+const ScreenSpaceAoPass& RenderDevice::screen_space_ao_pass() {
+  if (!passes_->screen_space_ao) passes_->screen_space_ao = std::make_unique<ScreenSpaceAoPass>();
+  return *passes_->screen_space_ao;
+}
+
+const ReflectionPass& RenderDevice::reflection_pass() {
+  if (!passes_->reflection) passes_->reflection = std::make_unique<ReflectionPass>();
+  return *passes_->reflection;
+}
+
+const BakedAoPass& RenderDevice::baked_ao_pass() {
+  if (!passes_->baked_ao) passes_->baked_ao = std::make_unique<BakedAoPass>();
+  return *passes_->baked_ao;
+}
+
 RenderDevice::~RenderDevice() {
   // The programs and vertex arrays are deleted with the context current; the
   // context itself goes last, with context_.

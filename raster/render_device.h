@@ -7,6 +7,8 @@
 #include <mutex>
 
 #include "raster/gl/debug.h"
+#include "raster/ao/baked_ao.h"
+#include "raster/ao/screen_space_ao_pass.h"
 #include "raster/gl/egl_context.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/lighting_pass.h"
@@ -14,6 +16,7 @@
 #include "raster/passes/planar_pass.h"
 #include "raster/passes/resolve_pass.h"
 #include "raster/passes/shadow_pass.h"
+#include "raster/reflection/reflection_pass.h"
 
 namespace duo::raster {
 
@@ -49,6 +52,9 @@ class RenderDevice {
   // Built on first use: a frame that uses neither technique compiles neither.
   const MomentPass& moment_pass();
   const PlanarPass& planar_pass();
+  const ReflectionPass& reflection_pass();  // the scene has a mirror
+  const ScreenSpaceAoPass& screen_space_ao_pass();
+  const BakedAoPass& baked_ao_pass();
 
   ~RenderDevice();
 
@@ -61,6 +67,9 @@ class RenderDevice {
     ResolvePass resolve;
     std::unique_ptr<MomentPass> moment;  // vsm, evsm
     std::unique_ptr<PlanarPass> planar;  // shadow.technique=planar
+    std::unique_ptr<ReflectionPass> reflection;
+    std::unique_ptr<ScreenSpaceAoPass> screen_space_ao;  // ao.technique=ssao | gtao
+    std::unique_ptr<BakedAoPass> baked_ao;  // ao.technique=baked
   };
   std::mutex mutex_;
   gl::EglContext context_;

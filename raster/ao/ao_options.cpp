@@ -27,9 +27,16 @@ AoOptions AoOptions::read(Settings& settings) {
   for (const auto& [n, value] : kTechniques)
     if (n == name) o.technique = value, found = true;
   if (!found) throw InputError("--set ao.technique=" + name + ": must be one of none, baked, ssao, gtao");
+  if (o.technique == AoTechnique::Baked) o.baked = BakedAoOptions::read(settings);
+  if (o.technique == AoTechnique::Ssao || o.technique == AoTechnique::Gtao)
+    o.screen_space = ScreenSpaceAoOptions::read(settings, o.technique);
   return o;
 }
 
-std::string AoOptions::to_string() const { return raster::to_string(technique); }
+std::string AoOptions::to_string() const {
+  if (technique == AoTechnique::Baked) return baked.to_string();
+  if (technique == AoTechnique::Ssao || technique == AoTechnique::Gtao) return screen_space.to_string();
+  return raster::to_string(technique);
+}
 
 }  // namespace duo::raster

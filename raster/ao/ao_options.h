@@ -11,6 +11,8 @@
 #include <string>
 
 #include "common/util/settings.h"
+#include "raster/ao/baked_ao_options.h"
+#include "raster/ao/screen_space_ao.h"
 
 namespace duo::raster {
 
@@ -24,6 +26,10 @@ enum class AoTechnique {
 struct AoOptions {
   // [ao.technique] none | baked | ssao | gtao.
   AoTechnique technique = AoTechnique::None;
+  // ao.technique=baked only: the baker's settings (raster/ao/baked_ao_options.h).
+  BakedAoOptions baked;
+  // ao.technique=ssao | gtao only: their settings (raster/ao/screen_space_ao.h).
+  ScreenSpaceAoOptions screen_space;
 
   bool enabled() const { return technique != AoTechnique::None; }
 

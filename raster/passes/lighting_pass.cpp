@@ -7,15 +7,13 @@
 #include "common/scene/environment.h"
 #include "common/shading/shading.h"
 #include "raster/gl/framebuffer.h"
+#include "raster/reflection/reflection_shared.h"
 #include "raster/shaders/shader_sources.h"
 #include "raster/shaders/shadow_shared.h"
 #include "raster/shadow/moments.h"
 
 namespace duo::raster {
-namespace {
 
-// The equirect map as an RGB32F texture, row 0 (v = 0, straight up) at t = 0,
-// filtered as environment_radiance does: bilinear, repeat in u, clamp in v, no mipmaps.
 gl::Texture upload_equirect(const Image& map) {
   gl::require_texture_size("environment map", map.width(), map.height());
   std::vector<glm::vec3> texels;
@@ -32,6 +30,8 @@ gl::Texture upload_equirect(const Image& map) {
   glTextureParameteri(texture.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   return texture;
 }
+
+namespace {
 
 int shader_filter(ShadowFilter filter) {
   using namespace shadow_shared;
@@ -109,6 +109,8 @@ const gl::Program& LightingPass::program(const ShadowOptions& options, bool reve
                      {"moments_shared.glsl", glsl::moments_shared},
                      {"shadow_vsm.glsl", glsl::shadow_vsm},
                      {"shadow_cascade.glsl", glsl::shadow_cascade},
+                     {"reflection_shared.glsl", glsl::reflection_shared},
+                     {"reflection_environment.glsl", glsl::reflection_environment},
                      {"lighting_fs.glsl", glsl::lighting_fs}},
                     WithShading::Yes)});
   return programs_.emplace(configuration, std::move(program)).first->second;
@@ -268,6 +270,8 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glBindTextureUnit(GLuint(DUO_UNIT_ENVIRONMENT), equirect.get());
   glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), extras.ambient_occlusion);
   shader.set("u_ambient_occlusion_on", extras.ambient_occlusion != 0);
+  glBindTextureUnit(GLuint(reflection_shared::DUO_UNIT_REFLECTION), extras.reflection);
+  shader.set("u_reflection_on", extras.reflection != 0);
   glUseProgram(shader.get());
   glBindVertexArray(no_vertices_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -276,6 +280,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   for (int unit = 0; unit <= DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
   glBindTextureUnit(moment_unit, 0);
   glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), 0);
+  glBindTextureUnit(GLuint(reflection_shared::DUO_UNIT_REFLECTION), 0);
   for (GLuint unit : {compare_2d, compare_cube}) {
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);

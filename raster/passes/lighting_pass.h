@@ -65,6 +65,9 @@ struct LightingExtras {
   // the occlusion that scales each pixel's ambient term; also written to the
   // beauty's alpha (1 without it), which readback turns into the `ao` channel.
   GLuint ambient_occlusion = 0;
+  // A mirror in the scene (raster/reflection/reflection_frame.h): RGBA32F at the
+  // G-buffer's size, each mirror pixel's radiance, used as its beauty.
+  GLuint reflection = 0;
 };
 
 // The program comes in variants, one per shadow configuration (filter,
@@ -72,6 +75,10 @@ struct LightingExtras {
 // and kept: llvmpipe executes both sides of a branch on a uniform, so the
 // configuration is a set of constants the compiler folds (the default
 // variant then runs no code of the techniques it does not use).
+// The equirect map as an RGB32F texture, row 0 (v = 0, straight up) at t = 0,
+// filtered as environment_radiance does: bilinear, repeat in u, clamp in v, no mipmaps.
+gl::Texture upload_equirect(const Image& map);
+
 class LightingPass {
  public:
   LightingPass();  // compiles the default variant; needs a current context

@@ -69,6 +69,14 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
     for (const Light& light : scene.lights) names.push_back("cascade." + light.name);
     for (const GLuint t : targets.cascade) cascade.push_back(read_rgba(t, k * w, k * h));
   }
+  // reflection.R/G/B: the mean over the scale × scale samples of each pixel (0 off mirrors).
+  const std::size_t first_reflection = names.size();
+  const int r = targets.reflection_scale;
+  std::vector<float> reflection;
+  if (targets.reflection != 0) {
+    for (const char* c : {"reflection.R", "reflection.G", "reflection.B"}) names.push_back(c);
+    reflection = read_rgba(targets.reflection, r * w, r * h);
+  }
   Image image(w, h, names);
   const channels::StandardLayout layout = channels::standard_layout(scene);
   for (int y = 0; y < h; ++y) {
@@ -97,6 +105,13 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
           }
         out[first_cascade + l] = sum / float(k * k);
       }
+      if (reflection.empty()) continue;
+      const int gy = h - 1 - y;
+      for (int sy = 0; sy < r; ++sy)
+        for (int sx = 0; sx < r; ++sx) {
+          const std::size_t s = std::size_t(r * gy + sy) * std::size_t(r * w) + std::size_t(r * x + sx);
+          for (int c = 0; c < 3; ++c) out[first_reflection + std::size_t(c)] += reflection[4 * s + std::size_t(c)] / float(r * r);
+        }
     }
   }
   return image;

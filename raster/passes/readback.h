@@ -29,6 +29,11 @@ struct ImageTargets {
   int cascade_scale = 1;
   // ao.technique ≠ none: the beauty's alpha (the lighting pass's occlusion) becomes the `ao` channel.
   bool ambient_occlusion = false;
+  // A mirror in the scene: the reflection passes' RGBA32F target at
+  // reflection_scale × the image's size (the G-buffer's), box-averaged on
+  // readback into reflection.R/G/B (the last channels), as the ray tracer's.
+  GLuint reflection = 0;
+  int reflection_scale = 1;
 };
 
 // The G-buffer's and lighting pass's own targets: the image's when aa = 1.

@@ -18,19 +18,17 @@ layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_norm
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2D u_emission;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2D u_specular;
-layout(binding = DUO_UNIT_ENVIRONMENT) uniform sampler2D u_equirect;
 layout(binding = DUO_UNIT_AMBIENT_OCCLUSION) uniform sampler2D u_ambient_occlusion;
 uniform bool u_ambient_occlusion_on;   // ao.technique ≠ none: the ambient term is scaled by u_ambient_occlusion
+// The reflection passes' mirror radiance (raster/reflection/reflection_frame.h), prepended
+// reflection_shared.glsl; environment_radiance and its uniforms: reflection_environment.glsl.
+layout(binding = DUO_UNIT_REFLECTION) uniform sampler2D u_reflection;
+uniform bool u_reflection_on;          // false: mirrors reflect the environment analytically
 
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
 uniform ShadowParams u_shadows[DUO_MAX_LIGHTS];
 uniform vec3 u_ambient;                // the environment's mean radiance, W/(m²·sr): the ambient term
-uniform int u_environment_type;        // DUO_ENVIRONMENT_*
-uniform vec3 u_environment_constant;   // constant: its radiance
-uniform float u_environment_rotation;  // equirect: rotation about +y, radians
-uniform float u_environment_scale;     // equirect: radiance multiplier
-uniform vec3 u_sun_direction;          // sky: unit, towards the sun
 uniform vec3 u_camera_position;
 uniform vec3 u_camera_forward;         // unit
 uniform vec3 u_camera_right;           // unit right × tan(vfov/2)·aspect
@@ -62,15 +60,6 @@ layout(location = 1) out vec4 o_visibility0;  // lights 0-3
 layout(location = 2) out vec4 o_visibility1;  // lights 4-7
 layout(location = 3) out vec4 o_cascade0;     // DUO_SHADOW_CASCADES: lights 0-3's cascade (+ blend weight), −1 none
 layout(location = 4) out vec4 o_cascade1;     // lights 4-7
-
-// Radiance arriving from direction d (common/scene/environment.h's
-// environment_radiance; the equirect map filtered by the texture unit).
-vec3 environment_radiance(vec3 d) {
-  if (u_environment_type == DUO_ENVIRONMENT_EQUIRECT)
-    return u_environment_scale * textureLod(u_equirect, equirect_direction_to_uv(d, u_environment_rotation), 0.0).rgb;
-  if (u_environment_type == DUO_ENVIRONMENT_SKY) return sky_radiance(u_sun_direction, d);
-  return u_environment_constant;
-}
 
 // The visibility of map `s` (light i's, or one of its cascades), by the configured filter.
 float map_visibility(int i, ShadowParams s, vec3 p, vec3 n, vec3 wi, float camera_distance) {
@@ -187,8 +176,9 @@ void main() {
     radiance = direct + ao * lambert_ambient(albedo, u_ambient);
   else if (material == DUO_MATERIAL_PHONG)
     radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
-  else if (material == DUO_MATERIAL_MIRROR)  // the environment along the reflected ray (no reflected geometry)
-    radiance = mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
+  else if (material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
+    radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
+                               : mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
   else
     radiance = texelFetch(u_emission, pixel, 0).rgb;
   // alpha: the occlusion, box-filtered with the beauty by the resolve pass and read back as `ao`.

@@ -1,12 +1,16 @@
 # The rasterizer's tests: most render on the process's one headless context
 # (llvmpipe here), so the whole suite runs in a few seconds.
 add_executable(raster_tests
+  baked_ao_test.cpp
   cascade_render_test.cpp
   cascades_test.cpp
   context_test.cpp
   cube_seam_test.cpp
   debug_test.cpp
+  env_cube_test.cpp
+  reflection_options_test.cpp
   fit_test.cpp
+  lightmap_atlas_test.cpp
   moment_pass_test.cpp
   moment_planar_render_test.cpp
   render_test.cpp

@@ -1,0 +1,2 @@
+// Baked AO, depth maps: depth only, no colour.
+void main() {}

@@ -1,0 +1,78 @@
+// Cube-mapped reflections against the ray tracer's reflection.R/G/B
+// (Whitted, raytrace.max_depth 8) in a closed box room with coloured walls:
+// the environment never reaches a mirror there, so only reflected geometry
+// can be right.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "common/metrics/comparison.h"
+#include "reflection_support.h"
+#include "render_both.h"
+
+namespace duo {
+namespace {
+
+Scene room_scene(const Material& floor) {
+  Scene scene;
+  test::add_room(scene, {2.0f, 1.5f, 2.0f}, floor);
+  scene.lights.push_back(test::point("bulb", {0.5f, 2.0f, 0.8f}, glm::vec3(4.0f)));
+  scene.environment.radiance = glm::vec3(0.1f);
+  return scene;
+}
+
+// Mirror sphere (r = 0.6) at (0, 1.2, 0), 64 × 64, cube faces 128 texels.
+// Measured (llvmpipe, 1547 sphere pixels): reflection RMSE environment
+// 0.198 (the room is closed: the environment is never what a mirror sees),
+// cube_dynamic from the sphere's centre 0.066 — what remains is the
+// sphere's shadow on the floor (reflections are unshadowed), the offset
+// between centre and surface (worst for the nearby floor and the bulb's
+// bright spot on the ceiling) and the cube's texels. Bound: dynamic below
+// half the environment's error (measured ratio 0.33).
+TEST(ReflectionCube, DynamicCubeFromTheSphereBeatsTheEnvironment) {
+  Scene scene = room_scene(test::diffuse(glm::vec3(0.6f)));
+  TriangleMesh ball = make_sphere(0.6f, 3);
+  const std::uint32_t id =
+      test::add_mesh(scene, test::translated(ball, {0, 1.2f, 0}), test::add_material(scene, test::mirror(glm::vec3(0.9f))), "ball");
+  scene.camera = test::camera({0.3f, 1.5f, 1.9f}, {0, 1.2f, 0}, 64, 64, 50.0f);
+  const RenderResult reference = test::render_raytrace(scene);
+  const RenderResult environment = test::render_raster(scene);
+  const RenderResult dynamic =
+      test::render_raster(scene, {{"reflection.technique", "cube_dynamic"}, {"reflection.resolution", 128}});
+  const test::ReflectionError e = test::reflection_error(reference.image, environment.image, float(id));
+  const test::ReflectionError d = test::reflection_error(reference.image, dynamic.image, float(id));
+  std::printf("mirror sphere: %zu px, reflection RMSE environment %.4f, cube_dynamic %.4f (compare: %.4f)\n",
+              e.pixels, e.rmse, d.rmse, compare_images(reference.image, dynamic.image).reflection->rmse);
+  test::print_reflection_passes("environment", environment);
+  test::print_reflection_passes("cube_dynamic", dynamic);
+  ASSERT_GT(e.pixels, 500u);
+  EXPECT_LT(d.rmse, 0.5 * e.rmse);
+}
+
+// Mirror floor of the room, one probe at its centre (on the floor), 64 × 64,
+// faces 128 texels. Measured (llvmpipe, 2774 floor pixels): reflection RMSE
+// uncorrected 0.118, parallax-corrected against the room (the scene bounds)
+// 0.0038: the proxy box is exactly the room and nothing stands in it, so
+// the correction leaves only the cube's texel filtering. Bound: corrected
+// below a quarter of the uncorrected error (measured ratio 0.03).
+TEST(ReflectionCube, ParallaxCorrectionBeatsPlainLookupsOnAMirrorFloor) {
+  Scene scene = room_scene(test::mirror(glm::vec3(0.9f)));
+  scene.camera = test::camera({0.0f, 2.6f, 1.9f}, {0, 0, -0.5f}, 64, 64, 60.0f);
+  const float floor = 1.0f;  // the room's first quad
+  const RenderResult reference = test::render_raytrace(scene);
+  const std::vector<std::pair<std::string, nlohmann::json>> cube = {{"reflection.technique", "cube_dynamic"},
+                                                                    {"reflection.resolution", 128}};
+  auto corrected_settings = cube;
+  corrected_settings.emplace_back("reflection.parallax", true);
+  const RenderResult plain = test::render_raster(scene, cube);
+  const RenderResult corrected = test::render_raster(scene, corrected_settings);
+  const test::ReflectionError p = test::reflection_error(reference.image, plain.image, floor);
+  const test::ReflectionError c = test::reflection_error(reference.image, corrected.image, floor);
+  std::printf("mirror floor: %zu px, reflection RMSE uncorrected %.4f, parallax %.4f\n", p.pixels, p.rmse, c.rmse);
+  test::print_reflection_passes("parallax", corrected);
+  ASSERT_GT(p.pixels, 1000u);
+  EXPECT_LT(c.rmse, 0.25 * p.rmse);
+}
+
+}  // namespace
+}  // namespace duo
