@@ -9,8 +9,9 @@
 // centre). No jitter: a reference that converged to the exact box-filtered pixel
 // would differ from every raster image at edges by construction. A sample
 // with a non-finite channel is counted and dropped; the pixel is the mean of the
-// rest (box filter) in every channel except objectid, which is the first kept
-// sample's. A "variance" channel, where the integrator has one, gets the
+// rest (box filter) in every channel except objectid, which the kept samples
+// vote for (ObjectIdVote, common/render/supersampling.h). A "variance"
+// channel, where the integrator has one, gets the
 // variance of that mean of (R+G+B)/3: (Σx²/n − (Σx/n)²)/(n − 1).
 // A tile's camera rays go to Embree 64 at a time as one coherent stream
 // (Bvh::intersect on CoherentRays, the same hits as single rays); each sample is then
@@ -164,7 +165,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
       struct PixelSum {
         double s1 = 0.0, s2 = 0.0;
         int kept = 0;
-        float objectid = 0.0f;
+        ObjectIdVote objectid;
       };
       std::array<PixelSum, kTileSize * kTileSize> acc{};
       std::vector<float> sums(single ? 0 : std::size_t(pixels) * channel_count, 0.0f), sample(channel_count);
@@ -227,7 +228,8 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
           if (single) continue;
           PixelSum& a = acc[std::size_t(p)];
           float* sum = sums.data() + std::size_t(p) * channel_count;
-          if (a.kept++ == 0) a.objectid = sample[layout.objectid];
+          ++a.kept;
+          a.objectid.add(sample[layout.objectid]);
           for (std::size_t c = 0; c < channel_count; ++c) sum[c] += sample[c];
           const double grey = (double(sample[layout.beauty[0]]) + sample[layout.beauty[1]] + sample[layout.beauty[2]]) / 3.0;
           a.s1 += grey;
@@ -242,7 +244,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
           std::copy(sum, sum + channel_count, out.begin());
         else
           for (std::size_t c = 0; c < channel_count; ++c) out[c] = a.kept ? sum[c] / float(a.kept) : 0.0f;
-        out[layout.objectid] = a.objectid;
+        out[layout.objectid] = a.objectid.winner();
         if (variance_channel >= 0)
           out[variance_channel] =
               a.kept > 1 ? float(std::max(0.0, (a.s2 / a.kept - (a.s1 / a.kept) * (a.s1 / a.kept)) / (a.kept - 1)))

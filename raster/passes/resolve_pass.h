@@ -3,7 +3,7 @@
 // triangle at the image's size box-filters each aa × aa block of the
 // supersampled targets to one pixel (raster/shaders/resolve_fs.glsl), so only
 // the image-size result is read back. Every channel is the block's mean; the
-// object id is the block's top-left sample, stratum 0, as the ray tracer's.
+// object id is the one most of the block's samples see (ObjectIdVote), as the ray tracer's.
 //
 // Inputs: the G-buffer and lighting targets, (aa·width) × (aa·height).
 // Output: the targets readback copies (attachments DUO_RESOLVED_* in

@@ -1,9 +1,11 @@
 // Resolve pass (aa > 1), one fragment per image pixel: box-filters the pixel's
 // aa × aa block of supersampled samples (the stratum centres) as the ray
 // tracer filters its one sample per stratum. Every channel is the block's
-// mean; the object id is stratum 0's, the block's top-left sample. Samples
-// are summed in the ray tracer's stratum order (rows from the top, each left
-// to right), so the same samples give the same floats.
+// mean; the object id is the one most samples see, ties going to the one
+// seen first, over the first 8 distinct ids (common/render/supersampling.h's
+// ObjectIdVote, as the ray tracer votes). Samples are summed in the ray
+// tracer's stratum order (rows from the top, each left to right), so the same
+// samples give the same floats and the same id.
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
@@ -23,6 +25,8 @@ layout(location = DUO_RESOLVED_OBJECT_ID) out uint o_object_id;
 layout(location = DUO_RESOLVED_VISIBILITY) out vec4 o_visibility0;
 layout(location = DUO_RESOLVED_VISIBILITY + 1) out vec4 o_visibility1;
 
+const int kMaxIds = 8;  // ObjectIdVote::kMaxIds
+
 void main() {
   // The block of output pixel p is texels aa·p … aa·p + aa − 1 on both axes.
   // GL rows run bottom-up, so stratum row sy (counted from the image's top)
@@ -30,6 +34,9 @@ void main() {
   ivec2 block = ivec2(gl_FragCoord.xy) * u_aa;
   vec4 beauty = vec4(0.0), position = vec4(0.0), normal = vec4(0.0), albedo = vec4(0.0);
   vec4 visibility0 = vec4(0.0), visibility1 = vec4(0.0);
+  uint ids[kMaxIds];
+  int counts[kMaxIds];
+  int distinct = 0;
   for (int sy = 0; sy < u_aa; ++sy)
     for (int sx = 0; sx < u_aa; ++sx) {
       ivec2 t = block + ivec2(sx, u_aa - 1 - sy);
@@ -39,6 +46,15 @@ void main() {
       albedo += texelFetch(u_albedo, t, 0);
       if (u_visibility_targets > 0) visibility0 += texelFetch(u_visibility0, t, 0);
       if (u_visibility_targets > 1) visibility1 += texelFetch(u_visibility1, t, 0);
+      uint id = texelFetch(u_object_id, t, 0).r;
+      int slot = 0;
+      while (slot < distinct && ids[slot] != id) ++slot;
+      if (slot < distinct) {
+        ++counts[slot];
+      } else if (distinct < kMaxIds) {
+        ids[distinct] = id;
+        counts[distinct++] = 1;
+      }
     }
   float samples = float(u_aa * u_aa);
   o_beauty = beauty / samples;
@@ -47,5 +63,8 @@ void main() {
   o_albedo = albedo / samples;
   o_visibility0 = visibility0 / samples;
   o_visibility1 = visibility1 / samples;
-  o_object_id = texelFetch(u_object_id, block + ivec2(0, u_aa - 1), 0).r;
+  int best = 0;
+  for (int i = 1; i < distinct; ++i)
+    if (counts[i] > counts[best]) best = i;
+  o_object_id = ids[best];
 }

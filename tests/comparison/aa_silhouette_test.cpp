@@ -129,8 +129,8 @@ class AaSilhouette : public ::testing::Test {
 // either side, or one that the shadow map and the shadow ray disagree on (the
 // shadow tests' subject; 1/16 of the sun's term is 0.031 here). Both are rare:
 // bound under 1 % of the silhouette pixels, for the beauty and the object id
-// (both take stratum 0's). Measured: beauty 3 of 1085 (0.28 %: one sample on
-// the ground's far edge, two shadow-map samples by the box), object id 0.
+// (both vote the same way). Measured: beauty 4 of 1077 (0.37 %: samples on
+// the ground's far edge and shadow-map samples by the box), object id 0.
 TEST_F(AaSilhouette, SupersampledBackendsAgreeToASampleAtSilhouettes) {
   ASSERT_GT(supersampled_.pixels, 500) << "the scene should have silhouettes";
   EXPECT_LT(supersampled_.fraction(), 0.01);
@@ -142,8 +142,8 @@ TEST_F(AaSilhouette, SupersampledBackendsAgreeToASampleAtSilhouettes) {
 // fraction: wrong by up to the contrast across the edge on every pixel an
 // edge crosses, about half the silhouette pixels, where the supersampled pair
 // differs on under 1 % (above). Bound: at least 20× fewer pixels beyond
-// rounding and 20× less mean error with aa=4. Measured: 43.5 % of pixels and
-// mean 0.046 at aa=1 against 0.28 % and 7.6e-5 at aa=4 (155× and 600×).
+// rounding and 20× less mean error with aa=4. Measured: 42.5 % of pixels and
+// mean 0.047 at aa=1 against 0.37 % and 7.6e-5 at aa=4 (115× and 600×).
 TEST_F(AaSilhouette, SupersamplingAgreesFarBetterThanAaOne) {
   EXPECT_GT(aliased_agreement_.fraction(), 0.2) << "the silhouette pixels should be ones an edge crosses";
   EXPECT_LT(supersampled_.fraction(), aliased_agreement_.fraction() / 20);
@@ -153,7 +153,7 @@ TEST_F(AaSilhouette, SupersamplingAgreesFarBetterThanAaOne) {
 // With aa = 1 both backends sample the pixel centre, so they agree at
 // silhouettes for the same reason as the supersampled pair, one sample per
 // pixel (both aliased alike). Bound: under 1 % of the silhouette pixels.
-// Measured: 2 of 1085 (0.18 %, centres within rounding of the ground's far edge).
+// Measured: 2 of 1077 (0.19 %, centres within rounding of the ground's far edge).
 TEST_F(AaSilhouette, AtAaOneBothBackendsSampleThePixelCentre) { EXPECT_LT(centre_.fraction(), 0.01); }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Supersampling (--set aa=k): k × k samples at the stratum centres of each
 // pixel, resolved on the GPU to the block mean in every channel and the
-// top-left sample's object id; aa = 1 is exactly the unsupersampled render.
+// object id most samples see; aa = 1 is exactly the unsupersampled render.
 #include <array>
 #include <bit>
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/render/supersampling.h"
 #include "common/scene/camera.h"
 #include "common/scene/shapes.h"
 #include "common/util/error.h"
@@ -74,7 +75,7 @@ struct Cards {
 
 // What the resolve must give pixel (x, y) at aa = k: the strata's mean of
 // beauty, normal.Z (1 on a card, which faces the camera; 0 on background),
-// depth and visibility, and stratum 0's object id.
+// depth and visibility, and the strata's vote for the object id.
 struct Expected {
   glm::vec3 beauty{0.0f};
   float coverage = 0.0f, depth = 0.0f, min_margin = 1e9f;
@@ -83,12 +84,13 @@ struct Expected {
 
 Expected expected(const Cards& cards, int x, int y, int k) {
   Expected e;
+  ObjectIdVote vote;
   for (int sy = 0; sy < k; ++sy)
     for (int sx = 0; sx < k; ++sx) {
       const glm::vec2 f = Cards::stratum_centre(x, y, sx, sy, k);
       e.min_margin = std::min(e.min_margin, Cards::margin(f.x, f.y));
       const int id = Cards::object_at(f.x, f.y);
-      if (sx == 0 && sy == 0) e.objectid = id;
+      vote.add(float(id));
       if (id == 0) continue;
       e.beauty += id == 1 ? Cards::radiance_a : Cards::radiance_b;
       e.coverage += 1.0f;
@@ -96,6 +98,7 @@ Expected expected(const Cards& cards, int x, int y, int k) {
     }
   const float n = float(k * k);
   e.beauty /= n, e.coverage /= n, e.depth /= n;
+  e.objectid = int(vote.winner());
   return e;
 }
 
@@ -162,17 +165,17 @@ TEST(RasterSupersampling, WithoutItEdgePixelsAreAllOrNothing) {
   test::save_if_failed(image, "supersampling_aa1");
 }
 
-TEST(RasterSupersampling, ObjectIdIsTheTopLeftStratumsObject) {
-  // Each of these pixels is told apart from a resolve that took another
-  // corner of the block (a row flipped between GL and the image, say) or the
-  // majority: at aa = 4 the top-left stratum centre is (x + ⅛, y + ⅛).
+TEST(RasterSupersampling, ObjectIdIsTheObjectMostStrataSee) {
+  // At aa = 4 the stratum centres are at ⅛, ⅜, ⅝, ⅞ of the pixel. Each pixel
+  // here is told apart from a resolve that took the top-left stratum (the
+  // rule before the vote) or broke a tie the other way.
   const Image image = render_with_aa(Cards().scene, 4).image;
   const int objectid = image.channel("objectid");
-  EXPECT_EQ(image.at(16, 8, objectid), 2.0f) << "B's right column: only the left strata are on B";
-  EXPECT_EQ(image.at(8, 16, objectid), 2.0f) << "B's bottom row: only the top strata are on B";
-  EXPECT_EQ(image.at(16, 16, objectid), 2.0f) << "B's corner: only the top-left stratum is on B";
-  EXPECT_EQ(image.at(32, 40, objectid), 0.0f) << "A's left column: the left strata miss A";
-  EXPECT_EQ(image.at(40, 32, objectid), 0.0f) << "A's top row: the top strata miss A";
+  EXPECT_EQ(image.at(16, 8, objectid), 0.0f) << "B's right column: 4 of 16 strata on B, the top-left among them";
+  EXPECT_EQ(image.at(8, 16, objectid), 0.0f) << "B's bottom row: 4 of 16 strata on B";
+  EXPECT_EQ(image.at(16, 16, objectid), 0.0f) << "B's corner: only the top-left stratum is on B";
+  EXPECT_EQ(image.at(32, 40, objectid), 0.0f) << "A's left column: 8 of 16 on A, a tie the background sees first";
+  EXPECT_EQ(image.at(40, 32, objectid), 1.0f) << "A's top row: 12 of 16 on A, the top-left not";
   EXPECT_EQ(image.at(33, 33, objectid), 1.0f) << "inside A";
   test::save_if_failed(image, "supersampling_objectid");
 }
