@@ -58,7 +58,8 @@ RenderResult render(const Scene& scene, Settings& settings) {
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
   const AoOptions ao_options = AoOptions::read(settings);
   const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
-  const int aa = supersampling.aa;
+  // Samples per pixel side of the frame after the G-buffer: aa, or 2 for msaa = 4.
+  const int aa = supersampling.block();
   settings.require_all_used();  // a key no raster technique read is a typo
   validate(scene);
 
@@ -79,7 +80,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   gl::PassTimer timer;
   GBuffer gbuffer;
   run_pass(errors, timer, "gbuffer",
-           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, aa); });
+           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling); });
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);
@@ -218,6 +219,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   if (const ShadowPreset* preset = find_shadow_preset(shadow_options.preset))
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
+  if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();
   result.image.metadata["raster.device"] = result.device;

@@ -22,8 +22,27 @@ struct SupersamplingOptions {
   // pass, exactly as a render without supersampling.
   int aa = 1;
 
-  // Reads the setting above; throws InputError for a value out of range or
-  // not an integer.
+  // [msaa] 1 | 4. 4: the G-buffer is rasterised with 4× multisampling:
+  // depth and coverage at the driver's 4 sample positions (queried, written
+  // to the raster.msaa_positions metadata; llvmpipe's is the rotated grid
+  // (⅜, ⅛), (⅞, ⅜), (⅛, ⅝), (⅝, ⅞)), the G-buffer's attributes where the GL
+  // leaves it to the driver, once per pixel or per sample (llvmpipe
+  // interpolates per sample: interior depths differ from aa = 1's by up to
+  // 2e-4 relative); then every sample is lit and the 4 are box-filtered, the
+  // object id by vote (resolve pass).
+  // The samples are unpacked into a 2×2 block per pixel by their quadrant
+  // (raster/passes/gbuffer_pass.h), so every later pass sees a 2× frame, as
+  // with aa = 2; passes that redraw the scene at the G-buffer's size (baked
+  // AO's apply, planar mirrors) sample it at the block's texel centres, not
+  // at the MSAA positions. The ray tracer has no MSAA: compare against a
+  // supersampled reference. Not with aa > 1.
+  int msaa = 1;
+
+  // Samples per pixel side of the frame the passes after the G-buffer see.
+  int block() const { return msaa == 4 ? 2 : aa; }
+
+  // Reads the settings above; throws InputError for a value out of range, not
+  // an integer, or msaa with aa > 1.
   static SupersamplingOptions read(Settings& settings);
 
   // "4x4 stratum centres, box filter", or "1x1: pixel centre", for reports.

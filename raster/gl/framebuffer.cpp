@@ -51,6 +51,12 @@ Texture create_target_2d(GLenum internal_format, int width, int height) {
   return texture;
 }
 
+Texture create_target_2d_multisample(GLenum internal_format, int width, int height, int samples) {
+  Texture texture = create_texture(GL_TEXTURE_2D_MULTISAMPLE);
+  glTextureStorage2DMultisample(texture.get(), samples, internal_format, width, height, GL_TRUE);
+  return texture;
+}
+
 Texture create_target_layers(GLenum target, GLenum internal_format, int size, int layers) {
   Texture texture = create_texture(target);
   glTextureStorage3D(texture.get(), 1, internal_format, size, size, layers);

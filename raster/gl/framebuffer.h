@@ -23,6 +23,8 @@ void require_render_target_size(std::string_view what, int width, int height);
 // and clamp-to-edge wrapping. internal_format: GL_RGBA32F, GL_R32UI,
 // GL_DEPTH_COMPONENT32F, ...
 Texture create_target_2d(GLenum internal_format, int width, int height);
+// A multisampled render target (GL_TEXTURE_2D_MULTISAMPLE, fixed sample locations).
+Texture create_target_2d_multisample(GLenum internal_format, int width, int height, int samples);
 
 // The same for layered targets: GL_TEXTURE_2D_ARRAY (`layers` layers) or
 // GL_TEXTURE_CUBE_MAP_ARRAY (`layers` = 6 × cubes, face-major within a cube).

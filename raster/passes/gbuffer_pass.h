@@ -4,8 +4,14 @@
 // surface (attachments DUO_GBUFFER_* in raster/shaders/raster_shared.glsl).
 //
 // Inputs: the scene's buffers, the camera, the scene bounds (for near/far),
-// the supersampling factor aa (raster/supersampling_options.h).
-// Output: the G-buffer textures, (aa·camera.width) × (aa·camera.height).
+// the supersampling options aa and msaa (raster/supersampling_options.h).
+// Output: the G-buffer textures, (b·camera.width) × (b·camera.height), b =
+// SupersamplingOptions::block(). With msaa = 4 the scene is rasterised into
+// 4× multisampled targets at the camera's size and then unpacked
+// (raster/shaders/gbuffer_unpack_fs.glsl): each pixel's 4 samples become a
+// 2 × 2 block, each sample in the cell of the pixel quadrant its position
+// lies in (GL_SAMPLE_POSITION, queried; a pattern with two samples in one
+// quadrant is refused).
 //
 // The view is duo::view_matrix and duo::projection_matrix, so pixel centres
 // see along primary_ray_direction (with aa > 1: the centres of the aa × aa
@@ -15,11 +21,13 @@
 // whose precision is then close to uniform in relative distance (Reed,
 // "Depth Precision Visualized", 2015).
 #include <array>
+#include <string>
 
 #include "common/scene/camera.h"
 #include "raster/gl/program.h"
 #include "raster/scene_gpu.h"
 #include "raster/shaders/raster_shared.h"
+#include "raster/supersampling_options.h"
 
 namespace duo::raster {
 
@@ -28,6 +36,7 @@ struct GBuffer {
   std::array<gl::Texture, shared::DUO_GBUFFER_COUNT> targets;  // indexed by DUO_GBUFFER_*
   gl::Texture depth;                                           // DEPTH_COMPONENT32F, reversed
   gl::Framebuffer framebuffer;
+  std::string sample_positions;  // msaa = 4: the driver's 4 positions in the pixel, "(x, y) …" from its bottom-left
 };
 
 // The camera's view-projection with reversed depth, near/far fitted to `bounds`.
@@ -36,10 +45,16 @@ glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds);
 class GBufferPass {
  public:
   GBufferPass();  // compiles the program; needs a current context
-  GBuffer execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds, int aa) const;
+  GBuffer execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds,
+                  const SupersamplingOptions& supersampling) const;
 
  private:
+  // msaa = 4: the multisampled targets, unpacked into `out` (2× the camera's size).
+  void unpack(const GBuffer& multisampled, GBuffer& out) const;
+
   gl::Program program_;
+  gl::Program unpack_program_;
+  gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
 };
 
 }  // namespace duo::raster

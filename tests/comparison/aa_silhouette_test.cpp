@@ -93,14 +93,16 @@ class AaSilhouette : public ::testing::Test {
     reference_ = new RenderResult(raytrace_at(scene, 4));
     raster_ = new RenderResult(test::render_raster(scene, {{"aa", 4}}));
     aliased_ = new RenderResult(test::render_raster(scene, {{"aa", 1}}));
+    const RenderResult msaa = test::render_raster(scene, {{"msaa", 4}});
     const RenderResult centre_reference = raytrace_at(scene, 1);
     const std::vector<char> silhouettes = silhouette_pixels(reference_->image);
     supersampled_ = agreement(reference_->image, raster_->image, silhouettes);
     aliased_agreement_ = agreement(reference_->image, aliased_->image, silhouettes);
     centre_ = agreement(centre_reference.image, aliased_->image, silhouettes);
+    msaa_ = agreement(reference_->image, msaa.image, silhouettes);
     for (const auto& [name, a] :
          {std::pair{"aa=4 both", supersampled_}, std::pair{"raster aa=1 vs reference aa=4", aliased_agreement_},
-          std::pair{"aa=1 both", centre_}})
+          std::pair{"aa=1 both", centre_}, std::pair{"raster msaa=4 vs reference aa=4", msaa_}})
       std::printf(
           "aa silhouettes, %s: %d pixels, beauty beyond %.0e on %d (%.2f %%), mean error %.2e; "
           "objectid differs on %d\n",
@@ -119,7 +121,7 @@ class AaSilhouette : public ::testing::Test {
   static inline RenderResult* reference_ = nullptr;
   static inline RenderResult* raster_ = nullptr;
   static inline RenderResult* aliased_ = nullptr;
-  static inline Agreement supersampled_, aliased_agreement_, centre_;
+  static inline Agreement supersampled_, aliased_agreement_, centre_, msaa_;
 };
 
 // Same film points, same filter, same shading contract: a silhouette pixel
@@ -155,6 +157,18 @@ TEST_F(AaSilhouette, SupersamplingAgreesFarBetterThanAaOne) {
 // pixel (both aliased alike). Bound: under 1 % of the silhouette pixels.
 // Measured: 2 of 1077 (0.19 %, centres within rounding of the ground's far edge).
 TEST_F(AaSilhouette, AtAaOneBothBackendsSampleThePixelCentre) { EXPECT_LT(centre_.fraction(), 0.01); }
+
+// MSAA 4× resolves coverage at 4 sample positions (the driver's rotated grid,
+// not the reference's 4 × 4 strata), so an edge pixel's coverage is quantised
+// to quarters where the reference's is to sixteenths: closer to it than one
+// sample per pixel, not as close as the same strata. Bound: mean silhouette
+// error under half of aa=1's, and above the matched aa=4's. Measured: see the
+// printed line (mean 0.0142 against 0.0465 at aa=1 and 7.6e-5 at aa=4 when written).
+TEST_F(AaSilhouette, MsaaFourHalvesTheSilhouetteErrorOfOneSample) {
+  ASSERT_GT(msaa_.pixels, 500);
+  EXPECT_LT(msaa_.mean, aliased_agreement_.mean / 2);
+  EXPECT_GT(msaa_.mean, supersampled_.mean);
+}
 
 }  // namespace
 }  // namespace duo

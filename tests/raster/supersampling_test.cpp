@@ -2,6 +2,9 @@
 // pixel, resolved on the GPU to the block mean in every channel and the
 // object id most samples see; aa = 1 is exactly the unsupersampled render.
 #include <array>
+#include <vector>
+#include <sstream>
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <string>
@@ -13,6 +16,7 @@
 #include "common/scene/shapes.h"
 #include "common/util/error.h"
 #include "raster/raster_renderer.h"
+#include "tests/raster/test_scenes.h"
 #include "tests/support/scene_builders.h"
 #include "tests/support/test_output.h"
 #include "test_scenes.h"
@@ -178,6 +182,62 @@ TEST(RasterSupersampling, ObjectIdIsTheObjectMostStrataSee) {
   EXPECT_EQ(image.at(40, 32, objectid), 1.0f) << "A's top row: 12 of 16 on A, the top-left not";
   EXPECT_EQ(image.at(33, 33, objectid), 1.0f) << "inside A";
   test::save_if_failed(image, "supersampling_objectid");
+}
+
+// msaa=4 resolves each pixel from the driver's 4 sample positions (read
+// back from the raster.msaa_positions metadata, GL's pixel coordinates: y up
+// from the pixel's bottom). On the flat emitting cards every sample's beauty
+// is its card's radiance, so each pixel must be the mean over the samples the
+// cards cover, and its object id the samples' vote in the resolve's order
+// (the 2 × 2 block's rows from the top). Every position of the standard
+// pattern lies ≥ 1/16 pixel from the cards' edges.
+TEST(RasterSupersampling, MsaaFourAveragesTheDriversSamplePositions) {
+  const Cards cards;
+  const RenderResult r = test::render_raster(cards.scene, {{"msaa", 4}});
+  const Image& image = r.image;
+  ASSERT_EQ(image.width(), 64);
+  std::vector<glm::vec2> positions;
+  std::istringstream text(image.metadata.at("raster.msaa_positions"));
+  char open = 0, comma = 0, close = 0;
+  glm::vec2 p;
+  while (text >> open >> p.x >> comma >> p.y >> close) positions.push_back(p);
+  ASSERT_EQ(positions.size(), 4u) << image.metadata.at("raster.msaa_positions");
+  std::sort(positions.begin(), positions.end(), [](glm::vec2 a, glm::vec2 b) {
+    return std::pair(a.y < 0.5f, a.x >= 0.5f) < std::pair(b.y < 0.5f, b.x >= 0.5f);  // top row first, left first
+  });
+  const int objectid = image.channel("objectid"), normal_z = image.channel("normal.Z");
+  int wrong = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      glm::vec3 beauty(0.0f);
+      float coverage = 0.0f;
+      ObjectIdVote vote;
+      for (const glm::vec2 q : positions) {
+        const float fx = float(x) + q.x, fy = float(y) + 1.0f - q.y;
+        ASSERT_GE(Cards::margin(fx, fy), 1.0f / 16.0f) << "sample " << q.x << "," << q.y << " too near an edge";
+        const int id = Cards::object_at(fx, fy);
+        vote.add(float(id));
+        if (id == 0) continue;
+        beauty += (id == 1 ? Cards::radiance_a : Cards::radiance_b) * 0.25f;
+        coverage += 0.25f;
+      }
+      bool ok = std::abs(image.at(x, y, normal_z) - coverage) <= 1e-6f && image.at(x, y, objectid) == vote.winner();
+      for (int c = 0; c < 3; ++c) ok = ok && std::abs(image.at(x, y, c) - beauty[c]) <= 1e-6f;
+      wrong += !ok;
+    }
+  EXPECT_EQ(wrong, 0);
+  // Quarters where the pattern was built for them: A's left column covers the
+  // two samples right of x + ½, its top row the three below y + 0.3125 from the top.
+  EXPECT_NEAR(image.at(32, 40, 0), 0.5f * Cards::radiance_a.r, 1e-6f);
+  EXPECT_NEAR(image.at(40, 32, 0), 0.75f * Cards::radiance_a.r, 1e-6f);
+  test::save_if_failed(image, "supersampling_msaa4");
+}
+
+TEST(RasterSupersampling, MsaaTakesOneOrFourAndNotWithAa) {
+  const Cards cards;
+  EXPECT_THROW(test::render_raster(cards.scene, {{"msaa", 2}}), InputError);
+  EXPECT_THROW(test::render_raster(cards.scene, {{"msaa", 4}, {"aa", 2}}), InputError);
+  EXPECT_EQ(test::render_raster(cards.scene, {{"msaa", 1}}).image.metadata.count("raster.msaa_positions"), 0u);
 }
 
 TEST(RasterSupersampling, AaOneIsBitIdenticalToNoSetting) {

@@ -1,0 +1,35 @@
+// G-buffer unpack (msaa = 4, raster/supersampling_options.h), one fragment per
+// texel of the 2× frame: texel (2x + cx, 2y + cy) takes sample u_cell_sample[cy·2 + cx]
+// of pixel (x, y) of the multisampled G-buffer, the sample whose position lies
+// in that quadrant of the pixel (cy = 1: the upper half, GL rows running
+// bottom-up), so the later passes see the samples where a 2 × 2 stratum grid
+// would put them. Depth is copied too, for the passes that depth-test against it.
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2DMS u_position;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2DMS u_normal;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2DMS u_albedo;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2DMS u_emission;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_OBJECT_ID) uniform usampler2DMS u_object_id;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2DMS u_specular;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_COUNT) uniform sampler2DMS u_depth;
+
+uniform int u_cell_sample[4];
+
+layout(location = DUO_GBUFFER_POSITION) out vec4 o_position;
+layout(location = DUO_GBUFFER_NORMAL) out vec4 o_normal;
+layout(location = DUO_GBUFFER_ALBEDO) out vec4 o_albedo;
+layout(location = DUO_GBUFFER_EMISSION) out vec4 o_emission;
+layout(location = DUO_GBUFFER_OBJECT_ID) out uint o_object_id;
+layout(location = DUO_GBUFFER_SPECULAR) out vec4 o_specular;
+
+void main() {
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  ivec2 pixel = texel / 2, cell = texel % 2;
+  int s = u_cell_sample[cell.y * 2 + cell.x];
+  o_position = texelFetch(u_position, pixel, s);
+  o_normal = texelFetch(u_normal, pixel, s);
+  o_albedo = texelFetch(u_albedo, pixel, s);
+  o_emission = texelFetch(u_emission, pixel, s);
+  o_object_id = texelFetch(u_object_id, pixel, s).r;
+  o_specular = texelFetch(u_specular, pixel, s);
+  gl_FragDepth = texelFetch(u_depth, pixel, s).r;
+}
