@@ -205,3 +205,25 @@ TEST_F(SceneFile, BadOverridesAreErrors) {
 
 }  // namespace
 }  // namespace duo
+
+namespace duo {
+namespace {
+
+// Every bundled scene is valid and has geometry and a camera the backends
+// accept: a scene file that stops loading (a renamed key, a typo) fails here
+// rather than in a user's first command.
+TEST(BundledScenes, EveryOneLoads) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(DUO_SCENES_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    ++scenes;
+    Scene s;
+    ASSERT_NO_THROW(s = load_scene(entry.path())) << entry.path();
+    EXPECT_GT(s.triangle_count(), 0u) << entry.path();
+    EXPECT_GT(s.camera.width, 0) << entry.path();
+  }
+  EXPECT_GE(scenes, 4) << "cornell-box, acne-grazing, ao-crevices, mirror-room";
+}
+
+}  // namespace
+}  // namespace duo
