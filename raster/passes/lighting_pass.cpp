@@ -129,6 +129,20 @@ LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
   glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
 }
 
+void set_light_uniforms(const gl::Program& program, const std::vector<Light>& lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const shading::LightParams light = shading::light_params(lights[i]);
+    const std::string l = "u_lights[" + std::to_string(i) + "].";
+    program.set((l + "type").c_str(), light.type);
+    program.set((l + "position").c_str(), light.position);
+    program.set((l + "direction").c_str(), light.direction);
+    program.set((l + "color").c_str(), light.color);
+    program.set((l + "cos_inner").c_str(), light.cos_inner);
+    program.set((l + "cos_outer").c_str(), light.cos_outer);
+    program.set((l + "two_sided").c_str(), light.two_sided);
+  }
+}
+
 Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                                const Scene& scene, const LightingExtras& extras) const {
   return draw(gbuffer, shadows, options, scene, extras, gbuffer.width, gbuffer.height);
@@ -187,16 +201,8 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   shader.set("u_pixel_angle", 2.0f * tan_half / float(gbuffer.height));
   const gl::Texture equirect = environment_type == DUO_ENVIRONMENT_EQUIRECT ? upload_equirect(*environment.equirect)
                                                                             : gl::Texture();
+  set_light_uniforms(shader, scene.lights);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    const shading::LightParams light = shading::light_params(scene.lights[i]);
-    const std::string l = "u_lights[" + std::to_string(i) + "].";
-    shader.set((l + "type").c_str(), light.type);
-    shader.set((l + "position").c_str(), light.position);
-    shader.set((l + "direction").c_str(), light.direction);
-    shader.set((l + "color").c_str(), light.color);
-    shader.set((l + "cos_inner").c_str(), light.cos_inner);
-    shader.set((l + "cos_outer").c_str(), light.cos_outer);
-    shader.set((l + "two_sided").c_str(), light.two_sided);
     const LightView& view = shadows.views[i];
     const std::string s = "u_shadows[" + std::to_string(i) + "].";
     shader.set((s + "kind").c_str(), view.kind);

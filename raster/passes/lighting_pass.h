@@ -79,6 +79,11 @@ struct LightingExtras {
 // filtered as environment_radiance does: bilinear, repeat in u, clamp in v, no mipmaps.
 gl::Texture upload_equirect(const Image& map);
 
+// The shading contract's u_lights[i] (shading::light_params) of a program
+// that includes common/shading/shading.glsl: the lighting pass's, and the
+// reflection passes' forward shading.
+void set_light_uniforms(const gl::Program& program, const std::vector<Light>& lights);
+
 class LightingPass {
  public:
   LightingPass();  // compiles the default variant; needs a current context

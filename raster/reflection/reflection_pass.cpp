@@ -156,6 +156,10 @@ void ReflectionPass::apply_environment(const GBuffer& gbuffer, const Scene& scen
   apply_.set("u_object", unsigned(object_id));
   apply_.set("u_camera_position", scene.camera.position);
   apply_.set("u_parallax", 0);
+  draw_apply();
+}
+
+void ReflectionPass::draw_apply() const {
   glUseProgram(apply_.get());
   glBindVertexArray(no_vertices_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -178,29 +182,13 @@ void ReflectionPass::apply_cube(const GBuffer& gbuffer, const Scene& scene, cons
   apply_.set("u_probe", cube.probe);
   apply_.set("u_box_min", cube.parallax_box ? cube.parallax_box->min : glm::vec3(0.0f));
   apply_.set("u_box_max", cube.parallax_box ? cube.parallax_box->max : glm::vec3(0.0f));
-  glUseProgram(apply_.get());
-  glBindVertexArray(no_vertices_.get());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glUseProgram(0);
-  unbind_units();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  draw_apply();
 }
 
 void ReflectionPass::set_lights(const Scene& scene) const {
   forward_.set("u_light_count", int(scene.lights.size()));
   forward_.set("u_ambient", environment_mean_radiance(scene.environment));
-  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    const shading::LightParams light = shading::light_params(scene.lights[i]);
-    const std::string l = "u_lights[" + std::to_string(i) + "].";
-    forward_.set((l + "type").c_str(), light.type);
-    forward_.set((l + "position").c_str(), light.position);
-    forward_.set((l + "direction").c_str(), light.direction);
-    forward_.set((l + "color").c_str(), light.color);
-    forward_.set((l + "cos_inner").c_str(), light.cos_inner);
-    forward_.set((l + "cos_outer").c_str(), light.cos_outer);
-    forward_.set((l + "two_sided").c_str(), light.two_sided);
-  }
+  set_light_uniforms(forward_, scene.lights);
 }
 
 gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size) const {

@@ -56,6 +56,7 @@ class ReflectionPass {
 
  private:
   void set_lights(const Scene& scene) const;
+  void draw_apply() const;  // the apply program over the bound target, then every unit and the target unbound
   gl::Program apply_, forward_, sky_;
   gl::VertexArray no_vertices_;
 };
