@@ -60,5 +60,25 @@ TEST(PlanarMirror, StencilReflectionsMatchTheRayTracerAwayFromEdges) {
   EXPECT_EQ(differ, 0);
 }
 
+// With aa=2 on both backends the reflection channel is resolved like every
+// other (the 2 × 2 block's mean on the raster side, the strata's mean on the
+// ray tracer's), from the same stratum centres, so the interior still agrees
+// to rounding. Bounds as above; measured when written: interior 1382 px max 0,
+// all 2810 px RMSE 5.3e-4 (outline pixels the two backends cover differently).
+TEST(PlanarMirror, SupersampledReflectionsResolveLikeTheRayTracers) {
+  const Scene scene = mirror_quad_scene();
+  Settings settings;
+  settings.set("aa", 2);
+  const RenderResult reference = raytrace::render(scene, settings);
+  const RenderResult planar = test::render_raster(scene, {{"reflection.technique", "planar"}, {"aa", 2}});
+  const test::ReflectionError interior = test::reflection_error(reference.image, planar.image, 1.0f, 2, 0.02f);
+  const test::ReflectionError all = test::reflection_error(reference.image, planar.image, 1.0f);
+  std::printf("planar mirror aa=2: interior %zu px max %.3g; all %zu px RMSE %.4g\n", interior.pixels,
+              interior.max_abs, all.pixels, all.rmse);
+  ASSERT_GT(interior.pixels, 1000u);
+  EXPECT_LT(interior.max_abs, 1e-4);
+  EXPECT_LT(all.rmse, 0.01);
+}
+
 }  // namespace
 }  // namespace duo
