@@ -1,10 +1,11 @@
 // The rasterizer's frame: validate, upload, then the passes in order,
 //   gbuffer → shadow.<light> (one per light, only when there is geometry; with
 //   cascades shadow.<light>.c<k> per cascade of a directional light)
-//   → ao_setup, ssao | gtao, ao_blur (ao.technique=ssao | gtao: raster/ao/screen_space_ao_pass.h)
+//   → ao_bake_setup, ao_bake, ao_bake_dilate, ao_apply (ao.technique=baked: raster/ao/baked_ao.h)
+//     or ao_setup, ssao | gtao, ao_blur (ao.technique=ssao | gtao: raster/ao/screen_space_ao_pass.h)
 //   → the reflection passes (a mirror in the scene: raster/reflection/reflection_frame.h)
 //   → lighting_setup (CPU: the variant built and warmed) → lighting
-//   → resolve (only with aa > 1) → readback,
+//   → resolve (only with aa > 1 or msaa = 4) → readback,
 // each timed and with its GL errors attributed to it.
 #include "raster/raster_renderer.h"
 
