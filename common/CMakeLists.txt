@@ -1,6 +1,7 @@
 add_library(common STATIC
   scene/camera.cpp
   scene/json_reader.cpp
+  scene/gltf_import.cpp
   scene/scene_json.cpp
   scene/overrides.cpp
   scene/shapes.cpp
@@ -46,4 +47,4 @@ add_library(common STATIC
 )
 target_include_directories(common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(common PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader TBB::tbb)
+                      PRIVATE OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF TBB::tbb)

@@ -30,6 +30,8 @@ struct Environment {
 
 struct Scene {
   std::filesystem::path source;  // the scene file, for messages
+  std::string purpose;             // "purpose": what the scene is for (documentation; duorender scenes)
+  std::vector<std::string> exercises;  // "exercises": artefact tags such as "shadow.acne"
   Camera camera;
   std::vector<Light> lights;
   std::vector<Material> materials;

@@ -1,8 +1,10 @@
 // Parsing and validation of duorender-scene JSON (format documented in scenes/README.md).
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -12,6 +14,7 @@
 #include "common/scene/environment.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/scene_loader.h"
+#include "common/scene/gltf_import.h"
 #include "common/scene/shapes.h"
 #include "common/util/error.h"
 
@@ -210,7 +213,55 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
       o.fail("obj", e.what());
     }
   }
-  o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, mesh)");
+  o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, mesh, gltf)");
+}
+
+// A `gltf` shape (common/scene/gltf_import.h): every triangle primitive of the
+// file as a mesh with the shape's object id, the file's materials (named
+// <shape>.<material>) unless `material` names one for all, and its
+// KHR_lights_punctual lights (named <shape>_<light>, letters, digits and _
+// kept), all moved by the shape's `transform`.
+void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, std::uint32_t object_id,
+                    const Path& scene_dir, const std::map<std::string, std::uint32_t>& material_index) {
+  const Path file = scene_dir / o.string("file");
+  GltfImport imported;
+  try {
+    imported = import_gltf(file);
+  } catch (const InputError& e) {
+    o.fail("file", e.what());
+  }
+  std::optional<std::uint32_t> shared;
+  if (o.has("material")) {
+    const auto m = material_index.find(o.string("material"));
+    if (m == material_index.end()) o.fail("material", "unknown material '" + o.string("material") + "'");
+    shared = m->second;
+  }
+  const glm::mat4 transform = o.has("transform") ? parse_transform(o.object("transform")) : glm::mat4(1.0f);
+  o.reject_unknown_keys();
+  const auto first_material = std::uint32_t(scene.materials.size());
+  if (!shared)
+    for (Material m : imported.materials) {
+      m.name = name + "." + m.name;
+      scene.materials.push_back(std::move(m));
+    }
+  for (TriangleMesh& mesh : imported.meshes) {
+    transform_mesh(mesh, transform);
+    mesh.name = name;
+    mesh.object_id = object_id;
+    mesh.material = shared ? *shared : first_material + mesh.material;
+    scene.meshes.push_back(std::move(mesh));
+  }
+  for (Light light : imported.lights) {
+    std::string id = name + "_";
+    for (char c : light.name) id += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+    light.name = id;
+    for (const Light& other : scene.lights)
+      if (other.name == light.name) o.fail("file", "light '" + light.name + "' is already in the scene");
+    light.position = glm::vec3(transform * glm::vec4(light.position, 1.0f));
+    const glm::vec3 d = glm::mat3(transform) * light.direction;
+    light.direction = glm::length(d) > 0.0f ? glm::normalize(d) : light.direction;
+    scene.lights.push_back(std::move(light));
+  }
 }
 
 Environment parse_environment(JsonObject o, const Path& scene_dir) {
@@ -255,12 +306,14 @@ Scene parse_scene(const Json& document, const Path& source) {
   JsonObject root(document, "", source);
   if (root.string("format") != "duorender-scene") root.fail("format", "expected \"duorender-scene\"");
   if (root.integer("version") != 1) root.fail("version", "unsupported version (this build reads version 1)");
-  if (root.has("purpose")) root.string("purpose");
-  if (root.has("exercises")) {  // tags such as "shadow.acne": documentation, checked for shape only
+  if (root.has("purpose")) scene.purpose = root.string("purpose");
+  if (root.has("exercises")) {  // tags such as "shadow.acne": documentation, listed by duorender scenes
     const Json& tags = root.required("exercises");
     if (!tags.is_array()) root.fail("exercises", "expected an array of strings");
-    for (std::size_t i = 0; i < tags.size(); ++i)
+    for (std::size_t i = 0; i < tags.size(); ++i) {
       if (!tags[i].is_string()) json_fail(source, "/exercises/" + std::to_string(i), "expected a string");
+      scene.exercises.push_back(tags[i].get<std::string>());
+    }
   }
   scene.camera = parse_camera(root.object("camera"));
 
@@ -291,6 +344,10 @@ Scene parse_scene(const Json& document, const Path& source) {
     const std::string type = o.string("type");
     const std::string name = o.has("name") ? identifier(o, "name") : "shape" + std::to_string(i);
     if (!shape_names.insert(name).second) o.fail("name", "duplicate shape name '" + name + "'");
+    if (type == "gltf") {
+      add_gltf_shape(scene, o, name, std::uint32_t(i + 1), source.parent_path(), material_index);
+      continue;
+    }
     const std::string material = o.string("material");
     auto m = material_index.find(material);
     if (m == material_index.end()) o.fail("material", "unknown material '" + material + "'");

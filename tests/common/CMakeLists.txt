@@ -1,4 +1,5 @@
 add_executable(common_tests
+  gltf_import_test.cpp
   scene_loader_test.cpp
   scene_additions_test.cpp
   environment_test.cpp
@@ -11,6 +12,6 @@ add_executable(common_tests
   html_report_test.cpp
   flip_test.cpp
 )
-target_link_libraries(common_tests PRIVATE common test_support OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb)
+target_link_libraries(common_tests PRIVATE common test_support OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb TinyGLTF::TinyGLTF)
 target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(common_tests)

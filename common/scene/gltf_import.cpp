@@ -1,0 +1,261 @@
+#include "common/scene/gltf_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tiny_gltf.h>
+
+#include "common/util/error.h"
+
+namespace duo {
+namespace {
+
+class Reader {
+ public:
+  Reader(const tinygltf::Model& model, const std::filesystem::path& file) : model_(model), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& why) const {
+    throw InputError(file_.string() + ": " + where + ": " + why);
+  }
+
+  // Accessor `index` as `components` floats per element (VEC3 positions and normals).
+  std::vector<glm::vec3> vec3s(int index, const std::string& where) const {
+    const tinygltf::Accessor& a = accessor(index, where);
+    if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(where, "expected a VEC3 accessor of floats");
+    std::vector<glm::vec3> out(a.count);
+    const auto [data, stride] = elements(a, sizeof(glm::vec3), where);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      std::memcpy(&out[i], data + i * stride, sizeof(glm::vec3));
+      if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
+        fail(where, "element " + std::to_string(i) + " is not finite");
+    }
+    return out;
+  }
+
+  std::vector<std::uint32_t> indices(int index, const std::string& where) const {
+    const tinygltf::Accessor& a = accessor(index, where);
+    const int type = a.componentType;
+    const std::size_t size = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                             : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                             : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                              : 0;
+    if (a.type != TINYGLTF_TYPE_SCALAR || size == 0) fail(where, "indices must be unsigned byte, short or int scalars");
+    const auto [data, stride] = elements(a, size, where);
+    std::vector<std::uint32_t> out(a.count);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      std::uint32_t v = 0;
+      std::memcpy(&v, data + i * stride, size);  // little-endian, as glTF stores it
+      out[i] = v;
+    }
+    return out;
+  }
+
+ private:
+  const tinygltf::Accessor& accessor(int index, const std::string& where) const {
+    if (index < 0 || std::size_t(index) >= model_.accessors.size()) fail(where, "accessor index out of range");
+    const tinygltf::Accessor& a = model_.accessors[std::size_t(index)];
+    if (a.sparse.isSparse) fail(where, "sparse accessors are not supported");
+    return a;
+  }
+
+  // The first element's bytes and the stride between elements, range-checked.
+  std::pair<const unsigned char*, std::size_t> elements(const tinygltf::Accessor& a, std::size_t element,
+                                                        const std::string& where) const {
+    if (a.bufferView < 0 || std::size_t(a.bufferView) >= model_.bufferViews.size())
+      fail(where, "accessor without a valid bufferView");
+    const tinygltf::BufferView& view = model_.bufferViews[std::size_t(a.bufferView)];
+    if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size()) fail(where, "bufferView without a buffer");
+    const std::vector<unsigned char>& buffer = model_.buffers[std::size_t(view.buffer)].data;
+    const std::size_t stride = view.byteStride ? view.byteStride : element;
+    const std::size_t begin = view.byteOffset + a.byteOffset;
+    if (a.count > 0 && (begin + (a.count - 1) * stride + element > view.byteOffset + view.byteLength ||
+                        view.byteOffset + view.byteLength > buffer.size()))
+      fail(where, "accessor reaches past its buffer");
+    return {buffer.data() + begin, stride};
+  }
+
+  const tinygltf::Model& model_;
+  const std::filesystem::path& file_;
+};
+
+glm::mat4 local_transform(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) {
+    glm::dmat4 m;
+    std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(m));  // column-major, as glTF
+    return glm::mat4(m);
+  }
+  glm::mat4 m(1.0f);
+  if (node.translation.size() == 3)
+    m = glm::translate(m, glm::vec3(float(node.translation[0]), float(node.translation[1]), float(node.translation[2])));
+  if (node.rotation.size() == 4)  // glTF: x, y, z, w
+    m *= glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                                  float(node.rotation[2])));
+  if (node.scale.size() == 3) m = glm::scale(m, glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2])));
+  return m;
+}
+
+glm::vec3 rgb(const std::vector<double>& v, glm::vec3 fallback) {
+  return v.size() >= 3 ? glm::vec3(float(v[0]), float(v[1]), float(v[2])) : fallback;
+}
+
+class Importer {
+ public:
+  Importer(const tinygltf::Model& model, const std::filesystem::path& file) : model_(model), read_(model, file) {}
+
+  void node(int index, const glm::mat4& parent, int depth) {
+    const std::string where = "/nodes/" + std::to_string(index);
+    if (index < 0 || std::size_t(index) >= model_.nodes.size()) read_.fail(where, "node index out of range");
+    if (depth > 64) read_.fail(where, "node tree deeper than 64 (a cycle?)");
+    const tinygltf::Node& n = model_.nodes[std::size_t(index)];
+    const glm::mat4 world = parent * local_transform(n);
+    if (n.mesh >= 0) mesh(n.mesh, world);
+    if (const auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light"))
+      light(it->second.Get("light").GetNumberAsInt(), world, where);
+    for (int child : n.children) node(child, world, depth + 1);
+  }
+
+  GltfImport result;
+
+ private:
+  void mesh(int index, const glm::mat4& world) {
+    if (std::size_t(index) >= model_.meshes.size()) read_.fail("/meshes/" + std::to_string(index), "out of range");
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
+    const tinygltf::Mesh& m = model_.meshes[std::size_t(index)];
+    for (std::size_t p = 0; p < m.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = m.primitives[p];
+      const std::string where = "/meshes/" + std::to_string(index) + "/primitives/" + std::to_string(p);
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES) continue;  // points and lines are not surfaces
+      const auto position = prim.attributes.find("POSITION");
+      if (position == prim.attributes.end()) read_.fail(where, "no POSITION attribute");
+      std::vector<glm::vec3> positions = read_.vec3s(position->second, where + "/attributes/POSITION");
+      std::vector<glm::vec3> normals;
+      if (const auto normal = prim.attributes.find("NORMAL"); normal != prim.attributes.end())
+        normals = read_.vec3s(normal->second, where + "/attributes/NORMAL");
+      if (!normals.empty() && normals.size() != positions.size()) read_.fail(where, "NORMAL and POSITION counts differ");
+      std::vector<std::uint32_t> index_list;
+      if (prim.indices >= 0) {
+        index_list = read_.indices(prim.indices, where + "/indices");
+      } else {
+        index_list.resize(positions.size());
+        for (std::size_t i = 0; i < index_list.size(); ++i) index_list[i] = std::uint32_t(i);
+      }
+      if (index_list.size() % 3 != 0) read_.fail(where, "index count is not a multiple of 3");
+      for (std::uint32_t i : index_list)
+        if (i >= positions.size()) read_.fail(where + "/indices", "index " + std::to_string(i) + " out of range");
+
+      TriangleMesh out;
+      out.name = m.name;
+      out.material = material(prim.material);
+      for (glm::vec3& q : positions) q = glm::vec3(world * glm::vec4(q, 1.0f));
+      if (normals.empty()) {  // glTF asks for flat normals: one vertex per corner
+        for (std::size_t t = 0; t < index_list.size(); t += 3) {
+          const glm::vec3 a = positions[index_list[t]], b = positions[index_list[t + 1]], c = positions[index_list[t + 2]];
+          const glm::vec3 n = glm::cross(b - a, c - a);
+          const glm::vec3 unit = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0);
+          const auto base = std::uint32_t(out.positions.size());
+          for (glm::vec3 v : {a, b, c}) out.positions.push_back(v), out.normals.push_back(unit);
+          out.triangles.push_back({base, base + 1, base + 2});
+        }
+      } else {
+        out.positions = std::move(positions);
+        for (glm::vec3 n : normals) {
+          const glm::vec3 w = normal_matrix * n;
+          out.normals.push_back(glm::length(w) > 0.0f ? glm::normalize(w) : glm::vec3(0, 1, 0));
+        }
+        for (std::size_t t = 0; t < index_list.size(); t += 3)
+          out.triangles.push_back({index_list[t], index_list[t + 1], index_list[t + 2]});
+      }
+      result.meshes.push_back(std::move(out));
+    }
+  }
+
+  // Index into result.materials of glTF material `index` (−1: the default).
+  std::uint32_t material(int index) {
+    if (const auto it = materials_.find(index); it != materials_.end()) return it->second;
+    Material m;
+    m.type = MaterialType::Diffuse;
+    m.albedo = glm::vec3(1.0f);
+    m.name = "default";
+    if (index >= 0) {
+      if (std::size_t(index) >= model_.materials.size()) read_.fail("/materials/" + std::to_string(index), "out of range");
+      const tinygltf::Material& g = model_.materials[std::size_t(index)];
+      m.name = g.name.empty() ? "material" + std::to_string(index) : g.name;
+      const glm::vec3 emission = rgb(g.emissiveFactor, glm::vec3(0.0f));
+      if (emission != glm::vec3(0.0f)) {
+        m.type = MaterialType::Emissive;
+        m.radiance = glm::max(emission, glm::vec3(0.0f));
+      } else {
+        m.albedo = glm::clamp(rgb(g.pbrMetallicRoughness.baseColorFactor, glm::vec3(1.0f)), 0.0f, 1.0f);
+      }
+    }
+    result.materials.push_back(m);
+    return materials_[index] = std::uint32_t(result.materials.size() - 1);
+  }
+
+  void light(int index, const glm::mat4& world, const std::string& where) {
+    if (index < 0 || std::size_t(index) >= model_.lights.size()) read_.fail(where, "KHR_lights_punctual light out of range");
+    const tinygltf::Light& g = model_.lights[std::size_t(index)];
+    Light l;
+    l.name = g.name.empty() ? "light" + std::to_string(index) : g.name;
+    const glm::vec3 power = rgb(g.color, glm::vec3(1.0f)) * float(g.intensity);
+    l.position = glm::vec3(world[3]);
+    const glm::vec3 down = -glm::vec3(world[2]);  // the node's −Z
+    l.direction = glm::length(down) > 0.0f ? glm::normalize(down) : glm::vec3(0, 0, -1);
+    if (g.type == "directional") {
+      l.type = LightType::Directional;
+      l.irradiance = power;  // lux → irradiance
+    } else if (g.type == "point" || g.type == "spot") {
+      l.type = g.type == "spot" ? LightType::Spot : LightType::Point;
+      l.intensity = power;  // candela → W/sr
+      l.inner_deg = float(glm::degrees(g.spot.innerConeAngle));
+      l.outer_deg = float(glm::degrees(g.spot.outerConeAngle));
+      if (l.type == LightType::Spot && !(l.inner_deg >= 0.0f && l.inner_deg < l.outer_deg && l.outer_deg < 90.0f))
+        read_.fail(where, "spot cone angles must satisfy 0 <= inner < outer < 90 degrees");
+    } else {
+      read_.fail(where, "unknown light type '" + g.type + "'");
+    }
+    result.lights.push_back(l);
+  }
+
+  const tinygltf::Model& model_;
+  Reader read_;
+  std::map<int, std::uint32_t> materials_;
+};
+
+}  // namespace
+
+GltfImport import_gltf(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  const std::string ext = file.extension().string();
+  const bool ok = ext == ".glb" || ext == ".GLB" ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
+                                                : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
+  if (!ok) throw InputError(file.string() + ": not a readable glTF 2.0 file: " + (error.empty() ? warning : error));
+  Importer importer(model, file);
+  const glm::mat4 identity(1.0f);
+  if (model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size()) {
+    for (int root : model.scenes[std::size_t(model.defaultScene)].nodes) importer.node(root, identity, 0);
+  } else if (!model.scenes.empty()) {
+    for (int root : model.scenes.front().nodes) importer.node(root, identity, 0);
+  } else {  // no scene: every node no other node lists as a child is a root
+    std::vector<bool> child(model.nodes.size(), false);
+    for (const tinygltf::Node& n : model.nodes)
+      for (int c : n.children)
+        if (c >= 0 && std::size_t(c) < child.size()) child[std::size_t(c)] = true;
+    for (std::size_t i = 0; i < model.nodes.size(); ++i)
+      if (!child[i]) importer.node(int(i), identity, 0);
+  }
+  if (importer.result.meshes.empty()) throw InputError(file.string() + ": no triangle primitives");
+  return std::move(importer.result);
+}
+
+}  // namespace duo
