@@ -5,3 +5,10 @@ add_executable(comparison_tests cornell_box_test.cpp acne_grazing_test.cpp aa_si
 target_link_libraries(comparison_tests PRIVATE common raster raytrace test_support GTest::gtest_main)
 target_compile_definitions(comparison_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(comparison_tests)
+
+# Numerical stability (issue 7): its own executable, because it links the
+# rasterizer tests' exact ray cast (tests/raster/test_scenes.cpp), whose
+# test::render_raster has the signature of render_both.h's inline one.
+add_executable(stability_tests stability_test.cpp ../raster/test_scenes.cpp)
+target_link_libraries(stability_tests PRIVATE common raster raytrace test_support GTest::gtest_main)
+gtest_discover_tests(stability_tests DISCOVERY_TIMEOUT 60)
