@@ -1,6 +1,10 @@
 #include "common/scene/shapes.h"
 
 #include <cmath>
+#include <string>
+#include <cstdlib>
+#include <sstream>
+#include <fstream>
 #include <algorithm>
 #include <map>
 #include <utility>
@@ -87,6 +91,28 @@ TriangleMesh make_sphere(float radius, int subdivisions) {
   return mesh;
 }
 
+namespace {
+
+// tinyobjloader reads the words "nan" and "inf" as 0, so a non-finite vertex
+// or normal is found in the text itself: each `v` and `vn` line's numbers as
+// strtof reads them. Names the line.
+void require_finite_obj_numbers(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string tag, word;
+    words >> tag;
+    if (tag != "v" && tag != "vn") continue;
+    for (int k = 0; k < 3 && words >> word; ++k)
+      if (!std::isfinite(std::strtof(word.c_str(), nullptr)))
+        throw InputError(path.string() + ":" + std::to_string(number) + ": OBJ " +
+                         (tag == "v" ? "vertex" : "normal") + " '" + word + "' is non-finite");
+  }
+}
+
+}  // namespace
+
 TriangleMesh load_obj(const std::filesystem::path& path) {
   tinyobj::ObjReader reader;
   tinyobj::ObjReaderConfig config;
@@ -97,6 +123,7 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
     while (!why.empty() && why.back() == '\n') why.pop_back();
     throw InputError(path.string() + ": OBJ " + why);
   }
+  require_finite_obj_numbers(path);
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   TriangleMesh mesh;
   bool all_normals = true;

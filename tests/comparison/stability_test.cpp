@@ -360,23 +360,24 @@ class StabilityDegenerateObj : public TempDirTest {
   }
 };
 
-TEST_F(StabilityDegenerateObj, NonFiniteVertexIsRejectedWithAMessageOrNeverReachesTheMesh) {
+// A vertex or normal that is not a finite number — written as an overflowing
+// literal or as the words nan / inf, which tinyobjloader alone reads as 0 — is
+// an InputError naming the file and its line (load_obj checks the text).
+TEST_F(StabilityDegenerateObj, NonFiniteVertexIsRejectedNamingTheFileAndLine) {
   int n = 0;
-  for (const char* v : {"1e39", "-1e39", "nan", "inf"}) {
-    const bool overflows = v[0] == '1' || v[0] == '-';
-    const std::filesystem::path path =
-        write("bad" + std::to_string(n++) + ".obj", std::string("v 0 0 0\nv 1 0 0\nv ") + v + " 1 0\nf 1 2 3\n");
-    try {
-      const TriangleMesh m = load_obj(path);
-      EXPECT_FALSE(overflows) << v << ": loaded";
-      for (glm::vec3 p : m.positions) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << v;
-      std::printf("OBJ vertex '%s 1 0' loaded as (%g, %g, %g) without a message\n", v, m.positions[2].x,
-                  m.positions[2].y, m.positions[2].z);
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  for (const char* v : {"1e39", "-1e39", "nan", "inf"})
+    for (const char* tag : {"v", "vn"}) {
+      const std::string text = std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n") + tag + " " + v + " 1 0\nf 1 2 3\n";
+      const std::filesystem::path path = write("bad" + std::to_string(n++) + ".obj", text);
+      try {
+        load_obj(path);
+        ADD_FAILURE() << tag << " " << v << ": loaded without an error";
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path.string() + ":5"), std::string::npos) << what;
+        EXPECT_NE(what.find("non-finite"), std::string::npos) << what;
+      }
     }
-  }
 }
 
 // An OBJ with a zero-area face (a repeated vertex) and a face over two
