@@ -59,6 +59,10 @@ RenderResult render(const Scene& scene, Settings& settings) {
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
   const AoOptions ao_options = AoOptions::read(settings);
   const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
+  // [raster.camera_relative] true: the G-buffer pass projects camera-relative
+  // positions (raster/passes/gbuffer_pass.h), so far-from-origin scenes keep
+  // their vertex precision; false: the world-space transform, for comparison.
+  const bool camera_relative = settings.get<bool>("raster.camera_relative", true);
   // Samples per pixel side of the frame after the G-buffer: aa, or 2 for msaa = 4.
   const int aa = supersampling.block();
   settings.require_all_used();  // a key no raster technique read is a typo
@@ -81,7 +85,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   gl::PassTimer timer;
   GBuffer gbuffer;
   run_pass(errors, timer, "gbuffer",
-           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling); });
+           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling, camera_relative); });
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);

@@ -1,6 +1,8 @@
 // --set KEY=VALUE on scene values: a dotted path into the scene document, where
 // array elements (lights, shapes) are addressed by their "name" or by index.
+// "scene.<key>" is the top-level <key> (scene.offset is offset).
 #include <algorithm>
+#include <cmath>
 
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
@@ -30,22 +32,51 @@ nlohmann::json& array_element(nlohmann::json& array, const std::string& part, co
   throw InputError("--set " + key + ": nothing named '" + part + "'");
 }
 
+// A directional light's direction is either `direction` or `elevation_deg` +
+// `azimuth_deg` (scenes/README.md). Overriding one form replaces the other, so
+// --set lights.sun.elevation_deg=2 works whichever form the file uses: a
+// `direction` the file gives is replaced by its own azimuth (when it has a
+// horizontal part) and the new elevation; --set lights.sun.direction=[...] drops
+// the angles. Malformed values are left for the scene validation to report.
+void replace_other_direction_form(nlohmann::json& light, const std::string& field) {
+  if (!light.is_object() || light.value("type", "") != "directional") return;
+  if (field == "direction") {
+    light.erase("elevation_deg");
+    light.erase("azimuth_deg");
+  } else if ((field == "elevation_deg" || field == "azimuth_deg") && light.contains("direction")) {
+    const nlohmann::json& d = light["direction"];
+    const bool numeric = d.is_array() && d.size() == 3 && d[0].is_number() && d[1].is_number() && d[2].is_number();
+    if (!numeric) return;
+    const double x = d[0].get<double>(), y = d[1].get<double>(), z = d[2].get<double>();
+    // Towards the light is −direction: elevation above the xz plane, azimuth from +x towards +z.
+    const double horizontal = std::hypot(x, z);
+    if (!light.contains("azimuth_deg") && horizontal > 0)
+      light["azimuth_deg"] = std::atan2(-z, -x) * 180.0 / M_PI;
+    if (!light.contains("elevation_deg") && std::hypot(horizontal, y) > 0)
+      light["elevation_deg"] = std::atan2(-y, horizontal) * 180.0 / M_PI;
+    light.erase("direction");
+  }
+}
+
 }  // namespace
 
 bool is_scene_key(const std::string& key) {
-  const std::string first = key.substr(0, key.find('.'));
+  const std::string path = key.rfind("scene.", 0) == 0 ? key.substr(6) : key;
+  const std::string first = path.substr(0, path.find('.'));
   return first == "camera" || first == "lights" || first == "materials" || first == "shapes" ||
-         first == "environment";
+         first == "environment" || first == "offset";
 }
 
 void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides) {
   for (const SceneOverride& o : overrides) {
     if (!is_scene_key(o.key)) throw InputError("--set " + o.key + ": not a scene key");
-    const std::vector<std::string> parts = split_dots(o.key);
+    const std::vector<std::string> parts = split_dots(o.key.rfind("scene.", 0) == 0 ? o.key.substr(6) : o.key);
     nlohmann::json* node = &document;
+    nlohmann::json* parent = nullptr;
     for (std::size_t i = 0; i < parts.size(); ++i) {
       const std::string& part = parts[i];
       if (part.empty()) throw InputError("--set " + o.key + ": empty path segment");
+      parent = node;
       if (node->is_array()) {
         node = &array_element(*node, part, o.key);
       } else if (node->is_object()) {
@@ -59,6 +90,7 @@ void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>&
       }
     }
     *node = Settings::parse_value(o.value);
+    if (parts.size() == 3 && parts[0] == "lights" && parent) replace_other_direction_form(*parent, parts[2]);
   }
 }
 

@@ -106,13 +106,69 @@ Camera parse_camera(JsonObject o) {
   return c;
 }
 
+// A directional light's travel direction: `direction`, or `elevation_deg` (of the
+// light above the xz plane, [-90, 90]) with `azimuth_deg` (its bearing in the xz
+// plane from +x towards +z, default 0): towards the light is
+// (cos e·cos a, sin e, cos e·sin a), and the light travels the opposite way.
+glm::vec3 directional_light_direction(JsonObject& o) {
+  const bool angles = o.has("elevation_deg") || o.has("azimuth_deg");
+  if (o.has("direction") && angles)
+    o.fail(o.has("elevation_deg") ? "elevation_deg" : "azimuth_deg",
+           "give either direction or elevation_deg (+ azimuth_deg), not both");
+  if (!angles) return direction(o, "direction");
+  const float elevation = o.number("elevation_deg");
+  if (!(elevation >= -90 && elevation <= 90)) o.fail("elevation_deg", "must be in [-90, 90] degrees");
+  const float azimuth = o.number("azimuth_deg", 0.0f);
+  if (!(azimuth >= -360 && azimuth <= 360)) o.fail("azimuth_deg", "must be in [-360, 360] degrees");
+  const double e = glm::radians(double(elevation)), a = glm::radians(double(azimuth));
+  return -glm::vec3(glm::dvec3(std::cos(e) * std::cos(a), std::sin(e), std::cos(e) * std::sin(a)));
+}
+
+// The optional top-level `offset` ([x, y, z] or one number for all three)
+// translates every position after loading: mesh vertices (shapes, glTF meshes,
+// area-light quads), light positions and corners, the camera's position and
+// look_at. Directions and the environment (infinitely far) do not move. Each
+// coordinate is summed in double and rounded to float once.
+void apply_offset(Scene& scene, JsonObject& root) {
+  if (!root.has("offset")) return;
+  const Json& v = root.required("offset");
+  const std::string path = root.child_path("offset");
+  constexpr double kMaxOffset = 1e9;  // float spacing is 64 units there; beyond it nothing is left to study
+  auto component = [&](const Json& c, const std::string& where) {
+    if (!c.is_number()) json_fail(root.file(), where, "expected a number");
+    const double x = c.get<double>();
+    if (!std::isfinite(x) || std::abs(x) > kMaxOffset) json_fail(root.file(), where, "must be finite and within ±1e9");
+    return x;
+  };
+  glm::dvec3 offset;
+  if (v.is_number()) {
+    offset = glm::dvec3(component(v, path));
+  } else if (v.is_array() && v.size() == 3) {
+    for (int i = 0; i < 3; ++i) offset[i] = component(v[i], path + "/" + std::to_string(i));
+  } else {
+    json_fail(root.file(), path, "expected a number or [x, y, z]");
+  }
+  const auto move = [&](glm::vec3& p) { p = glm::vec3(glm::dvec3(p) + offset); };
+  for (TriangleMesh& mesh : scene.meshes)
+    for (glm::vec3& p : mesh.positions) move(p);
+  for (Light& light : scene.lights) {
+    if (light.type == LightType::Spot || light.type == LightType::Point) move(light.position);
+    if (light.type == LightType::Area)
+      for (glm::vec3& c : light.corners) move(c);
+  }
+  move(scene.camera.position);
+  move(scene.camera.look_at);
+  if (scene.camera.position == scene.camera.look_at)
+    json_fail(root.file(), path, "camera position and look_at round to the same float point after the offset");
+}
+
 Light parse_light(JsonObject o) {
   Light l;
   const std::string type = o.string("type");
   l.name = identifier(o, "name");
   if (type == "directional") {
     l.type = LightType::Directional;
-    l.direction = direction(o, "direction");
+    l.direction = directional_light_direction(o);
     l.irradiance = non_negative(o, "irradiance");
     l.angular_radius_deg = o.number("angular_radius_deg", 0.0f);
     if (!(l.angular_radius_deg >= 0 && l.angular_radius_deg < kMaxSunAngularRadiusDeg))
@@ -378,6 +434,7 @@ Scene parse_scene(const Json& document, const Path& source) {
   }
 
   if (root.has("environment")) scene.environment = parse_environment(root.object("environment"), source.parent_path());
+  apply_offset(scene, root);
   root.reject_unknown_keys();
   return scene;
 }

@@ -2,6 +2,7 @@ add_executable(common_tests
   gltf_import_test.cpp
   scene_loader_test.cpp
   scene_additions_test.cpp
+  scene_parameters_test.cpp
   environment_test.cpp
   shapes_test.cpp
   shading_test.cpp

@@ -1,0 +1,160 @@
+// Far from origin (issue 7): an acne-grazing-like scene (a floor and box
+// casters under a sun 5° above the horizon, seen obliquely) translated by
+// (d, d, d), d = 0, 1e4, 1e5, 1e6, and rendered by both backends. Every vertex
+// and the camera are multiples of 0.5, exactly representable as floats up to
+// 2^22, so the translated scenes hold exactly the same geometry: any change
+// in an image comes from the renderer's arithmetic, not from the input.
+//
+// Measured per offset against the same renderer's untranslated image:
+//   - mismatch: the fraction of pixels whose object id differs (silhouettes
+//     moved) or whose sun visibility differs (shadows moved, acne);
+//   - for the ray tracer, self-shadowing: sun-facing pixels shadowed where the
+//     untranslated image and its 8 neighbours are lit.
+// The rasterizer is rendered with raster.camera_relative=true (the default:
+// the G-buffer projection is built around the camera, raster/passes/gbuffer_pass.h)
+// and false (the world-space transform).
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/scene/shapes.h"
+#include "render_both.h"
+#include "tests/support/scene_builders.h"
+
+namespace duo {
+namespace {
+
+constexpr double kOffsets[] = {0.0, 1e4, 1e5, 1e6};
+
+Scene far_scene(double offset) {
+  const glm::vec3 d = glm::vec3(float(offset));
+  Scene scene;
+  scene.source = "far_from_origin";
+  scene.camera = test::camera(glm::vec3(0, 6, 14) + d, d, 192, 128, 50.0f);
+  test::add_mesh(scene, test::ground(d, 10.0f), test::add_material(scene, test::diffuse(glm::vec3(0.7f))), "floor");
+  const std::uint32_t caster = test::add_material(scene, test::diffuse(glm::vec3(0.6f, 0.45f, 0.3f)));
+  test::add_mesh(scene, test::translated(make_box(glm::vec3(2.0f)), glm::vec3(-3, 1, 1) + d), caster, "crate");
+  test::add_mesh(scene, test::translated(make_box(glm::vec3(1.5f, 3.0f, 1.5f)), glm::vec3(2.5f, 1.5f, -1) + d), caster,
+                 "pillar");
+  test::add_mesh(scene, test::translated(make_box(glm::vec3(3.0f, 0.5f, 1.5f)), glm::vec3(1, 0.25f, 4) + d), caster,
+                 "slab");
+  scene.lights.push_back(test::directional("sun", {-0.86273f, -0.08716f, -0.49810f}, glm::vec3(3.0f)));
+  scene.environment.radiance = glm::vec3(0.15f, 0.17f, 0.2f);
+  return scene;
+}
+
+struct Difference {
+  double mismatch = 0.0;     // fraction of pixels whose object id or sun visibility differs
+  double id_mismatch = 0.0;  // fraction of pixels whose object id differs (primary visibility only)
+  int self_shadowed = 0;     // shadowed here, lit with all 8 neighbours in the untranslated image
+};
+
+Difference difference(const Image& base, const Image& moved) {
+  const int id = base.channel("objectid"), vis = base.channel("visibility.sun");
+  Difference r;
+  int differing = 0, id_differing = 0;
+  for (int y = 0; y < base.height(); ++y)
+    for (int x = 0; x < base.width(); ++x) {
+      const bool differs = base.at(x, y, id) != moved.at(x, y, id) ||
+                           std::abs(base.at(x, y, vis) - moved.at(x, y, vis)) > 0.5f;
+      differing += differs ? 1 : 0;
+      id_differing += base.at(x, y, id) != moved.at(x, y, id) ? 1 : 0;
+      if (x == 0 || y == 0 || x + 1 == base.width() || y + 1 == base.height()) continue;
+      bool lit = true;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) lit &= base.at(x + dx, y + dy, vis) > 0.5f;
+      if (lit && moved.at(x, y, vis) < 0.5f && moved.at(x, y, id) == base.at(x, y, id)) ++r.self_shadowed;
+    }
+  r.mismatch = double(differing) / (double(base.width()) * base.height());
+  r.id_mismatch = double(id_differing) / (double(base.width()) * base.height());
+  return r;
+}
+
+class FarFromOrigin : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::map<int, Image> base;
+    for (double offset : kOffsets) {
+      const Scene scene = far_scene(offset);
+      Row row{offset, {}, {}, {}};
+      const Image rt = test::render_raytrace(scene).image;
+      const Image rebased = test::render_raster(scene, {{"raster.camera_relative", true}}).image;
+      const Image world = test::render_raster(scene, {{"raster.camera_relative", false}}).image;
+      if (offset == 0.0) {
+        base.emplace(0, rt);
+        base.emplace(1, rebased);
+        base.emplace(2, world);
+      }
+      row.raytrace = difference(base.at(0), rt);
+      row.rebased = difference(base.at(1), rebased);
+      row.world = difference(base.at(2), world);
+      rows_.push_back(row);
+    }
+    std::printf("far from origin: %% of pixels whose object id or sun visibility (id only) differs from the "
+                "untranslated image\n");
+    std::printf("  offset | ray tracer       | raster rebased   | raster not rebased | rt self-shadowed px\n");
+    for (const Row& r : rows_)
+      std::printf("  %6.0e | %6.3f (%6.3f) | %6.3f (%6.3f) | %6.3f (%6.3f)   | %d\n", r.offset,
+                  100 * r.raytrace.mismatch, 100 * r.raytrace.id_mismatch, 100 * r.rebased.mismatch,
+                  100 * r.rebased.id_mismatch, 100 * r.world.mismatch, 100 * r.world.id_mismatch,
+                  r.raytrace.self_shadowed);
+  }
+  struct Row {
+    double offset;
+    Difference raytrace, rebased, world;
+  };
+  static inline std::vector<Row> rows_;
+};
+
+// The ray tracer's robust origins (Wächter & Binder, FACTS §3) scale with
+// |p|, so at no offset does a lit pixel shadow itself (measured: 0 at every
+// offset). Primary visibility is unchanged (object id mismatch measured 0 at
+// every offset: the float camera ray still hits the same triangle away from
+// exact edges). Shadow edges do move: a hit point is rounded to ulp(|p|)
+// (7.8 mm at 1e5, 6.25 cm at 1e6, FACTS §4), and under a sun 5° high a
+// vertical error δ moves the shadow ray's contact with a caster's edge by
+// δ/tan 5° ≈ 11δ along the floor (0.7 units at 1e6). Measured mismatch
+// (id or visibility): 0.61 % at 1e4, 4.1 % at 1e5, 5.2 % at 1e6. Bounds: 2 %
+// up to 1e4, 8 % beyond (a half again above the measurement).
+TEST_F(FarFromOrigin, RayTracerKeepsSelfShadowingAtZero) {
+  for (const Row& r : rows_) {
+    EXPECT_EQ(r.raytrace.self_shadowed, 0) << "offset " << r.offset;
+    EXPECT_EQ(r.raytrace.id_mismatch, 0.0) << "offset " << r.offset;
+    EXPECT_LT(r.raytrace.mismatch, r.offset <= 1e4 ? 0.02 : 0.08) << "offset " << r.offset;
+  }
+}
+
+// Without rebasing, the vertex transform cancels the view's translation
+// (~|p|) against p·M in float: each vertex lands off by ~|p|·2⁻²⁴ per term
+// (6 cm at 1e6, about half a pixel of this camera at the floor's middle),
+// so silhouettes move. Measured object id mismatch: 0.004 % at 1e4, 0.11 %
+// at 1e5, 1.29 % at 1e6. Bound: above 0.5 % at 1e6.
+TEST_F(FarFromOrigin, RasterDegradesWithoutRebasing) {
+  EXPECT_GT(rows_.back().world.id_mismatch, 0.005);
+}
+
+// With camera-relative projection, a_position − u_origin is exact in float
+// (Sterbenz: vertex and camera are within a factor 2 per axis), and the
+// projection is built from the rebased camera and bounds, which are the same
+// numbers at every offset: the transform's inputs are bit-identical to the
+// untranslated scene's, so primary visibility must not change at all.
+// Measured: 0 at every offset. Bound: exactly 0.
+//
+// Only the projection path is rebased: the G-buffer still stores world
+// positions and the shadow pass and lookups transform world positions, so the
+// sun visibility still degrades at large offsets (the table's first number:
+// measured 13 % at 1e5, 32 % at 1e6 with rebasing, 38 % and 33 % without).
+// Guarded here only against getting worse than the unrebased raster plus a
+// margin; rebasing the shadow path is the next step (issue 7).
+TEST_F(FarFromOrigin, RasterHoldsWithRebasing) {
+  for (const Row& r : rows_) {
+    EXPECT_EQ(r.rebased.id_mismatch, 0.0) << "offset " << r.offset;
+    EXPECT_LE(r.rebased.mismatch, r.world.mismatch + 0.02) << "offset " << r.offset;
+  }
+}
+
+}  // namespace
+}  // namespace duo
