@@ -134,8 +134,9 @@ Subcommand add_render_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads, 0 = all cores; the image does not depend on it")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--set", args->sets,
-                  "KEY=VALUE: a scene value by dotted JSON path (camera.width=256, lights.sun.direction=[0,-1,0]; "
-                  "lights and shapes by name) or a renderer setting (shadow.resolution=4096)");
+                  "KEY=VALUE: a scene value by dotted JSON path (camera.width=256, lights.sun.elevation_deg=2, "
+                  "scene.offset=1e6; lights and shapes by name) or a renderer setting (shadow.resolution=4096, "
+                  "ao.technique=gtao, reflection.technique=planar, msaa=4)");
   return {cmd, [args] { return run_render(*args); }};
 }
 
