@@ -261,6 +261,14 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
       o.fail("subdivisions", "must be in [0, " + std::to_string(kMaxSphereSubdivisions) + "]");
     return make_sphere(radius, subdivisions);
   }
+  if (type == "sphere_grid") {  // the scaling studies' scene: a triangle count from 10k to 10M
+    const double triangles = o.number("triangles");
+    if (!(triangles >= 1e4 && triangles <= 1e7) || triangles != std::floor(triangles))
+      o.fail("triangles", "must be an integer from 10000 to 10000000");
+    const float radius = positive(o, "radius", 1.0f);
+    const float spacing = positive(o, "spacing", 3.0f * radius);
+    return make_sphere_grid((long long)triangles, radius, spacing);
+  }
   if (type == "mesh") {
     const Path obj = scene_dir / o.string("obj");
     try {
@@ -269,7 +277,7 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
       o.fail("obj", e.what());
     }
   }
-  o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, mesh, gltf)");
+  o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, sphere_grid, mesh, gltf)");
 }
 
 // A `gltf` shape (common/scene/gltf_import.h): every triangle primitive of the

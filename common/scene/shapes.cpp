@@ -59,6 +59,25 @@ TriangleMesh make_box(glm::vec3 size) {
   return mesh;
 }
 
+TriangleMesh make_sphere_grid(long long triangles, float radius, float spacing) {
+  const TriangleMesh sphere = make_sphere(radius, 3);
+  const long long count = (triangles + (long long)sphere.triangles.size() - 1) / (long long)sphere.triangles.size();
+  const int side = int(std::ceil(std::sqrt(double(count))));
+  TriangleMesh grid;
+  grid.positions.reserve(std::size_t(count) * sphere.positions.size());
+  grid.normals.reserve(std::size_t(count) * sphere.normals.size());
+  grid.triangles.reserve(std::size_t(count) * sphere.triangles.size());
+  const float start = -0.5f * spacing * float(side - 1);
+  for (long long k = 0; k < count; ++k) {
+    const glm::vec3 centre(start + spacing * float(k % side), radius, start + spacing * float(k / side));
+    const auto base = std::uint32_t(grid.positions.size());
+    for (glm::vec3 p : sphere.positions) grid.positions.push_back(p + centre);
+    grid.normals.insert(grid.normals.end(), sphere.normals.begin(), sphere.normals.end());
+    for (glm::uvec3 t : sphere.triangles) grid.triangles.push_back(t + base);
+  }
+  return grid;
+}
+
 TriangleMesh make_sphere(float radius, int subdivisions) {
   const float t = (1.0f + std::sqrt(5.0f)) * 0.5f;
   std::vector<glm::vec3> dirs = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},

@@ -24,6 +24,10 @@ TriangleMesh make_box(glm::vec3 size);
 // Icosphere: an icosahedron subdivided `subdivisions` times (20·4^s triangles),
 // radius `radius`, centred at the origin, with smooth (radial) normals.
 TriangleMesh make_sphere(float radius, int subdivisions);
+// A square grid of spheres, centred at the origin on y = radius, `spacing`
+// apart, of subdivision-3 icospheres (1280 triangles each), as many as make
+// at least `triangles`: the scaling studies' scene of a given size.
+TriangleMesh make_sphere_grid(long long triangles, float radius, float spacing);
 
 // Triangles of a Wavefront OBJ file (via tinyobjloader); vertex normals from the
 // file when every face has them, else each face's flat normal. Throws

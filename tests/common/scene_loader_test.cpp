@@ -227,3 +227,31 @@ TEST(BundledScenes, EveryOneLoads) {
 
 }  // namespace
 }  // namespace duo
+
+namespace duo {
+namespace {
+
+// The scaling scene's sphere_grid: at least the triangles asked for and less
+// than one more sphere's worth (1280), all on the floor plane's upper side;
+// counts outside 10k … 10M name the JSON path.
+TEST(SphereGrid, MakesTheTriangleCountAskedForWithinOneSphere) {
+  const std::filesystem::path complex = std::filesystem::path(DUO_SCENES_DIR) / "complex.json";
+  for (const long long n : {10000LL, 123456LL, 1000000LL}) {
+    const Scene s = load_scene(complex, {{"shapes.spheres.triangles", std::to_string(n)}});
+    const TriangleMesh& grid = s.meshes.at(1);
+    EXPECT_GE((long long)grid.triangles.size(), n);
+    EXPECT_LT((long long)grid.triangles.size(), n + 1280);
+    EXPECT_GE(grid.bounds().min.y, -1e-5f);
+  }
+  for (const char* bad : {"9999", "10000001", "20000.5"}) {
+    try {
+      load_scene(complex, {{"shapes.spheres.triangles", bad}});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("/shapes/1/triangles"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace duo
