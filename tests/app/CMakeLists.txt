@@ -1,15 +1,9 @@
-# The CLI's promises: exit codes, clear errors, outputs written whole or not at all.
-add_executable(cli_tests cli_test.cpp)
+# The CLI's promises: exit codes, clear errors, outputs written whole or not at
+# all; and the bundled scene library: duorender scenes, and every scene rendered
+# with both backends.
+add_executable(cli_tests cli_test.cpp scenes_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE common test_support GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE DUORENDER="$<TARGET_FILE:duorender>"
                                              DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 add_dependencies(cli_tests duorender)
 gtest_discover_tests(cli_tests)
-
-# The bundled scene library: duorender scenes, and every scene rendered with both backends.
-add_executable(scenes_cli_tests scenes_cli_test.cpp)
-target_link_libraries(scenes_cli_tests PRIVATE common test_support GTest::gtest_main)
-target_compile_definitions(scenes_cli_tests PRIVATE DUORENDER="$<TARGET_FILE:duorender>"
-                                                    DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-add_dependencies(scenes_cli_tests duorender)
-gtest_discover_tests(scenes_cli_tests)

@@ -1,17 +1,15 @@
 // The duorender CLI end to end: exit codes (0 ok, 1 threshold failed, 2 bad input
 // or usage, 3 runtime failure), errors that name the file and place, and outputs
 // that are complete or absent.
-#include <array>
-#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "tests/app/run_cli.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo {
@@ -19,21 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-// Runs duorender with `args`, after the shell assignments in `environment`.
-Outcome run(const std::string& args, const std::string& environment = "") {
-  const std::string command = environment + " " + std::string(DUORENDER) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using test::Outcome;
+using test::run;
 
 class Cli : public test::TempDirTest {
  protected:

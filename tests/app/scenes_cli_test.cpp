@@ -2,16 +2,14 @@
 // with its purpose and tags and reports bad files without stopping, and every
 // bundled scene renders with both backends (small, to stay fast).
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include "common/image/image_io.h"
 #include "common/scene/scene_loader.h"
+#include "tests/app/run_cli.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo {
@@ -19,20 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome run(const std::string& args) {
-  const std::string command = std::string(DUORENDER) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) output.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using test::Outcome;
+using test::run;
 
 std::vector<fs::path> bundled_scenes() {
   std::vector<fs::path> files;
