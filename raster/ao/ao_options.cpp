@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "common/util/error.h"
+#include "raster/named_setting.h"
 
 namespace duo::raster {
 namespace {
@@ -14,19 +15,11 @@ constexpr std::array<std::pair<std::string_view, AoTechnique>, 4> kTechniques = 
 
 }  // namespace
 
-std::string to_string(AoTechnique technique) {
-  for (const auto& [name, value] : kTechniques)
-    if (value == technique) return std::string(name);
-  return "?";
-}
+std::string to_string(AoTechnique technique) { return setting_name(technique, kTechniques); }
 
 AoOptions AoOptions::read(Settings& settings) {
   AoOptions o;
-  const std::string name = settings.get<std::string>("ao.technique", "none");
-  bool found = false;
-  for (const auto& [n, value] : kTechniques)
-    if (n == name) o.technique = value, found = true;
-  if (!found) throw InputError("--set ao.technique=" + name + ": must be one of none, baked, ssao, gtao");
+  o.technique = named_setting(settings, "ao.technique", AoTechnique::None, kTechniques);
   if (o.technique == AoTechnique::Baked) o.baked = BakedAoOptions::read(settings);
   if (o.technique == AoTechnique::Ssao || o.technique == AoTechnique::Gtao)
     o.screen_space = ScreenSpaceAoOptions::read(settings, o.technique);

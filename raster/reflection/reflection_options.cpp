@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/util/error.h"
+#include "raster/named_setting.h"
 
 namespace duo::raster {
 namespace {
@@ -35,21 +36,12 @@ void reject_unused(const Settings& settings, const std::string& key, const std::
 
 }  // namespace
 
-std::string to_string(ReflectionTechnique technique) {
-  for (const auto& [name, value] : kTechniques)
-    if (value == technique) return std::string(name);
-  return "?";
-}
+std::string to_string(ReflectionTechnique technique) { return setting_name(technique, kTechniques); }
 
 ReflectionOptions ReflectionOptions::read(Settings& settings) {
   ReflectionOptions o;
-  const std::string name = settings.get<std::string>("reflection.technique", "environment");
-  bool found = false;
-  for (const auto& [n, value] : kTechniques)
-    if (n == name) o.technique = value, found = true;
-  if (!found)
-    throw InputError("--set reflection.technique=" + name + ": must be one of environment, cube_static, "
-                     "cube_dynamic, planar");
+  o.technique = named_setting(settings, "reflection.technique", ReflectionTechnique::Environment, kTechniques);
+  const std::string name = raster::to_string(o.technique);
   const bool cube = o.technique == ReflectionTechnique::CubeStatic || o.technique == ReflectionTechnique::CubeDynamic;
   const bool dynamic = o.technique == ReflectionTechnique::CubeDynamic;
   if (!cube) reject_unused(settings, "reflection.resolution", name);

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "raster/named_setting.h"
 #include "raster/shaders/shadow_shared.h"
 #include "raster/shadow/shadow_presets.h"
 
@@ -20,22 +21,6 @@ std::string number(double value) {
 
 [[noreturn]] void bad(std::string_view key, const std::string& value, const std::string& why) {
   throw InputError("--set " + std::string(key) + "=" + value + ": " + why);
-}
-
-// A name from a fixed list; the message lists the choices.
-template <class Enum, std::size_t N>
-Enum named(Settings& settings, std::string_view key, Enum fallback,
-           const std::pair<std::string_view, Enum> (&names)[N]) {
-  std::string current;
-  for (const auto& [name, value] : names)
-    if (value == fallback) current = name;
-  const std::string text = settings.get<std::string>(key, current);
-  std::string choices;
-  for (const auto& [name, value] : names) {
-    if (name == text) return value;
-    choices += (choices.empty() ? "" : ", ") + std::string(name);
-  }
-  bad(key, text, "must be one of " + choices);
 }
 
 float finite(Settings& settings, std::string_view key, float fallback) {
@@ -166,21 +151,14 @@ constexpr std::pair<std::string_view, BiasSide> kSides[] = {{"receiver", BiasSid
 constexpr std::pair<std::string_view, NormalBiasAngle> kAngles[] = {
     {"sin", NormalBiasAngle::Sin}, {"1-cos", NormalBiasAngle::OneMinusCos}, {"1", NormalBiasAngle::One}};
 
-template <class Enum, std::size_t N>
-std::string name_of(Enum value, const std::pair<std::string_view, Enum> (&names)[N]) {
-  for (const auto& [name, v] : names)
-    if (v == value) return std::string(name);
-  return "?";
-}
-
 }  // namespace
 
-std::string to_string(ShadowFilter filter) { return name_of(filter, kFilters); }
-std::string to_string(ShadowTechnique technique) { return name_of(technique, kTechniques); }
-std::string to_string(DepthFormat format) { return name_of(format, kFormats); }
-std::string to_string(CullMode cull) { return name_of(cull, kCulls); }
-std::string to_string(NormalBiasAngle angle) { return name_of(angle, kAngles); }
-std::string to_string(BiasSide side) { return name_of(side, kSides); }
+std::string to_string(ShadowFilter filter) { return setting_name(filter, kFilters); }
+std::string to_string(ShadowTechnique technique) { return setting_name(technique, kTechniques); }
+std::string to_string(DepthFormat format) { return setting_name(format, kFormats); }
+std::string to_string(CullMode cull) { return setting_name(cull, kCulls); }
+std::string to_string(NormalBiasAngle angle) { return setting_name(angle, kAngles); }
+std::string to_string(BiasSide side) { return setting_name(side, kSides); }
 
 int shader_code(NormalBiasAngle angle) {
   using namespace shadow_shared;
@@ -222,7 +200,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   }
   ShadowOptions o = d;
 
-  o.technique = named(settings, "shadow.technique", d.technique, kTechniques);
+  o.technique = named_setting(settings, "shadow.technique", d.technique, kTechniques);
   require_in_use(settings, "shadow.planar_receiver", o.technique == ShadowTechnique::Planar, "shadow.technique=planar");
   if (o.technique == ShadowTechnique::Planar) {
     // Planar projected shadows have no map: every shadow-map setting
@@ -253,7 +231,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   if (!(resolution >= 128.0 && resolution <= 8192.0) || !power_of_two)
     bad("shadow.resolution", number(resolution), "must be a power of two from 128 to 8192 (texels)");
   o.resolution = int(resolution);
-  o.filter = named(settings, "shadow.filter", d.filter, kFilters);
+  o.filter = named_setting(settings, "shadow.filter", d.filter, kFilters);
   // Moment maps store filtered depth moments: no depth format, no depth
   // bias (the variance floor replaces it), no culling, no reversed depth.
   // Given explicitly these contradict the filter; from a preset they are
@@ -275,9 +253,9 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
                             "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
       require_in_use(settings, key, false, "shadow.filter=vsm or evsm");
   }
-  o.depth_format = named(settings, "shadow.depth_format", d.depth_format, kFormats);
+  o.depth_format = named_setting(settings, "shadow.depth_format", d.depth_format, kFormats);
   o.reversed_z = settings.get<bool>("shadow.reversed_z", d.reversed_z);
-  o.cull = named(settings, "shadow.cull", d.cull, kCulls);
+  o.cull = named_setting(settings, "shadow.cull", d.cull, kCulls);
 
   o.bias = parse_bias(settings, d.bias);
   const BiasMethods& b = o.bias;
@@ -299,8 +277,8 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   o.slope_bias_in_shader = settings.get<bool>("shadow.slope_bias_in_shader", d.slope_bias_in_shader);
   o.constant_bias = parse_length(settings, "shadow.constant_bias", d.constant_bias);
   o.normal_bias = in_range(settings, "shadow.normal_bias", d.normal_bias, 0.0f, 64.0f, false, "texels");
-  o.normal_bias_angle = named(settings, "shadow.normal_bias_angle", d.normal_bias_angle, kAngles);
-  o.bias_side = named(settings, "shadow.bias_side", d.bias_side, kSides);
+  o.normal_bias_angle = named_setting(settings, "shadow.normal_bias_angle", d.normal_bias_angle, kAngles);
+  o.bias_side = named_setting(settings, "shadow.bias_side", d.bias_side, kSides);
   if (o.bias_side == BiasSide::Caster && b.constant && o.constant_bias.unit == BiasLength::Unit::DepthRange)
     throw InputError("--set shadow.bias_side=caster: shadow.constant_bias " + o.constant_bias.to_string() +
                      " is a depth offset with no caster-side form (give it in world units or texels)");
