@@ -50,6 +50,7 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_outputs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gbuffer_unpack_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_fs.glsl

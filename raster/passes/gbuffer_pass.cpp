@@ -50,10 +50,12 @@ glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds, gl
 
 GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
-                                              shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_fs.glsl", glsl::gbuffer_fs}})})),
+                                              shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
+                                                                                  {"gbuffer_fs.glsl", glsl::gbuffer_fs}})})),
       unpack_program_(gl::Program::build(
           "gbuffer unpack", {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
-                             shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_unpack_fs.glsl", glsl::gbuffer_unpack_fs}})})),
+                             shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
+                                                {"gbuffer_unpack_fs.glsl", glsl::gbuffer_unpack_fs}})})),
       no_vertices_(gl::create_vertex_array()) {}
 
 namespace {

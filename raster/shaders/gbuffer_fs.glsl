@@ -14,12 +14,7 @@ in vec3 v_normal;
 flat in uint v_object_id;
 flat in uint v_material;
 
-layout(location = DUO_GBUFFER_POSITION) out vec4 o_position;
-layout(location = DUO_GBUFFER_NORMAL) out vec4 o_normal;
-layout(location = DUO_GBUFFER_ALBEDO) out vec4 o_albedo;
-layout(location = DUO_GBUFFER_EMISSION) out vec4 o_emission;
-layout(location = DUO_GBUFFER_OBJECT_ID) out uint o_object_id;
-layout(location = DUO_GBUFFER_SPECULAR) out vec4 o_specular;
+// Outputs: gbuffer_outputs.glsl.
 
 void main() {
   vec3 to_camera = u_camera_position - v_position;

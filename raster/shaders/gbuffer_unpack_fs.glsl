@@ -14,12 +14,7 @@ layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_COUNT) uniform sampler2DMS u_dep
 
 uniform int u_cell_sample[4];
 
-layout(location = DUO_GBUFFER_POSITION) out vec4 o_position;
-layout(location = DUO_GBUFFER_NORMAL) out vec4 o_normal;
-layout(location = DUO_GBUFFER_ALBEDO) out vec4 o_albedo;
-layout(location = DUO_GBUFFER_EMISSION) out vec4 o_emission;
-layout(location = DUO_GBUFFER_OBJECT_ID) out uint o_object_id;
-layout(location = DUO_GBUFFER_SPECULAR) out vec4 o_specular;
+// Outputs: gbuffer_outputs.glsl.
 
 void main() {
   ivec2 texel = ivec2(gl_FragCoord.xy);
