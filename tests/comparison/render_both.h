@@ -10,6 +10,7 @@
 #include "common/util/settings.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/raytrace_renderer.h"
+#include "tests/raster/test_scenes.h"
 
 namespace duo::test {
 
@@ -27,13 +28,6 @@ inline RenderResult render_raytrace(const Scene& scene,
   return r;
 }
 
-// `settings` as KEY=VALUE pairs given to --set, e.g. {{"shadow.polygon_offset_factor", 0}}.
-inline RenderResult render_raster(const Scene& scene, const std::vector<std::pair<std::string, nlohmann::json>>& settings = {}) {
-  Settings s;
-  for (const auto& [key, value] : settings) s.set(key, value);
-  RenderResult r = raster::render(scene, s);
-  describe_scene(scene, r.image);
-  return r;
-}
+// render_raster: tests/raster/test_scenes.h (linked into the comparison tests).
 
 }  // namespace duo::test

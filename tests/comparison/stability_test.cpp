@@ -2,11 +2,7 @@
 // methods against an exact ray cast and the ray tracer's robust offsets, the
 // watertightness of Embree's robust mode on shared edges and vertices, and
 // degenerate input (zero-area triangles, duplicate vertices, a NaN vertex) in
-// the OBJ loader and both backends.
-//
-// Built as its own executable (stability_tests) with tests/raster/test_scenes.cpp
-// for its exact ray cast: linking that file into comparison_tests would clash
-// with render_both.h's inline test::render_raster of the same signature.
+// the OBJ loader and both backends. The exact ray cast is tests/raster/test_scenes.h's.
 #include <cmath>
 #include <cstring>
 #include <filesystem>

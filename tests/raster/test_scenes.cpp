@@ -1,5 +1,7 @@
 #include "test_scenes.h"
 
+#include "common/render/scene_description.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +22,9 @@ namespace duo::test {
 RenderResult render_raster(const Scene& scene, const SettingList& list) {
   Settings settings;
   for (const auto& [key, value] : list) settings.set(key, value);
-  return raster::render(scene, settings);
+  RenderResult r = raster::render(scene, settings);
+  describe_scene(scene, r.image);  // as `duorender render` writes it, for compare
+  return r;
 }
 
 Scene box_over_plane(const Light& light, int size) {

@@ -18,8 +18,9 @@ namespace duo::test {
 
 // --set KEY=VALUE pairs, e.g. {{"shadow.filter", "pcf"}, {"shadow.pcf_size", 5}}.
 using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
-// raster::render with those settings.
-RenderResult render_raster(const Scene& scene, const SettingList& settings);
+// raster::render with those settings, the image carrying its scene
+// description (as `duorender render` writes it).
+RenderResult render_raster(const Scene& scene, const SettingList& settings = {});
 
 // A 10 × 10 ground quad at y = 0 (normal +y, object id 1) and a unit box whose
 // bottom is at y = 1 (object id 2) over the origin, seen from straight above
