@@ -9,9 +9,14 @@
 // each timed and with its GL errors attributed to it.
 #include "raster/raster_renderer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <set>
 
+#include "common/scene/mesh_check.h"
+#include "common/scene/translate.h"
 #include "common/shading/shading.h"
 #include "common/util/error.h"
 #include "raster/ao/ao_options.h"
@@ -48,25 +53,56 @@ void validate(const Scene& scene) {
   for (const Light& light : scene.lights)
     if (!names.insert(light.name).second)
       throw InputError(where + ": two lights are called '" + light.name + "' (visibility channels need unique names)");
+  validate_meshes(scene);
+}
+
+// Where the camera-relative frame has its origin: the camera position
+// snapped to a grid of g = 2^(⌈log₂ S⌉ + 1), S the scene's size (its largest
+// extent or the camera's distance from its centre, per axis). Far from the
+// world origin, world coordinates carry ulp(|p|) (6 cm at 10⁶) into every
+// matrix and stored position; in the frame every coordinate is within ~2g,
+// the size of what is seen. On the grid, v − origin is exact for a vertex
+// near the camera (both are multiples of ulp(v)), so the frame holds the
+// world's geometry unchanged. Nothing read back is a position (depth is a
+// distance to the camera); exported AO points get the origin added back. A camera within g/2 of the world origin gives origin 0: there
+// world coordinates are already as fine, and finer near 0 than a frame
+// around the camera would be (a flat card at z = 0 keeps z = 0, not ulp(4)).
+glm::dvec3 frame_origin(const Scene& scene) {
+  const Bounds3 bounds = scene.bounds();
+  if (bounds.empty()) return glm::dvec3(0.0);
+  const glm::dvec3 extent(bounds.extent());
+  const glm::dvec3 reach = glm::abs(glm::dvec3(scene.camera.position) - glm::dvec3(bounds.center()));
+  const double size = std::max({extent.x, extent.y, extent.z, reach.x, reach.y, reach.z, 1e-30});
+  const double grid = std::exp2(std::ceil(std::log2(size)) + 1.0);
+  return grid * glm::round(glm::dvec3(scene.camera.position) / grid);
 }
 
 }  // namespace
 
-RenderResult render(const Scene& scene, Settings& settings) {
+RenderResult render(const Scene& world_scene, Settings& settings) {
   const Clock::time_point start = Clock::now();
   // Settings and scene first: bad input is reported before any GL work.
   const ShadowOptions shadow_options = ShadowOptions::read(settings);
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
   const AoOptions ao_options = AoOptions::read(settings);
   const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
-  // [raster.camera_relative] true: the G-buffer pass projects camera-relative
-  // positions (raster/passes/gbuffer_pass.h), so far-from-origin scenes keep
-  // their vertex precision; false: the world-space transform, for comparison.
+  // [raster.camera_relative] true: every pass works in the camera-relative
+  // frame below; false: in world coordinates, for comparison.
   const bool camera_relative = settings.get<bool>("raster.camera_relative", true);
   // Samples per pixel side of the frame after the G-buffer: aa, or 2 for msaa = 4.
   const int aa = supersampling.block();
   settings.require_all_used();  // a key no raster technique read is a typo
-  validate(scene);
+  validate(world_scene);
+  // The camera-relative frame: the scene translated by −frame_origin, in
+  // double and rounded once (common/scene/translate.h), before anything
+  // becomes a float on the GPU.
+  const glm::dvec3 world_origin = camera_relative ? frame_origin(world_scene) : glm::dvec3(0.0);
+  std::optional<Scene> rebased;
+  if (world_origin != glm::dvec3(0.0)) {
+    rebased = world_scene;
+    translate(*rebased, -world_origin);
+  }
+  const Scene& scene = rebased ? *rebased : world_scene;
 
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);
@@ -85,7 +121,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
   gl::PassTimer timer;
   GBuffer gbuffer;
   run_pass(errors, timer, "gbuffer",
-           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling, camera_relative); });
+           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling); });
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);
@@ -156,7 +192,7 @@ RenderResult render(const Scene& scene, Settings& settings) {
       errors.check();
       errors.set_pass("ao_bake_setup");  // the programs are built on first use, outside the timed passes
       const BakedAoPass& baked = device.baked_ao_pass();
-      ambient_occlusion = baked.render(errors, timer, scene, gbuffer, bounds, ao_options.baked);
+      ambient_occlusion = baked.render(errors, timer, scene, gbuffer, bounds, ao_options.baked, world_origin);
       break;
     }
     case AoTechnique::Ssao:          // raster/ao/screen_space_ao.h
@@ -224,6 +260,8 @@ RenderResult render(const Scene& scene, Settings& settings) {
   if (const ShadowPreset* preset = find_shadow_preset(shadow_options.preset))
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
+  // Zero-area triangles are drawn and produce no fragment; counted as the ray tracer counts what it drops.
+  result.image.metadata["raster.degenerate_triangles"] = std::to_string(count_zero_area_triangles(scene));
   if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();

@@ -33,23 +33,12 @@ GpuScene::GpuScene(const Scene& scene) {
   vertices.reserve(scene.triangle_count() * 3);
   indices.reserve(scene.triangle_count() * 3);
   for (const TriangleMesh& mesh : scene.meshes) {
-    if (mesh.material >= scene.materials.size())
-      throw InputError(scene.source.string() + ": shape '" + mesh.name + "' uses material " +
-                       std::to_string(mesh.material) + " of " + std::to_string(scene.materials.size()));
-    if (mesh.normals.size() != mesh.positions.size())
-      throw InputError(scene.source.string() + ": shape '" + mesh.name + "' has " +
-                       std::to_string(mesh.normals.size()) + " normals for " +
-                       std::to_string(mesh.positions.size()) + " positions");
     if (vertices.size() + mesh.positions.size() > std::numeric_limits<std::uint32_t>::max())
       throw InputError(scene.source.string() + ": more than 2^32 vertices");
     const auto base = std::uint32_t(vertices.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
       vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material});
-    for (glm::uvec3 t : mesh.triangles) {
-      if (glm::any(glm::greaterThanEqual(t, glm::uvec3(std::uint32_t(mesh.positions.size())))))
-        throw InputError(scene.source.string() + ": shape '" + mesh.name + "' has a triangle index out of range");
-      indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
-    }
+    for (glm::uvec3 t : mesh.triangles) indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
   }
   std::vector<GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(gpu_material(m));

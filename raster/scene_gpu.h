@@ -32,7 +32,7 @@ class GpuScene {
  public:
   // Uploads the meshes and materials. Throws InputError for a mesh whose
   // material index or normal count is out of line with the scene.
-  explicit GpuScene(const Scene& scene);
+  explicit GpuScene(const Scene& scene);  // a scene that passed validate_meshes (common/scene/mesh_check.h)
 
   // Draws every triangle with the current program; binds the material buffer.
   void draw() const;

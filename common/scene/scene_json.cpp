@@ -16,6 +16,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/scene/gltf_import.h"
 #include "common/scene/shapes.h"
+#include "common/scene/translate.h"
 #include "common/util/error.h"
 
 namespace duo {
@@ -125,10 +126,7 @@ glm::vec3 directional_light_direction(JsonObject& o) {
 }
 
 // The optional top-level `offset` ([x, y, z] or one number for all three)
-// translates every position after loading: mesh vertices (shapes, glTF meshes,
-// area-light quads), light positions and corners, the camera's position and
-// look_at. Directions and the environment (infinitely far) do not move. Each
-// coordinate is summed in double and rounded to float once.
+// translates every position after loading (common/scene/translate.h).
 void apply_offset(Scene& scene, JsonObject& root) {
   if (!root.has("offset")) return;
   const Json& v = root.required("offset");
@@ -148,16 +146,7 @@ void apply_offset(Scene& scene, JsonObject& root) {
   } else {
     json_fail(root.file(), path, "expected a number or [x, y, z]");
   }
-  const auto move = [&](glm::vec3& p) { p = glm::vec3(glm::dvec3(p) + offset); };
-  for (TriangleMesh& mesh : scene.meshes)
-    for (glm::vec3& p : mesh.positions) move(p);
-  for (Light& light : scene.lights) {
-    if (light.type == LightType::Spot || light.type == LightType::Point) move(light.position);
-    if (light.type == LightType::Area)
-      for (glm::vec3& c : light.corners) move(c);
-  }
-  move(scene.camera.position);
-  move(scene.camera.look_at);
+  translate(scene, offset);
   if (scene.camera.position == scene.camera.look_at)
     json_fail(root.file(), path, "camera position and look_at round to the same float point after the offset");
 }

@@ -179,7 +179,7 @@ BakedAoPass::BakedAoPass()
 }
 
 gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, const Scene& scene, const GBuffer& gbuffer,
-                                const Bounds3& bounds, const BakedAoOptions& options) const {
+                                const Bounds3& bounds, const BakedAoOptions& options, glm::dvec3 world_origin) const {
   const bool lightmap = options.storage == AoStorage::Lightmap;
   // ao_bake_setup: everything the GPU passes need, made on the CPU.
   errors.check();
@@ -302,15 +302,16 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
     errors.set_pass("ao_bake_export");
     const Clock::time_point export_start = Clock::now();
     std::vector<BakedAoPoint> points;
+    const auto world = [&](glm::vec3 p) { return glm::vec3(glm::dvec3(p) + world_origin); };
     const std::vector<glm::vec4> s = read_texture_rgba(sums.get(), sums_size.x, sums_size.y);
     if (lightmap) {
       const std::vector<glm::vec4> p = read_texture_rgba(texel_position.get(), sums_size.x, sums_size.y);
       const std::vector<glm::vec4> n = read_texture_rgba(texel_normal.get(), sums_size.x, sums_size.y);
       for (std::size_t i = 0; i < s.size(); ++i)
-        if (s[i].b > 0.0f) points.push_back({glm::vec3(p[i]), glm::vec3(n[i]), s[i].g > 0.0f ? s[i].r / s[i].g : 1.0f});
+        if (s[i].b > 0.0f) points.push_back({world(glm::vec3(p[i])), glm::vec3(n[i]), s[i].g > 0.0f ? s[i].r / s[i].g : 1.0f});
     } else {
       for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
-        points.push_back({mesh.vertices[i].position, mesh.vertices[i].normal, s[i].g > 0.0f ? s[i].r / s[i].g : 1.0f});
+        points.push_back({world(mesh.vertices[i].position), mesh.vertices[i].normal, s[i].g > 0.0f ? s[i].r / s[i].g : 1.0f});
     }
     write_baked_ao_points(options.export_path, options.to_string(), points);
     errors.check();

@@ -47,8 +47,10 @@ class BakedAoPass {
 
   // Bakes, optionally exports, and returns the frame's R32F AO texture at the
   // G-buffer's size (1 on the background). Adds the passes above to `timer`.
+  // `world_origin`: where the frame's origin is in world coordinates (the
+  // camera-relative frame's), added back to exported points.
   gl::Texture render(gl::ErrorLog& errors, gl::PassTimer& timer, const Scene& scene, const GBuffer& gbuffer,
-                     const Bounds3& bounds, const BakedAoOptions& options) const;
+                     const Bounds3& bounds, const BakedAoOptions& options, glm::dvec3 world_origin) const;
 
  private:
   gl::Program depth_, vertex_, lightmap_, dilate_, apply_;

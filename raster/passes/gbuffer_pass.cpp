@@ -34,20 +34,6 @@ glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds) {
   return reverse * projection_matrix(camera, depth.near, depth.far) * view_matrix(camera);
 }
 
-glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds, glm::vec3 origin) {
-  const glm::dvec3 o(origin);
-  auto rebase = [&](glm::vec3 p) { return glm::vec3(glm::dvec3(p) - o); };
-  Camera c = camera;
-  c.position = rebase(camera.position);
-  c.look_at = rebase(camera.look_at);
-  Bounds3 b = bounds;
-  if (!bounds.empty()) {
-    b.min = rebase(bounds.min);
-    b.max = rebase(bounds.max);
-  }
-  return camera_view_projection(c, b);
-}
-
 GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
                                               shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
@@ -101,7 +87,7 @@ GBuffer create_targets(int width, int height, int samples) {
 }  // namespace
 
 GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds,
-                             const SupersamplingOptions& supersampling, bool camera_relative) const {
+                             const SupersamplingOptions& supersampling) const {
   using namespace shared;
   // The projection depends only on the aspect ratio, which aa keeps, so a
   // finer frame samples the same film at aa × aa points per pixel.
@@ -135,12 +121,7 @@ GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const 
   const float far_depth = 0.0f;
   glClearNamedFramebufferfv(g.framebuffer.get(), GL_DEPTH, 0, &far_depth);
 
-  // Camera-relative: the origin is the camera position itself (a float, so
-  // the rebased camera sits at exactly 0).
-  const glm::vec3 origin = camera_relative ? camera.position : glm::vec3(0.0f);
-  program_.set("u_view_projection", camera_relative ? camera_view_projection(camera, bounds, origin)
-                                                    : camera_view_projection(camera, bounds));
-  program_.set("u_origin", origin);
+  program_.set("u_view_projection", camera_view_projection(camera, bounds));
   program_.set("u_camera_position", camera.position);
   glUseProgram(program_.get());
   scene.draw();

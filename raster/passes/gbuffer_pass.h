@@ -41,20 +41,12 @@ struct GBuffer {
 
 // The camera's view-projection with reversed depth, near/far fitted to `bounds`.
 glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds);
-// The same for positions relative to `origin`: camera, look-at point and
-// bounds moved by −origin (differences taken in double) before the matrix is
-// built, so none of its entries is of the size of the world coordinates.
-glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds, glm::vec3 origin);
 
 class GBufferPass {
  public:
-  // camera_relative (setting raster.camera_relative): the projection is built
-  // around the camera position and vertices are rebased to it in the vertex
-  // stage (raster/shaders/gbuffer_vs.glsl). The G-buffer's stored positions
-  // stay world positions either way.
   GBufferPass();  // compiles the program; needs a current context
   GBuffer execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds,
-                  const SupersamplingOptions& supersampling, bool camera_relative = true) const;
+                  const SupersamplingOptions& supersampling) const;
 
  private:
   // msaa = 4: the multisampled targets, unpacked into `out` (2× the camera's size).

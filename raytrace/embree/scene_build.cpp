@@ -4,25 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "common/util/error.h"
+#include "common/scene/mesh_check.h"
 #include "raytrace/ray_offset.h"
 
 namespace duo::raytrace {
-namespace {
-
-void validate(const Scene& scene, const TriangleMesh& mesh) {
-  const std::string where = "mesh '" + mesh.name + "': ";
-  if (mesh.normals.size() != mesh.positions.size())
-    throw InputError(where + std::to_string(mesh.normals.size()) + " normals for " +
-                     std::to_string(mesh.positions.size()) + " positions");
-  if (mesh.material >= scene.materials.size())
-    throw InputError(where + "material index " + std::to_string(mesh.material) + " out of range");
-  for (const glm::uvec3& t : mesh.triangles)
-    if (t.x >= mesh.positions.size() || t.y >= mesh.positions.size() || t.z >= mesh.positions.size())
-      throw InputError(where + "triangle index out of range");
-}
-
-}  // namespace
 
 SceneBvh build_scene_bvh(embree::Device& device, const Scene& scene, bool robust) {
   // Robust (watertight) traversal. The scene's quads are two triangles sharing a
@@ -33,10 +18,10 @@ SceneBvh build_scene_bvh(embree::Device& device, const Scene& scene, bool robust
   // box: primary rays 12.3 instead of 15.6 Mrays/s per core, the whole trace
   // ~15 % slower. A reference can pay that (setting raytrace.robust=false turns
   // it off, to measure what it buys).
+  validate_meshes(scene);
   SceneBvh result{embree::Bvh(device, embree::BvhOptions{.robust = robust}), {}, {}, 0};
   for (std::uint32_t i = 0; i < scene.meshes.size(); ++i) {
     const TriangleMesh& mesh = scene.meshes[i];
-    validate(scene, mesh);
     // Zero-area triangles (in float, as Embree sees them) are dropped.
     std::vector<glm::uvec3> kept;
     std::vector<HitTriangle> records;
@@ -44,8 +29,7 @@ SceneBvh build_scene_bvh(embree::Device& device, const Scene& scene, bool robust
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
       const glm::uvec3 tri = mesh.triangles[t];
       const glm::vec3 a = mesh.positions[tri.x], b = mesh.positions[tri.y], c = mesh.positions[tri.z];
-      const glm::vec3 n = glm::cross(b - a, c - a);
-      if (n.x == 0.0f && n.y == 0.0f && n.z == 0.0f) continue;
+      if (zero_area(a, b, c)) continue;
       kept.push_back(tri);
       records.push_back({a, b, c, mesh.normals[tri.x], mesh.normals[tri.y], mesh.normals[tri.z],
                          triangle_extent(a, b, c), t});

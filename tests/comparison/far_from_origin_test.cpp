@@ -11,8 +11,8 @@
 //   - for the ray tracer, self-shadowing: sun-facing pixels shadowed where the
 //     untranslated image and its 8 neighbours are lit.
 // The rasterizer is rendered with raster.camera_relative=true (the default:
-// the G-buffer projection is built around the camera, raster/passes/gbuffer_pass.h)
-// and false (the world-space transform).
+// the whole frame rebased to the camera, raster/raster_renderer.cpp) and
+// false (world coordinates).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -127,33 +127,31 @@ TEST_F(FarFromOrigin, RayTracerKeepsSelfShadowingAtZero) {
   }
 }
 
-// Without rebasing, the vertex transform cancels the view's translation
-// (~|p|) against p·M in float: each vertex lands off by ~|p|·2⁻²⁴ per term
-// (6 cm at 1e6, about half a pixel of this camera at the floor's middle),
-// so silhouettes move. Measured object id mismatch: 0.004 % at 1e4, 0.11 %
-// at 1e5, 1.29 % at 1e6. Bound: above 0.5 % at 1e6.
+// Without rebasing, every transform cancels a translation of ~|p| against
+// p·M in float, and the G-buffer stores world positions rounded to
+// ulp(|p|) (7.8 mm at 1e5, 6.25 cm at 1e6) before the shadow lookup
+// re-projects them. Silhouettes move by ~|p|·2⁻²⁴ per term (about half a
+// pixel of this camera at 1e6), and under the 5° sun the shadow lookups turn
+// to acne. Measured: object id mismatch 0.004 % at 1e4, 0.11 % at 1e5,
+// 1.29 % at 1e6; id or visibility 0.008 %, 37.9 %, 33.2 %. Bounds: id above
+// 0.5 % at 1e6, id or visibility above 10 % from 1e5.
 TEST_F(FarFromOrigin, RasterDegradesWithoutRebasing) {
   EXPECT_GT(rows_.back().world.id_mismatch, 0.005);
+  for (const Row& r : rows_)
+    if (r.offset >= 1e5) EXPECT_GT(r.world.mismatch, 0.10) << "offset " << r.offset;
 }
 
-// With camera-relative projection, a_position − u_origin is exact in float
-// (Sterbenz: vertex and camera are within a factor 2 per axis), and the
-// projection is built from the rebased camera and bounds, which are the same
-// numbers at every offset: the transform's inputs are bit-identical to the
-// untranslated scene's, so primary visibility must not change at all.
-// Measured: 0 at every offset. Bound: exactly 0.
-//
-// Only the projection path is rebased: the G-buffer still stores world
-// positions and the shadow pass and lookups transform world positions, so the
-// sun visibility still degrades at large offsets (the table's first number:
-// measured 13 % at 1e5, 32 % at 1e6 with rebasing, 38 % and 33 % without).
-// Guarded here only against getting worse than the unrebased raster plus a
-// margin; rebasing the shadow path is the next step (issue 7).
+// Rebased (raster.camera_relative=true, raster/raster_renderer.cpp), the
+// scene is translated by the camera position snapped to a 64-unit grid (this
+// scene's size, 20, rounded up to a power of two, times 2) before upload.
+// Every vertex and the camera here are multiples of 0.5, so the translation
+// is exact, and the frame holds the untranslated scene moved by +16 (1e4),
+// −32 (1e5) or 0 (1e6) units: what the GPU computes differs from offset 0 only
+// by rounding at ulp(32) = 4 µm, against 7.8 mm (1e5) and 6.25 cm (1e6) in
+// world coordinates. Measured: 0 at every offset, id and visibility.
+// Bound: 0.1 % of pixels (a few pixels on shadow edges).
 TEST_F(FarFromOrigin, RasterHoldsWithRebasing) {
-  for (const Row& r : rows_) {
-    EXPECT_EQ(r.rebased.id_mismatch, 0.0) << "offset " << r.offset;
-    EXPECT_LE(r.rebased.mismatch, r.world.mismatch + 0.02) << "offset " << r.offset;
-  }
+  for (const Row& r : rows_) EXPECT_LE(r.rebased.mismatch, 0.001) << "offset " << r.offset;
 }
 
 }  // namespace

@@ -218,9 +218,14 @@ int pass_throughs(const TriangleMesh& mesh, bool robust, Target target, int rays
 //
 // KNOWN GAP: rays aimed exactly at an icosphere vertex (6 triangles meeting at
 // angles that are not axis-aligned) pass through in robust mode too, 0.24 %,
-// all of them hitting the far side (none miss): Embree's robust test is
-// watertight along edges but not at such vertices (embree_test.cpp notes ~1 %
-// from inside). That case is asserted separately below, bounded, not zero.
+// all of them hitting the far side (none miss). Embree's robust mode is a
+// Plücker test with each edge's sign shared by its two triangles: watertight
+// along edges, but at a vertex the six edge signs, all ~0 there, may round to
+// the same sign, and then none of the six triangles accepts the ray. Embree's
+// maintainers confirm this (RenderKit/embree issues #174, #181, #381: "the ray
+// shoots exactly at a vertex ... our robust intersector may shoot through";
+// an epsilon "does not work in all situations either"). That case is asserted
+// separately below, bounded, not zero.
 TEST(StabilityWatertight, RaysAtSharedEdgesAndVerticesNeverPassThroughWithRobustFlag) {
   const TriangleMesh sphere = make_sphere(1.0f, 3);
   const TriangleMesh box = make_box(glm::vec3(1.0f));
@@ -289,11 +294,11 @@ Scene with_degenerate_triangles(Scene scene) {
   return scene;
 }
 
-// Zero-area triangles cannot be hit or rasterised: the ray tracer drops and
-// counts them (its "raytrace.degenerate_triangles" metadata is the message),
-// the rasterizer draws them and GL produces no fragment. Both images must be
-// the clean scene's bit for bit (the ray tracer's primitive ids must still map
-// back to the right triangles).
+// Zero-area triangles cannot be hit or rasterised: the ray tracer drops them,
+// the rasterizer draws them and GL produces no fragment; both count them
+// (the "<backend>.degenerate_triangles" metadata is the message). Both images
+// must be the clean scene's bit for bit (the ray tracer's primitive ids must
+// still map back to the right triangles).
 TEST(StabilityDegenerate, ZeroAreaTrianglesAndDuplicateVerticesChangeNoPixel) {
   const Scene clean = grazing_scene(30.0f);
   const Scene dirty = with_degenerate_triangles(clean);
@@ -303,42 +308,40 @@ TEST(StabilityDegenerate, ZeroAreaTrianglesAndDuplicateVerticesChangeNoPixel) {
   EXPECT_EQ(rt_clean.image.metadata.at("raytrace.degenerate_triangles"), "0");
   EXPECT_EQ(rt_dirty.image.metadata.at("raytrace.degenerate_triangles"), "3");
   EXPECT_TRUE(same_pixels(rt_clean.image, rt_dirty.image));
-  EXPECT_TRUE(same_pixels(render_raster(clean, {}).image, render_raster(dirty, {}).image));
+  const RenderResult raster_clean = render_raster(clean, {}), raster_dirty = render_raster(dirty, {});
+  EXPECT_EQ(raster_clean.image.metadata.at("raster.degenerate_triangles"), "0");
+  EXPECT_EQ(raster_dirty.image.metadata.at("raster.degenerate_triangles"), "3");
+  EXPECT_TRUE(same_pixels(raster_clean.image, raster_dirty.image));
 }
 
-// A NaN vertex in a mesh built in code (vertex 0 of the box, a corner of one
-// of its faces: the triangles through it). Neither backend refuses it or says so: Embree leaves the
-// triangles with a NaN vertex out of the BVH without counting them
-// (raytrace.degenerate_triangles stays 0), GL draws no fragment of them.
-// Asserted: no exception, every channel finite, and the floor's visibility
-// still matches the exact ray cast of the intact scene (measured when written:
-// 0 wrongly shadowed and 0 wrongly lit in both backends).
-TEST(StabilityDegenerate, NanVertexNeverCrashesEitherBackend) {
-  Scene scene = grazing_scene(30.0f);
-  scene.meshes[1].positions[0].x = std::numeric_limits<float>::quiet_NaN();
-  for (const char* backend : {"raytrace", "raster"}) {
-    std::string outcome;
-    try {
-      Settings settings;
-      const RenderResult r = std::string(backend) == "raytrace" ? raytrace::render(scene, settings)
-                                                                : render_raster(scene, {});
-      const FloorVisibility v = floor_visibility(grazing_scene(30.0f), r.image);
-      EXPECT_TRUE(all_finite(r.image)) << backend;
-      EXPECT_GT(v.judged, 7000) << backend;
-      EXPECT_EQ(v.wrongly_shadowed, 0) << backend;
-      EXPECT_EQ(v.wrongly_lit, 0) << backend;
-      outcome = std::string("rendered, finite ") + (all_finite(r.image) ? "yes" : "no") +
-                ", floor judged " + std::to_string(v.judged) + " occluded " + std::to_string(v.occluded) +
-                " wrongly shadowed " + std::to_string(v.wrongly_shadowed) + " wrongly lit " +
-                std::to_string(v.wrongly_lit);
-      for (const auto& [k, val] : r.image.metadata)
-        if (k.find("degenerate") != std::string::npos) outcome += " " + k + "=" + val;
-    } catch (const std::exception& e) {
-      outcome = std::string("threw: ") + e.what();
-      ADD_FAILURE() << backend << " " << outcome;
+// A non-finite vertex in a mesh built in code (a NaN or an infinity in the
+// position or the normal of vertex 0 of the box). Both backends refuse it
+// before any work with the same InputError (common/scene/mesh_check.h),
+// naming the shape, the vertex and what is wrong: drawn, GL would silently
+// drop the triangles through it, and Embree leave them out of its BVH.
+TEST(StabilityDegenerate, NonFiniteVertexIsRefusedByBothBackendsNamingTheShapeAndVertex) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (const bool normal : {false, true})
+    for (const float bad : {nan, inf, -inf}) {
+      Scene scene = grazing_scene(30.0f);
+      (normal ? scene.meshes[1].normals : scene.meshes[1].positions)[0].y = bad;
+      for (const char* backend : {"raytrace", "raster"}) {
+        try {
+          Settings settings;
+          if (std::string(backend) == "raytrace")
+            raytrace::render(scene, settings);
+          else
+            render_raster(scene, {});
+          ADD_FAILURE() << backend << ": rendered a scene with a non-finite vertex";
+        } catch (const InputError& e) {
+          const std::string what = e.what();
+          EXPECT_NE(what.find("shape '" + scene.meshes[1].name + "' vertex 0 is not finite: " +
+                              (normal ? "normal" : "position")),
+                    std::string::npos)
+              << backend << ": " << what;
+        }
+      }
     }
-    std::printf("NaN vertex, %s: %s\n", backend, outcome.c_str());
-  }
 }
 
 // OBJ vertices that are not finite floats. A number that overflows float
