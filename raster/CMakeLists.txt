@@ -19,6 +19,7 @@ add_library(raster STATIC
   shadow/shadow_options.cpp
   shadow/shadow_presets.cpp
   shadow/vsm_options.cpp
+  camera_depth.cpp
   frustum_fit.cpp
   render_device.cpp
   scene_gpu.cpp

@@ -86,6 +86,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
   const AoOptions ao_options = AoOptions::read(settings);
   const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
+  const CameraDepth camera_depth = CameraDepth::read(settings);
   // [raster.camera_relative] true: every pass works in the camera-relative
   // frame below; false: in world coordinates, for comparison.
   const bool camera_relative = settings.get<bool>("raster.camera_relative", true);
@@ -121,7 +122,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   gl::PassTimer timer;
   GBuffer gbuffer;
   run_pass(errors, timer, "gbuffer",
-           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling); });
+           [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling, camera_depth); });
 
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);
@@ -131,14 +132,13 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   if (shadow_options.technique == ShadowTechnique::Planar) {
     // Planar projected shadows: no map, a mask per light at the G-buffer's size.
     const PlanarReceiver receiver = find_planar_receiver(scene, shadow_options.planar_receiver);
-    const glm::mat4 camera = camera_view_projection(scene.camera, bounds);
     const PlanarPass& planar = device.planar_pass();
     run_pass(errors, timer, "planar_stencil", [&] {
-      planar_masks = planar.prepare(gpu_scene, camera, receiver, gbuffer.width, gbuffer.height, int(scene.lights.size()));
+      planar_masks = planar.prepare(gpu_scene, gbuffer, receiver, int(scene.lights.size()));
     });
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
       run_pass(errors, timer, "planar." + scene.lights[i].name,
-               [&] { planar.execute(gpu_scene, camera, receiver, scene.lights[i], int(i), planar_masks); });
+               [&] { planar.execute(gpu_scene, receiver, scene.lights[i], int(i), planar_masks); });
     extras.planar_masks = planar_masks.masks.get();
   } else if (shadow_options.moments()) {
     // VSM/EVSM: moment maps instead of depth maps, for the 2D views only.
@@ -202,10 +202,10 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
       errors.set_pass("ao_setup");
       const Clock::time_point ao_setup = Clock::now();
       const ScreenSpaceAoPass& ao_pass = device.screen_space_ao_pass();
-      ao_pass.warm_up(gbuffer, scene.camera, bounds, ao_options.screen_space);
+      ao_pass.warm_up(gbuffer, scene.camera, ao_options.screen_space);
       errors.check();
       timer.add("ao_setup", ms_since(ao_setup));
-      ambient_occlusion = ao_pass.render(errors, timer, gbuffer, scene.camera, bounds, ao_options.screen_space);
+      ambient_occlusion = ao_pass.render(errors, timer, gbuffer, scene.camera, ao_options.screen_space);
       break;
     }
   }
@@ -260,6 +260,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   if (const ShadowPreset* preset = find_shadow_preset(shadow_options.preset))
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
+  result.image.metadata["raster.depth"] = camera_depth.to_string();
   // Zero-area triangles are drawn and produce no fragment; counted as the ray tracer counts what it drops.
   result.image.metadata["raster.degenerate_triangles"] = std::to_string(count_zero_area_triangles(scene));
   if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;

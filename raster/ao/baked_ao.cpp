@@ -322,22 +322,23 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
   gl::Texture ao;
   run_pass(errors, timer, "ao_apply", [&] {
     ao = gl::create_target_2d(GL_R32F, gbuffer.width, gbuffer.height);
-    const gl::Texture depth = gl::create_target_2d(GL_DEPTH_COMPONENT32F, gbuffer.width, gbuffer.height);
+    const CameraDepth& camera_depth = gbuffer.camera_depth;
+    const gl::Texture depth = gl::create_target_2d(camera_depth.internal_format(), gbuffer.width, gbuffer.height);
     const gl::Framebuffer target = gl::create_framebuffer("ao_apply", {ao.get()}, depth.get());
-    const float one = 1.0f, far_depth = 0.0f;  // the background is unoccluded; reversed depth
+    const float one = 1.0f, far_depth = camera_depth.far_value();  // the background is unoccluded
     glClearNamedFramebufferfv(target.get(), GL_COLOR, 0, &one);
     glClearNamedFramebufferfv(target.get(), GL_DEPTH, 0, &far_depth);
     glBindFramebuffer(GL_FRAMEBUFFER, target.get());
     glViewport(0, 0, gbuffer.width, gbuffer.height);
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);  // as the G-buffer pass: nearer is larger, the first drawn wins a tie
+    glDepthFunc(camera_depth.nearer());  // as the G-buffer pass: the first drawn wins a tie
     glDepthMask(GL_TRUE);
     glDisable(GL_CULL_FACE);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
-    apply_.set("u_view_projection", camera_view_projection(scene.camera, bounds));
+    apply_.set("u_view_projection", gbuffer.view_projection);
     apply_.set("u_lightmap", int(lightmap));
     apply_.set("u_atlas_size", glm::vec2(sums_size));
     glBindTextureUnit(GLuint(DUO_UNIT_AO_BAKE_SUMS), sums.get());

@@ -67,7 +67,7 @@ ScreenSpaceAoPass::ScreenSpaceAoPass()
                          " but GL_MAX_TEXTURE_IMAGE_UNITS is " + std::to_string(units));
 }
 
-gl::Texture ScreenSpaceAoPass::estimate(const GBuffer& g, const Camera& camera, const Bounds3& bounds,
+gl::Texture ScreenSpaceAoPass::estimate(const GBuffer& g, const Camera& camera,
                                         const ScreenSpaceAoOptions& o, int size) const {
   const int width = size > 0 ? size : g.width, height = size > 0 ? size : g.height;
   gl::Texture raw = gl::create_target_2d(GL_R32F, width, height);
@@ -86,7 +86,7 @@ gl::Texture ScreenSpaceAoPass::estimate(const GBuffer& g, const Camera& camera, 
     program.set("u_multibounce", o.multibounce ? 1 : 0);
     program.set("u_clamp", o.blur_radius == 0 ? 1 : 0);
   } else {
-    program.set("u_view_projection", camera_view_projection(camera, bounds));
+    program.set("u_view_projection", g.view_projection);
     program.set("u_samples", o.samples);
     program.set("u_pixel_angle", pixel_angle(camera, g.height));
   }
@@ -118,19 +118,19 @@ gl::Texture ScreenSpaceAoPass::blur(const GBuffer& g, const Camera& camera, cons
   return out;
 }
 
-void ScreenSpaceAoPass::warm_up(const GBuffer& gbuffer, const Camera& camera, const Bounds3& bounds,
+void ScreenSpaceAoPass::warm_up(const GBuffer& gbuffer, const Camera& camera,
                                 const ScreenSpaceAoOptions& options) const {
-  const gl::Texture raw = estimate(gbuffer, camera, bounds, options, 1);
+  const gl::Texture raw = estimate(gbuffer, camera, options, 1);
   if (options.blur_radius > 0) blur(gbuffer, camera, options, raw, 1);
   glFinish();
 }
 
 gl::Texture ScreenSpaceAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, const GBuffer& gbuffer,
-                                      const Camera& camera, const Bounds3& bounds,
+                                      const Camera& camera,
                                       const ScreenSpaceAoOptions& options) const {
   gl::Texture raw;
   run_pass(errors, timer, options.gtao ? "gtao" : "ssao",
-           [&] { raw = estimate(gbuffer, camera, bounds, options); });
+           [&] { raw = estimate(gbuffer, camera, options); });
   if (options.blur_radius == 0) return raw;
   gl::Texture blurred;
   run_pass(errors, timer, "ao_blur", [&] { blurred = blur(gbuffer, camera, options, raw); });

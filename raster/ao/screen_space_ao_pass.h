@@ -25,7 +25,7 @@ class ScreenSpaceAoPass {
 
   // The raw estimate (`ssao` or `gtao`, by options.gtao). `size` > 0 draws
   // only the bottom-left size × size pixels into a target of that size.
-  gl::Texture estimate(const GBuffer& gbuffer, const Camera& camera, const Bounds3& bounds,
+  gl::Texture estimate(const GBuffer& gbuffer, const Camera& camera,
                        const ScreenSpaceAoOptions& options, int size = 0) const;
   // The bilateral blur of `raw`, a new texture (not called at blur_radius 0: see render()).
   gl::Texture blur(const GBuffer& gbuffer, const Camera& camera, const ScreenSpaceAoOptions& options,
@@ -33,12 +33,12 @@ class ScreenSpaceAoPass {
   // Draws both programs once into 1 × 1 targets: llvmpipe generates a
   // program's code at its first draw (tens of ms), which the timed passes
   // should not count, as the lighting pass's lighting_setup does.
-  void warm_up(const GBuffer& gbuffer, const Camera& camera, const Bounds3& bounds,
+  void warm_up(const GBuffer& gbuffer, const Camera& camera,
                const ScreenSpaceAoOptions& options) const;
 
   // estimate then blur, each in its own timed pass named as above.
   gl::Texture render(gl::ErrorLog& errors, gl::PassTimer& timer, const GBuffer& gbuffer, const Camera& camera,
-                     const Bounds3& bounds, const ScreenSpaceAoOptions& options) const;
+                     const ScreenSpaceAoOptions& options) const;
 
  private:
   gl::Program ssao_, gtao_, blur_;

@@ -1,39 +1,12 @@
 #include "raster/passes/gbuffer_pass.h"
 
-#include <cmath>
 #include <utility>
 
 #include "common/util/error.h"
-#include "raster/frustum_fit.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/shaders/shader_sources.h"
 
 namespace duo::raster {
-namespace {
-
-// With reversed depth the only cost of a small near is clipping, so near may
-// be as small as far/10⁵ (the remap below keeps ~3e-8/1e-5 relative accuracy
-// in its depth row, well inside the fit's 1% margin).
-constexpr float kCameraMinNearOverFar = 1e-5f;
-
-}  // namespace
-
-glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds) {
-  const CameraFrame frame = camera_frame(camera);
-  const float tan_half = std::tan(glm::radians(camera.vfov_deg) * 0.5f);
-  // The frustum's corner rays: tan θ = tan(vfov/2)·√(1 + aspect²).
-  const float tan_corner = tan_half * std::sqrt(1.0f + camera.aspect() * camera.aspect());
-  const float cos_corner = 1.0f / std::sqrt(1.0f + tan_corner * tan_corner);
-  const DepthRange depth =
-      fit_perspective_depth(camera.position, frame.forward, cos_corner, bounds, kCameraMinNearOverFar);
-  // Clip z' = (w − z)/2 takes GL's z ∈ [−w, w] (near → −w) to [w, 0]; x, y and w,
-  // and so every pixel's ray, stay those of projection_matrix.
-  glm::mat4 reverse(1.0f);
-  reverse[2][2] = -0.5f;
-  reverse[3][2] = 0.5f;
-  return reverse * projection_matrix(camera, depth.near, depth.far) * view_matrix(camera);
-}
-
 GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
                                               shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
@@ -64,7 +37,7 @@ void require_sample_limits(int samples) {
 }
 
 // Targets of width × height, multisampled when samples > 1.
-GBuffer create_targets(int width, int height, int samples) {
+GBuffer create_targets(int width, int height, int samples, const CameraDepth& depth) {
   using namespace shared;
   if (samples > 1) require_sample_limits(samples);
   GBuffer g;
@@ -79,7 +52,8 @@ GBuffer create_targets(int width, int height, int samples) {
     g.targets[std::size_t(i)] = target(kFormats[i]);
     colors.push_back(g.targets[std::size_t(i)].get());
   }
-  g.depth = target(GL_DEPTH_COMPONENT32F);
+  g.depth = target(depth.internal_format());
+  g.camera_depth = depth;
   g.framebuffer = gl::create_framebuffer(samples > 1 ? "gbuffer (multisampled)" : "gbuffer", colors, g.depth.get());
   return g;
 }
@@ -87,20 +61,21 @@ GBuffer create_targets(int width, int height, int samples) {
 }  // namespace
 
 GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds,
-                             const SupersamplingOptions& supersampling) const {
+                             const SupersamplingOptions& supersampling, const CameraDepth& depth) const {
   using namespace shared;
   // The projection depends only on the aspect ratio, which aa keeps, so a
   // finer frame samples the same film at aa × aa points per pixel.
   const bool msaa = supersampling.msaa > 1;
   const int scale = msaa ? 1 : supersampling.aa;
-  GBuffer g = create_targets(scale * camera.width, scale * camera.height, supersampling.msaa);
+  GBuffer g = create_targets(scale * camera.width, scale * camera.height, supersampling.msaa, depth);
+  g.view_projection = depth.view_projection(camera, bounds);
 
   // State this pass relies on, set in full: passes assume nothing of each other.
   glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer.get());
   glViewport(0, 0, g.width, g.height);
   glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GREATER);  // reversed: nearer is larger
+  glDepthFunc(depth.nearer());
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);  // scene quads are one-sided surfaces seen from either side
   glDisable(GL_POLYGON_OFFSET_FILL);
@@ -118,17 +93,18 @@ GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const 
     else
       glClearNamedFramebufferfv(g.framebuffer.get(), GL_COLOR, i, zero);
   }
-  const float far_depth = 0.0f;
+  const float far_depth = depth.far_value();
   glClearNamedFramebufferfv(g.framebuffer.get(), GL_DEPTH, 0, &far_depth);
 
-  program_.set("u_view_projection", camera_view_projection(camera, bounds));
+  program_.set("u_view_projection", g.view_projection);
   program_.set("u_camera_position", camera.position);
   glUseProgram(program_.get());
   scene.draw();
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!msaa) return g;
-  GBuffer out = create_targets(2 * camera.width, 2 * camera.height, 1);
+  GBuffer out = create_targets(2 * camera.width, 2 * camera.height, 1, depth);
+  out.view_projection = g.view_projection;
   unpack(g, out);
   return out;
 }

@@ -16,14 +16,12 @@
 // The view is duo::view_matrix and duo::projection_matrix, so pixel centres
 // see along primary_ray_direction (with aa > 1: the centres of the aa × aa
 // strata of each image pixel, as the frame is aa times finer on both axes).
-// Depth is reversed-Z: the projection is remapped to clip z from w (near) to
-// 0 (far), glClipControl(ZERO_TO_ONE), into a 32-bit float depth buffer,
-// whose precision is then close to uniform in relative distance (Reed,
-// "Depth Precision Visualized", 2015).
+// Depth: raster/camera_depth.h (by default reversed-Z into float32).
 #include <array>
 #include <string>
 
 #include "common/scene/camera.h"
+#include "raster/camera_depth.h"
 #include "raster/gl/program.h"
 #include "raster/scene_gpu.h"
 #include "raster/shaders/raster_shared.h"
@@ -34,19 +32,19 @@ namespace duo::raster {
 struct GBuffer {
   int width = 0, height = 0;
   std::array<gl::Texture, shared::DUO_GBUFFER_COUNT> targets;  // indexed by DUO_GBUFFER_*
-  gl::Texture depth;                                           // DEPTH_COMPONENT32F, reversed
+  gl::Texture depth;                                           // camera_depth's format and direction
+  CameraDepth camera_depth;      // how it was drawn: passes that draw the camera's view again use the same
+  glm::mat4 view_projection{1.0f};  // world (the frame's coordinates) → clip, as drawn
   gl::Framebuffer framebuffer;
   std::string sample_positions;  // msaa = 4: the driver's 4 positions in the pixel, "(x, y) …" from its bottom-left
 };
 
-// The camera's view-projection with reversed depth, near/far fitted to `bounds`.
-glm::mat4 camera_view_projection(const Camera& camera, const Bounds3& bounds);
 
 class GBufferPass {
  public:
   GBufferPass();  // compiles the program; needs a current context
   GBuffer execute(const GpuScene& scene, const Camera& camera, const Bounds3& bounds,
-                  const SupersamplingOptions& supersampling) const;
+                  const SupersamplingOptions& supersampling, const CameraDepth& depth) const;
 
  private:
   // msaa = 4: the multisampled targets, unpacked into `out` (2× the camera's size).

@@ -105,17 +105,21 @@ PlanarPass::PlanarPass()
                                   {shader_stage(GL_VERTEX_SHADER, {{"planar_vs.glsl", glsl::planar_vs}}),
                                    shader_stage(GL_FRAGMENT_SHADER, {{"planar_fs.glsl", glsl::planar_fs}})})) {}
 
-PlanarMasks PlanarPass::prepare(const GpuScene& gpu, const glm::mat4& camera_view_projection,
-                                const PlanarReceiver& receiver, int width, int height, int lights) const {
+PlanarMasks PlanarPass::prepare(const GpuScene& gpu, const GBuffer& gbuffer, const PlanarReceiver& receiver,
+                                int lights) const {
+  const int width = gbuffer.width, height = gbuffer.height;
+  const CameraDepth& depth = gbuffer.camera_depth;
   PlanarMasks m;
   m.width = width;
   m.height = height;
+  m.camera_depth = depth;
+  m.view_projection = gbuffer.view_projection;
   m.layers = std::max(lights, 1);
   m.masks = gl::create_texture(GL_TEXTURE_2D_ARRAY);
   glTextureStorage3D(m.masks.get(), 1, GL_R8, width, height, m.layers);
   glTextureParameteri(m.masks.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(m.masks.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  m.depth_stencil = gl::create_target_2d(GL_DEPTH32F_STENCIL8, width, height);
+  m.depth_stencil = gl::create_target_2d(depth.internal_format(true), width, height);
   const float one[4] = {1, 1, 1, 1};
   for (int i = 0; i < m.layers; ++i) glClearTexSubImage(m.masks.get(), 0, 0, 0, i, width, height, 1, GL_RGBA, GL_FLOAT, one);
   if (gpu.empty()) return m;
@@ -126,7 +130,7 @@ PlanarMasks PlanarPass::prepare(const GpuScene& gpu, const glm::mat4& camera_vie
   check_framebuffer(fbo.get());
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   glViewport(0, 0, width, height);
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // the G-buffer's reversed depth
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // the G-buffer's depth
   glDisable(GL_CULL_FACE);
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_BLEND);
@@ -134,13 +138,12 @@ PlanarMasks PlanarPass::prepare(const GpuScene& gpu, const glm::mat4& camera_vie
   glDisable(GL_CLIP_DISTANCE0);
   glDisable(GL_CLIP_DISTANCE1);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GREATER);
+  glDepthFunc(depth.nearer());
   glDepthMask(GL_TRUE);
   glEnable(GL_STENCIL_TEST);
   glStencilMask(0xFF);
-  const float far_depth = 0.0f;
-  glClearNamedFramebufferfi(fbo.get(), GL_DEPTH_STENCIL, 0, far_depth, 0);
-  program_.set("u_view_projection", camera_view_projection);
+  glClearNamedFramebufferfi(fbo.get(), GL_DEPTH_STENCIL, 0, depth.far_value(), 0);
+  program_.set("u_view_projection", m.view_projection);
   program_.set("u_receiver", unsigned(receiver.object_id));
   glUseProgram(program_.get());
   // The receiver marks its pixels 0xFF (one bit per light), then every
@@ -158,8 +161,8 @@ PlanarMasks PlanarPass::prepare(const GpuScene& gpu, const glm::mat4& camera_vie
   return m;
 }
 
-void PlanarPass::execute(const GpuScene& gpu, const glm::mat4& camera_view_projection, const PlanarReceiver& receiver,
-                         const Light& light, int i, PlanarMasks& masks) const {
+void PlanarPass::execute(const GpuScene& gpu, const PlanarReceiver& receiver, const Light& light, int i,
+                         PlanarMasks& masks) const {
   glm::mat4 projection;
   glm::vec4 plane;
   if (gpu.empty() || !planar_projection(light, receiver.plane, projection, plane)) return;
@@ -178,13 +181,14 @@ void PlanarPass::execute(const GpuScene& gpu, const glm::mat4& camera_view_proje
   glEnable(GL_CLIP_DISTANCE0);
   glEnable(GL_CLIP_DISTANCE1);
   // The flattened casters lie in the receiver's plane: pulled towards the
-  // camera (reversed depth: larger) by 1 slope and 4 depth steps, and
-  // compared with GEQUAL, they pass where the receiver is the visible surface.
+  // camera by 1 slope and 4 depth steps, and compared nearer-or-equal, they
+  // pass where the receiver is the visible surface.
+  const CameraDepth& depth = masks.camera_depth;
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GEQUAL);
+  glDepthFunc(depth.nearer_or_equal());
   glDepthMask(GL_FALSE);
   glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 4.0f);
+  glPolygonOffset(depth.towards_camera() * 1.0f, depth.towards_camera() * 4.0f);
   // Stencil: bit i set (a receiver pixel not yet shadowed for this light);
   // a passing fragment clears it, so the pixel is written once.
   const GLuint bit = 1u << unsigned(i);
@@ -192,7 +196,7 @@ void PlanarPass::execute(const GpuScene& gpu, const glm::mat4& camera_view_proje
   glStencilFunc(GL_EQUAL, GLint(bit), bit);
   glStencilMask(bit);
   glStencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
-  program_.set("u_view_projection", camera_view_projection);
+  program_.set("u_view_projection", masks.view_projection);
   program_.set("u_projection", projection);
   program_.set("u_plane", plane);
   program_.set("u_receiver", unsigned(receiver.object_id));

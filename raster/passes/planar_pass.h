@@ -40,7 +40,9 @@
 #include <glm/glm.hpp>
 
 #include "common/scene/scene.h"
+#include "raster/camera_depth.h"
 #include "raster/gl/program.h"
+#include "raster/passes/gbuffer_pass.h"
 #include "raster/scene_gpu.h"
 
 namespace duo::raster {
@@ -65,18 +67,20 @@ bool planar_projection(const Light& light, glm::vec4 plane, glm::mat4& projectio
 struct PlanarMasks {
   int width = 0, height = 0, layers = 0;
   gl::Texture masks;          // GL_TEXTURE_2D_ARRAY, R8: layer i = light i's visibility (0 or 1)
-  gl::Texture depth_stencil;  // DEPTH32F_STENCIL8: the pre-pass's depth and receiver marks
+  gl::Texture depth_stencil;  // the camera depth's format with stencil: the pre-pass's depth and receiver marks
+  CameraDepth camera_depth;   // the G-buffer's (raster/camera_depth.h)
+  glm::mat4 view_projection{1.0f};  // the G-buffer's
 };
 
 class PlanarPass {
  public:
   PlanarPass();  // compiles the program; needs a current context
-  // Allocates the masks and runs step 1 (the stencil pre-pass).
-  PlanarMasks prepare(const GpuScene& gpu, const glm::mat4& camera_view_projection, const PlanarReceiver& receiver,
-                      int width, int height, int lights) const;
+  // Allocates the masks at the G-buffer's size and runs step 1 (the stencil
+  // pre-pass) with its camera transform and depth.
+  PlanarMasks prepare(const GpuScene& gpu, const GBuffer& gbuffer, const PlanarReceiver& receiver, int lights) const;
   // Step 2 for light `i`.
-  void execute(const GpuScene& gpu, const glm::mat4& camera_view_projection, const PlanarReceiver& receiver,
-               const Light& light, int i, PlanarMasks& masks) const;
+  void execute(const GpuScene& gpu, const PlanarReceiver& receiver, const Light& light, int i,
+               PlanarMasks& masks) const;
 
  private:
   gl::Program program_;

@@ -16,15 +16,6 @@
 namespace duo::raster {
 namespace {
 
-GLenum internal_format(DepthFormat format) {
-  switch (format) {
-    case DepthFormat::Unorm16: return GL_DEPTH_COMPONENT16;
-    case DepthFormat::Unorm24: return GL_DEPTH_COMPONENT24;
-    case DepthFormat::Float32: break;
-  }
-  return GL_DEPTH_COMPONENT32F;
-}
-
 // Bytes a texel takes: 24-bit depth is stored in 32 bits by every driver we know.
 double texel_bytes(DepthFormat format) { return format == DepthFormat::Unorm16 ? 2.0 : 4.0; }
 
@@ -158,7 +149,7 @@ ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3&
     refuse(r, why.str());
   }
 
-  const GLenum format = internal_format(options.depth_format);
+  const GLenum format = depth_internal_format(options.depth_format);
   if (count_2d > 0) maps.maps_2d = gl::create_target_layers(GL_TEXTURE_2D_ARRAY, format, r, count_2d);
   if (count_cube > 0) maps.cubes = gl::create_target_layers(GL_TEXTURE_CUBE_MAP_ARRAY, format, r, 6 * count_cube);
   return maps;

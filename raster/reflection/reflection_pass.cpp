@@ -55,7 +55,7 @@ void check_complete(GLuint fbo, const char* what) {
 }
 
 // GL's perspective remapped to reversed depth (clip z from w at near to 0 at
-// far), as the G-buffer's camera_view_projection.
+// far), as CameraDepth's default (raster/camera_depth.h).
 glm::mat4 reversed_perspective(float fovy, float aspect, float near, float far) {
   glm::mat4 reverse(1.0f);
   reverse[2][2] = -0.5f;
@@ -259,7 +259,8 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
                            (c & 4) ? original.max.z : original.min.z, 1.0f);
     bounds.extend(glm::vec3(reflect * corner));
   }
-  const glm::mat4 view_projection = camera_view_projection(scene.camera, bounds);
+  // The mirrored view's own depth: reversed float32 (CameraDepth's default), whatever the G-buffer's.
+  const glm::mat4 view_projection = CameraDepth{}.view_projection(scene.camera, bounds);
 
   const float far_depth = 0.0f;
   glClearNamedFramebufferfi(out.framebuffer.get(), GL_DEPTH_STENCIL, 0, far_depth, 0);

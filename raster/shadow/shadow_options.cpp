@@ -142,8 +142,6 @@ constexpr std::pair<std::string_view, ShadowTechnique> kTechniques[] = {
 constexpr std::pair<std::string_view, ShadowFilter> kFilters[] = {
     {"hard", ShadowFilter::Hard}, {"pcf", ShadowFilter::Pcf}, {"poisson", ShadowFilter::Poisson},
     {"pcss", ShadowFilter::Pcss}, {"vsm", ShadowFilter::Vsm}, {"evsm", ShadowFilter::Evsm}};
-constexpr std::pair<std::string_view, DepthFormat> kFormats[] = {
-    {"unorm16", DepthFormat::Unorm16}, {"unorm24", DepthFormat::Unorm24}, {"float32", DepthFormat::Float32}};
 constexpr std::pair<std::string_view, CullMode> kCulls[] = {
     {"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}};
 constexpr std::pair<std::string_view, BiasSide> kSides[] = {{"receiver", BiasSide::Receiver},
@@ -155,7 +153,7 @@ constexpr std::pair<std::string_view, NormalBiasAngle> kAngles[] = {
 
 std::string to_string(ShadowFilter filter) { return setting_name(filter, kFilters); }
 std::string to_string(ShadowTechnique technique) { return setting_name(technique, kTechniques); }
-std::string to_string(DepthFormat format) { return setting_name(format, kFormats); }
+std::string to_string(DepthFormat format) { return setting_name(format, kDepthFormats); }
 std::string to_string(CullMode cull) { return setting_name(cull, kCulls); }
 std::string to_string(NormalBiasAngle angle) { return setting_name(angle, kAngles); }
 std::string to_string(BiasSide side) { return setting_name(side, kSides); }
@@ -253,7 +251,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
                             "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
       require_in_use(settings, key, false, "shadow.filter=vsm or evsm");
   }
-  o.depth_format = named_setting(settings, "shadow.depth_format", d.depth_format, kFormats);
+  o.depth_format = named_setting(settings, "shadow.depth_format", d.depth_format, kDepthFormats);
   o.reversed_z = settings.get<bool>("shadow.reversed_z", d.reversed_z);
   o.cull = named_setting(settings, "shadow.cull", d.cull, kCulls);
 

@@ -29,6 +29,7 @@
 #include <string>
 
 #include "common/util/settings.h"
+#include "raster/depth_format.h"
 #include "raster/shadow/cascades.h"
 #include "raster/shadow/vsm_options.h"
 
@@ -47,7 +48,6 @@ enum class ShadowFilter {
 // projected shadows (raster/passes/planar_pass.h), which read none of them.
 enum class ShadowTechnique { ShadowMap, Planar };
 
-enum class DepthFormat { Unorm16, Unorm24, Float32 };
 enum class CullMode { None, Back, Front };  // which caster faces the shadow pass discards
 
 // How the normal offset scales with the angle θ between N and the light.

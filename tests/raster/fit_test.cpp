@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "common/scene/camera.h"
+#include "common/util/error.h"
+#include "raster/camera_depth.h"
 #include "raster/frustum_fit.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/shaders/raster_shared.h"
@@ -40,7 +42,7 @@ TEST(RasterFit, CameraProjectionAgreesWithPrimaryRays) {
   // 1e-3 pixel is float rounding in the matrices.
   const Camera camera = test::camera({1, 2, 3}, {-2, 0.5f, -4}, 160, 100, 38.0f);  // not square
   const Bounds3 bounds = box({-10, -10, -10}, {10, 10, 10});
-  const glm::mat4 m = camera_view_projection(camera, bounds);
+  const glm::mat4 m = CameraDepth{}.view_projection(camera, bounds);
   for (float px : {0.5f, 17.5f, 80.5f, 159.5f})
     for (float py : {0.5f, 50.5f, 99.5f}) {
       const glm::vec3 p = camera.position + 7.0f * primary_ray_direction(camera, px, py);
@@ -55,7 +57,7 @@ TEST(RasterFit, CameraDepthRangeHoldsTheSceneReversed) {
   // maps to 1, far to 0, nothing is clipped.
   const Camera camera = test::camera({0, 0, 20}, {0, 0, 0}, 64, 64, 40.0f);
   const Bounds3 bounds = box({-3, -3, -3}, {3, 3, 3});
-  const glm::mat4 m = camera_view_projection(camera, bounds);
+  const glm::mat4 m = CameraDepth{}.view_projection(camera, bounds);
   for (glm::vec3 c : corners(bounds)) {
     const glm::vec4 clip = m * glm::vec4(c, 1.0f);
     EXPECT_GT(clip.z / clip.w, 0.0f);
@@ -70,9 +72,46 @@ TEST(RasterFit, CameraInsideTheSceneKeepsNearGeometry) {
   // surface, here 0.5 ahead.
   const Camera camera = test::camera({0, 0, 0}, {0, 0, -1}, 64, 64, 90.0f);
   const Bounds3 bounds = box({-5, -5, -0.5f}, {5, 5, 0.5f});
-  const glm::mat4 m = camera_view_projection(camera, bounds);
+  const glm::mat4 m = CameraDepth{}.view_projection(camera, bounds);
   const glm::vec4 clip = m * glm::vec4(0, 0, -0.5f, 1.0f);
   EXPECT_LT(clip.z, clip.w) << "the wall 0.5 ahead would be clipped by near";
+}
+
+TEST(RasterFit, CameraDepthConventionsMapNearAndFarToTheirEnds) {
+  // Explicit planes (raster.near/far): a point on the axis at near lands at
+  // window depth 1 reversed and 0 standard, at far 0 and 1; x, y and w do not
+  // depend on the convention (every pixel's ray is the same).
+  const Camera camera = test::camera({0, 0, 0}, {0, 0, -1}, 64, 64, 60.0f);
+  const Bounds3 bounds = box({-1, -1, -1}, {1, 1, 1});
+  CameraDepth reversed{.near = 1e-3f, .far = 1e5f};
+  CameraDepth standard = reversed;
+  standard.reversed_z = false;
+  const glm::mat4 r = reversed.view_projection(camera, bounds), s = standard.view_projection(camera, bounds);
+  EXPECT_NEAR(ndc(r, {0, 0, -1e-3f}).z, 1.0f, 1e-5f);
+  EXPECT_NEAR(ndc(r, {0, 0, -1e5f}).z, 0.0f, 1e-5f);
+  EXPECT_NEAR(ndc(s, {0, 0, -1e-3f}).z, 0.0f, 1e-5f);
+  EXPECT_NEAR(ndc(s, {0, 0, -1e5f}).z, 1.0f, 1e-5f);
+  const glm::vec3 p(0.3f, -0.2f, -2.0f);
+  EXPECT_EQ(ndc(r, p).x, ndc(s, p).x);
+  EXPECT_EQ(ndc(r, p).y, ndc(s, p).y);
+  EXPECT_EQ(reversed.nearer(), GLenum(GL_GREATER));
+  EXPECT_EQ(standard.nearer(), GLenum(GL_LESS));
+  EXPECT_EQ(standard.far_value(), 1.0f);
+}
+
+TEST(RasterFit, CameraDepthSettingsAreChecked) {
+  auto read = [](std::initializer_list<std::pair<const char*, nlohmann::json>> entries) {
+    Settings settings;
+    for (const auto& [k, v] : entries) settings.set(k, v);
+    return CameraDepth::read(settings);
+  };
+  EXPECT_EQ(read({}).to_string(), "float32 reversed, fitted");
+  EXPECT_EQ(read({{"raster.depth_format", "unorm24"}, {"raster.reversed_z", false}}).format, DepthFormat::Unorm24);
+  EXPECT_THROW(read({{"raster.depth_format", "unorm32"}}), InputError);
+  EXPECT_THROW(read({{"raster.near", 1e-3}}), InputError);                      // far missing
+  EXPECT_THROW(read({{"raster.near", 10.0}, {"raster.far", 1.0}}), InputError);  // near beyond far
+  EXPECT_THROW(read({{"raster.near", -1.0}, {"raster.far", 1.0}}), InputError);
+  EXPECT_EQ(read({{"raster.near", 1e-3}, {"raster.far", 1e5}}).near, 1e-3f);
 }
 
 TEST(RasterFit, DirectionalViewHoldsTheBox) {
