@@ -9,6 +9,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# GCC 12 warns -Wrestrict on plain std::string concatenation inlined from
+# char_traits (a false positive, GCC bug 105329): silenced so real warnings show.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
@@ -28,6 +33,7 @@ include(cmake/EmbedGlsl.cmake)
 add_subdirectory(common)
 add_subdirectory(raster)
 add_subdirectory(raytrace)
+add_subdirectory(suite)
 add_subdirectory(app)
 add_subdirectory(bench)
 

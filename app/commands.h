@@ -17,5 +17,6 @@ Subcommand add_compare_command(CLI::App& app);
 Subcommand add_report_command(CLI::App& app);
 Subcommand add_bench_command(CLI::App& app);
 Subcommand add_scenes_command(CLI::App& app);
+Subcommand add_suite_command(CLI::App& app);
 
 }  // namespace duo::app

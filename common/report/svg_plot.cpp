@@ -80,7 +80,8 @@ bool plottable(const SpeedErrorPoint& p) {
   return std::isfinite(p.ms) && std::isfinite(p.error) && p.ms > 0 && p.error > 0;
 }
 
-std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric) {
+std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric,
+                            const std::vector<std::string>& line_families) {
   std::vector<SpeedErrorPoint> pts;
   std::copy_if(points.begin(), points.end(), std::back_inserter(pts), plottable);
   if (pts.empty()) return "";
@@ -147,6 +148,22 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
     const auto i = std::size_t(std::find(families.begin(), families.end(), f) - families.begin());
     return kPalette[i % std::size(kPalette)];
   };
+
+  // Curves: their points joined by time, under the points themselves.
+  for (const std::string& f : line_families) {
+    std::vector<const SpeedErrorPoint*> curve;
+    for (const SpeedErrorPoint& p : pts)
+      if (p.family == f) curve.push_back(&p);
+    std::stable_sort(curve.begin(), curve.end(), [](const auto* a, const auto* b) { return a->ms < b->ms; });
+    if (curve.size() < 2) continue;
+    std::string at;
+    for (const SpeedErrorPoint* p : curve) {
+      if (!at.empty()) at += ' ';
+      at += num(X(p->ms)) + "," + num(Y(p->error));
+    }
+    s += std::string("<polyline class=\"curve\" fill=\"none\" stroke=\"") + colour(f) +
+         "\" stroke-width=\"1.5\" points=\"" + at + "\"/>\n";
+  }
 
   // Points, with their numbers as a tooltip; front points are ringed.
   for (std::size_t i = 0; i < pts.size(); ++i) {

@@ -13,7 +13,10 @@ namespace duo {
 bool plottable(const SpeedErrorPoint& p);
 
 // An <svg> element (escaped labels), or "" when no point is plottable.
-// `error_metric` names the y axis.
-std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric);
+// `error_metric` names the y axis. The points of each family named in
+// `line_families` are also joined by a line in order of time: a curve, such as
+// a ray tracer's error against its sample count.
+std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric,
+                            const std::vector<std::string>& line_families = {});
 
 }  // namespace duo

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -23,12 +22,16 @@
 #include "common/report/png_codec.h"
 #include "common/report/svg_plot.h"
 #include "common/util/error.h"
+#include "tests/support/chromium.h"
 
 namespace duo {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::console_lines;
+using test::find_chromium;
+using test::load_in_chromium;
 
 const char* const kEvil = "<script>alert(1)</script>";
 
@@ -342,46 +345,6 @@ TEST(HtmlReport, SpeedPlotOnlyWithPoints) {
 }
 
 // --- A real browser -----------------------------------------------------------
-
-fs::path find_chromium() {
-  if (fs::exists("/usr/bin/chromium")) return "/usr/bin/chromium";
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');)
-    if (!dir.empty() && fs::exists(fs::path(dir) / "chromium")) return fs::path(dir) / "chromium";
-  return {};
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// Loads `page` headless and screenshots it. Returns chromium's stderr log, in
-// which every console message, uncaught error and policy violation is a line
-// with ":CONSOLE" in it (chromium logs them all at INFO, whatever their level).
-std::string load_in_chromium(const fs::path& chromium, const fs::path& page, const fs::path& screenshot) {
-  const fs::path profile = screenshot.parent_path() / ("profile_" + screenshot.stem().string());
-  const fs::path log = screenshot.parent_path() / (screenshot.stem().string() + ".log");
-  fs::create_directories(profile);
-  const std::string command = "timeout 15 '" + chromium.string() +
-                              "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                              " --disable-background-networking --disable-component-update --disable-sync"
-                              " --user-data-dir='" + profile.string() + "' --enable-logging=stderr --v=0"
-                              " --screenshot='" + screenshot.string() + "' --window-size=1200,900 'file://" +
-                              page.string() + "' >/dev/null 2>'" + log.string() + "'";
-  const int rc = std::system(command.c_str());
-  EXPECT_EQ(rc, 0) << command << "\n" << read_file(log);
-  return read_file(log);
-}
-
-std::string console_lines(const std::string& log) {
-  std::string lines, line;
-  std::stringstream in(log);
-  while (std::getline(in, line))
-    if (line.find(":CONSOLE") != std::string::npos) lines += line + "\n";
-  return lines;
-}
 
 TEST(HtmlReport, LoadsInChromiumWithoutErrors) {
   const fs::path chromium = find_chromium();

@@ -1,0 +1,104 @@
+// duorender suite: the comparison suite (suite/). Four ways in:
+//   suite [SUITE] -o OUT [--quick] [--workers N] [--resume] [--cache DIR]   plan, run, merge, report
+//   suite [SUITE] --plan MANIFEST.json [--quick]                           the job manifest only
+//   suite --manifest MANIFEST.json --run-jobs LIST -o OUT [--results F]    some jobs (workers, cluster tasks)
+//   suite --merge DIR... -o OUT                                            results and report from run directories
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.h"
+#include "common/util/error.h"
+#include "suite/manifest.h"
+#include "suite/suite_file.h"
+#include "suite/suite_run.h"
+
+namespace duo::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SuiteArgs {
+  std::string suite;
+  std::string out;
+  bool quick = false, resume = false;
+  int workers = 1;
+  std::string cache;
+  std::string plan;
+  std::string manifest;
+  std::string run_jobs;
+  std::string results;
+  std::vector<std::string> merge;
+};
+
+fs::path self_executable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw RuntimeFailure("cannot find this program's path (/proc/self/exe) to start workers");
+  return p;
+}
+
+suite::Manifest planned(const SuiteArgs& a) {
+  const fs::path file = a.suite.empty() ? fs::path(DUO_SUITES_DIR) / "default.json" : fs::path(a.suite);
+  return suite::plan(suite::load_suite(file), a.quick);
+}
+
+int run_suite_command(const SuiteArgs& a) {
+  if (!a.merge.empty()) {
+    if (a.out.empty()) throw InputError("--merge needs -o OUT_DIR");
+    std::vector<fs::path> dirs(a.merge.begin(), a.merge.end());
+    const std::size_t n = suite::merge_runs(dirs, a.out);
+    std::printf("suite: merged %zu records into %s (results.jsonl, results.csv, report.html)\n", n, a.out.c_str());
+    return 0;
+  }
+  if (!a.run_jobs.empty()) {
+    if (a.manifest.empty() || a.out.empty()) throw InputError("--run-jobs needs --manifest MANIFEST.json and -o OUT_DIR");
+    const suite::Manifest m = suite::read_manifest(a.manifest);
+    const fs::path out(a.out);
+    fs::path results = a.results.empty() ? out / "results.jsonl" : fs::path(a.results);
+    fs::create_directories(results.parent_path().empty() ? fs::path(".") : results.parent_path());
+    suite::run_jobs(m, suite::parse_job_list(a.run_jobs, m.jobs.size()),
+                    {out, results, a.cache.empty() ? out / "references" : fs::path(a.cache)});
+    return 0;
+  }
+  const suite::Manifest m = planned(a);
+  std::size_t references = 0;
+  for (const suite::Job& j : m.jobs) references += j.reference;
+  if (!a.plan.empty()) {
+    suite::write_manifest(m, a.plan);
+    std::printf("suite '%s'%s: %zu jobs (%zu references, %zu tests), manifest %s written to %s\n", m.suite.c_str(),
+                m.quick ? " (quick)" : "", m.jobs.size(), references, m.jobs.size() - references, m.hash.c_str(),
+                a.plan.c_str());
+    return 0;
+  }
+  if (a.out.empty()) throw InputError("suite: -o OUT_DIR is required (or --plan MANIFEST.json)");
+  const suite::RunSummary s = suite::run_suite(
+      m, {.out = a.out, .cache = a.cache, .workers = a.workers, .resume = a.resume, .executable = self_executable()});
+  std::printf("suite '%s'%s: %zu jobs (%zu run, %zu kept from before) in %.1f s; %s/report.html\n", m.suite.c_str(),
+              m.quick ? " (quick)" : "", s.jobs, s.ran, s.kept, s.seconds, a.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_suite_command(CLI::App& app) {
+  auto a = std::make_shared<SuiteArgs>();
+  CLI::App* cmd = app.add_subcommand("suite", "Render scenes with many rasterizer configurations and ray-traced "
+                                              "references; time, compare and report speed against error");
+  cmd->add_option("suite", a->suite, "Suite file (duorender-suite JSON; default: the bundled suites/default.json)");
+  cmd->add_option("-o,--output", a->out, "Run directory: manifest, results.jsonl, results.csv, images, report.html");
+  cmd->add_flag("--quick", a->quick, "The quick variant: each sweep's first and last values, half-size images, one run per job");
+  cmd->add_option("--workers", a->workers, "Worker processes (default 1: timings undisturbed by one another)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--resume", a->resume, "Keep the run directory's valid results and run only the jobs without one");
+  cmd->add_option("--cache", a->cache, "Reference image cache (default OUT/references); shared by runs that name it");
+  cmd->add_option("--plan", a->plan, "Write the job manifest to this file and stop");
+  cmd->add_option("--manifest", a->manifest, "The manifest the --run-jobs indices refer to");
+  cmd->add_option("--run-jobs", a->run_jobs, "Run these jobs of --manifest: indices and ranges, e.g. 0..9,12");
+  cmd->add_option("--results", a->results, "With --run-jobs: append records to this file (default OUT/results.jsonl)");
+  cmd->add_option("--merge", a->merge, "Merge the results of these run directories into -o OUT")->expected(1, -1);
+  return {cmd, [a] { return run_suite_command(*a); }};
+}
+
+}  // namespace duo::app

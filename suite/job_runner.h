@@ -1,0 +1,40 @@
+#pragma once
+// Runs one job of a manifest and records it (suite/results_store.h).
+//   reference: renders once (unless references/<id>.exr is already cached),
+//     writes the EXR (every channel, with the scene description the shadow
+//     metrics need) and a PNG; its record has family "reference" and no error.
+//   test: renders `repeats` times (each a complete frame: for the rasterizer,
+//     upload and every pass, after one untimed warm-up frame; GL timer queries
+//     time the passes), compares the
+//     last image with the reference (common/metrics/comparison.h) and records
+//     the median, min and max of each pass, of the cost (the passes the study
+//     counts) and of the wall clock, every compare.json number, and the
+//     study's error.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "suite/manifest.h"
+#include "suite/record.h"
+
+namespace duo::suite {
+
+struct RunDirectory {
+  std::filesystem::path root;          // the run directory
+  std::filesystem::path results_file;  // where records are appended (root/results.jsonl by default)
+  std::filesystem::path cache;         // reference images by id (root/references by default)
+};
+
+// Throws InputError when the job's reference image is missing (run the
+// reference jobs first) or the study's error metric names no number of the
+// comparison; what the renderers and loaders throw passes through.
+SuiteRecord run_job(const Manifest& manifest, const Job& job, const RunDirectory& dir);
+
+// The compare.json numbers as "a.b.c" keys (arrays, definitions and the
+// images' metadata left out; nulls dropped).
+std::map<std::string, double> flatten_metrics(const nlohmann::json& comparison);
+// The value of `key` in `metrics`; a "*" segment matches any one segment and
+// the matches are averaged. NaN when nothing matches.
+double metric_value(const std::map<std::string, double>& metrics, const std::string& key);
+
+}  // namespace duo::suite

@@ -1,0 +1,129 @@
+#include "suite/results_store.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "common/util/atomic_file.h"
+#include "common/util/error.h"
+
+namespace duo::suite {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+void read_file(const fs::path& path, const std::string& hash, std::map<std::size_t, SuiteRecord>& out,
+               LoadedRecords& loaded) {
+  std::ifstream in(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) {
+      ++loaded.torn_lines;
+      continue;
+    }
+    SuiteRecord r;
+    try {
+      r = record_from_json(j, path.string() + ":" + std::to_string(n));
+    } catch (const InputError&) {
+      ++loaded.torn_lines;
+      continue;
+    }
+    if (r.manifest != hash) {
+      ++loaded.other_manifest;
+      continue;
+    }
+    out.emplace(r.job, std::move(r));
+  }
+}
+
+}  // namespace
+
+void append_record(const fs::path& file, const SuiteRecord& record) {
+  std::string line = to_json(record).dump() + "\n";
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw RuntimeFailure(file.string() + ": cannot open for appending: " + std::strerror(errno));
+  ::flock(fd, LOCK_EX);
+  // After a torn last line (a run killed mid-write) start a new line, so this record stays whole.
+  char last = '\n';
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  if (size > 0 && ::pread(fd, &last, 1, size - 1) == 1 && last != '\n') line.insert(line.begin(), '\n');
+  const ssize_t written = ::write(fd, line.data(), line.size());
+  const bool ok = written == ssize_t(line.size()) && ::fsync(fd) == 0;
+  const int error = errno;
+  ::flock(fd, LOCK_UN);
+  ::close(fd);
+  if (!ok) throw RuntimeFailure(file.string() + ": cannot append a result: " + std::strerror(error));
+}
+
+LoadedRecords load_records(const fs::path& run_dir, const std::string& manifest_hash) {
+  std::vector<fs::path> files;
+  if (fs::exists(run_dir / "results.jsonl")) files.push_back(run_dir / "results.jsonl");
+  if (fs::is_directory(run_dir / "results")) {
+    std::vector<fs::path> task_files;
+    for (const auto& e : fs::directory_iterator(run_dir / "results"))
+      if (e.is_regular_file() && e.path().extension() == ".jsonl") task_files.push_back(e.path());
+    std::sort(task_files.begin(), task_files.end());
+    files.insert(files.end(), task_files.begin(), task_files.end());
+  }
+  LoadedRecords loaded;
+  std::map<std::size_t, SuiteRecord> by_job;
+  for (const fs::path& f : files) read_file(f, manifest_hash, by_job, loaded);
+  for (auto& [job, r] : by_job) loaded.records.push_back(std::move(r));
+  return loaded;
+}
+
+void write_results(const fs::path& run_dir, const std::vector<SuiteRecord>& records) {
+  std::string jsonl;
+  for (const SuiteRecord& r : records) jsonl += to_json(r).dump() + "\n";
+  write_text_atomically(run_dir / "results.jsonl", jsonl);
+
+  // The CSV: one row per job, the fixed columns then every metric any record has.
+  std::set<std::string> metric_names;
+  for (const SuiteRecord& r : records)
+    for (const auto& [name, value] : r.metrics) metric_names.insert(name);
+  std::string csv =
+      "job,id,study,effect,scene,family,label,curve,backend,width,height,repeats,cost_ms_median,cost_ms_min,"
+      "cost_ms_max,total_ms_median,error_metric,error";
+  for (const std::string& m : metric_names) csv += "," + csv_field(m);
+  csv += "\n";
+  for (const SuiteRecord& r : records) {
+    csv += std::to_string(r.job) + "," + r.id + "," + csv_field(r.study) + "," + r.effect + "," + csv_field(r.scene) +
+           "," + csv_field(r.family) + "," + csv_field(r.label) + "," + (r.curve ? "1" : "0") + "," + r.backend + "," +
+           std::to_string(r.width) + "," + std::to_string(r.height) + "," + std::to_string(r.repeats) + "," +
+           csv_number(r.cost_ms.median) + "," + csv_number(r.cost_ms.min) + "," + csv_number(r.cost_ms.max) + "," +
+           csv_number(r.total_ms.median) + "," + csv_field(r.error_metric) + "," + csv_number(r.error);
+    for (const std::string& m : metric_names) {
+      const auto it = r.metrics.find(m);
+      csv += "," + (it == r.metrics.end() ? std::string() : csv_number(it->second));
+    }
+    csv += "\n";
+  }
+  write_text_atomically(run_dir / "results.csv", csv);
+}
+
+}  // namespace duo::suite

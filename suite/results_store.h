@@ -1,0 +1,36 @@
+#pragma once
+// Where a suite run keeps its results (a run directory):
+//   manifest.json            the jobs (suite/manifest.h)
+//   results.jsonl            one SuiteRecord per line, appended as each job ends
+//   results/*.jsonl          the same, one file per task when tasks name their own (--results)
+//   references/<id>.exr|png  reference images by content hash (the cache)
+//   images/<id>.png          each test job's tone-mapped image
+//   results.csv, report.html written by the merge
+// An append is one write(2) of the whole line under an exclusive flock, so
+// concurrent local workers never interleave, and a run killed mid-write
+// leaves at most one torn last line, which readers skip (and --resume redoes;
+// the next append starts a new line after it).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "suite/record.h"
+
+namespace duo::suite {
+
+void append_record(const std::filesystem::path& file, const SuiteRecord& record);
+
+struct LoadedRecords {
+  std::vector<SuiteRecord> records;  // by job index, one per job (the first valid one found)
+  int torn_lines = 0;                // lines that were not a record (an interrupted write)
+  int other_manifest = 0;            // records of another manifest, left out
+};
+
+// Every record under `run_dir` (results.jsonl and results/*.jsonl) whose
+// manifest hash is `manifest_hash`.
+LoadedRecords load_records(const std::filesystem::path& run_dir, const std::string& manifest_hash);
+
+// results.jsonl and results.csv of `records`, written atomically (the merge).
+void write_results(const std::filesystem::path& run_dir, const std::vector<SuiteRecord>& records);
+
+}  // namespace duo::suite

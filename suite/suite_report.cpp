@@ -1,0 +1,267 @@
+#include "suite/suite_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "common/report/base64.h"
+#include "common/report/html_assets.h"
+#include "common/report/html_escape.h"
+#include "common/report/json_tables.h"
+#include "common/report/svg_plot.h"
+
+namespace duo::suite {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The metrics shown per job beside the error: the keys ending in one of these
+// (compare.json's headline numbers), at most kMaxKeyMetrics of them per group.
+constexpr const char* kKeyMetricSuffixes[] = {".flip", ".rmse", ".ssim", ".acne_rate", ".leak_rate"};
+constexpr std::size_t kMaxKeyMetrics = 6;
+
+// Additions to the single-comparison page's style sheet.
+constexpr const char* kSuiteCss = R"CSS(
+.scroll { overflow-x: auto; max-width: 100%; }
+.figs { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr)); gap: 16px; }
+.figs figure { max-width: 420px; }
+.figs figure.reference figcaption { color: var(--accent); }
+.note { color: #e69f00; font-size: 12.5px; margin: 4px 0; }
+.cfg { color: var(--dim); font-size: 12px; white-space: normal; max-width: 24em; margin-left: auto; }
+td.left, th.left { text-align: left; }
+td.left .cfg { margin-left: 0; }
+ul.picks { margin: 4px 0 10px; padding-left: 20px; max-width: 60em; }
+ul.picks li { margin: 3px 0; }
+section.group { margin-bottom: 36px; }
+)CSS";
+
+std::string esc(const std::string& s) { return html_escape(s); }
+std::string num(double v) { return std::isfinite(v) ? format_number(nlohmann::json(v)) : std::string("&mdash;"); }
+std::string ms(double v) { return num(v) + "&nbsp;ms"; }
+std::string note(const std::string& escaped) { return "<p class=\"note\">" + escaped + "</p>"; }
+
+// A PNG's 4-byte big-endian field at `at`.
+std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t at) {
+  return std::uint32_t(b[at]) << 24 | std::uint32_t(b[at + 1]) << 16 | std::uint32_t(b[at + 2]) << 8 | b[at + 3];
+}
+
+// The record's PNG as an <img> (its size from the IHDR chunk), or a note saying
+// why there is none.
+std::string image_html(const SuiteRecord& r, const fs::path& run_dir) {
+  if (r.image.empty()) return note("no image recorded");
+  std::ifstream in(run_dir / r.image, std::ios::binary);
+  if (!in) return note("image not found: " + esc(r.image));
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+  constexpr std::uint8_t kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 24 || !std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin()))
+    return note("not a PNG: " + esc(r.image));
+  return "<img src=\"data:image/png;base64," + base64_encode(bytes) + "\" width=\"" + std::to_string(be32(bytes, 16)) +
+         "\" height=\"" + std::to_string(be32(bytes, 20)) + "\" alt=\"" + esc(r.label) + "\">";
+}
+
+std::string name(const AnalysisPoint& p) { return "<b>" + esc(p.label) + "</b> (" + esc(p.family) + ")"; }
+
+// The reference first, then the Pareto-optimal configurations by time.
+std::string pictures(const GroupAnalysis& a, const SuiteReportInput& in) {
+  std::string s;
+  for (std::size_t i : a.group.references) {
+    const SuiteRecord& r = in.records[i];
+    s += "<figure class=\"reference\">" + image_html(r, in.run_dir) + "<figcaption>reference: " + esc(r.label) +
+         " (" + esc(r.backend) + ") &middot; " + ms(r.cost_ms.median) + "</figcaption></figure>\n";
+  }
+  for (std::size_t i : a.front) {
+    const AnalysisPoint& p = a.group.points[i];
+    s += "<figure class=\"pareto\">" + image_html(in.records[p.record], in.run_dir) + "<figcaption>" + name(p) +
+         "<br>" + ms(p.ms) + " &middot; error " + num(p.error) + "</figcaption></figure>\n";
+  }
+  return "<div class=\"figs\">\n" + s + "</div>\n";
+}
+
+// Advice and crossovers as sentences, each with its numbers.
+std::string picks(const GroupAnalysis& a) {
+  const Advice& v = a.advice;
+  const auto at = [&](const Cell& c) -> const AnalysisPoint& { return a.group.points[*c]; };
+  std::string s;
+  auto item = [&](const std::string& text) { s += "<li>" + text + "</li>\n"; };
+  if (v.fastest) item("Fastest: " + name(at(v.fastest)) + ", " + ms(at(v.fastest).ms) + ", error " +
+                      num(at(v.fastest).error) + ".");
+  if (v.lowest_error) item("Least error: " + name(at(v.lowest_error)) + ", error " + num(at(v.lowest_error).error) +
+                           " in " + ms(at(v.lowest_error).ms) + ".");
+  if (v.best_raster && v.good_enough) {
+    const AnalysisPoint &b = at(v.best_raster), &g = at(v.good_enough);
+    const std::string allowance = num(v.good_enough_factor) + "&times;";
+    if (*v.best_raster == *v.good_enough) {
+      item("Least raster error: " + name(b) + ", error " + num(b.error) + " in " + ms(b.ms) + "; nothing within " +
+           allowance + " its error is cheaper.");
+    } else {
+      std::string t = "Good enough: " + name(g) + ", " + ms(g.ms) + ", error " + num(g.error) + ", within " +
+                      allowance + " the least raster error (" + num(b.error) + ", " + name(b) + " in " + ms(b.ms) + ")";
+      if (g.ms > 0 && b.ms > g.ms) t += ": " + num(b.ms / g.ms) + "&times; cheaper";
+      item(t + ".");
+    }
+  }
+  for (const Crossover& x : a.crossovers) {
+    const AnalysisPoint& best = a.group.points[x.best];
+    if (x.curve_point) {
+      const AnalysisPoint &c = at(x.curve_point), &f = at(x.family_point);
+      const std::string against = f.ms > c.ms ? "'s cheapest configuration reaches " : "'s best within that time is ";
+      item(esc(x.curve_family) + " is as good as " + esc(x.family) + " at equal time from " + ms(c.ms) + ": " +
+           esc(c.label) + " reaches " + num(c.error) + " where " + esc(x.family) + against + num(f.error) + " (" +
+           esc(f.label) + ", " + ms(f.ms) + ").");
+    } else {
+      item(esc(x.curve_family) + " never matches " + esc(x.family) + " at equal time within the measured range (" +
+           esc(x.family) + "'s best: " + num(best.error) + " in " + ms(best.ms) + ").");
+    }
+  }
+  return s.empty() ? std::string() : "<ul class=\"picks\">\n" + s + "</ul>\n";
+}
+
+std::string column_head(const Column& c) { return "<th>" + esc(c.family) + (c.curve ? " (curve)" : "") + "</th>"; }
+
+// Equal time shows each cell's error, equal error its cost; both name the configuration.
+std::string level_table(const GroupAnalysis& a, const LevelTable& t, bool time) {
+  if (t.rows.empty()) return "<p class=\"hint-text\">No levels.</p>\n";
+  std::string s = std::string("<table class=\"") + (time ? "equal-time" : "equal-error") + "\">\n<tr><th>" +
+                  (time ? "budget" : "error at most") + "</th>";
+  for (const Column& c : a.columns) s += column_head(c);
+  s += "</tr>\n";
+  for (const LevelRow& row : t.rows) {
+    s += "<tr><th class=\"row\">" + (time ? ms(row.level) : num(row.level)) + "</th>";
+    for (const Cell& cell : row.cells) {
+      if (!cell) {
+        s += "<td class=\"na\">&mdash;</td>";
+        continue;
+      }
+      const AnalysisPoint& p = a.group.points[*cell];
+      s += "<td>" + (time ? num(p.error) : ms(p.ms)) + "<div class=\"cfg\">" + esc(p.label) + "</div></td>";
+    }
+    s += "</tr>\n";
+  }
+  return s + "</table>\n";
+}
+
+std::string crossover_table(const GroupAnalysis& a) {
+  if (a.crossovers.empty()) return "<p class=\"hint-text\">No curve to compare with.</p>\n";
+  std::string s = "<table class=\"crossover\">\n<tr><th class=\"left\">family</th><th>best error</th><th>its cost</th>"
+                  "<th>curve</th><th>as good from</th><th>curve error</th><th>family error within</th></tr>\n";
+  for (const Crossover& x : a.crossovers) {
+    const AnalysisPoint& b = a.group.points[x.best];
+    s += "<tr><th class=\"row\">" + esc(x.family) + "</th><td>" + num(b.error) + "<div class=\"cfg\">" +
+         esc(b.label) + "</div></td><td>" + ms(b.ms) + "</td><td>" + esc(x.curve_family) + "</td>";
+    if (x.curve_point) {
+      const AnalysisPoint &c = a.group.points[*x.curve_point], &f = a.group.points[*x.family_point];
+      s += "<td>" + ms(c.ms) + "<div class=\"cfg\">" + esc(c.label) + "</div></td><td>" + num(c.error) + "</td><td>" +
+           num(f.error) + "<div class=\"cfg\">" + esc(f.label) + "</div></td>";
+    } else {
+      s += "<td class=\"na\" colspan=\"3\">never within the measured range</td>";
+    }
+    s += "</tr>\n";
+  }
+  return s + "</table>\n";
+}
+
+std::string jobs_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& records) {
+  const Group& g = a.group;
+  std::vector<std::size_t> rows = g.unmeasured;  // record indices, with the point (if any) beside
+  for (const AnalysisPoint& p : g.points) rows.push_back(p.record);
+  std::sort(rows.begin(), rows.end());
+  std::set<std::string> keys;
+  for (std::size_t i : rows)
+    for (const auto& [key, value] : records[i].metrics)
+      for (const char* suffix : kKeyMetricSuffixes)
+        if (key.size() > std::string(suffix).size() && key.ends_with(suffix)) keys.insert(key);
+  while (keys.size() > kMaxKeyMetrics) keys.erase(std::prev(keys.end()));
+  std::set<std::size_t> on_front;
+  for (std::size_t i : a.front) on_front.insert(g.points[i].record);
+
+  std::string s = "<table class=\"jobs\">\n<tr><th class=\"left\">configuration</th><th class=\"left\">family</th>"
+                  "<th>backend</th><th>cost (median)</th><th>min&ndash;max</th><th>total (median)</th><th>runs</th>"
+                  "<th>error</th><th>Pareto</th>";
+  for (const std::string& k : keys) s += "<th>" + esc(k) + "</th>";
+  s += "</tr>\n";
+  for (std::size_t i : rows) {
+    const SuiteRecord& r = records[i];
+    s += "<tr><td class=\"left\">" + esc(r.label) + "</td><td class=\"left\">" + esc(r.family) +
+         (r.curve ? " (curve)" : "") + "</td><td>" + esc(r.backend) + "</td><td>" + ms(r.cost_ms.median) + "</td><td>" +
+         num(r.cost_ms.min) + "&ndash;" + num(r.cost_ms.max) + "</td><td>" + ms(r.total_ms.median) + "</td><td>" +
+         std::to_string(r.repeats) + "</td><td>" + num(r.error) + "</td><td>" + (on_front.count(i) ? "&#9733;" : "") +
+         "</td>";
+    for (const std::string& k : keys) {
+      const auto m = r.metrics.find(k);
+      s += m == r.metrics.end() ? "<td class=\"na\">&mdash;</td>" : "<td>" + num(m->second) + "</td>";
+    }
+    s += "</tr>\n";
+  }
+  return s + "</table>\n";
+}
+
+std::string group_section(std::size_t n, const GroupAnalysis& a, const SuiteReportInput& in) {
+  const Group& g = a.group;
+  std::vector<std::string> curves;
+  for (const Column& c : a.columns)
+    if (c.curve) curves.push_back(c.family);
+  std::string s = "<section class=\"group\" id=\"g" + std::to_string(n) + "\"><h2>" + esc(g.study) + " &rsaquo; " +
+                  esc(g.scene) + "</h2>\n<p class=\"hint-text\">error: <code>" + esc(g.error_metric) +
+                  "</code> &middot; " + std::to_string(g.points.size()) + " measured configuration(s)";
+  if (!g.unmeasured.empty())
+    s += " &middot; " + std::to_string(g.unmeasured.size()) + " without a finite error or cost";
+  s += "</p>\n";
+  if (g.points.empty()) return s + note("Nothing measured: no configuration has a finite error.") + "</section>\n";
+
+  const std::vector<SpeedErrorPoint> points = speed_error_points(g);
+  s += speed_error_svg(points, g.error_metric, curves);
+  const auto hidden = std::count_if(points.begin(), points.end(), [](const auto& p) { return !plottable(p); });
+  s += "<p class=\"hint-text\">Time is each job's cost (median of its runs). The staircase is the Pareto front: the "
+       "least error reachable within the time. Curves are joined by a line.";
+  if (hidden > 0) s += " " + std::to_string(hidden) + " point(s) with a zero time or error are not drawn.";
+  s += "</p>\n<h3>Pareto-optimal configurations</h3>\n" + pictures(a, in);
+  s += "<h3>What to pick</h3>\n" + picks(a);
+  s += "<h3>Equal time</h3>\n<p class=\"hint-text\">Per budget, the least error each family reaches at that cost or "
+       "less.</p>\n" + level_table(a, a.equal_time, true);
+  s += "<h3>Equal error</h3>\n<p class=\"hint-text\">Per target, the least cost at which each family's error is at "
+       "most that.</p>\n" + level_table(a, a.equal_error, false);
+  s += "<h3>Crossover</h3>\n<p class=\"hint-text\">The first curve point whose error is at most the family's best "
+       "within the same time.</p>\n" + crossover_table(a);
+  s += "<h3>Every job</h3>\n<div class=\"scroll\">" + jobs_table(a, in.records) + "</div>\n";
+  return s + "</section>\n";
+}
+
+std::string header(const SuiteReportInput& in, const std::vector<GroupAnalysis>& groups) {
+  std::set<std::string> devices;
+  for (const SuiteRecord& r : in.records)
+    if (!r.device.empty()) devices.insert(r.device);
+  std::string facts = std::to_string(in.records.size()) + " job(s)";
+  if (!in.manifest.empty()) facts += " &middot; manifest <code>" + esc(in.manifest) + "</code>";
+  if (in.run_s) facts += " &middot; run time " + num(*in.run_s) + "&nbsp;s";
+  for (const std::string& d : devices) facts += " &middot; " + esc(d);
+  std::string h = "<header><h1>Suite: " + esc(in.name) + "</h1>\n";
+  if (!in.description.empty()) h += "<div class=\"sub\">" + esc(in.description) + "</div>\n";
+  h += "<div class=\"sub\">" + facts + "</div>\n<nav>";
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    h += "<a href=\"#g" + std::to_string(i) + "\">" + esc(groups[i].group.study) + " &rsaquo; " +
+         esc(groups[i].group.scene) + "</a>";
+  return h + "</nav></header>\n";
+}
+
+}  // namespace
+
+std::string suite_report_html(const SuiteReportInput& input) {
+  const std::vector<GroupAnalysis> groups = analyse(input.records, input.analysis);
+  std::string body;
+  for (std::size_t i = 0; i < groups.size(); ++i) body += group_section(i, groups[i], input);
+  if (groups.empty()) body = note("No records.");
+  // The policy forbids every fetch and every script: the page uses only what it embeds.
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
+         "style-src 'unsafe-inline'; base-uri 'none'; form-action 'none'\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>Suite: " +
+         esc(input.name) + "</title>\n<style>" + report_css() + kSuiteCss + "</style>\n</head>\n<body>\n" +
+         header(input, groups) + "<main>\n" + body + "</main>\n</body>\n</html>\n";
+}
+
+}  // namespace duo::suite

@@ -1,0 +1,197 @@
+#include "suite/suite_run.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "common/util/atomic_file.h"
+#include "common/util/error.h"
+#include "suite/results_store.h"
+#include "suite/suite_report.h"
+
+extern char** environ;
+
+namespace duo::suite {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+RunDirectory run_directory(const RunOptions& o) {
+  return {o.out, o.out / "results.jsonl", o.cache.empty() ? o.out / "references" : o.cache};
+}
+
+// "suite: 12/140 jobs  35 s elapsed, ETA 6 min" on stderr, rewritten in place, on a terminal only.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::size_t total) : total_(total), on_(total > 0 && ::isatty(STDERR_FILENO)) {}
+  ~ProgressLine() {
+    if (on_ && shown_) std::fprintf(stderr, "\r%70s\r", "");
+  }
+  void show(std::size_t done, const std::string& now) {
+    if (!on_) return;
+    const double s = seconds_since(start_);
+    const double eta = done ? s * double(total_ - done) / double(done) : 0.0;
+    std::fprintf(stderr, "\rsuite: %zu/%zu jobs  %.0f s elapsed, ETA %.0f s  %-30.30s", done, total_, s, eta, now.c_str());
+    shown_ = true;
+  }
+
+ private:
+  const std::size_t total_;
+  const bool on_;
+  bool shown_ = false;
+  const Clock::time_point start_ = Clock::now();
+};
+
+std::string job_list(const std::vector<std::size_t>& jobs) {
+  std::string s;
+  for (std::size_t j : jobs) s += (s.empty() ? "" : ",") + std::to_string(j);
+  return s;
+}
+
+std::size_t count_lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n;
+}
+
+// One phase on `workers` processes: job k goes to worker k mod workers.
+void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const RunOptions& o, const fs::path& manifest_path,
+               ProgressLine& progress, std::size_t done_before) {
+  if (jobs.empty()) return;
+  const RunDirectory dir = run_directory(o);
+  if (o.workers <= 1) {
+    std::size_t done = done_before;
+    for (std::size_t j : jobs) {
+      progress.show(done, m.jobs[j].label);
+      run_job(m, m.jobs[j], dir);
+      ++done;
+    }
+    return;
+  }
+  const std::size_t lines_before = count_lines(dir.results_file);
+  std::vector<pid_t> children;
+  for (int w = 0; w < o.workers && std::size_t(w) < jobs.size(); ++w) {
+    std::vector<std::size_t> mine;
+    for (std::size_t k = std::size_t(w); k < jobs.size(); k += std::size_t(o.workers)) mine.push_back(jobs[k]);
+    std::vector<std::string> args = {o.executable.string(), "suite", "--manifest", manifest_path.string(),
+                                     "--run-jobs", job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (::posix_spawn(&pid, o.executable.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+      throw RuntimeFailure("cannot start a worker process: " + o.executable.string());
+    children.push_back(pid);
+  }
+  int failed = 0;
+  for (std::size_t running = children.size(); running > 0;) {
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      --running;
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+      continue;
+    }
+    progress.show(done_before + count_lines(dir.results_file) - lines_before, "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  if (failed) throw RuntimeFailure(std::to_string(failed) + " suite worker process(es) failed (their errors are above)");
+}
+
+}  // namespace
+
+void run_jobs(const Manifest& manifest, const std::vector<std::size_t>& jobs, const RunDirectory& dir) {
+  ProgressLine progress(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    progress.show(i, manifest.jobs[jobs[i]].label);
+    run_job(manifest, manifest.jobs[jobs[i]], dir);
+  }
+}
+
+RunSummary run_suite(const Manifest& m, const RunOptions& o) {
+  const Clock::time_point start = Clock::now();
+  fs::create_directories(o.out);
+  const fs::path manifest_path = o.out / "manifest.json";
+  if (fs::exists(manifest_path)) {
+    const Manifest old = read_manifest(manifest_path);
+    if (old.hash != m.hash)
+      throw InputError(o.out.string() + " holds a run of another manifest (suite '" + old.suite + "', " + old.hash +
+                       "): choose another directory or remove it");
+  }
+  write_manifest(m, manifest_path);
+  const RunDirectory dir = run_directory(o);
+  if (!o.resume) {  // a fresh run of the same manifest: new records, the cached references kept
+    fs::remove(dir.results_file);
+    fs::remove_all(o.out / "results");
+  }
+  std::set<std::size_t> have;
+  for (const SuiteRecord& r : load_records(o.out, m.hash).records) have.insert(r.job);
+  std::vector<std::size_t> references, tests;
+  for (const Job& j : m.jobs)
+    if (!have.count(j.index)) (j.reference ? references : tests).push_back(j.index);
+
+  RunSummary summary;
+  summary.jobs = m.jobs.size();
+  summary.kept = have.size();
+  summary.ran = references.size() + tests.size();
+  {
+    ProgressLine progress(summary.ran);
+    run_phase(m, references, o, manifest_path, progress, 0);
+    run_phase(m, tests, o, manifest_path, progress, references.size());
+  }
+  summary.seconds = seconds_since(start);
+  merge_runs({o.out}, o.out, summary.seconds);
+  return summary;
+}
+
+std::size_t merge_runs(const std::vector<fs::path>& dirs, const fs::path& out, double seconds) {
+  if (dirs.empty()) throw InputError("--merge: no run directory given");
+  const Manifest m = read_manifest(dirs.front() / "manifest.json");
+  fs::create_directories(out);
+  std::vector<SuiteRecord> records;
+  std::set<std::size_t> have;
+  int torn = 0;
+  for (const fs::path& d : dirs) {
+    if (read_manifest(d / "manifest.json").hash != m.hash)
+      throw InputError(d.string() + ": a run of another manifest than " + dirs.front().string() +
+                       "'s (results of different suite versions never mix)");
+    LoadedRecords loaded = load_records(d, m.hash);
+    torn += loaded.torn_lines;
+    for (SuiteRecord& r : loaded.records) {
+      if (!have.insert(r.job).second) continue;
+      // The images travel with their records, so the merged report shows them.
+      const fs::path from = d / r.image, to = out / r.image;
+      if (fs::path(r.image).is_relative() && fs::exists(from) && !fs::exists(to)) {
+        fs::create_directories(to.parent_path());
+        fs::copy_file(from, to);
+      }
+      records.push_back(std::move(r));
+    }
+  }
+  std::sort(records.begin(), records.end(), [](const SuiteRecord& a, const SuiteRecord& b) { return a.job < b.job; });
+  if (torn) std::fprintf(stderr, "suite: %d unreadable result line(s) skipped (an interrupted write; --resume redoes the job)\n", torn);
+  fs::create_directories(out);
+  if (!fs::exists(out / "manifest.json")) write_manifest(m, out / "manifest.json");
+  write_results(out, records);
+  SuiteReportInput input;
+  input.name = m.suite;
+  input.description = m.description;
+  input.manifest = m.hash;
+  input.records = records;
+  input.run_dir = out;
+  if (seconds >= 0.0) input.run_s = seconds;
+  write_text_atomically(out / "report.html", suite_report_html(input));
+  return records.size();
+}
+
+}  // namespace duo::suite

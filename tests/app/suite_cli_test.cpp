@@ -1,0 +1,128 @@
+// duorender suite from the command line: the tiny CI suite run, killed and
+// resumed, planned and run in slices, and merged.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/run_cli.h"
+#include "tests/support/temp_dir.h"
+
+extern char** environ;
+
+namespace duo {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::string kTiny = std::string(DUO_SUITES_DIR) + "/tiny.json";
+
+std::vector<Json> records(const fs::path& file) {
+  std::vector<Json> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    Json j = Json::parse(line, nullptr, false);
+    if (!j.is_discarded()) out.push_back(std::move(j));
+  }
+  return out;
+}
+
+// What a run measured apart from time: job → (id, error, metrics). Rendering
+// and metrics are deterministic, so two runs of a manifest agree on it.
+std::map<std::size_t, Json> results_set(const fs::path& run) {
+  std::map<std::size_t, Json> out;
+  for (const Json& r : records(run / "results.jsonl"))
+    out[r["job"].get<std::size_t>()] = {r["id"], r["error"], r["metrics"], r["label"]};
+  return out;
+}
+
+class SuiteCli : public test::TempDirTest {};
+
+TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
+  const test::Outcome whole = test::run("suite " + kTiny + " -o " + (dir / "whole").string());
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  const auto expected = results_set(dir / "whole");
+  ASSERT_EQ(expected.size(), 12u);
+
+  // Start a run and SIGKILL it once it has recorded 3 jobs.
+  const fs::path run = dir / "killed";
+  std::vector<std::string> args = {DUORENDER, "suite", kTiny, "-o", run.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, DUORENDER, nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (records(run / "results.jsonl").size() < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::size_t recorded = records(run / "results.jsonl").size();
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (" << recorded << " records)";
+  EXPECT_LT(recorded, expected.size());
+  EXPECT_FALSE(fs::exists(run / "report.html")) << "the report is written only when the run completes";
+
+  const test::Outcome resumed = test::run("suite " + kTiny + " -o " + run.string() + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(recorded) + " kept from before"), std::string::npos) << resumed.output;
+  EXPECT_EQ(results_set(run), expected);
+  EXPECT_TRUE(fs::exists(run / "report.html"));
+}
+
+// --plan, then the references and the test jobs in separate invocations (as
+// separate cluster tasks would, each with its own results file), then --merge:
+// the same results as one run.
+TEST_F(SuiteCli, PlannedSlicesMergeToTheSameResultsAsOneRun) {
+  ASSERT_EQ(test::run("suite " + kTiny + " -o " + (dir / "whole").string()).status, 0);
+  const fs::path manifest = dir / "manifest.json";
+  const test::Outcome planned = test::run("suite " + kTiny + " --plan " + manifest.string());
+  ASSERT_EQ(planned.status, 0) << planned.output;
+  EXPECT_NE(planned.output.find("12 jobs (2 references, 10 tests)"), std::string::npos) << planned.output;
+  const fs::path a = dir / "a", b = dir / "b";
+  const std::string common = " --manifest " + manifest.string() + " --cache " + (dir / "cache").string();
+  ASSERT_EQ(test::run("suite --run-jobs 0..1 -o " + a.string() + common).status, 0);
+  ASSERT_EQ(test::run("suite --run-jobs 2..6 -o " + a.string() + common + " --results " + (a / "results" / "t1.jsonl").string()).status, 0);
+  ASSERT_EQ(test::run("suite --run-jobs 7..11 -o " + b.string() + common).status, 0);
+  fs::copy_file(manifest, a / "manifest.json");
+  fs::copy_file(manifest, b / "manifest.json");
+  const test::Outcome merged = test::run("suite --merge " + a.string() + " " + b.string() + " -o " + (dir / "merged").string());
+  ASSERT_EQ(merged.status, 0) << merged.output;
+  EXPECT_EQ(results_set(dir / "merged"), results_set(dir / "whole"));
+  EXPECT_TRUE(fs::exists(dir / "merged" / "report.html"));
+  EXPECT_TRUE(fs::exists(dir / "merged" / "results.csv"));
+
+  // A test job whose reference is not cached is refused, naming the reference job.
+  const test::Outcome orphan = test::run("suite --run-jobs 2 --manifest " + manifest.string() + " -o " + (dir / "c").string());
+  EXPECT_EQ(orphan.status, 2) << orphan.output;
+  EXPECT_NE(orphan.output.find("run the reference jobs first"), std::string::npos) << orphan.output;
+}
+
+TEST_F(SuiteCli, BadSuiteFilesAreInputErrorsNamingThePlace) {
+  const fs::path bad = dir / "bad.json";
+  std::ofstream(bad) << R"({"format": "duorender-suite", "version": 1, "name": "x", "scenes": {},
+                           "studies": []})";
+  const test::Outcome o = test::run("suite " + bad.string() + " --plan " + (dir / "m.json").string());
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find(bad.string()), std::string::npos) << o.output;
+  const fs::path typo = dir / "typo.json";
+  std::ifstream tiny(kTiny);
+  std::string text((std::istreambuf_iterator<char>(tiny)), {});
+  text.replace(text.find("\"families\""), 10, "\"familys\"");
+  std::ofstream(typo) << text;
+  const test::Outcome t = test::run("suite " + typo.string() + " --plan " + (dir / "m.json").string());
+  EXPECT_EQ(t.status, 2) << t.output;
+  EXPECT_NE(t.output.find("/studies/0"), std::string::npos) << t.output;
+}
+
+}  // namespace
+}  // namespace duo

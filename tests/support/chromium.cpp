@@ -1,0 +1,55 @@
+#include "tests/support/chromium.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace duo::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+fs::path find_chromium() {
+  if (fs::exists("/usr/bin/chromium")) return "/usr/bin/chromium";
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && fs::exists(fs::path(dir) / "chromium")) return fs::path(dir) / "chromium";
+  return {};
+}
+
+std::string load_in_chromium(const fs::path& chromium, const fs::path& page, const fs::path& screenshot) {
+  const fs::path profile = screenshot.parent_path() / ("profile_" + screenshot.stem().string());
+  const fs::path log = screenshot.parent_path() / (screenshot.stem().string() + ".log");
+  fs::create_directories(profile);
+  // No network, no background services: the page must stand on its own.
+  const std::string command = "timeout 15 '" + chromium.string() +
+                              "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                              " --disable-background-networking --disable-component-update --disable-sync"
+                              " --user-data-dir='" + profile.string() + "' --enable-logging=stderr --v=0"
+                              " --screenshot='" + screenshot.string() + "' --window-size=1200,900 'file://" +
+                              page.string() + "' >/dev/null 2>'" + log.string() + "'";
+  const int rc = std::system(command.c_str());
+  EXPECT_EQ(rc, 0) << command << "\n" << read_text(log);
+  return read_text(log);
+}
+
+std::string console_lines(const std::string& log) {
+  std::string lines, line;
+  std::stringstream in(log);
+  while (std::getline(in, line))
+    if (line.find(":CONSOLE") != std::string::npos) lines += line + "\n";
+  return lines;
+}
+
+}  // namespace duo::test
