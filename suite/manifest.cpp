@@ -83,11 +83,11 @@ class Planner {
     return id;
   }
 
-  void test(const Study& study, const SuiteScene& scene, Job j, const RenderSpec& reference_spec) {
+  void test(const Study& study, const SuiteScene& scene, Job j, int repeats, const RenderSpec& reference_spec) {
     j.study = study.name;
     j.effect = study.effect;
     j.scene = scene.name;
-    j.repeats = suite_.repeats;
+    j.repeats = repeats ? repeats : suite_.repeats;
     j.error_metric = study.error;
     j.cost_excludes = study.cost_excludes;
     j.reference_id = reference(scene, reference_spec, j.settings);
@@ -165,7 +165,7 @@ Manifest plan(const Suite& input, bool quick) {
           j.label = label(f.name, &f, combo);
           j.backend = f.render.backend;
           j.settings = merged(merged(scene.set, f.render.set), combo);
-          planner.test(study, scene, std::move(j), f.has_reference ? f.reference : study.reference);
+          planner.test(study, scene, std::move(j), f.render.repeats, f.has_reference ? f.reference : study.reference);
         }
       if (!study.has_curve) continue;
       for (int spp : study.curve.spp) {
@@ -175,7 +175,7 @@ Manifest plan(const Suite& input, bool quick) {
         j.label = study.curve.name + " · spp=" + std::to_string(spp);
         j.backend = study.curve.render.backend;
         j.settings = merged(merged(scene.set, study.curve.render.set), Json{{"spp", spp}});
-        planner.test(study, scene, std::move(j), study.reference);
+        planner.test(study, scene, std::move(j), study.curve.render.repeats, study.reference);
       }
     }
   return planner.done();

@@ -41,6 +41,12 @@ RenderSpec render_spec(JsonObject& o, const std::string& default_backend) {
   return r;
 }
 
+int repeats_of(JsonObject& o, int fallback) {
+  const int n = o.integer("repeats", fallback);
+  if (n < 1 || n > 100) o.fail("repeats", "must be 1 … 100");
+  return n;
+}
+
 RenderSpec reference_spec(JsonObject& parent, const std::string& key) {
   JsonObject o = parent.object(key);
   RenderSpec r = render_spec(o, "raytrace");
@@ -54,6 +60,7 @@ Family family(const Json& v, const std::string& path, const fs::path& file) {
   Family f;
   f.name = name_of(o, "name");
   f.render = render_spec(o, "raster");
+  if (o.has("repeats")) f.render.repeats = repeats_of(o, 1);
   if (o.has("sweep")) {
     JsonObject sweep = o.object("sweep");
     for (const auto& [key, values] : sweep.value().items()) {
@@ -116,6 +123,7 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
     s.has_curve = true;
     s.curve.name = name_of(c, "name");
     s.curve.render = render_spec(c, "pathtrace");
+    if (c.has("repeats")) s.curve.render.repeats = repeats_of(c, 1);
     if (s.curve.render.backend == "raster") c.fail("backend", "the curve is ray traced: raytrace, ao or pathtrace");
     const Json& spp = c.required("spp");
     if (!spp.is_array() || spp.empty()) c.fail("spp", "expected a non-empty list of sample counts");
@@ -150,8 +158,7 @@ Suite load_suite(const fs::path& path) {
   suite.source = fs::absolute(path);
   suite.name = name_of(root, "name");
   suite.description = root.has("description") ? root.string("description") : "";
-  suite.repeats = root.integer("repeats", 3);
-  if (suite.repeats < 1 || suite.repeats > 100) root.fail("repeats", "must be 1 … 100");
+  suite.repeats = repeats_of(root, 3);
   JsonObject scenes = root.object("scenes");
   for (const auto& [name, value] : scenes.value().items()) {
     JsonObject s(scenes.required(name), scenes.child_path(name), path);
@@ -189,7 +196,9 @@ Suite quick_variant(Suite suite) {
   };
   for (Study& st : suite.studies) {
     quarter_spp(st.reference);
+    st.curve.render.repeats = 0;
     for (Family& f : st.families) {
+      f.render.repeats = 0;
       for (auto& [key, values] : f.sweep) ends(values);
       if (f.has_reference) quarter_spp(f.reference);
     }

@@ -16,8 +16,9 @@
 //      "reference": {"backend": "raytrace", "set": {…}},
 //      "families": [{"name": "pcf", "backend": "raster", "set": {"shadow.filter": "pcf"},
 //                    "sweep": {"shadow.pcf_size": [3, 5], "shadow.resolution": [512, 2048]},
-//                    "reference": {…}}],         optional, replaces the study's
-//      "curve": {"name": "pathtrace", "backend": "pathtrace", "set": {…}, "spp": [1, 4, 16]}}]}
+//                    "reference": {…},           optional, replaces the study's
+//                    "repeats": 1}],              optional, replaces the suite's (long renders)
+//      "curve": {"name": "pathtrace", "backend": "pathtrace", "set": {…}, "spp": [1, 4, 16], "repeats": 1}}]}
 //
 // KEY is a renderer setting (shadow.resolution) or a scene value (lights.sun.angular_radius_deg),
 // as `duorender render --set` takes them. A sweep is the Cartesian product of its lists.
@@ -34,6 +35,7 @@ namespace duo::suite {
 struct RenderSpec {
   std::string backend = "raster";  // raster | raytrace | ao | pathtrace
   nlohmann::json set = nlohmann::json::object();
+  int repeats = 0;                 // timed runs; 0: the suite's
 };
 
 struct SuiteScene {

@@ -177,8 +177,12 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   }
 
   // Labels, placed greedily beside their point where they overlap least with
-  // the points, the front and the labels already placed.
-  for (const SpeedErrorPoint& p : pts) {
+  // the points, the front and the labels already placed. A crowded plot
+  // labels only its front (every point keeps its tooltip).
+  constexpr std::size_t kLabelAll = 16;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const SpeedErrorPoint& p = pts[i];
+    if (pts.size() > kLabelAll && std::find(front.begin(), front.end(), i) == front.end()) continue;
     const double x = X(p.ms), y = Y(p.error), w = kCharWidth * double(p.label.size()), h = 12;
     const Box candidates[] = {{x + 8, y - h / 2, x + 8 + w, y + h / 2}, {x - 8 - w, y - h / 2, x - 8, y + h / 2},
                               {x - w / 2, y - 9 - h, x + w / 2, y - 9}, {x - w / 2, y + 9, x + w / 2, y + 9 + h},

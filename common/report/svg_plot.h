@@ -1,6 +1,7 @@
 #pragma once
 // The speed-vs-error plot as inline SVG: log-log axes, a point per technique
-// configuration coloured by family and labelled, and the Pareto front drawn as
+// configuration coloured by family and labelled (only the front's points when
+// more than 16 crowd the plot; each keeps its tooltip), and the Pareto front drawn as
 // the staircase "least error reachable within this time".
 #include <string>
 #include <vector>

@@ -79,6 +79,15 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
   EXPECT_TRUE(fs::exists(run / "report.html"));
 }
 
+// Two worker processes give the same results as one (jobs share nothing but
+// the appended results file, and rendering is deterministic).
+TEST_F(SuiteCli, WorkersGiveTheSameResultsAsOneProcess) {
+  ASSERT_EQ(test::run("suite " + kTiny + " -o " + (dir / "one").string()).status, 0);
+  const test::Outcome two = test::run("suite " + kTiny + " -o " + (dir / "two").string() + " --workers 2");
+  ASSERT_EQ(two.status, 0) << two.output;
+  EXPECT_EQ(results_set(dir / "two"), results_set(dir / "one"));
+}
+
 // --plan, then the references and the test jobs in separate invocations (as
 // separate cluster tasks would, each with its own results file), then --merge:
 // the same results as one run.

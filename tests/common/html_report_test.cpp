@@ -342,6 +342,13 @@ TEST(HtmlReport, SpeedPlotOnlyWithPoints) {
   EXPECT_EQ(html.find("<svg"), std::string::npos);
   EXPECT_EQ(html.find("id=\"speed\""), std::string::npos);
   EXPECT_EQ(speed_error_svg({{"zero time", "x", 0.0, 1.0}}, "e"), "");  // no point fits log axes
+
+  // A crowded plot (more than 16 points) labels only its front; every point keeps its tooltip.
+  std::vector<SpeedErrorPoint> many;
+  for (int i = 0; i < 20; ++i) many.push_back({"cfg" + std::to_string(i), "f", 1.0 + i, 1.0 / (1 + (i % 5))});
+  const std::string svg = speed_error_svg(many, "e");
+  EXPECT_EQ(count(svg, "<text class=\"label\""), pareto_front(many).size());
+  EXPECT_EQ(count(svg, "<title>"), many.size());
 }
 
 // --- A real browser -----------------------------------------------------------

@@ -137,8 +137,11 @@ TEST_F(FarFromOrigin, RayTracerKeepsSelfShadowingAtZero) {
 // 0.5 % at 1e6, id or visibility above 10 % from 1e5.
 TEST_F(FarFromOrigin, RasterDegradesWithoutRebasing) {
   EXPECT_GT(rows_.back().world.id_mismatch, 0.005);
-  for (const Row& r : rows_)
-    if (r.offset >= 1e5) EXPECT_GT(r.world.mismatch, 0.10) << "offset " << r.offset;
+  for (const Row& r : rows_) {
+    if (r.offset >= 1e5) {
+      EXPECT_GT(r.world.mismatch, 0.10) << "offset " << r.offset;
+    }
+  }
 }
 
 // Rebased (raster.camera_relative=true, raster/raster_renderer.cpp), the

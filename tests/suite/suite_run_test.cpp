@@ -12,6 +12,7 @@
 #include "suite/results_store.h"
 #include "suite/suite_file.h"
 #include "suite/suite_run.h"
+#include "tests/support/chromium.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo::suite {
@@ -107,7 +108,13 @@ TEST_F(SuiteRun, TinySuiteRecordsEveryJobOnceAndReusesItsReferences) {
     EXPECT_FALSE(r.passes.empty());
   }
   EXPECT_EQ(lines(dir / "run" / "results.csv"), m.jobs.size() + 1);
-  EXPECT_TRUE(fs::exists(dir / "run" / "report.html"));
+  ASSERT_TRUE(fs::exists(dir / "run" / "report.html"));
+  // The tiny suite's own report loads headless with no console error or blocked fetch.
+  if (const fs::path chromium = test::find_chromium(); !chromium.empty()) {
+    const std::string log = test::load_in_chromium(chromium, dir / "run" / "report.html", dir / "report.png");
+    EXPECT_EQ(test::console_lines(log), "");
+    EXPECT_TRUE(fs::exists(dir / "report.png"));
+  }
 
   // Run again: the references come from the cache, untouched.
   const fs::path exr = dir / "run" / "references" / (m.jobs[0].id + ".exr");
