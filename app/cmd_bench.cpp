@@ -1,8 +1,11 @@
-// duorender bench [SCENE] [--json OUT] [--quick]: what the project's passes cost,
+// duorender bench [SCENE] [--json OUT] [--quick] [--scaling [--out DIR]]: what the project's passes cost,
 // side by side in one run (bench/): Embree's raw ray throughput on the bench
 // scene's own rays, the ray tracer's integrators against those ceilings, the path
-// tracer against Embree's tutorial path tracer, and every beauty metric at 1080p.
+// tracer against Embree's tutorial path tracer, the rasterizer's passes (GL timer
+// queries) and every beauty metric at 1080p; --scaling: bench/scaling.h.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -11,7 +14,10 @@
 #include "bench/embree_ceilings.h"
 #include "bench/integrator_throughput.h"
 #include "bench/metric_throughput.h"
+#include "bench/raster_passes.h"
+#include "bench/scaling.h"
 #include "common/util/atomic_file.h"
+#include "common/util/error.h"
 
 namespace duo::app {
 namespace {
@@ -20,13 +26,55 @@ struct BenchArgs {
   std::string scene = "scenes/cornell-box.json";
   std::string json;
   bool quick = false;
+  bool scaling = false;
+  std::string out = "out/scaling";
 };
 
 nlohmann::json stats_json(const bench::RunStats& s) {
   return {{"median", s.median}, {"min", s.min}, {"max", s.max}};
 }
 
+// bench --scaling (bench/scaling.h): the table on stdout, scaling.svg and scaling.json in args.out.
+int run_scaling(const BenchArgs& args) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw RuntimeFailure("bench --scaling: cannot find this program's path (/proc/self/exe)");
+  const bench::ScalingResult r = bench::run_scaling(exe, DUO_SCENES_DIR, args.out, args.quick);
+  nlohmann::json points = nlohmann::json::array(), fits = nlohmann::json::array();
+  std::printf("%-10s %12s %-9s %12s %10s %10s %14s %10s\n", "axis", "x", "backend", "ms (median)", "min", "max",
+              "bvh/shadow ms", "peak MiB");
+  for (const bench::ScalingPoint& p : r.points) {
+    std::printf("%-10s %12.0f %-9s %12.2f %10.2f %10.2f %14.2f %10.0f\n", p.axis.c_str(), p.x, p.backend.c_str(),
+                p.ms.median, p.ms.min, p.ms.max, p.secondary_ms.median, p.peak_rss_mib);
+    points.push_back({{"axis", p.axis}, {"x", p.x}, {"backend", p.backend}, {"ms", stats_json(p.ms)},
+                      {"secondary_ms", stats_json(p.secondary_ms)}, {"peak_rss_mib", p.peak_rss_mib}});
+  }
+  std::printf("\n%-10s %-9s %-10s %9s %9s %9s  %s\n", "axis", "backend", "measure", "exponent", "last", "R² lin",
+              "expected shape");
+  for (const bench::Fit& f : r.fits) {
+    std::printf("%-10s %-9s %-10s %9.2f %9.2f %9.3f  %s\n", f.axis.c_str(), f.backend.c_str(), f.measure.c_str(),
+                f.exponent, f.last_exponent, f.r2_linear,
+                f.expectation.empty() ? "-" : (f.expectation + (f.meets ? ": holds" : ": DOES NOT HOLD")).c_str());
+    fits.push_back({{"axis", f.axis}, {"backend", f.backend}, {"measure", f.measure}, {"exponent", f.exponent},
+                    {"last_exponent", f.last_exponent}, {"r2_linear", f.r2_linear}, {"expectation", f.expectation},
+                    {"meets", f.meets}});
+  }
+  if (r.rss_10m_raster_mib > 0)
+    std::printf("\n10M triangles at 1024²: peak %.0f MiB raster, %.0f MiB ray tracer (limit 8192 MiB): %s\n",
+                r.rss_10m_raster_mib, r.rss_10m_raytrace_mib,
+                std::max(r.rss_10m_raster_mib, r.rss_10m_raytrace_mib) <= 8192 ? "within" : "OVER");
+  const std::filesystem::path dir(args.out);
+  write_text_atomically(dir / "scaling.svg", bench::scaling_svg(r));
+  const nlohmann::json j = {{"points", points}, {"fits", fits},
+                            {"rss_10m_mib", {{"raster", r.rss_10m_raster_mib}, {"raytrace", r.rss_10m_raytrace_mib}}}};
+  write_text_atomically(dir / "scaling.json", j.dump(2) + "\n");
+  if (!args.json.empty()) write_text_atomically(args.json, j.dump(2) + "\n");
+  std::printf("plot: %s\n", (dir / "scaling.svg").c_str());
+  return 0;
+}
+
 int run_bench(const BenchArgs& args) {
+  if (args.scaling) return run_scaling(args);
   const int runs = args.quick ? 3 : 7, spp = args.quick ? 4 : 16;
   nlohmann::json out = nlohmann::json::object();
 
@@ -78,6 +126,28 @@ int run_bench(const BenchArgs& args) {
                 m.megapixels_per_s);
     out["metrics"][m.metric] = {{"ms", stats_json(m.ms)}, {"megapixels_per_s", m.megapixels_per_s}, {"runs", runs}};
   }
+
+  const bench::RasterPassBench raster = bench::raster_pass_bench(runs, args.quick);
+  std::printf("rasterizer: %s, GL timer queries, %d runs after a warm-up frame\n", raster.device.c_str(), runs);
+  std::printf("%-22s %-58s %10s %10s %10s\n", "raster pass", "configuration", "median ms", "min", "max");
+  for (const bench::RasterPassRow& r : raster.rows) {
+    std::printf("%-22s %-58s %10.3f %10.3f %10.3f\n", r.pass.c_str(), r.configuration.c_str(), r.ms.median, r.ms.min,
+                r.ms.max);
+    out["raster"]["passes"].push_back({{"pass", r.pass}, {"configuration", r.configuration}, {"ms", stats_json(r.ms)}});
+  }
+  std::printf("issue 9 target frame (cornell-box 1024^2, shadow.resolution=2048; every pass but *_setup and "
+              "readback): %.2f ms (min %.2f, max %.2f) %s %.0f ms: %s; whole render call (wall clock) %.2f ms "
+              "(min %.2f, max %.2f)\n",
+              raster.frame_ms.median, raster.frame_ms.min, raster.frame_ms.max, raster.meets_target() ? "<" : ">=",
+              bench::RasterPassBench::kTargetMs, raster.meets_target() ? "meets the target" : "misses the target",
+              raster.total_ms.median, raster.total_ms.min, raster.total_ms.max);
+  out["raster"]["device"] = raster.device;
+  out["raster"]["runs"] = runs;
+  out["raster"]["target_frame"] = {{"configuration", "cornell-box 1024^2, shadow.resolution=2048"},
+                                   {"frame_ms", stats_json(raster.frame_ms)},
+                                   {"total_ms", stats_json(raster.total_ms)},
+                                   {"target_ms", bench::RasterPassBench::kTargetMs},
+                                   {"meets_target", raster.meets_target()}};
   if (!args.json.empty()) write_text_atomically(args.json, out.dump(2) + "\n");
   return 0;
 }
@@ -90,6 +160,10 @@ Subcommand add_bench_command(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Bench scene (a sphere of 81,920 triangles is added)")->capture_default_str();
   cmd->add_option("--json", args->json, "Write the figures as JSON");
   cmd->add_flag("--quick", args->quick, "Fewer repeats");
+  cmd->add_flag("--scaling", args->scaling,
+                "Scaling curves instead: both backends against triangles (10k-10M), pixels (256²-2048²) and lights "
+                "(1-16), with peak memory, fitted exponents and a log-log SVG");
+  cmd->add_option("--out", args->out, "Where --scaling writes its scenes, timings and scaling.svg")->capture_default_str();
   return {cmd, [args] { return run_bench(*args); }};
 }
 

@@ -27,6 +27,7 @@ struct RenderArgs {
   int width = 0, height = 0, threads = 0;
   int spp = 0;  // 0: the integrator's default
   std::vector<std::string> sets;
+  bool warmup = false;
 };
 
 // Splits KEY=VALUE pairs into scene overrides and renderer settings.
@@ -85,15 +86,15 @@ int run_render(const RenderArgs& args) {
   }
   const Scene scene = load_scene(args.scene, overrides);
 
-  RenderResult result;
-  if (args.backend == "raster") {
-    // llvmpipe reads its thread count when the context is made.
-    if (args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
-    result = raster::render(scene, settings);
-  } else {
+  // llvmpipe reads its thread count when the context is made.
+  if (args.backend == "raster" && args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
+  auto render_frame = [&](Settings s) {
+    if (args.backend == "raster") return raster::render(scene, s);
     // raytrace, ao, pathtrace: integrators of the ray tracer (raytrace/integrators/registry.cpp)
-    result = raytrace::render(scene, settings, {.threads = args.threads, .integrator = args.backend});
-  }
+    return raytrace::render(scene, s, {.threads = args.threads, .integrator = args.backend});
+  };
+  if (args.warmup) render_frame(settings);  // first-use costs (shader JIT at first draw, thread pools) not timed
+  RenderResult result = render_frame(settings);
   Image& image = result.image;
   image.metadata["backend"] = args.backend;
   image.metadata["device"] = result.device;
@@ -133,6 +134,8 @@ Subcommand add_render_command(CLI::App& app) {
   cmd->add_option("--height", args->height, "Image height in pixels (overrides camera.height)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "Worker threads, 0 = all cores; the image does not depend on it")
       ->check(CLI::Range(0, 1024));
+  cmd->add_flag("--warmup", args->warmup,
+                "Render the frame once untimed first, so the reported times are of a warm frame (no shader JIT)");
   cmd->add_option("--set", args->sets,
                   "KEY=VALUE: a scene value by dotted JSON path (camera.width=256, lights.sun.elevation_deg=2, "
                   "scene.offset=1e6; lights and shapes by name) or a renderer setting (shadow.resolution=4096, "

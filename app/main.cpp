@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<duo::app::Subcommand> commands = {
       duo::app::add_render_command(app), duo::app::add_compare_command(app), duo::app::add_report_command(app),
-      duo::app::add_bench_command(app), duo::app::add_scenes_command(app), duo::app::add_suite_command(app)};
+      duo::app::add_bench_command(app), duo::app::add_scenes_command(app), duo::app::add_suite_command(app),
+      duo::app::add_info_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,9 +5,12 @@ add_library(duo_bench STATIC
   embree_ceilings.cpp
   integrator_throughput.cpp
   metric_throughput.cpp
+  raster_passes.cpp
   tutorial_pathtracer.cpp
+  scaling.cpp
+  scaling_plot.cpp
 )
-target_link_libraries(duo_bench PUBLIC common PRIVATE raytrace embree TBB::tbb)
+target_link_libraries(duo_bench PUBLIC common PRIVATE raster raytrace embree TBB::tbb)
 
 add_executable(micro_bench metrics_bench.cpp primary_pass_bench.cpp shading_bench.cpp)
 target_link_libraries(micro_bench PRIVATE common duo_bench raytrace benchmark::benchmark_main)

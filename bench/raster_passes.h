@@ -1,0 +1,43 @@
+#pragma once
+// The rasterizer's passes in `duorender bench`, in milliseconds from GL timer
+// queries (raster::render's RenderResult::passes): the shadow map per light type
+// and map size, the G-buffer, lighting and the aa = 2 resolve, AO (the bake per direction,
+// SSAO, GTAO), the reflection cube's capture, and issue 9's target frame, a
+// 1024² Cornell box with a 2048² shadow map, under 50 ms on llvmpipe.
+#include <string>
+#include <vector>
+
+#include "bench/run_stats.h"
+#include "common/render/render_result.h"
+
+namespace duo::bench {
+
+struct RasterPassRow {
+  std::string pass;           // the pass names summed, e.g. "shadow.ceiling", "ssao + ao_blur"
+  std::string configuration;  // scene, size and settings, e.g. "point light, 2048² map, cornell-box 1024²"
+  RunStats ms;                // GL timer-query milliseconds over the timed runs
+};
+
+struct RasterPassBench {
+  std::string device;  // the GL renderer string
+  int runs = 0;        // timed frames per configuration, after one untimed warm-up
+  std::vector<RasterPassRow> rows;
+  // Issue 9's target: cornell-box at 1024², shadow.resolution=2048.
+  RunStats frame_ms;  // frame_ms() of each run
+  RunStats total_ms;  // wall clock of each whole raster::render call
+  static constexpr double kTargetMs = 50.0;
+  bool meets_target() const { return frame_ms.median < kTargetMs; }
+};
+
+// What a frame costs: every pass but the one-off CPU preparation (lighting_setup,
+// ao_setup, ...: programs built and warmed; a name ending in _setup with no
+// light or mirror name after a dot) and the readback (a copy to the host, which
+// an interactive frame would not make).
+double frame_ms(const std::vector<PassTime>& passes);
+
+// Every configuration rendered once untimed (llvmpipe compiles shaders at the
+// first draw), then `runs` times. `quick` leaves out the 4096² shadow maps.
+// Scene paths are relative to the working directory (scenes/...).
+RasterPassBench raster_pass_bench(int runs, bool quick);
+
+}  // namespace duo::bench

@@ -1,0 +1,189 @@
+#include "bench/scaling.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "common/util/atomic_file.h"
+#include "common/util/error.h"
+
+extern char** environ;
+
+namespace duo::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+struct Config {
+  std::string axis;
+  double x;
+  std::string backend;
+  fs::path scene;
+  long long triangles;
+  int size;  // square image side
+};
+
+struct Measured {
+  double ms = 0.0, secondary_ms = 0.0, rss_mib = 0.0;
+};
+
+// One `duorender render` process; its pass times and its own peak RSS.
+Measured render_process(const fs::path& exe, const Config& c, const fs::path& out, int run) {
+  const std::string stem = c.axis + "-" + c.backend + "-" + std::to_string(static_cast<long long>(c.x)) + "-" +
+                           std::to_string(run);
+  const fs::path timing = out / (stem + ".json"), image = out / (stem + ".png"), log = out / (stem + ".log");
+  std::vector<std::string> args = {exe.string(), "render", c.scene.string(), "--backend", c.backend,
+                                   "--width", std::to_string(c.size), "--height", std::to_string(c.size),
+                                   "--set", "shapes.spheres.triangles=" + std::to_string(c.triangles),
+                                   "-o", image.string(), "--json", timing.string(), "--warmup"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (spawned != 0) throw RuntimeFailure("bench --scaling: cannot start " + exe.string());
+  int status = 0;
+  struct rusage usage {};
+  ::wait4(pid, &status, 0, &usage);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::ifstream in(log);
+    throw RuntimeFailure("bench --scaling: " + stem + " failed: " + std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  const Json t = Json::parse(std::ifstream(timing));
+  Measured m;
+  m.rss_mib = double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
+  for (const Json& p : t.at("passes")) {
+    const std::string name = p.at("name");
+    const double ms = p.at("ms");
+    if (c.backend == "raytrace") {
+      if (name == "trace") m.ms += ms;
+      if (name == "bvh_build") m.secondary_ms += ms;
+    } else {
+      const bool setup = name.size() > 6 && name.compare(name.size() - 6, 6, "_setup") == 0;
+      if (!setup && name != "readback") m.ms += ms;
+      if (name.rfind("shadow.", 0) == 0) m.secondary_ms += ms;
+    }
+  }
+  fs::remove(image);
+  return m;
+}
+
+// scenes/complex.json with `n` suns around the sky (irradiance split between them).
+fs::path lights_variant(const fs::path& complex, int n, const fs::path& out) {
+  Json doc = Json::parse(std::ifstream(complex));
+  Json lights = Json::array();
+  for (int k = 0; k < n; ++k)
+    lights.push_back({{"type", "directional"}, {"name", "sun" + std::to_string(k)}, {"elevation_deg", 40},
+                      {"azimuth_deg", std::fmod(30 + 360.0 * k / n, 360.0)}, {"irradiance", {3.0 / n, 3.0 / n, 3.0 / n}}});
+  doc["lights"] = lights;
+  const fs::path path = out / ("complex-lights-" + std::to_string(n) + ".json");
+  write_text_atomically(path, doc.dump(1));
+  return path;
+}
+
+double r_squared_linear(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i], syy += y[i] * y[i];
+  const double cov = sxy - sx * sy / n, vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
+  return vx > 0 && vy > 0 ? cov * cov / (vx * vy) : 0.0;
+}
+
+}  // namespace
+
+Fit fit(const std::vector<double>& x, const std::vector<double>& ms) {
+  Fit f;
+  std::vector<double> lx, ly;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i] > 0 && ms[i] > 0) lx.push_back(std::log(x[i])), ly.push_back(std::log(ms[i]));
+  if (lx.size() >= 2) {
+    const double n = double(lx.size());
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < lx.size(); ++i) sx += lx[i], sy += ly[i], sxx += lx[i] * lx[i], sxy += lx[i] * ly[i];
+    f.exponent = (sxy - sx * sy / n) / (sxx - sx * sx / n);
+    const std::size_t a = lx.size() - 2, b = lx.size() - 1;
+    f.last_exponent = (ly[b] - ly[a]) / (lx[b] - lx[a]);
+  }
+  f.r2_linear = r_squared_linear(x, ms);
+  return f;
+}
+
+ScalingResult run_scaling(const fs::path& exe, const fs::path& scenes_dir, const fs::path& out, bool quick) {
+  fs::create_directories(out);
+  const fs::path complex = scenes_dir / "complex.json";
+  const int runs = quick ? 1 : 3;
+  std::vector<Config> configs;
+  const std::vector<long long> triangles = quick ? std::vector<long long>{10'000, 100'000, 1'000'000}
+                                                 : std::vector<long long>{10'000, 100'000, 1'000'000, 10'000'000};
+  for (const char* backend : {"raytrace", "raster"}) {
+    for (long long n : triangles) configs.push_back({"triangles", double(n), backend, complex, n, 1024});
+    for (int size : {256, 512, 1024, 2048}) configs.push_back({"pixels", double(size) * size, backend, complex, 100'000, size});
+    for (int n : {1, 2, 4, 8, 16}) {
+      if (std::string(backend) == "raster" && n > 8) continue;  // the rasterizer's limit, shading::DUO_MAX_LIGHTS
+      configs.push_back({"lights", double(n), backend, lights_variant(complex, n, out), 100'000, 512});
+    }
+  }
+  ScalingResult result;
+  std::size_t done = 0;
+  const bool terminal = ::isatty(STDERR_FILENO);
+  for (const Config& c : configs) {
+    std::vector<double> ms, secondary;
+    double rss = 0.0;
+    for (int run = 0; run < runs; ++run) {
+      const Measured m = render_process(exe, c, out, run);
+      ms.push_back(m.ms);
+      secondary.push_back(m.secondary_ms);
+      rss = std::max(rss, m.rss_mib);
+    }
+    result.points.push_back({c.axis, c.x, c.backend, run_stats(ms), run_stats(secondary), rss, std::size_t(c.triangles)});
+    if (c.axis == "triangles" && c.triangles == 10'000'000)
+      (c.backend == "raster" ? result.rss_10m_raster_mib : result.rss_10m_raytrace_mib) = rss;
+    ++done;
+    if (terminal) std::fprintf(stderr, "\rbench --scaling: %zu/%zu configurations", done, configs.size());
+  }
+  if (terminal) std::fprintf(stderr, "\r%50s\r", "");
+
+  // The fits and the expectations of the header comment.
+  const std::map<std::pair<std::string, std::string>, std::string> expected = {
+      {{"triangles", "trace"}, "log"},    {{"triangles", "frame"}, "linear"}, {{"triangles", "shadow"}, "linear"},
+      {{"pixels", "trace"}, "linear"},    {{"pixels", "frame"}, "linear"},    {{"lights", "trace"}, "linear"},
+      {{"lights", "frame"}, "linear"},    {{"lights", "shadow"}, "linear"}};
+  for (const char* axis : {"triangles", "pixels", "lights"})
+    for (const char* backend : {"raytrace", "raster"})
+      for (int which = 0; which < 2; ++which) {
+        std::vector<double> x, y;
+        for (const ScalingPoint& p : result.points)
+          if (p.axis == axis && p.backend == backend) x.push_back(p.x), y.push_back(which ? p.secondary_ms.median : p.ms.median);
+        const std::string measure = std::string(backend) == "raytrace" ? (which ? "bvh_build" : "trace") : (which ? "shadow" : "frame");
+        Fit f = fit(x, y);
+        f.axis = axis;
+        f.backend = backend;
+        f.measure = measure;
+        const auto e = expected.find({axis, measure});
+        f.expectation = e == expected.end() ? "" : e->second;
+        if (f.expectation == "log") f.meets = f.exponent < 0.35;
+        // Linear means ms = a + b·x: a fixed part (per-pixel work on the triangle axis) bends the
+        // log-log line, so the straight-line fit judges it.
+        if (f.expectation == "linear") f.meets = f.r2_linear >= 0.95;
+        result.fits.push_back(f);
+      }
+  return result;
+}
+
+}  // namespace duo::bench
