@@ -7,8 +7,10 @@
 
 #include "app/commands.h"
 #include "common/util/error.h"
+#include "common/util/interrupt_cleanup.h"
 
 int main(int argc, char** argv) {
+  duo::install_interrupt_cleanup();  // an interrupted write leaves no temporary behind
   CLI::App app{"duorender: the same scene rasterized and ray traced, and how they differ"};
   app.require_subcommand(1);
   const std::vector<duo::app::Subcommand> commands = {

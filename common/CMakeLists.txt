@@ -46,6 +46,7 @@ add_library(common STATIC
   report/thresholds.cpp
   report/comparison_page.cpp
   util/atomic_file.cpp
+  util/interrupt_cleanup.cpp
 )
 target_include_directories(common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(common PUBLIC glm::glm nlohmann_json::nlohmann_json

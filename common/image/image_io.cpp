@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
 
 #include <OpenImageIO/imageio.h>
@@ -9,6 +10,7 @@
 #include "common/image/rgb8_image.h"
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
+#include "common/util/interrupt_cleanup.h"
 
 namespace duo {
 namespace fs = std::filesystem;
@@ -54,6 +56,7 @@ void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const v
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out) throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
   const fs::path tmp = temporary_path_for(path);
+  const PendingOutput pending(tmp);
   if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close()) {
     std::string why = out->geterror();
     std::error_code ec;
@@ -70,9 +73,28 @@ void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const v
 
 }  // namespace
 
-void write_image(const Image& image, const fs::path& path) {
+std::size_t count_nonfinite(const Image& image) {
+  std::size_t n = 0;
+  for (float v : image.data()) n += !std::isfinite(v);
+  return n;
+}
+
+void write_image(const Image& input, const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  // NaN and ±inf never reach a file: they are written as 0, counted in the
+  // file ("duorender:nonfinite_values") and reported on stderr.
+  const std::size_t nonfinite = count_nonfinite(input);
+  Image cleaned;
+  if (nonfinite) {
+    cleaned = input;
+    for (float& v : cleaned.data())
+      if (!std::isfinite(v)) v = 0.0f;
+    cleaned.metadata["nonfinite_values"] = std::to_string(nonfinite);
+    std::fprintf(stderr, "duorender: warning: %s: %zu non-finite values (NaN or inf) written as 0\n",
+                 path.string().c_str(), nonfinite);
+  }
+  const Image& image = nonfinite ? cleaned : input;
   if (ext == ".exr") {
     OIIO::ImageSpec spec(image.width(), image.height(), image.channel_count(), OIIO::TypeDesc::FLOAT);
     spec.channelnames = image.channels();

@@ -15,8 +15,13 @@ Image read_image(const std::filesystem::path& path);
 // Writes by extension: .exr keeps every channel as 32-bit float; .png writes the
 // beauty (R, G, B) tone-mapped by tonemap_srgb. The file is written under a
 // temporary name in the same directory and renamed, so a failed or interrupted
-// write leaves nothing half-written. Throws RuntimeFailure on failure.
+// write leaves nothing half-written. NaN and ±inf are written as 0, their
+// count stored as metadata "nonfinite_values" and reported on stderr.
+// Throws RuntimeFailure on failure.
 void write_image(const Image& image, const std::filesystem::path& path);
+
+// The values of `image` that are NaN or ±inf.
+std::size_t count_nonfinite(const Image& image);
 
 // PNG operator: clamp linear radiance to [0, 1], then the sRGB transfer function
 // (IEC 61966-2-1), quantised to 8 bits with rounding. No exposure, no curve: a

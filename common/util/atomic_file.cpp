@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "common/util/error.h"
+#include "common/util/interrupt_cleanup.h"
 
 namespace duo {
 
@@ -20,6 +21,7 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
 
 void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
   const auto tmp = temporary_path_for(path);
+  const PendingOutput pending(tmp);
   std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -4,6 +4,9 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +14,8 @@
 #include "common/image/image_io.h"
 #include "tests/app/run_cli.h"
 #include "tests/support/temp_dir.h"
+
+extern char** environ;
 
 namespace duo {
 namespace {
@@ -129,6 +134,26 @@ TEST_F(Cli, RenderJsonListsEveryPassWithItsTime) {
   const nlohmann::json stdout_timing = nlohmann::json::parse(r.output);
   EXPECT_EQ(stdout_timing["passes"][0]["name"], "bvh_build");
   EXPECT_EQ(stdout_timing["metadata"]["raytrace.primary_rays"], "256");
+}
+
+// SIGTERM and SIGINT in the middle of a long render: the process ends by the
+// signal and leaves nothing in the output directory (no output, no temporary).
+TEST_F(Cli, InterruptedRenderLeavesNoFiles) {
+  for (int signal : {SIGTERM, SIGINT}) {
+    std::vector<std::string> args = {DUORENDER, "render", cornell, "--backend", "pathtrace", "--spp", "100000",
+                                     "--width", "64", "--height", "64", "-o", at("pt.exr"), "-o", at("pt.png")};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    ASSERT_EQ(::posix_spawn(&pid, DUORENDER, nullptr, nullptr, argv.data(), environ), 0);
+    ::usleep(1500 * 1000);  // well into the trace (it would take minutes)
+    ::kill(pid, signal);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << "signal " << signal << ", status " << status;
+    EXPECT_TRUE(files().empty()) << "signal " << signal << ": " << (files().empty() ? "" : files().front());
+  }
 }
 
 TEST_F(Cli, WithoutAGlContextRasterFailsClearlyAndRaytraceStillWorks) {

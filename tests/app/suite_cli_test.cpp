@@ -53,8 +53,10 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
   const auto expected = results_set(dir / "whole");
   ASSERT_EQ(expected.size(), 12u);
 
-  // Start a run and SIGKILL it once it has recorded 3 jobs.
-  const fs::path run = dir / "killed";
+  // Start a run and kill it once it has recorded 3 jobs: SIGTERM (what a
+  // scheduler sends) and SIGKILL (nothing can be cleaned up).
+  for (const int signal : {SIGTERM, SIGKILL}) {
+  const fs::path run = dir / ("killed-" + std::to_string(signal));
   std::vector<std::string> args = {DUORENDER, "suite", kTiny, "-o", run.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -64,11 +66,14 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (records(run / "results.jsonl").size() < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  ::kill(pid, SIGKILL);
+  ::kill(pid, signal);
   int status = 0;
   ::waitpid(pid, &status, 0);
   const std::size_t recorded = records(run / "results.jsonl").size();
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (" << recorded << " records)";
+  if (signal == SIGTERM)  // SIGKILL may leave a hidden temporary (never a partial output); SIGTERM may not
+    for (const auto& e : fs::recursive_directory_iterator(run))
+      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "SIGTERM left " << e.path();
   EXPECT_LT(recorded, expected.size());
   EXPECT_FALSE(fs::exists(run / "report.html")) << "the report is written only when the run completes";
 
@@ -77,6 +82,7 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
   EXPECT_NE(resumed.output.find(std::to_string(recorded) + " kept from before"), std::string::npos) << resumed.output;
   EXPECT_EQ(results_set(run), expected);
   EXPECT_TRUE(fs::exists(run / "report.html"));
+  }
 }
 
 // Two worker processes give the same results as one (jobs share nothing but

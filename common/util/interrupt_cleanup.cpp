@@ -1,0 +1,57 @@
+#include "common/util/interrupt_cleanup.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+
+namespace duo {
+namespace {
+
+// A fixed table the handler can walk without allocating or locking: a slot is
+// claimed by flipping `used`, its path written, then `ready` set.
+constexpr int kSlots = 64;
+constexpr std::size_t kPathBytes = 4096;
+struct Slot {
+  std::atomic<bool> used{false}, ready{false};
+  char path[kPathBytes];
+};
+Slot g_slots[kSlots];
+
+void remove_pending_and_reraise(int signal) {
+  for (Slot& s : g_slots)
+    if (s.ready.load(std::memory_order_acquire)) ::unlink(s.path);  // async-signal-safe
+  ::signal(signal, SIG_DFL);
+  ::raise(signal);
+}
+
+}  // namespace
+
+void install_interrupt_cleanup() {
+  struct sigaction action {};
+  action.sa_handler = remove_pending_and_reraise;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
+}
+
+PendingOutput::PendingOutput(const std::filesystem::path& temporary) {
+  const std::string text = temporary.string();
+  if (text.size() >= kPathBytes) return;
+  for (int i = 0; i < kSlots; ++i) {
+    bool expected = false;
+    if (!g_slots[i].used.compare_exchange_strong(expected, true)) continue;
+    std::memcpy(g_slots[i].path, text.c_str(), text.size() + 1);
+    g_slots[i].ready.store(true, std::memory_order_release);
+    slot_ = i;
+    return;
+  }
+}
+
+PendingOutput::~PendingOutput() {
+  if (slot_ < 0) return;
+  g_slots[slot_].ready.store(false, std::memory_order_release);
+  g_slots[slot_].used.store(false, std::memory_order_release);
+}
+
+}  // namespace duo
