@@ -19,6 +19,7 @@
 #include "common/scene/translate.h"
 #include "common/shading/shading.h"
 #include "common/util/error.h"
+#include "common/util/resource_limits.h"
 #include "raster/ao/ao_options.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/passes/gbuffer_pass.h"
@@ -104,6 +105,25 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
     translate(*rebased, -world_origin);
   }
   const Scene& scene = rebased ? *rebased : world_scene;
+
+  // The estimate, before any GL allocation: G-buffer (six RGBA32F-sized
+  // targets per sample, four samples with msaa), lighting and resolve targets,
+  // shadow maps (six faces for a cube), vertex and index buffers, and the
+  // image read back.
+  {
+    const std::uint64_t samples = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height) *
+                                  std::uint64_t(aa) * std::uint64_t(aa) * (supersampling.msaa > 1 ? 2 : 1);
+    const std::uint64_t map = std::uint64_t(shadow_options.resolution) * std::uint64_t(shadow_options.resolution) * 4;
+    std::uint64_t maps = 0;
+    for (const Light& light : scene.lights)
+      maps += map * (light.type == LightType::Point ? 6 : std::max(1, shadow_options.cascades.count));
+    require_triangles("raster: the scene", scene.triangle_count());
+    require_memory("raster: a " + std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
+                       " frame (aa " + std::to_string(aa) + ") with " + std::to_string(scene.lights.size()) +
+                       " shadow map(s) of " + std::to_string(shadow_options.resolution) + "²",
+                   samples * 16 * 10 + maps + scene.triangle_count() * 3 * 36 +
+                       std::uint64_t(scene.camera.width) * scene.camera.height * 4 * 32);
+  }
 
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);

@@ -38,6 +38,7 @@
 #include "common/image/channels.h"
 #include "common/render/supersampling.h"
 #include "common/util/error.h"
+#include "common/util/resource_limits.h"
 #include "raytrace/embree/device.h"
 #include "raytrace/embree/scene_build.h"
 #include "raytrace/integrators/integrator.h"
@@ -107,6 +108,15 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
   const auto seed = std::uint32_t(settings.get<std::int64_t>("seed", 0));
   const bool robust = settings.get<bool>("raytrace.robust", true);
   const OffsetRule offset = OffsetRule::from_settings(settings);
+  // The estimate, before any allocation: the image (its standard channels and
+  // a few more), per-triangle hit records (~120 bytes) and Embree's BVH with
+  // its triangle copies (~100 bytes per triangle).
+  const std::uint64_t pixels = std::uint64_t(camera.width) * std::uint64_t(camera.height);
+  const std::uint64_t triangles = scene.triangle_count();
+  require_triangles("raytrace: the scene", triangles);
+  require_memory("raytrace: a " + std::to_string(camera.width) + "x" + std::to_string(camera.height) + " image of " +
+                     std::to_string(triangles) + " triangles",
+                 pixels * 4 * (channels::standard(scene).size() + 8) + triangles * 220);
 
   RenderResult result;
   // Everything runs inside one arena of the requested size: the tile loop and

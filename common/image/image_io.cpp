@@ -27,6 +27,7 @@ float srgb_to_linear(float encoded) {
 Image read_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path.string() + ": no such file");
+  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": a directory, not an image file");
   if (!fs::is_regular_file(path, ec)) throw InputError(path.string() + ": not a regular file");
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw InputError(path.string() + ": cannot read image: " + OIIO::geterror());

@@ -232,7 +232,9 @@ class Importer {
 }  // namespace
 
 GltfImport import_gltf(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file.string() + ": a directory, not a glTF file");
+  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string error, warning;

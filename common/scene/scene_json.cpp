@@ -18,6 +18,7 @@
 #include "common/scene/shapes.h"
 #include "common/scene/translate.h"
 #include "common/util/error.h"
+#include "common/util/resource_limits.h"
 
 namespace duo {
 namespace {
@@ -433,6 +434,7 @@ Scene parse_scene(const Json& document, const Path& source) {
   if (root.has("environment")) scene.environment = parse_environment(root.object("environment"), source.parent_path());
   apply_offset(scene, root);
   root.reject_unknown_keys();
+  require_triangles(source.string(), scene.triangle_count());
   return scene;
 }
 

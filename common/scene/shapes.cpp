@@ -137,7 +137,10 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
-  if (!std::filesystem::is_regular_file(path) || !reader.ParseFromFile(path.string(), config)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": OBJ: no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": OBJ: a directory, not a file");
+  if (!std::filesystem::is_regular_file(path, ec) || !reader.ParseFromFile(path.string(), config)) {
     std::string why = reader.Error().empty() ? "cannot be read" : reader.Error();
     while (!why.empty() && why.back() == '\n') why.pop_back();
     throw InputError(path.string() + ": OBJ " + why);

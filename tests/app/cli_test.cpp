@@ -136,6 +136,33 @@ TEST_F(Cli, RenderJsonListsEveryPassWithItsTime) {
   EXPECT_EQ(stdout_timing["metadata"]["raytrace.primary_rays"], "256");
 }
 
+// The caps of common/util/resource_limits.h, overridden low: the estimate is
+// refused before anything is allocated, exit 2, naming the request and the
+// variable that sets the cap; nothing is written.
+TEST_F(Cli, RequestsAboveTheMemoryAndTriangleCapsAreRefusedBeforeAllocation) {
+  Outcome r = run("render " + cornell + " --backend raster --width 4096 --height 4096 -o " + at("r.exr"),
+                  "DUO_MAX_MEMORY_MIB=64");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("raster: a 4096x4096 frame"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("above the limit of 64 MiB (DUO_MAX_MEMORY_MIB)"), std::string::npos) << r.output;
+  r = run("render " + cornell + " --backend raytrace --width 8192 --height 8192 -o " + at("t.exr"),
+          "DUO_MAX_MEMORY_MIB=64");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("raytrace: a 8192x8192 image"), std::string::npos) << r.output;
+  const std::string complex = std::string(DUO_SCENES_DIR) + "/complex.json";
+  r = run("render " + complex + " --backend raytrace -o " + at("c.exr"), "DUO_MAX_TRIANGLES=50000");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("complex.json: 101122 triangles, above the limit of 50000 (DUO_MAX_TRIANGLES)"),
+            std::string::npos) << r.output;
+  r = run("render " + cornell + " --backend raster -o " + at("r.exr"), "DUO_MAX_MEMORY_MIB=lots");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("DUO_MAX_MEMORY_MIB=lots: expected a positive integer"), std::string::npos) << r.output;
+  EXPECT_TRUE(files().empty());
+  // Within the caps the same requests render (a 256² frame under the same 64 MiB).
+  r = run("render " + cornell + " --backend raster --width 256 --height 256 -o " + at("ok.exr"), "DUO_MAX_MEMORY_MIB=64");
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
 // SIGTERM and SIGINT in the middle of a long render: the process ends by the
 // signal and leaves nothing in the output directory (no output, no temporary).
 TEST_F(Cli, InterruptedRenderLeavesNoFiles) {

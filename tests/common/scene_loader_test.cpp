@@ -175,6 +175,24 @@ TEST_F(SceneFile, ObjMeshesResolveRelativeToTheSceneFile) {
   EXPECT_NE(message.find(p.string() + ": /shapes/1/obj: "), std::string::npos) << message;
   EXPECT_NE(message.find("missing.obj"), std::string::npos) << message;
 
+  EXPECT_NE(message.find("missing.obj: OBJ: no such file"), std::string::npos) << message;
+
+  // A directory where the mesh should be.
+  doc["shapes"][1]["obj"] = "meshes";
+  const std::string directory = error_of(write(doc.dump()));
+  EXPECT_NE(directory.find("/shapes/1/obj: "), std::string::npos) << directory;
+  EXPECT_NE(directory.find("meshes: OBJ: a directory, not a file"), std::string::npos) << directory;
+
+  // An unreadable file (not testable as root, who reads everything).
+  if (::geteuid() != 0) {
+    std::ofstream(dir / "meshes" / "locked.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    fs::permissions(dir / "meshes" / "locked.obj", fs::perms::none);
+    doc["shapes"][1]["obj"] = "meshes/locked.obj";
+    const std::string locked = error_of(write(doc.dump()));
+    EXPECT_NE(locked.find(p.string() + ": /shapes/1/obj: "), std::string::npos) << locked;
+    fs::permissions(dir / "meshes" / "locked.obj", fs::perms::owner_all);
+  }
+
   std::ofstream(dir / "meshes" / "bad.obj") << "v 0 0 0\nf 1 7 9\n";
   doc["shapes"][1]["obj"] = "meshes/bad.obj";
   EXPECT_NE(error_of(write(doc.dump())).find("/shapes/1/obj: "), std::string::npos);
