@@ -15,6 +15,7 @@
 #include "common/scene/camera.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/shapes.h"
+#include "common/util/error.h"
 #include "tests/support/scene_builders.h"
 
 namespace duo::raytrace {
@@ -24,6 +25,27 @@ TEST(EmbreeDevice, ReportsItsVersion) {
   embree::Device device;
   EXPECT_EQ(device.version(), "3.13.5");
   EXPECT_NO_THROW(device.check("nothing"));
+}
+
+// An Embree error (here: an index buffer of 2^40 triangles, 13 TB, which
+// Embree cannot allocate; the wrapper never reads past the one real triangle,
+// as it copies only into buffers Embree did allocate) becomes a RuntimeFailure
+// naming the call, Embree's error code and its message.
+TEST(EmbreeDevice, ErrorsBecomeExceptionsWithTheDeviceErrorString) {
+  embree::Device device;
+  embree::Bvh bvh(device, {});
+  const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<glm::uvec3> triangles = {{0, 1, 2}};
+  try {
+    bvh.add_triangles(positions, std::span<const glm::uvec3>(triangles.data(), std::size_t(1) << 40));
+    bvh.commit();
+    FAIL() << "no error reported";
+  } catch (const RuntimeFailure& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Embree error during"), std::string::npos) << what;
+    // The code (RTC_ERROR_INVALID_ARGUMENT, by its name) and Embree's message ("buffer too large" in 3.13).
+    EXPECT_NE(what.find("adding a triangle geometry: invalid argument: "), std::string::npos) << what;
+  }
 }
 
 TEST(EmbreeBvh, ClosestHitAndAnyHit) {
