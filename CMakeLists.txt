@@ -8,6 +8,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A clang build of `common` and the libFuzzer targets only (tests/fuzz, run by scripts/fuzz).
+option(DUO_FUZZ "Build only common and the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 add_compile_options(-Wall -Wextra)
 # GCC 12 warns -Wrestrict on plain std::string concatenation inlined from
 # char_traits (a false positive, GCC bug 105329): silenced so real warnings show.
@@ -31,6 +33,10 @@ find_package(benchmark REQUIRED)
 include(cmake/EmbedGlsl.cmake)
 
 add_subdirectory(common)
+if(DUO_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(raster)
 add_subdirectory(raytrace)
 add_subdirectory(suite)

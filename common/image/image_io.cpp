@@ -24,7 +24,26 @@ float srgb_to_linear(float encoded) {
   return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
+namespace {
+
+// Files come from others: read them with the strict readers. OpenEXR's core
+// reader refuses a truncated header that makes the default one allocate ~2 GB
+// (found by tests/fuzz/fuzz_image.cpp), and a file its own format's reader
+// rejects is not handed to every other reader OpenImageIO has (DICOM, RAW,
+// video, …), which would widen what an untrusted file can reach.
+void use_strict_readers() {
+  static const bool done = [] {
+    OIIO::attribute("openexr:core", 1);
+    OIIO::attribute("try_all_readers", 0);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
 Image read_image(const fs::path& path) {
+  use_strict_readers();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path.string() + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path.string() + ": a directory, not an image file");

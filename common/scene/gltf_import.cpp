@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <set>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -29,8 +30,8 @@ class Reader {
     const tinygltf::Accessor& a = accessor(index, where);
     if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
       fail(where, "expected a VEC3 accessor of floats");
+    const auto [data, stride] = elements(a, sizeof(glm::vec3), where);  // before `count` sizes anything
     std::vector<glm::vec3> out(a.count);
-    const auto [data, stride] = elements(a, sizeof(glm::vec3), where);
     for (std::size_t i = 0; i < a.count; ++i) {
       std::memcpy(&out[i], data + i * stride, sizeof(glm::vec3));
       if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
@@ -74,11 +75,14 @@ class Reader {
     if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size()) fail(where, "bufferView without a buffer");
     const std::vector<unsigned char>& buffer = model_.buffers[std::size_t(view.buffer)].data;
     const std::size_t stride = view.byteStride ? view.byteStride : element;
-    const std::size_t begin = view.byteOffset + a.byteOffset;
-    if (a.count > 0 && (begin + (a.count - 1) * stride + element > view.byteOffset + view.byteLength ||
-                        view.byteOffset + view.byteLength > buffer.size()))
+    // Compared by subtraction and division: offsets and counts are the file's
+    // own 64-bit numbers, and a sum or product of them can wrap.
+    if (view.byteLength > buffer.size() || view.byteOffset > buffer.size() - view.byteLength)
+      fail(where, "bufferView reaches past its buffer");
+    if (a.count > 0 && (a.byteOffset > view.byteLength || element > view.byteLength - a.byteOffset ||
+                        a.count - 1 > (view.byteLength - a.byteOffset - element) / stride))
       fail(where, "accessor reaches past its buffer");
-    return {buffer.data() + begin, stride};
+    return {buffer.data() + view.byteOffset + a.byteOffset, stride};
   }
 
   const tinygltf::Model& model_;
@@ -112,7 +116,11 @@ class Importer {
   void node(int index, const glm::mat4& parent, int depth) {
     const std::string where = "/nodes/" + std::to_string(index);
     if (index < 0 || std::size_t(index) >= model_.nodes.size()) read_.fail(where, "node index out of range");
-    if (depth > 64) read_.fail(where, "node tree deeper than 64 (a cycle?)");
+    if (depth > 64) read_.fail(where, "node tree deeper than 64");
+    // glTF nodes form disjoint trees (a node has at most one parent). A node
+    // reached again is a cycle, or a child listed twice: a chain of such nodes
+    // would be walked, and its meshes copied, 2^depth times.
+    if (!visited_.insert(index).second) read_.fail(where, "node reached twice (a cycle, or a node with two parents)");
     const tinygltf::Node& n = model_.nodes[std::size_t(index)];
     const glm::mat4 world = parent * local_transform(n);
     if (n.mesh >= 0) mesh(n.mesh, world);
@@ -227,6 +235,7 @@ class Importer {
   const tinygltf::Model& model_;
   Reader read_;
   std::map<int, std::uint32_t> materials_;
+  std::set<int> visited_;  // nodes walked so far
 };
 
 }  // namespace

@@ -151,11 +151,12 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
   bool all_normals = true;
   for (const tinyobj::shape_t& shape : reader.GetShapes())
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
-      if (idx.vertex_index < 0 || std::size_t(3 * idx.vertex_index + 2) >= attrib.vertices.size())
+      // Index arithmetic in size_t: 3·index in int overflows for face indices past 2^31/3.
+      if (idx.vertex_index < 0 || 3 * std::size_t(idx.vertex_index) + 2 >= attrib.vertices.size())
         throw InputError(path.string() + ": OBJ face refers to a missing vertex");
       const float* p = &attrib.vertices[3 * std::size_t(idx.vertex_index)];
       mesh.positions.emplace_back(p[0], p[1], p[2]);
-      if (idx.normal_index >= 0 && std::size_t(3 * idx.normal_index + 2) < attrib.normals.size()) {
+      if (idx.normal_index >= 0 && 3 * std::size_t(idx.normal_index) + 2 < attrib.normals.size()) {
         const float* n = &attrib.normals[3 * std::size_t(idx.normal_index)];
         mesh.normals.emplace_back(n[0], n[1], n[2]);
       } else {

@@ -13,7 +13,9 @@ add_executable(common_tests
   artefact_sections_test.cpp
   html_report_test.cpp
   flip_test.cpp
+  fuzz_regression_test.cpp
 )
 target_link_libraries(common_tests PRIVATE common test_support OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb TinyGLTF::TinyGLTF)
-target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                           DUO_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 gtest_discover_tests(common_tests)
