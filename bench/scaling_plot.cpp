@@ -47,14 +47,16 @@ std::string panel(const ScalingResult& r, const char* axis, const char* x_label,
   auto Y = [&](double y) { return kTop + kPlotH - (std::log10(y) - ly0) / (ly1 - ly0) * kPlotH; };
   std::string s = "<rect x=\"" + num(offset_x + kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(kPlotW) +
                   "\" height=\"" + num(kPlotH) + "\" fill=\"none\" stroke=\"#888\"/>\n";
-  for (double d = lx0; d <= lx1; ++d) {
+  for (int e = int(lx0); e <= int(lx1); ++e) {  // whole decades: an integer counter
+    const double d = e;
     char t[32];
     std::snprintf(t, sizeof t, "1e%g", d);
     s += "<line x1=\"" + num(X(std::pow(10, d))) + "\" y1=\"" + num(kTop) + "\" x2=\"" + num(X(std::pow(10, d))) +
          "\" y2=\"" + num(kTop + kPlotH) + "\" stroke=\"#ddd\"/><text x=\"" + num(X(std::pow(10, d))) + "\" y=\"" +
          num(kTop + kPlotH + 14) + "\" text-anchor=\"middle\">" + t + "</text>\n";
   }
-  for (double d = ly0; d <= ly1; ++d) {
+  for (int e = int(ly0); e <= int(ly1); ++e) {
+    const double d = e;
     char t[32];
     std::snprintf(t, sizeof t, "%g", std::pow(10, d));
     s += "<line x1=\"" + num(offset_x + kLeft) + "\" y1=\"" + num(Y(std::pow(10, d))) + "\" x2=\"" +

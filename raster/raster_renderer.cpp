@@ -106,10 +106,19 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   }
   const Scene& scene = rebased ? *rebased : world_scene;
 
-  // The estimate, before any GL allocation: G-buffer (six RGBA32F-sized
-  // targets per sample, four samples with msaa), lighting and resolve targets,
-  // shadow maps (six faces for a cube), vertex and index buffers, and the
-  // image read back.
+  RenderDevice& device = RenderDevice::get();
+  const RenderDevice::Session session(device);
+  gl::ErrorLog& errors = device.errors();
+  gl::require_render_target_size("camera size", scene.camera.width, scene.camera.height);
+  if (aa > 1)  // the size passed the check above, so aa (≤ 64) times it cannot overflow
+    gl::require_render_target_size("--set aa=" + std::to_string(aa) + ": the camera size " +
+                                       std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
+                                       " × " + std::to_string(aa) + " =",
+                                   aa * scene.camera.width, aa * scene.camera.height);
+  // The memory estimate, before any GL allocation (after the GL size limits,
+  // whose message is the more specific): G-buffer (six RGBA32F-sized targets
+  // per sample, four samples with msaa), lighting and resolve targets, shadow
+  // maps (six faces for a cube), vertex and index buffers, the image read back.
   {
     const std::uint64_t samples = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height) *
                                   std::uint64_t(aa) * std::uint64_t(aa) * (supersampling.msaa > 1 ? 2 : 1);
@@ -125,15 +134,6 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
                        std::uint64_t(scene.camera.width) * scene.camera.height * 4 * 32);
   }
 
-  RenderDevice& device = RenderDevice::get();
-  const RenderDevice::Session session(device);
-  gl::ErrorLog& errors = device.errors();
-  gl::require_render_target_size("camera size", scene.camera.width, scene.camera.height);
-  if (aa > 1)  // the size passed the check above, so aa (≤ 64) times it cannot overflow
-    gl::require_render_target_size("--set aa=" + std::to_string(aa) + ": the camera size " +
-                                       std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
-                                       " × " + std::to_string(aa) + " =",
-                                   aa * scene.camera.width, aa * scene.camera.height);
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
   const GpuScene gpu_scene(scene);

@@ -37,6 +37,8 @@ SceneLights::SceneLights(const Scene& scene) : scene_(scene) {
       const glm::vec3 v0 = mesh.positions[tri.x], v1 = mesh.positions[tri.y], v2 = mesh.positions[tri.z];
       glm::vec3 ng;
       {
+        // An RAII guard (cppcheck cannot see _mm_setcsr): constructing it is its use.
+        // cppcheck-suppress unusedVariable
         ScopedFlushDenormals flush;  // the float mode of the tiles that used to compute it per sample
         ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
       }

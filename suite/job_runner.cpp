@@ -70,7 +70,9 @@ SuiteRecord base_record(const Manifest& m, const Job& job) {
 
 void flatten(const Json& j, const std::string& prefix, std::map<std::string, double>& out) {
   for (const auto& [k, v] : j.items()) {
-    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    std::string key = prefix;
+    if (!key.empty()) key += '.';
+    key += k;
     if (v.is_number()) out[key] = v.get<double>();
     else if (v.is_object()) flatten(v, key, out);
   }

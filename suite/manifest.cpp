@@ -78,7 +78,7 @@ class Planner {
     j.settings = merged(merged(scene.set, scene_keys(test_settings, true)), spec.set);
     finish(j, scene, nullptr);
     j.label = "reference · " + spec.backend + (spec.set.empty() ? "" : " " + spec.set.dump());
-    const std::string id = j.id;
+    std::string id = j.id;
     if (seen_.insert(id).second) references_.push_back(std::move(j));
     return id;
   }

@@ -86,6 +86,7 @@ void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const Ru
     std::vector<std::string> args = {o.executable.string(), "suite", "--manifest", manifest_path.string(),
                                      "--run-jobs", job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()};
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     pid_t pid = 0;

@@ -19,6 +19,7 @@ inline const std::vector<std::string> kRgb = {"R", "G", "B"};
 inline std::vector<std::pair<int, int>> channel_pairs(const Image& reference, const Image& test,
                                                       const std::vector<std::string>& channels) {
   std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(channels.size());
   for (const std::string& n : channels) pairs.emplace_back(reference.channel(n), test.channel(n));
   return pairs;
 }

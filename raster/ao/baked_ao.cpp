@@ -194,6 +194,7 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
   const int batch = std::min(DUO_AO_BAKE_BATCH, int(query(GL_MAX_ARRAY_TEXTURE_LAYERS)));
   const gl::Texture maps = gl::create_target_layers(GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, options.map_resolution, batch);
   std::vector<gl::Framebuffer> map_targets;
+  map_targets.reserve(std::size_t(batch));
   for (int k = 0; k < batch; ++k) map_targets.push_back(gl::create_framebuffer("ao_bake map", {}, maps.get(), k));
 
   // The sums: one texel per vertex, rows as wide as the GL allows, or the atlas.

@@ -80,7 +80,7 @@ LightmapAtlas pack_lightmap_atlas(const std::vector<TriangleMesh>& meshes, float
         for (int k = 0; k < 3; ++k) {
           const glm::vec3 p = mesh.positions[mesh.triangles[std::size_t(t) - base][k]] - origin;
           const glm::vec2 q = texels_per_unit * glm::vec2(glm::dot(p, u), glm::dot(p, v));
-          atlas.corners[std::size_t(3 * t + k)] = q;
+          atlas.corners[3 * std::size_t(t) + std::size_t(k)] = q;
           chart.min = glm::min(chart.min, q);
           chart.max = glm::max(chart.max, q);
         }
@@ -106,7 +106,7 @@ LightmapAtlas pack_lightmap_atlas(const std::vector<TriangleMesh>& meshes, float
     atlas.chart_rects[std::size_t(c)] = {x, y, x + chart.size.x, y + chart.size.y};
     const glm::vec2 offset = glm::vec2(x + padding, y + padding) - chart.min;
     for (int t : chart.triangles)
-      for (int k = 0; k < 3; ++k) atlas.corners[std::size_t(3 * t + k)] += offset;
+      for (int k = 0; k < 3; ++k) atlas.corners[3 * std::size_t(t) + std::size_t(k)] += offset;
     x += chart.size.x;
     shelf = std::max(shelf, chart.size.y);
   }

@@ -88,7 +88,7 @@ CubeImage environment_to_cube(const Environment& environment, int size, int samp
             sum += w * glm::dvec3(radiance(environment, cube_direction(face, s, t)));
             weight += w;
           }
-        texels[std::size_t(j * size + i)] = glm::vec3(sum / weight);
+        texels[std::size_t(j) * std::size_t(size) + std::size_t(i)] = glm::vec3(sum / weight);
       }
   }
   return cube;

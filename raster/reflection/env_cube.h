@@ -26,7 +26,7 @@ namespace duo::raster {
 struct CubeImage {
   int size = 0;                                  // texels along a face's edge
   std::array<std::vector<glm::vec3>, 6> faces;   // face k, texel (i, j) at j·size + i; W/(m²·sr)
-  glm::vec3 texel(int face, int i, int j) const { return faces[std::size_t(face)][std::size_t(j * size + i)]; }
+  glm::vec3 texel(int face, int i, int j) const { return faces[std::size_t(face)][std::size_t(j) * std::size_t(size) + std::size_t(i)]; }
 };
 
 // Unit direction through face-plane point (s, t) ∈ [0, 1]² of `face`.

@@ -21,7 +21,7 @@ std::string vec_text(glm::vec3 v) {
 }
 
 std::vector<float> floats(Settings& settings, const std::string& key, std::size_t count) {
-  const auto values = settings.get<std::vector<float>>(key, {});
+  auto values = settings.get<std::vector<float>>(key, {});
   if (values.size() != count)
     throw InputError("--set " + key + ": needs " + std::to_string(count) + " numbers, got " +
                      std::to_string(values.size()));

@@ -75,7 +75,8 @@ inline int stratified2_grid(int count) { return std::max(1, int(std::sqrt(double
 // The same with m = stratified2_grid(count) computed once for a loop of samples.
 inline glm::vec2 stratified2_in(int index, int m, glm::vec2 jitter) {
   if (index >= m * m) return jitter;
-  return (glm::vec2(float(index % m), float(index / m)) + jitter) / float(m);
+  const int column = index % m, row = index / m;
+  return (glm::vec2(float(column), float(row)) + jitter) / float(m);
 }
 inline glm::vec2 stratified2(int index, int count, glm::vec2 jitter) {
   return stratified2_in(index, stratified2_grid(count), jitter);

@@ -104,7 +104,9 @@ TEST(SkySampling, IsActiveAndBuiltQuickly) {
     best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   RecordProperty("sky_table_build_ms", std::to_string(best_ms));
-#ifdef NDEBUG
+  // Not under AddressSanitizer (scripts/sanitize-test), which makes the build
+  // about 8 times slower (320 ms measured): a timing bound would only test ASan.
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
   EXPECT_LT(best_ms, 200.0);
 #endif
 }
