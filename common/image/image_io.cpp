@@ -11,6 +11,7 @@
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
 #include "common/util/interrupt_cleanup.h"
+#include "common/util/resource_limits.h"
 
 namespace duo {
 namespace fs = std::filesystem;
@@ -53,6 +54,10 @@ Image read_image(const fs::path& path) {
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth != 1)
     throw InputError(path.string() + ": unsupported image dimensions");
+  // A header may declare any size: the pixels are allocated only within the memory cap.
+  require_memory(path.string() + ": a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image of " +
+                     std::to_string(spec.nchannels) + " channels",
+                 std::uint64_t(spec.width) * std::uint64_t(spec.height) * std::uint64_t(spec.nchannels) * 8);
   Image image(spec.width, spec.height, spec.channelnames);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data()))
     throw InputError(path.string() + ": cannot read image: " + in->geterror());

@@ -3,6 +3,7 @@
 // (OpenImageIO falls back to every other format it reads when the extension's
 // reader refuses the bytes). read_image maps every OpenImageIO failure to
 // InputError; anything else is a bug.
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
 
@@ -13,6 +14,9 @@
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  // The project's own memory cap, below libFuzzer's -rss_limit_mb=2048: a header
+  // declaring a huge image must be refused by read_image, not exhaust memory.
+  ::setenv("DUO_MAX_MEMORY_MIB", "1024", 1);
   // One thread: the fuzzer's CPU budget and reproducible runs.
   OIIO::attribute("threads", 1);
   OIIO::attribute("exr_threads", 1);
