@@ -76,3 +76,22 @@ TEST(FuzzRegression, ExrWhoseHeaderAsksForGigabytesIsRefusedInLittleMemory) {
 
 }  // namespace
 }  // namespace duo
+
+namespace duo {
+namespace {
+
+// A 60,096,515 × 5 EXR header (4.8 GB of pixels, scripts/fuzz's out-of-memory):
+// read_image checks the declared size against the memory cap before allocating.
+TEST(FuzzRegression, ImageHeaderDeclaringGigabytesIsRefusedByTheMemoryCap) {
+  ::setenv("DUO_MAX_MEMORY_MIB", "1024", 1);
+  try {
+    read_image(regression("image-header-declares-4gb.exr"));
+    ADD_FAILURE() << "read without an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("DUO_MAX_MEMORY_MIB"), std::string::npos) << e.what();
+  }
+  ::unsetenv("DUO_MAX_MEMORY_MIB");
+}
+
+}  // namespace
+}  // namespace duo
