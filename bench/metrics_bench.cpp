@@ -24,14 +24,14 @@ Image noise_image(unsigned seed) {
 
 void BM_CompareImages(benchmark::State& state) {
   const Image a = noise_image(1), b = noise_image(2);
-  for (auto _ : state) benchmark::DoNotOptimize(compare_images(a, b));
+  for (auto _ : state) benchmark::DoNotOptimize(compare_images(a, b));  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.width()) * a.height());
 }
 BENCHMARK(BM_CompareImages)->Unit(benchmark::kMillisecond);
 
 void BM_LdrFlip1080p(benchmark::State& state) {
   const Image a = noise_image(1), b = noise_image(2);
-  for (auto _ : state) benchmark::DoNotOptimize(ldr_flip_map(a, b));
+  for (auto _ : state) benchmark::DoNotOptimize(ldr_flip_map(a, b));  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.width()) * a.height());
 }
 BENCHMARK(BM_LdrFlip1080p)->Unit(benchmark::kMillisecond);
@@ -44,7 +44,7 @@ void BM_HdrFlip1080p(benchmark::State& state) {
     for (int y = 0; y < img->height(); ++y)
       for (int x = 0; x < img->width(); ++x)
         for (int c = 0; c < 3; ++c) img->at(x, y, c) *= float(std::exp2(8.0 * x / img->width()));
-  for (auto _ : state) benchmark::DoNotOptimize(hdr_flip_map(a, b));
+  for (auto _ : state) benchmark::DoNotOptimize(hdr_flip_map(a, b));  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.width()) * a.height());
   state.SetLabel(std::to_string(flip_exposures(a).count) + " exposures");
 }

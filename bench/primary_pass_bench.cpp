@@ -13,7 +13,7 @@ namespace {
 void BM_PrimaryVisibilityPass(benchmark::State& state) {
   Scene scene = bench_scene(DUO_SOURCE_DIR "/scenes/cornell-box.json");
   scene.lights.clear();
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     Settings settings;
     const RenderResult result = raytrace::render(scene, settings, {.integrator = "raytrace", .progress = false});
     benchmark::DoNotOptimize(result.image.pixel(0, 0)[0]);

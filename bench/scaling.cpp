@@ -47,6 +47,7 @@ Measured render_process(const fs::path& exe, const Config& c, const fs::path& ou
                                    "--set", "shapes.spheres.triangles=" + std::to_string(c.triangles),
                                    "-o", image.string(), "--json", timing.string(), "--warmup"};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t files;
@@ -91,7 +92,7 @@ fs::path lights_variant(const fs::path& complex, int n, const fs::path& out) {
     lights.push_back({{"type", "directional"}, {"name", "sun" + std::to_string(k)}, {"elevation_deg", 40},
                       {"azimuth_deg", std::fmod(30 + 360.0 * k / n, 360.0)}, {"irradiance", {3.0 / n, 3.0 / n, 3.0 / n}}});
   doc["lights"] = lights;
-  const fs::path path = out / ("complex-lights-" + std::to_string(n) + ".json");
+  fs::path path = out / ("complex-lights-" + std::to_string(n) + ".json");
   write_text_atomically(path, doc.dump(1));
   return path;
 }

@@ -11,7 +11,7 @@ void BM_SpotLambert(benchmark::State& state) {
              .intensity = glm::vec3(10.0f), .inner_deg = 20.0f, .outer_deg = 40.0f};
   const LightParams params = light_params(spot);
   glm::vec3 p(0.0f), sum(0.0f);
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     p.x += 1e-4f;
     sum += lambert_direct(glm::vec3(0.5f), glm::vec3(0, 1, 0), sample_light(params, p), 1.0f);
   }

@@ -18,7 +18,7 @@ const std::set<std::string> kBackends = {"raster", "raytrace", "ao", "pathtrace"
 const std::set<std::string> kEffects = {"shadow", "ao", "reflection", "beauty"};
 
 std::string name_of(JsonObject& o, const std::string& key) {
-  const std::string s = o.string(key);
+  std::string s = o.string(key);
   if (s.empty() || s.find_first_of("/\\\n\t") != std::string::npos) o.fail(key, "must be a non-empty name without / \\ or control characters");
   return s;
 }

@@ -62,7 +62,7 @@ Comparison compare_images(const Image& reference_in, const Image& test_in, const
     MetricResult r = metric.compute(input);
     c.beauty.emplace_back(metric.name, r.value);
     if (metric.name == "mae") c.abs_error_map = std::move(r.error_map);
-    if (metric.name == "flip") c.flip_map = std::move(r.error_map);
+    else if (metric.name == "flip") c.flip_map = std::move(r.error_map);
   }
 
   if (reference.has_channel(channels::objectid) && test.has_channel(channels::objectid)) {

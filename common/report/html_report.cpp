@@ -150,7 +150,7 @@ std::vector<std::pair<std::string, std::string>> all_definitions(const ReportPag
   const json& c = page.comparison;
   if (!c.is_object() || !c.contains("definitions") || !c["definitions"].is_object()) return all;
   for (const auto& [term, text] : c["definitions"].items()) {
-    const bool known = std::any_of(all.begin(), all.end(), [&](const auto& d) { return d.first == term; });
+    const bool known = std::any_of(all.begin(), all.end(), [&term = term](const auto& d) { return d.first == term; });
     if (!known && text.is_string()) all.emplace_back(term, text.get<std::string>());
   }
   return all;

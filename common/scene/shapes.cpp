@@ -69,7 +69,8 @@ TriangleMesh make_sphere_grid(long long triangles, float radius, float spacing) 
   grid.triangles.reserve(std::size_t(count) * sphere.triangles.size());
   const float start = -0.5f * spacing * float(side - 1);
   for (long long k = 0; k < count; ++k) {
-    const glm::vec3 centre(start + spacing * float(k % side), radius, start + spacing * float(k / side));
+    const long long column = k % side, row = k / side;
+    const glm::vec3 centre(start + spacing * float(column), radius, start + spacing * float(row));
     const auto base = std::uint32_t(grid.positions.size());
     for (glm::vec3 p : sphere.positions) grid.positions.push_back(p + centre);
     grid.normals.insert(grid.normals.end(), sphere.normals.begin(), sphere.normals.end());

@@ -51,10 +51,10 @@ Reflection render_reflections(const ReflectionPass& pass, gl::ErrorLog& errors, 
         const std::string suffix = mirror ? "." + mirror->name : std::string();
         gl::Texture cube;
         run_pass(errors, timer, "reflection_capture" + suffix,
-                 [&] { cube = pass.capture_cube(gpu, scene, probe, options.resolution); });
+                 [&, &probe = probe] { cube = pass.capture_cube(gpu, scene, probe, options.resolution); });
         const CubeLookup lookup{cube.get(), probe, box};
         run_pass(errors, timer, "reflection" + suffix,
-                 [&] { pass.apply_cube(gbuffer, scene, lookup, out, mirror ? mirror->object_id : 0); });
+                 [&, mirror = mirror] { pass.apply_cube(gbuffer, scene, lookup, out, mirror ? mirror->object_id : 0); });
       }
       break;
     }
