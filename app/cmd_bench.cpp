@@ -17,7 +17,7 @@
 #include "bench/raster_passes.h"
 #include "bench/scaling.h"
 #include "common/util/atomic_file.h"
-#include "common/util/error.h"
+#include "common/util/subprocess.h"
 
 namespace duo::app {
 namespace {
@@ -36,10 +36,7 @@ nlohmann::json stats_json(const bench::RunStats& s) {
 
 // bench --scaling (bench/scaling.h): the table on stdout, scaling.svg and scaling.json in args.out.
 int run_scaling(const BenchArgs& args) {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw RuntimeFailure("bench --scaling: cannot find this program's path (/proc/self/exe)");
-  const bench::ScalingResult r = bench::run_scaling(exe, DUO_SCENES_DIR, args.out, args.quick);
+  const bench::ScalingResult r = bench::run_scaling(this_executable(), DUO_SCENES_DIR, args.out, args.quick);
   nlohmann::json points = nlohmann::json::array(), fits = nlohmann::json::array();
   std::printf("%-10s %12s %-9s %12s %10s %10s %14s %10s\n", "axis", "x", "backend", "ms (median)", "min", "max",
               "bvh/shadow ms", "peak MiB");

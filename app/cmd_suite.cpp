@@ -3,13 +3,13 @@
 //   suite [SUITE] --plan MANIFEST.json [--quick]                           the job manifest only
 //   suite --manifest MANIFEST.json --run-jobs LIST -o OUT [--results F]    some jobs (workers, cluster tasks)
 //   suite --merge DIR... -o OUT                                            results and report from run directories
-#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
 
 #include "app/commands.h"
 #include "common/util/error.h"
+#include "common/util/subprocess.h"
 #include "suite/manifest.h"
 #include "suite/suite_file.h"
 #include "suite/suite_run.h"
@@ -31,13 +31,6 @@ struct SuiteArgs {
   std::string results;
   std::vector<std::string> merge;
 };
-
-fs::path self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw RuntimeFailure("cannot find this program's path (/proc/self/exe) to start workers");
-  return p;
-}
 
 suite::Manifest planned(const SuiteArgs& a) {
   const fs::path file = a.suite.empty() ? fs::path(DUO_SUITES_DIR) / "default.json" : fs::path(a.suite);
@@ -74,7 +67,7 @@ int run_suite_command(const SuiteArgs& a) {
   }
   if (a.out.empty()) throw InputError("suite: -o OUT_DIR is required (or --plan MANIFEST.json)");
   const suite::RunSummary s = suite::run_suite(
-      m, {.out = a.out, .cache = a.cache, .workers = a.workers, .resume = a.resume, .executable = self_executable()});
+      m, {.out = a.out, .cache = a.cache, .workers = a.workers, .resume = a.resume, .executable = this_executable()});
   std::printf("suite '%s'%s: %zu jobs (%zu run, %zu kept from before) in %.1f s; %s/report.html\n", m.suite.c_str(),
               m.quick ? " (quick)" : "", s.jobs, s.ran, s.kept, s.seconds, a.out.c_str());
   return 0;

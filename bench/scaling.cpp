@@ -1,7 +1,5 @@
 #include "bench/scaling.h"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,8 +13,8 @@
 
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
-
-extern char** environ;
+#include "common/util/subprocess.h"
+#include "bench/raster_passes.h"
 
 namespace duo::bench {
 namespace {
@@ -46,21 +44,8 @@ Measured render_process(const fs::path& exe, const Config& c, const fs::path& ou
                                    "--width", std::to_string(c.size), "--height", std::to_string(c.size),
                                    "--set", "shapes.spheres.triangles=" + std::to_string(c.triangles),
                                    "-o", image.string(), "--json", timing.string(), "--warmup"};
-  std::vector<char*> argv;
-  argv.reserve(args.size() + 1);
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, 1, 2);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  if (spawned != 0) throw RuntimeFailure("bench --scaling: cannot start " + exe.string());
-  int status = 0;
   struct rusage usage {};
-  ::wait4(pid, &status, 0, &usage);
+  const int status = wait_for_process(start_process(args, log), &usage);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::ifstream in(log);
     throw RuntimeFailure("bench --scaling: " + stem + " failed: " + std::string(std::istreambuf_iterator<char>(in), {}));
@@ -68,16 +53,15 @@ Measured render_process(const fs::path& exe, const Config& c, const fs::path& ou
   const Json t = Json::parse(std::ifstream(timing));
   Measured m;
   m.rss_mib = double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
-  for (const Json& p : t.at("passes")) {
-    const std::string name = p.at("name");
-    const double ms = p.at("ms");
+  std::vector<PassTime> passes;
+  for (const Json& p : t.at("passes")) passes.push_back({p.at("name").get<std::string>(), p.at("ms").get<double>()});
+  if (c.backend == "raster") m.ms = frame_ms(passes);
+  for (const PassTime& p : passes) {
     if (c.backend == "raytrace") {
-      if (name == "trace") m.ms += ms;
-      if (name == "bvh_build") m.secondary_ms += ms;
-    } else {
-      const bool setup = name.size() > 6 && name.compare(name.size() - 6, 6, "_setup") == 0;
-      if (!setup && name != "readback") m.ms += ms;
-      if (name.rfind("shadow.", 0) == 0) m.secondary_ms += ms;
+      if (p.name == "trace") m.ms += p.ms;
+      if (p.name == "bvh_build") m.secondary_ms += p.ms;
+    } else if (p.name.rfind("shadow.", 0) == 0) {
+      m.secondary_ms += p.ms;
     }
   }
   fs::remove(image);

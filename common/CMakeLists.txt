@@ -48,6 +48,7 @@ add_library(common STATIC
   util/atomic_file.cpp
   util/interrupt_cleanup.cpp
   util/resource_limits.cpp
+  util/subprocess.cpp
 )
 target_include_directories(common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(common PUBLIC glm::glm nlohmann_json::nlohmann_json

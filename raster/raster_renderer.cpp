@@ -57,6 +57,25 @@ void validate(const Scene& scene) {
   validate_meshes(scene);
 }
 
+// The frame's memory, estimated before anything is allocated: the G-buffer
+// (six RGBA32F-sized targets per sample, four samples with msaa) with the
+// lighting and resolve targets, the shadow maps (six faces for a cube, a map
+// per cascade), vertex and index buffers, and the image read back.
+void require_frame_memory(const Scene& scene, const ShadowOptions& shadow, const SupersamplingOptions& supersampling) {
+  const std::uint64_t width = std::uint64_t(scene.camera.width), height = std::uint64_t(scene.camera.height);
+  const auto aa = std::uint64_t(supersampling.block());
+  const std::uint64_t samples = width * height * aa * aa * (supersampling.msaa > 1 ? 2 : 1);
+  const std::uint64_t map = std::uint64_t(shadow.resolution) * std::uint64_t(shadow.resolution) * 4;
+  std::uint64_t maps = 0;
+  for (const Light& light : scene.lights)
+    maps += map * std::uint64_t(light.type == LightType::Point ? 6 : std::max(1, shadow.cascades.count));
+  require_triangles("raster: the scene", scene.triangle_count());
+  require_memory("raster: a " + std::to_string(width) + "x" + std::to_string(height) + " frame (aa " +
+                     std::to_string(aa) + ") with " + std::to_string(scene.lights.size()) + " shadow map(s) of " +
+                     std::to_string(shadow.resolution) + "²",
+                 samples * 16 * 10 + maps + scene.triangle_count() * 3 * 36 + width * height * 4 * 32);
+}
+
 // Where the camera-relative frame has its origin: the camera position
 // snapped to a grid of g = 2^(⌈log₂ S⌉ + 1), S the scene's size (its largest
 // extent or the camera's distance from its centre, per axis). Far from the
@@ -115,25 +134,8 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
                                        std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
                                        " × " + std::to_string(aa) + " =",
                                    aa * scene.camera.width, aa * scene.camera.height);
-  // The memory estimate, before any GL allocation (after the GL size limits,
-  // whose message is the more specific): G-buffer (six RGBA32F-sized targets
-  // per sample, four samples with msaa), lighting and resolve targets, shadow
-  // maps (six faces for a cube), vertex and index buffers, the image read back.
-  {
-    const std::uint64_t samples = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height) *
-                                  std::uint64_t(aa) * std::uint64_t(aa) * (supersampling.msaa > 1 ? 2 : 1);
-    const std::uint64_t map = std::uint64_t(shadow_options.resolution) * std::uint64_t(shadow_options.resolution) * 4;
-    std::uint64_t maps = 0;
-    for (const Light& light : scene.lights)
-      maps += map * (light.type == LightType::Point ? 6 : std::max(1, shadow_options.cascades.count));
-    require_triangles("raster: the scene", scene.triangle_count());
-    require_memory("raster: a " + std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) +
-                       " frame (aa " + std::to_string(aa) + ") with " + std::to_string(scene.lights.size()) +
-                       " shadow map(s) of " + std::to_string(shadow_options.resolution) + "²",
-                   samples * 16 * 10 + maps + scene.triangle_count() * 3 * 36 +
-                       std::uint64_t(scene.camera.width) * scene.camera.height * 4 * 32);
-  }
-
+  // Before any GL allocation, and after the GL size limits (whose message is the more specific).
+  require_frame_memory(scene, shadow_options, supersampling);
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
   const GpuScene gpu_scene(scene);
@@ -281,8 +283,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
   result.image.metadata["raster.depth"] = camera_depth.to_string();
-  // Zero-area triangles are drawn and produce no fragment; counted as the ray tracer counts what it drops.
-  result.image.metadata["raster.degenerate_triangles"] = std::to_string(count_zero_area_triangles(scene));
+  result.image.metadata["raster.degenerate_triangles"] = std::to_string(gpu_scene.zero_area_triangles());
   if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();

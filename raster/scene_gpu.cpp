@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "common/scene/mesh_check.h"
 #include "common/shading/shading.h"
 #include "common/util/error.h"
 #include "raster/shaders/raster_shared.h"
@@ -38,7 +39,10 @@ GpuScene::GpuScene(const Scene& scene) {
     const auto base = std::uint32_t(vertices.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
       vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material});
-    for (glm::uvec3 t : mesh.triangles) indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
+    for (glm::uvec3 t : mesh.triangles) {
+      indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
+      zero_area_triangles_ += zero_area(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
+    }
   }
   std::vector<GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(gpu_material(m));

@@ -30,18 +30,22 @@ GpuMaterial gpu_material(const Material& material);
 
 class GpuScene {
  public:
-  // Uploads the meshes and materials. Throws InputError for a mesh whose
-  // material index or normal count is out of line with the scene.
-  explicit GpuScene(const Scene& scene);  // a scene that passed validate_meshes (common/scene/mesh_check.h)
+  // Uploads the meshes and materials of a scene that passed validate_meshes
+  // (common/scene/mesh_check.h). Throws InputError past 2^32 vertices.
+  explicit GpuScene(const Scene& scene);
 
   // Draws every triangle with the current program; binds the material buffer.
   void draw() const;
   bool empty() const { return index_count_ == 0; }
+  // Triangles of zero area (mesh_check.h's zero_area), counted while uploading:
+  // drawn, they produce no fragment.
+  std::uint64_t zero_area_triangles() const { return zero_area_triangles_; }
 
  private:
   gl::VertexArray vertex_array_;
   gl::Buffer vertices_, indices_, materials_;
   GLsizei index_count_ = 0;
+  std::uint64_t zero_area_triangles_ = 0;
 };
 
 }  // namespace duo::raster

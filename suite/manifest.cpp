@@ -113,24 +113,24 @@ class Planner {
     const Json overrides = scene_keys(j.settings, true);
     const std::string key = scene.file.string() + "\n" + overrides.dump() + "\n" + std::to_string(scene.width) + "x" +
                             std::to_string(scene.height);
-    auto it = scene_hashes_.find(key);
-    if (it == scene_hashes_.end()) {
+    auto it = scenes_.find(key);
+    if (it == scenes_.end()) {
       std::vector<SceneOverride> list;
       for (const auto& [k, v] : overrides.items()) list.push_back({k, v.dump()});
       if (scene.width) list.push_back({"camera.width", std::to_string(scene.width)});
       if (scene.height) list.push_back({"camera.height", std::to_string(scene.height)});
       try {
         const Scene loaded = load_scene(scene.file, list);
-        it = scene_hashes_.emplace(key, std::pair{scene_hash(loaded), std::pair{loaded.camera.width, loaded.camera.height}}).first;
+        it = scenes_.emplace(key, LoadedScene{scene_hash(loaded), loaded.camera.width, loaded.camera.height}).first;
       } catch (const InputError& e) {
         throw InputError(suite_.source.string() + ": scene '" + scene.name + "'" +
                          (study ? " in study '" + study->name + "'" : "") + ": " + e.what());
       }
     }
-    j.width = it->second.second.first;
-    j.height = it->second.second.second;
+    j.width = it->second.width;
+    j.height = it->second.height;
     ContentHash h;
-    h.text("duorender job 1 " DUO_VERSION).text(it->second.first).text(j.backend);
+    h.text("duorender job 1 " DUO_VERSION).text(it->second.hash).text(j.backend);
     h.text(scene_keys(j.settings, false).dump()).text(j.reference_id).text(j.error_metric);
     for (const std::string& e : j.cost_excludes) h.text(e);
     h.integer(j.repeats);
@@ -141,7 +141,12 @@ class Planner {
   Manifest manifest_;
   std::vector<Job> references_, tests_;
   std::set<std::string> seen_;
-  std::map<std::string, std::pair<std::string, std::pair<int, int>>> scene_hashes_;
+  // What planning needs of a loaded scene, by file, overrides and size: each is loaded once.
+  struct LoadedScene {
+    std::string hash;
+    int width, height;
+  };
+  std::map<std::string, LoadedScene> scenes_;
 };
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "suite/suite_run.h"
 
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,10 +11,9 @@
 
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
+#include "common/util/subprocess.h"
 #include "suite/results_store.h"
 #include "suite/suite_report.h"
-
-extern char** environ;
 
 namespace duo::suite {
 namespace {
@@ -83,15 +81,8 @@ void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const Ru
   for (int w = 0; w < o.workers && std::size_t(w) < jobs.size(); ++w) {
     std::vector<std::size_t> mine;
     for (std::size_t k = std::size_t(w); k < jobs.size(); k += std::size_t(o.workers)) mine.push_back(jobs[k]);
-    std::vector<std::string> args = {o.executable.string(), "suite", "--manifest", manifest_path.string(),
-                                     "--run-jobs", job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()};
-    std::vector<char*> argv;
-    argv.reserve(args.size() + 1);
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    if (::posix_spawn(&pid, o.executable.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-      throw RuntimeFailure("cannot start a worker process: " + o.executable.string());
+    const pid_t pid = start_process({o.executable.string(), "suite", "--manifest", manifest_path.string(), "--run-jobs",
+                                     job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()});
     children.push_back(pid);
   }
   int failed = 0;
@@ -163,7 +154,7 @@ std::size_t merge_runs(const std::vector<fs::path>& dirs, const fs::path& out, d
   std::set<std::size_t> have;
   int torn = 0;
   for (const fs::path& d : dirs) {
-    if (read_manifest(d / "manifest.json").hash != m.hash)
+    if (d != dirs.front() && read_manifest(d / "manifest.json").hash != m.hash)
       throw InputError(d.string() + ": a run of another manifest than " + dirs.front().string() +
                        "'s (results of different suite versions never mix)");
     LoadedRecords loaded = load_records(d, m.hash);

@@ -39,11 +39,4 @@ void validate_meshes(const Scene& scene) {
   }
 }
 
-std::uint64_t count_zero_area_triangles(const Scene& scene) {
-  std::uint64_t n = 0;
-  for (const TriangleMesh& mesh : scene.meshes)
-    for (glm::uvec3 t : mesh.triangles) n += zero_area(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
-  return n;
-}
-
 }  // namespace duo

@@ -22,7 +22,4 @@ inline bool zero_area(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   return n.x == 0.0f && n.y == 0.0f && n.z == 0.0f;
 }
 
-// The number of zero-area triangles in the scene (validated first).
-std::uint64_t count_zero_area_triangles(const Scene& scene);
-
 }  // namespace duo

@@ -5,17 +5,15 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "common/util/subprocess.h"
 #include "tests/app/run_cli.h"
 #include "tests/support/temp_dir.h"
-
-extern char** environ;
 
 namespace duo {
 namespace {
@@ -167,17 +165,11 @@ TEST_F(Cli, RequestsAboveTheMemoryAndTriangleCapsAreRefusedBeforeAllocation) {
 // signal and leaves nothing in the output directory (no output, no temporary).
 TEST_F(Cli, InterruptedRenderLeavesNoFiles) {
   for (int signal : {SIGTERM, SIGINT}) {
-    std::vector<std::string> args = {DUORENDER, "render", cornell, "--backend", "pathtrace", "--spp", "100000",
-                                     "--width", "64", "--height", "64", "-o", at("pt.exr"), "-o", at("pt.png")};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    ASSERT_EQ(::posix_spawn(&pid, DUORENDER, nullptr, nullptr, argv.data(), environ), 0);
+    const pid_t pid = start_process({DUORENDER, "render", cornell, "--backend", "pathtrace", "--spp", "100000",
+                                     "--width", "64", "--height", "64", "-o", at("pt.exr"), "-o", at("pt.png")});
     ::usleep(1500 * 1000);  // well into the trace (it would take minutes)
     ::kill(pid, signal);
-    int status = 0;
-    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const int status = wait_for_process(pid);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << "signal " << signal << ", status " << status;
     EXPECT_TRUE(files().empty()) << "signal " << signal << ": " << (files().empty() ? "" : files().front());
   }

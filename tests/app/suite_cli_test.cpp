@@ -1,7 +1,6 @@
 // duorender suite from the command line: the tiny CI suite run, killed and
 // resumed, planned and run in slices, and merged.
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -13,10 +12,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/util/subprocess.h"
 #include "tests/app/run_cli.h"
 #include "tests/support/temp_dir.h"
-
-extern char** environ;
 
 namespace duo {
 namespace {
@@ -56,32 +54,27 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
   // Start a run and kill it once it has recorded 3 jobs: SIGTERM (what a
   // scheduler sends) and SIGKILL (nothing can be cleaned up).
   for (const int signal : {SIGTERM, SIGKILL}) {
-  const fs::path run = dir / ("killed-" + std::to_string(signal));
-  std::vector<std::string> args = {DUORENDER, "suite", kTiny, "-o", run.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(::posix_spawn(&pid, DUORENDER, nullptr, nullptr, argv.data(), environ), 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (records(run / "results.jsonl").size() < 3 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  ::kill(pid, signal);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  const std::size_t recorded = records(run / "results.jsonl").size();
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (" << recorded << " records)";
-  if (signal == SIGTERM)  // SIGKILL may leave a hidden temporary (never a partial output); SIGTERM may not
-    for (const auto& e : fs::recursive_directory_iterator(run))
-      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "SIGTERM left " << e.path();
-  EXPECT_LT(recorded, expected.size());
-  EXPECT_FALSE(fs::exists(run / "report.html")) << "the report is written only when the run completes";
+    const fs::path run = dir / ("killed-" + std::to_string(signal));
+    const pid_t pid = start_process({DUORENDER, "suite", kTiny, "-o", run.string()});
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (records(run / "results.jsonl").size() < 3 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ::kill(pid, signal);
+    const int status = wait_for_process(pid);
+    const std::size_t recorded = records(run / "results.jsonl").size();
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed (" << recorded << " records)";
+    if (signal == SIGTERM) {  // SIGKILL may leave a hidden temporary (never a partial output); SIGTERM may not
+      for (const auto& e : fs::recursive_directory_iterator(run))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "SIGTERM left " << e.path();
+    }
+    EXPECT_LT(recorded, expected.size());
+    EXPECT_FALSE(fs::exists(run / "report.html")) << "the report is written only when the run completes";
 
-  const test::Outcome resumed = test::run("suite " + kTiny + " -o " + run.string() + " --resume");
-  ASSERT_EQ(resumed.status, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find(std::to_string(recorded) + " kept from before"), std::string::npos) << resumed.output;
-  EXPECT_EQ(results_set(run), expected);
-  EXPECT_TRUE(fs::exists(run / "report.html"));
+    const test::Outcome resumed = test::run("suite " + kTiny + " -o " + run.string() + " --resume");
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find(std::to_string(recorded) + " kept from before"), std::string::npos) << resumed.output;
+    EXPECT_EQ(results_set(run), expected);
+    EXPECT_TRUE(fs::exists(run / "report.html"));
   }
 }
 

@@ -91,7 +91,7 @@ class Coplanar : public ::testing::Test {
 // (the gap is ~500 depth steps). Measured when written: 0 of 9,100 film
 // pixels, fitted and with near 1e-3 / far 1e5.
 TEST_F(Coplanar, ReversedFloat32RemovesZFighting) {
-  ASSERT_GT(fighting_[0].judged, 5000);
+  ASSERT_GT(fighting_[0].judged, 5000);  // the film's interior (9,100 pixels): the scene still frames it
   EXPECT_EQ(fighting_[0].wrong, 0) << cases()[0].name;
   EXPECT_EQ(fighting_[1].wrong, 0) << cases()[1].name;
 }
