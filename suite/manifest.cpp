@@ -279,4 +279,16 @@ std::vector<std::size_t> parse_job_list(const std::string& text, std::size_t cou
   return out;
 }
 
+std::string format_job_list(const std::vector<std::size_t>& jobs) {
+  std::string s;
+  for (std::size_t i = 0; i < jobs.size();) {
+    std::size_t end = i;
+    while (end + 1 < jobs.size() && jobs[end + 1] == jobs[end] + 1) ++end;
+    s += (s.empty() ? "" : ",") + std::to_string(jobs[i]);
+    if (end > i) s += ".." + std::to_string(jobs[end]);
+    i = end + 1;
+  }
+  return s;
+}
+
 }  // namespace duo::suite

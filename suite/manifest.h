@@ -54,5 +54,7 @@ void write_manifest(const Manifest& m, const std::filesystem::path& path);  // a
 // "0..9,12,15..20" → indices (each < count, in the order given, no repeats).
 // Throws InputError naming the text.
 std::vector<std::size_t> parse_job_list(const std::string& text, std::size_t count);
+// The inverse, with runs of consecutive indices as ranges: {0,1,2,5} → "0..2,5".
+std::string format_job_list(const std::vector<std::size_t>& jobs);
 
 }  // namespace duo::suite

@@ -6,11 +6,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
+#include "common/util/interrupt_cleanup.h"
 #include "common/util/subprocess.h"
 #include "suite/results_store.h"
 #include "suite/suite_report.h"
@@ -49,12 +51,6 @@ class ProgressLine {
   const Clock::time_point start_ = Clock::now();
 };
 
-std::string job_list(const std::vector<std::size_t>& jobs) {
-  std::string s;
-  for (std::size_t j : jobs) s += (s.empty() ? "" : ",") + std::to_string(j);
-  return s;
-}
-
 std::size_t count_lines(const fs::path& file) {
   std::ifstream in(file);
   std::size_t n = 0;
@@ -78,18 +74,21 @@ void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const Ru
   }
   const std::size_t lines_before = count_lines(dir.results_file);
   std::vector<pid_t> children;
+  std::map<pid_t, ForwardedInterrupt> forwarded;  // a SIGTERM to this process ends the running workers too
   for (int w = 0; w < o.workers && std::size_t(w) < jobs.size(); ++w) {
     std::vector<std::size_t> mine;
     for (std::size_t k = std::size_t(w); k < jobs.size(); k += std::size_t(o.workers)) mine.push_back(jobs[k]);
     const pid_t pid = start_process({o.executable.string(), "suite", "--manifest", manifest_path.string(), "--run-jobs",
-                                     job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()});
+                                     format_job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()});
     children.push_back(pid);
+    forwarded.try_emplace(pid, pid);
   }
   int failed = 0;
   for (std::size_t running = children.size(); running > 0;) {
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid > 0) {
+      forwarded.erase(pid);  // reaped: its pid may be reused
       --running;
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
       continue;

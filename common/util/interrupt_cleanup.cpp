@@ -1,7 +1,8 @@
 #include "common/util/interrupt_cleanup.h"
 
-#include <signal.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <atomic>
 #include <cstring>
@@ -18,8 +19,13 @@ struct Slot {
   char path[kPathBytes];
 };
 Slot g_slots[kSlots];
+// Children to pass the signal on to: 0 is a free slot.
+std::atomic<pid_t> g_children[kSlots];
+static_assert(std::atomic<pid_t>::is_always_lock_free, "read from a signal handler");
 
 void remove_pending_and_reraise(int signal) {
+  for (const std::atomic<pid_t>& child : g_children)
+    if (const pid_t pid = child.load(std::memory_order_acquire); pid > 0) ::kill(pid, signal);  // async-signal-safe
   for (Slot& s : g_slots)
     if (s.ready.load(std::memory_order_acquire)) ::unlink(s.path);  // async-signal-safe
   ::signal(signal, SIG_DFL);
@@ -52,6 +58,20 @@ PendingOutput::~PendingOutput() {
   if (slot_ < 0) return;
   g_slots[slot_].ready.store(false, std::memory_order_release);
   g_slots[slot_].used.store(false, std::memory_order_release);
+}
+
+ForwardedInterrupt::ForwardedInterrupt(pid_t child) {
+  for (int i = 0; i < kSlots; ++i) {
+    pid_t expected = 0;
+    if (g_children[i].compare_exchange_strong(expected, child, std::memory_order_acq_rel)) {
+      slot_ = i;
+      return;
+    }
+  }
+}
+
+ForwardedInterrupt::~ForwardedInterrupt() {
+  if (slot_ >= 0) g_children[slot_].store(0, std::memory_order_release);
 }
 
 }  // namespace duo

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,53 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
     EXPECT_EQ(results_set(run), expected);
     EXPECT_TRUE(fs::exists(run / "report.html"));
   }
+}
+
+// The processes whose command line contains `text` (/proc/<pid>/cmdline).
+std::vector<pid_t> processes_naming(const std::string& text) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline");
+    std::string line((std::istreambuf_iterator<char>(in)), {});
+    std::replace(line.begin(), line.end(), '\0', ' ');
+    if (line.find(text) != std::string::npos) out.push_back(pid_t(std::stoi(name)));
+  }
+  return out;
+}
+
+// A SIGTERM to a run with worker processes ends the workers too (each
+// removing its own temporaries), not only the process it was sent to. The
+// suite's two references are path traced at 16384 spp (each ~15 s here), so
+// the workers are still rendering when the signal comes; left to themselves
+// they would outlive the 5 s allowed.
+TEST_F(SuiteCli, SignalledRunEndsItsWorkers) {
+  const std::string scenes = std::string(DUO_SUITES_DIR) + "/../scenes/";
+  const Json slow = {
+      {"format", "duorender-suite"}, {"version", 1}, {"name", "slow"}, {"repeats", 1},
+      {"scenes", {{"a", {{"file", scenes + "acne-grazing.json"}, {"width", 64}, {"height", 48}}},
+                  {"b", {{"file", scenes + "ao-crevices.json"}, {"width", 64}, {"height", 48}}}}},
+      {"studies", Json::array({{{"name", "beauty"}, {"effect", "beauty"}, {"scenes", {"a", "b"}}, {"error", "rmse"},
+                                {"reference", {{"backend", "pathtrace"}, {"set", {{"spp", 16384}}}}},
+                                {"families", Json::array({{{"name", "hard"}}})}}})}};
+  const fs::path suite = dir / "slow.json", run = dir / "workers";
+  std::ofstream(suite) << slow.dump(2);
+  const pid_t pid = start_process({DUORENDER, "suite", suite.string(), "-o", run.string(), "--workers", "2"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (processes_naming("-o " + run.string()).size() < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(processes_naming("-o " + run.string()).size(), 3u) << "the suite and its two workers";
+  ::kill(pid, SIGTERM);
+  const int status = wait_for_process(pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!processes_naming("-o " + run.string()).empty() && std::chrono::steady_clock::now() < bound)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(processes_naming("-o " + run.string()).empty()) << "a worker outlived its suite";
+  EXPECT_TRUE(records(run / "results.jsonl").empty()) << "the references could not have finished";
+  for (const auto& e : fs::recursive_directory_iterator(run))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "SIGTERM left " << e.path();
 }
 
 // Two worker processes give the same results as one (jobs share nothing but

@@ -75,6 +75,9 @@ TEST(SuitePlan, JobListsAreParsedAndChecked) {
   EXPECT_THROW(parse_job_list("3..1", 8), InputError);
   EXPECT_THROW(parse_job_list("a", 8), InputError);
   EXPECT_THROW(parse_job_list("", 8), InputError);
+  EXPECT_EQ(format_job_list({0, 1, 2, 5, 7, 8}), "0..2,5,7..8");
+  EXPECT_EQ(format_job_list({4}), "4");
+  EXPECT_EQ(parse_job_list(format_job_list({3, 4, 9}), 10), (std::vector<std::size_t>{3, 4, 9}));
 }
 
 TEST(SuiteMetrics, StarSegmentsAverageOverTheirMatches) {
