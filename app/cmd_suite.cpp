@@ -1,16 +1,23 @@
-// duorender suite: the comparison suite (suite/). Four ways in:
+// duorender suite: the comparison suite (suite/). Six ways in:
 //   suite [SUITE] -o OUT [--quick] [--workers N] [--resume] [--cache DIR]   plan, run, merge, report
 //   suite [SUITE] --plan MANIFEST.json [--quick]                           the job manifest only
 //   suite --manifest MANIFEST.json --run-jobs LIST -o OUT [--results F]    some jobs (workers, cluster tasks)
+//        [--resume]                                                        (skipping those OUT has recorded)
 //   suite --merge DIR... -o OUT                                            results and report from run directories
+//   suite [SUITE] --slurm OUT [--partition P] [--jobs-per-task K] [--time T] [--mem M] [--resume] [--submit]
+//                                                                          a Slurm run directory (suite/slurm.h)
+//   suite --status OUT                                                     a Slurm run's progress
 
 #include <cstdio>
 #include <memory>
+#include <set>
 
 #include "app/commands.h"
 #include "common/util/error.h"
 #include "common/util/subprocess.h"
 #include "suite/manifest.h"
+#include "suite/results_store.h"
+#include "suite/slurm.h"
 #include "suite/suite_file.h"
 #include "suite/suite_run.h"
 
@@ -30,6 +37,9 @@ struct SuiteArgs {
   std::string run_jobs;
   std::string results;
   std::vector<std::string> merge;
+  std::string slurm, status;
+  suite::SlurmOptions slurm_options;
+  bool submit = false;
 };
 
 suite::Manifest planned(const SuiteArgs& a) {
@@ -49,10 +59,19 @@ int run_suite_command(const SuiteArgs& a) {
     if (a.manifest.empty() || a.out.empty()) throw InputError("--run-jobs needs --manifest MANIFEST.json and -o OUT_DIR");
     const suite::Manifest m = suite::read_manifest(a.manifest);
     const fs::path out(a.out);
-    fs::path results = a.results.empty() ? out / "results.jsonl" : fs::path(a.results);
+    const fs::path results = a.results.empty() ? out / "results.jsonl" : fs::path(a.results);
     fs::create_directories(results.parent_path().empty() ? fs::path(".") : results.parent_path());
-    suite::run_jobs(m, suite::parse_job_list(a.run_jobs, m.jobs.size()),
-                    {out, results, a.cache.empty() ? out / "references" : fs::path(a.cache)});
+    std::vector<std::size_t> jobs = suite::parse_job_list(a.run_jobs, m.jobs.size());
+    if (a.resume) {  // a task run again (a requeue) skips what it recorded the first time
+      std::set<std::size_t> have;
+      for (const suite::SuiteRecord& r : suite::load_records(out, m.hash).records) have.insert(r.job);
+      std::erase_if(jobs, [&](std::size_t j) { return have.count(j) > 0; });
+    }
+    suite::run_jobs(m, jobs, {out, results, a.cache.empty() ? out / "references" : fs::path(a.cache)});
+    return 0;
+  }
+  if (!a.status.empty()) {
+    std::fputs(suite::slurm_status(a.status).c_str(), stdout);
     return 0;
   }
   const suite::Manifest m = planned(a);
@@ -65,7 +84,25 @@ int run_suite_command(const SuiteArgs& a) {
                 a.plan.c_str());
     return 0;
   }
-  if (a.out.empty()) throw InputError("suite: -o OUT_DIR is required (or --plan MANIFEST.json)");
+  if (!a.slurm.empty()) {
+    suite::SlurmOptions o = a.slurm_options;
+    o.out = fs::absolute(a.slurm);
+    o.resume = a.resume;
+    o.executable = this_executable();
+    o.working_dir = fs::current_path();
+    const suite::SlurmRound r = suite::write_slurm_round(m, o);
+    std::printf("suite '%s'%s: %zu jobs, %zu recorded before; round %d: %zu reference task(s), %zu test task(s), "
+                "then the merge, in %s\n",
+                m.suite.c_str(), m.quick ? " (quick)" : "", r.jobs, r.recorded, r.round, r.reference_slices.size(),
+                r.test_slices.size(), r.dir.c_str());
+    if (a.submit)
+      std::fputs(suite::submit_slurm_round(r).c_str(), stdout);
+    else
+      std::printf("submit with: %s\n", r.submit_script().c_str());
+    std::printf("progress: duorender suite --status %s\n", o.out.c_str());
+    return 0;
+  }
+  if (a.out.empty()) throw InputError("suite: -o OUT_DIR is required (or --plan MANIFEST.json, or --slurm OUT_DIR)");
   const suite::RunSummary s = suite::run_suite(
       m, {.out = a.out, .cache = a.cache, .workers = a.workers, .resume = a.resume, .executable = this_executable()});
   std::printf("suite '%s'%s: %zu jobs (%zu run, %zu kept from before) in %.1f s; %s/report.html\n", m.suite.c_str(),
@@ -91,6 +128,17 @@ Subcommand add_suite_command(CLI::App& app) {
   cmd->add_option("--run-jobs", a->run_jobs, "Run these jobs of --manifest: indices and ranges, e.g. 0..9,12");
   cmd->add_option("--results", a->results, "With --run-jobs: append records to this file (default OUT/results.jsonl)");
   cmd->add_option("--merge", a->merge, "Merge the results of these run directories into -o OUT")->expected(1, -1);
+  cmd->add_option("--slurm", a->slurm, "Write a Slurm run directory (manifest, job-array scripts, merge job) here");
+  cmd->add_option("--partition", a->slurm_options.partition, "--slurm: the partition (default: the cluster's)");
+  cmd->add_option("--jobs-per-task", a->slurm_options.jobs_per_task, "--slurm: manifest jobs per array task")
+      ->capture_default_str();
+  cmd->add_option("--max-running", a->slurm_options.max_running,
+                  "--slurm: array tasks running at once (0: no limit)")->capture_default_str();
+  cmd->add_option("--cpus-per-task", a->slurm_options.cpus_per_task, "--slurm: CPUs per task")->capture_default_str();
+  cmd->add_option("--time", a->slurm_options.time, "--slurm: each task's time limit, [D-]HH:MM:SS")->capture_default_str();
+  cmd->add_option("--mem", a->slurm_options.mem, "--slurm: each task's memory, e.g. 4G (default: the cluster's)");
+  cmd->add_flag("--submit", a->submit, "--slurm: submit with sbatch and print the job ids");
+  cmd->add_option("--status", a->status, "A Slurm run directory's progress: tasks done, running, failed");
   return {cmd, [a] { return run_suite_command(*a); }};
 }
 

@@ -11,6 +11,7 @@ add_library(suite STATIC
   results_store.cpp
   job_runner.cpp
   suite_run.cpp
+  slurm.cpp
   analysis.cpp
   suite_report.cpp
 )

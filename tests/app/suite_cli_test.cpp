@@ -15,6 +15,7 @@
 
 #include "common/util/subprocess.h"
 #include "tests/app/run_cli.h"
+#include "tests/app/suite_results.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo {
@@ -25,24 +26,8 @@ using Json = nlohmann::json;
 
 const std::string kTiny = std::string(DUO_SUITES_DIR) + "/tiny.json";
 
-std::vector<Json> records(const fs::path& file) {
-  std::vector<Json> out;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    Json j = Json::parse(line, nullptr, false);
-    if (!j.is_discarded()) out.push_back(std::move(j));
-  }
-  return out;
-}
-
-// What a run measured apart from time: job → (id, error, metrics). Rendering
-// and metrics are deterministic, so two runs of a manifest agree on it.
-std::map<std::size_t, Json> results_set(const fs::path& run) {
-  std::map<std::size_t, Json> out;
-  for (const Json& r : records(run / "results.jsonl"))
-    out[r["job"].get<std::size_t>()] = {r["id"], r["error"], r["metrics"], r["label"]};
-  return out;
-}
+using test::records;
+using test::results_set;
 
 class SuiteCli : public test::TempDirTest {};
 
@@ -99,7 +84,7 @@ std::vector<pid_t> processes_naming(const std::string& text) {
 // the workers are still rendering when the signal comes; left to themselves
 // they would outlive the 5 s allowed.
 TEST_F(SuiteCli, SignalledRunEndsItsWorkers) {
-  const std::string scenes = std::string(DUO_SUITES_DIR) + "/../scenes/";
+  const std::string scenes = std::string(DUO_SCENES_DIR) + "/";
   const Json slow = {
       {"format", "duorender-suite"}, {"version", 1}, {"name", "slow"}, {"repeats", 1},
       {"scenes", {{"a", {{"file", scenes + "acne-grazing.json"}, {"width", 64}, {"height", 48}}},
