@@ -1,11 +1,10 @@
 // duorender suite --slurm through a real single-node Slurm (scripts/slurm-local:
 // munged, slurmctld and slurmd on 127.0.0.1, non-default ports, every file in
 // the test's directory, stopped by their pids). Skipped, saying why, where the
-// Slurm packages are missing or the test does not run as root (slurmd runs
-// each job as its owner). The tiny suite goes through as job arrays, one test
+// Slurm packages are missing, or where the test runs neither as root nor with
+// passwordless sudo (slurmd starts each job as its owner, so it runs as root). The tiny suite goes through as job arrays, one test
 // task is cancelled before it starts, --status reports it, --resume submits only
 // its jobs, and the merged results equal a local run of the suite.
-#include <unistd.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -45,12 +44,12 @@ class SlurmSuite : public test::TempDirTest {
 
   void SetUp() override {
     TempDirTest::SetUp();
-    if (::geteuid() != 0) GTEST_SKIP() << "not root: slurmd runs each job as its owner, so this test runs the cluster as root";
     cluster = dir / "cluster";
     const fs::path log = dir / "slurm-local.log";
     const int status = wait_for_process(start_process({"/bin/bash", kSlurmLocal, "start", cluster.string()}, log));
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
-      GTEST_SKIP() << "Slurm is not installed (scripts/install-deps installs slurmctld, slurmd, slurm-client, munge): "
+    if (WIFEXITED(status) && (WEXITSTATUS(status) == 3 || WEXITSTATUS(status) == 4))
+      GTEST_SKIP() << "no single-node Slurm here (scripts/install-deps installs slurmctld, slurmd, slurm-client and "
+                      "munge; the daemons need root or passwordless sudo): "
                    << text_of(log);
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text_of(log);
     started = true;
@@ -96,13 +95,17 @@ TEST_F(SlurmSuite, TinySuiteThroughJobArraysMatchesALocalRun) {
   ASSERT_EQ(submitted.status, 0) << submitted.output;
   std::smatch tests_job;
   ASSERT_TRUE(std::regex_search(submitted.output, tests_job, std::regex("submitted tests: job (\\d+)"))) << submitted.output;
+  // The test array waits on the references (seconds of rendering), so its tasks are still pending.
+  test::Outcome status = test::run("suite --status " + run.string());
+  EXPECT_NE(status.output.find("tests: 4 task(s), 4 PENDING"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("still queued or running"), std::string::npos) << status.output;
   ASSERT_EQ(wait_for_process(start_process({"/usr/bin/timeout", "30", "scancel", tests_job[1].str() + "_1"})), 0);
   ASSERT_TRUE(wait_for_empty_queue(300)) << "round 1 still queued after 300 s:\n" << queue();
   const double round1_s = seconds_since(start);
 
   EXPECT_EQ(test::results_set(run).size(), 0u) << "the merge waits on every test task, so it must not have run";
   EXPECT_FALSE(fs::exists(run / "report.html"));
-  test::Outcome status = test::run("suite --status " + run.string());
+  status = test::run("suite --status " + run.string());
   ASSERT_EQ(status.status, 0) << status.output;
   EXPECT_NE(status.output.find("9 of 12 jobs recorded"), std::string::npos) << status.output;
   EXPECT_NE(status.output.find("task 1 (jobs 5..7)"), std::string::npos) << status.output;
