@@ -157,8 +157,10 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     const bool single = samples_per_pixel == 1;  // no sums: the mean of one sample is that sample
     const PrimaryRays primary(camera);
     std::vector<glm::vec2> stratum_centre;  // offset of each stratum's centre in its pixel
-    for (int stratum = 0; stratum < aa * aa; ++stratum)
-      stratum_centre.push_back((glm::vec2(float(stratum % aa), float(stratum / aa)) + 0.5f) / float(aa));
+    stratum_centre.reserve(std::size_t(aa) * std::size_t(aa));
+    for (int row = 0; row < aa; ++row)
+      for (int column = 0; column < aa; ++column)
+        stratum_centre.emplace_back((float(column) + 0.5f) / float(aa), (float(row) + 0.5f) / float(aa));
 
     pass = Clock::now();
     Progress progress(options.progress, tile_count(camera.width, camera.height), options.integrator);

@@ -165,7 +165,7 @@ fs::path on_path(const std::string& program) {
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "");
   for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
+    fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
     if (::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   return {};
@@ -184,7 +184,7 @@ std::map<std::string, std::string> task_states(const std::vector<std::string>& j
       const std::size_t at = line.find(separator);
       if (at == std::string::npos) continue;
       std::string state = line.substr(at + 1);
-      state = state.substr(0, state.find_first_of(" \t"));
+      if (const std::size_t end = state.find_first_of(" \t"); end != std::string::npos) state.resize(end);
       states.emplace(line.substr(0, at), state);  // squeue first: a live state wins
     }
   };
@@ -247,7 +247,7 @@ std::string submit_slurm_round(const SlurmRound& r) {
   const fs::path log = r.dir / "submit.log";
   const int status = wait_for_process(start_process({"/bin/bash", r.submit_script().string()}, log));
   std::ifstream in(log);
-  const std::string printed(std::istreambuf_iterator<char>(in), {});
+  std::string printed(std::istreambuf_iterator<char>(in), {});
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw RuntimeFailure(r.submit_script().string() + " failed: " + printed);
   return printed;
@@ -267,6 +267,7 @@ std::string slurm_status(const fs::path& out) {
     if (space != std::string::npos) job_of[line.substr(0, space)] = line.substr(space + 1);
   }
   std::vector<std::string> ids;
+  ids.reserve(job_of.size());
   for (const auto& [phase, id] : job_of) ids.push_back(id);
   const std::map<std::string, std::string> states = task_states(ids, dir / "status.scratch");
   std::error_code ec;

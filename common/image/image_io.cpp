@@ -77,7 +77,7 @@ namespace {
 
 // Writes with `out` under a temporary name beside `path`, then renames it into place.
 void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const void* pixels,
-                      OIIO::TypeDesc type) {
+                      const OIIO::TypeDesc& type) {
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out) throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
   const fs::path tmp = temporary_path_for(path);

@@ -32,7 +32,7 @@ pid_t start_process(const std::vector<std::string>& argv, const std::filesystem:
 
 std::filesystem::path this_executable() {
   std::error_code ec;
-  const std::filesystem::path path = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::filesystem::path path = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw RuntimeFailure("cannot find this program's path (/proc/self/exe): " + ec.message());
   return path;
 }
