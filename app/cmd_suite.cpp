@@ -74,6 +74,7 @@ int run_suite_command(const SuiteArgs& a) {
     std::fputs(suite::slurm_status(a.status).c_str(), stdout);
     return 0;
   }
+  if (a.submit && a.slurm.empty()) throw InputError("--submit needs --slurm OUT_DIR");
   const suite::Manifest m = planned(a);
   std::size_t references = 0;
   for (const suite::Job& j : m.jobs) references += j.reference;

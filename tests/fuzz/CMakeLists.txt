@@ -30,3 +30,5 @@ foreach(target fuzz_scene fuzz_obj fuzz_gltf fuzz_image)
   target_link_options(${target} PRIVATE ${duo_fuzz_sanitizers} -fsanitize=fuzzer)
   target_link_libraries(${target} PRIVATE duo_fuzz_loaders)
 endforeach()
+# The scene target's source directory holds copies of these seeds (fuzz_scene.cpp).
+target_compile_definitions(fuzz_scene PRIVATE DUO_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus")

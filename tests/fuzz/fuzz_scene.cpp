@@ -1,10 +1,15 @@
 // libFuzzer target: bytes as scene JSON through duo::parse_scene. Input that is
 // not JSON is skipped (nlohmann::json's parser is not under test). The scene's
-// source lies in an empty directory, so its relative mesh, glTF and image paths
-// name nothing and the loader's own checks are what is fuzzed. InputError is
-// the expected answer to a bad scene; anything else is a bug.
+// source lies in a directory holding one valid file of each kind the scene
+// format reads, copied from the seed corpora: mesh.obj, model.gltf, model.glb
+// and sky.exr (the names tests/fuzz/corpus/scene/files.json uses), so a scene
+// that names them reaches the code after the import (transforms, materials,
+// the offset, the environment), and any other relative path names nothing.
+// InputError is the expected answer to a bad scene; anything else is a bug.
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <utility>
 
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
@@ -17,9 +22,15 @@ namespace {
 
 const std::filesystem::path& scene_source() {
   static const std::filesystem::path source = [] {
-    const std::filesystem::path empty = duo::fuzz::scratch_dir() / "empty";
-    std::filesystem::create_directories(empty);
-    return empty / "scene.json";
+    namespace fs = std::filesystem;
+    const fs::path assets = duo::fuzz::scratch_dir() / "assets", corpus = DUO_FUZZ_CORPUS_DIR;
+    fs::create_directories(assets);
+    for (const auto& [from, to] : {std::pair{"obj/quad_normals_uv.obj", "mesh.obj"},
+                                   std::pair{"gltf/quad_lights.gltf", "model.gltf"},
+                                   std::pair{"gltf/quad_lights.glb", "model.glb"},
+                                   std::pair{"image/gradient_half_piz.exr", "sky.exr"}})
+      fs::copy_file(corpus / from, assets / to, fs::copy_options::overwrite_existing);
+    return assets / "scene.json";
   }();
   return source;
 }
