@@ -63,8 +63,7 @@ int run_suite_command(const SuiteArgs& a) {
     fs::create_directories(results.parent_path().empty() ? fs::path(".") : results.parent_path());
     std::vector<std::size_t> jobs = suite::parse_job_list(a.run_jobs, m.jobs.size());
     if (a.resume) {  // a task run again (a requeue) skips what it recorded the first time
-      std::set<std::size_t> have;
-      for (const suite::SuiteRecord& r : suite::load_records(out, m.hash).records) have.insert(r.job);
+      const std::set<std::size_t> have = suite::recorded_jobs(out, m.hash);
       std::erase_if(jobs, [&](std::size_t j) { return have.count(j) > 0; });
     }
     suite::run_jobs(m, jobs, {out, results, a.cache.empty() ? out / "references" : fs::path(a.cache)});

@@ -97,6 +97,12 @@ LoadedRecords load_records(const fs::path& run_dir, const std::string& manifest_
   return loaded;
 }
 
+std::set<std::size_t> recorded_jobs(const fs::path& run_dir, const std::string& manifest_hash) {
+  std::set<std::size_t> jobs;
+  for (const SuiteRecord& r : load_records(run_dir, manifest_hash).records) jobs.insert(r.job);
+  return jobs;
+}
+
 void write_results(const fs::path& run_dir, const std::vector<SuiteRecord>& records) {
   std::string jsonl;
   for (const SuiteRecord& r : records) jsonl += to_json(r).dump() + "\n";

@@ -11,6 +11,7 @@
 // leaves at most one torn last line, which readers skip (and --resume redoes;
 // the next append starts a new line after it).
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct LoadedRecords {
 // Every record under `run_dir` (results.jsonl and results/*.jsonl) whose
 // manifest hash is `manifest_hash`.
 LoadedRecords load_records(const std::filesystem::path& run_dir, const std::string& manifest_hash);
+// The job indices of those records: what --resume keeps.
+std::set<std::size_t> recorded_jobs(const std::filesystem::path& run_dir, const std::string& manifest_hash);
 
 // results.jsonl and results.csv of `records`, written atomically (the merge).
 void write_results(const std::filesystem::path& run_dir, const std::vector<SuiteRecord>& records);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -68,10 +69,18 @@ int next_round(const fs::path& slurm_dir) {
   return round + 1;
 }
 
+// A job name sbatch takes on an #SBATCH line: "duo-<suite>-<what>", other characters as _.
+std::string job_name(const Manifest& m, const std::string& what) {
+  std::string name = "duo-" + m.suite + "-" + what;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  return name;
+}
+
 // The #SBATCH lines every script of the round shares.
-std::string header(const SlurmOptions& o, const std::string& job_name, const fs::path& log) {
+std::string header(const SlurmOptions& o, const std::string& name, const fs::path& log) {
   std::string s = "#!/usr/bin/env bash\n";
-  s += "#SBATCH --job-name=" + job_name + "\n";
+  s += "#SBATCH --job-name=" + name + "\n";
   s += "#SBATCH --output=" + log.string() + "\n";
   s += "#SBATCH --chdir=" + o.working_dir.string() + "\n";
   s += "#SBATCH --time=" + o.time + "\n";
@@ -85,7 +94,7 @@ std::string header(const SlurmOptions& o, const std::string& job_name, const fs:
 std::string array_script(const Manifest& m, const SlurmOptions& o, const SlurmRound& r, const std::string& phase,
                          std::size_t tasks) {
   const fs::path slices_file = r.dir / (phase + ".txt");
-  std::string s = header(o, "duo-" + m.suite + "-" + phase, r.dir / "logs" / "%x-%A_%a.out");
+  std::string s = header(o, job_name(m, phase), r.dir / "logs" / "%x-%A_%a.out");
   s += "#SBATCH --array=0-" + std::to_string(tasks - 1) +
        (o.max_running > 0 ? "%" + std::to_string(o.max_running) : std::string()) + "\n";
   s += "set -euo pipefail\n";  // after the last #SBATCH line: sbatch reads none past the first command
@@ -103,7 +112,7 @@ std::string array_script(const Manifest& m, const SlurmOptions& o, const SlurmRo
 }
 
 std::string merge_script(const Manifest& m, const SlurmOptions& o, const SlurmRound& r) {
-  std::string s = header(o, "duo-" + m.suite + "-merge", r.dir / "logs" / "%x-%j.out");
+  std::string s = header(o, job_name(m, "merge"), r.dir / "logs" / "%x-%j.out");
   s += "set -euo pipefail\n";
   s += "exec " + quoted(o.executable.string()) + " suite --merge " + quoted(o.out.string()) + " -o " +
        quoted(o.out.string()) + "\n";
@@ -218,8 +227,7 @@ SlurmRound write_slurm_round(const Manifest& m, const SlurmOptions& o) {
   r.round = next_round(slurm_dir);
   r.dir = slurm_dir / ("round-" + std::to_string(r.round));
   r.jobs = m.jobs.size();
-  std::set<std::size_t> have;
-  for (const SuiteRecord& rec : load_records(o.out, m.hash).records) have.insert(rec.job);
+  const std::set<std::size_t> have = recorded_jobs(o.out, m.hash);
   r.recorded = have.size();
   std::vector<std::size_t> references, tests;
   for (const Job& j : m.jobs)
@@ -258,8 +266,7 @@ std::string slurm_status(const fs::path& out) {
   const int round = next_round(out / "slurm") - 1;
   if (round < 1) throw InputError(out.string() + ": no Slurm run here (no slurm/round-*)");
   const fs::path dir = out / "slurm" / ("round-" + std::to_string(round));
-  std::set<std::size_t> have;
-  for (const SuiteRecord& rec : load_records(out, m.hash).records) have.insert(rec.job);
+  const std::set<std::size_t> have = recorded_jobs(out, m.hash);
 
   std::map<std::string, std::string> job_of;  // phase → Slurm job id
   for (const std::string& line : read_lines(dir / "jobs.txt")) {

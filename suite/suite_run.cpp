@@ -78,6 +78,7 @@ void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const Ru
   for (int w = 0; w < o.workers && std::size_t(w) < jobs.size(); ++w) {
     std::vector<std::size_t> mine;
     for (std::size_t k = std::size_t(w); k < jobs.size(); k += std::size_t(o.workers)) mine.push_back(jobs[k]);
+    const DeferredInterrupts deferred;  // a signal between the start and the registration waits for both
     const pid_t pid = start_process({o.executable.string(), "suite", "--manifest", manifest_path.string(), "--run-jobs",
                                      format_job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()});
     children.push_back(pid);
@@ -125,8 +126,7 @@ RunSummary run_suite(const Manifest& m, const RunOptions& o) {
     fs::remove(dir.results_file);
     fs::remove_all(o.out / "results");
   }
-  std::set<std::size_t> have;
-  for (const SuiteRecord& r : load_records(o.out, m.hash).records) have.insert(r.job);
+  const std::set<std::size_t> have = recorded_jobs(o.out, m.hash);
   std::vector<std::size_t> references, tests;
   for (const Job& j : m.jobs)
     if (!have.count(j.index)) (j.reference ? references : tests).push_back(j.index);

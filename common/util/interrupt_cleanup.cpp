@@ -23,6 +23,11 @@ Slot g_slots[kSlots];
 std::atomic<pid_t> g_children[kSlots];
 static_assert(std::atomic<pid_t>::is_always_lock_free, "read from a signal handler");
 
+// A signal while a DeferredInterrupts lives: recorded first, then the count
+// read, so either the handler or the guard's end (which reads it after its
+// decrement) acts on it, possibly both: a second pass only repeats the first.
+std::atomic<int> g_deferring{0}, g_deferred_signal{0};
+
 void remove_pending_and_reraise(int signal) {
   for (const std::atomic<pid_t>& child : g_children)
     if (const pid_t pid = child.load(std::memory_order_acquire); pid > 0) ::kill(pid, signal);  // async-signal-safe
@@ -36,7 +41,10 @@ void remove_pending_and_reraise(int signal) {
 
 void install_interrupt_cleanup() {
   struct sigaction action {};
-  action.sa_handler = remove_pending_and_reraise;
+  action.sa_handler = [](int signal) {
+    g_deferred_signal.store(signal);
+    if (g_deferring.load() == 0) remove_pending_and_reraise(signal);
+  };
   sigemptyset(&action.sa_mask);
   for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
 }
@@ -58,6 +66,13 @@ PendingOutput::~PendingOutput() {
   if (slot_ < 0) return;
   g_slots[slot_].ready.store(false, std::memory_order_release);
   g_slots[slot_].used.store(false, std::memory_order_release);
+}
+
+DeferredInterrupts::DeferredInterrupts() { g_deferring.fetch_add(1); }
+
+DeferredInterrupts::~DeferredInterrupts() {
+  g_deferring.fetch_sub(1);
+  if (const int signal = g_deferred_signal.exchange(0); signal != 0) remove_pending_and_reraise(signal);
 }
 
 ForwardedInterrupt::ForwardedInterrupt(pid_t child) {

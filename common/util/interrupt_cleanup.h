@@ -28,6 +28,17 @@ class PendingOutput {
   int slot_ = -1;  // -1: the table was full (the file is then only removed on ordinary failure)
 };
 
+// Defers an interrupting signal's handling, in any thread, until this ends:
+// start a child and make its ForwardedInterrupt under one, so a signal that
+// comes between the two still reaches the child.
+class DeferredInterrupts {
+ public:
+  DeferredInterrupts();
+  ~DeferredInterrupts();
+  DeferredInterrupts(const DeferredInterrupts&) = delete;
+  DeferredInterrupts& operator=(const DeferredInterrupts&) = delete;
+};
+
 // Passes an interrupting signal on to `child` while this lives (not movable:
 // keep it where it was made, e.g. in a std::deque).
 class ForwardedInterrupt {
