@@ -127,20 +127,19 @@ std::string submit_script(const SlurmRound& r) {
                   "# Submits round " + std::to_string(r.round) + ": references, then tests, then the merge.\n"
                   "set -euo pipefail\n"
                   "cd \"$(dirname \"$0\")\"\n"
-                  ": > jobs.txt.tmp\n"
+                  ": > jobs.txt  # a line per job submitted, so --status knows even a partial submission\n"
                   "after=\n"
                   "submit() {  # NAME SCRIPT: prints and records the job id\n"
                   "  local id\n"
                   "  id=$(sbatch --parsable ${after:+--dependency=afterok:$after --kill-on-invalid-dep=yes} \"$2\")\n"
                   "  id=${id%%;*}\n"
-                  "  echo \"$1 $id\" >> jobs.txt.tmp\n"
+                  "  echo \"$1 $id\" >> jobs.txt\n"
                   "  echo \"submitted $1: job $id\"\n"
                   "  after=$id\n"
                   "}\n";
   if (!r.reference_slices.empty()) s += "submit references references.sbatch\n";
   if (!r.test_slices.empty()) s += "submit tests tests.sbatch\n";
-  s += "submit merge merge.sbatch\n"
-       "mv jobs.txt.tmp jobs.txt\n";
+  s += "submit merge merge.sbatch\n";
   return s;
 }
 
