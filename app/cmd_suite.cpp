@@ -121,7 +121,8 @@ Subcommand add_suite_command(CLI::App& app) {
   cmd->add_flag("--quick", a->quick, "The quick variant: each sweep's first and last values, half-size images, one run per job");
   cmd->add_option("--workers", a->workers, "Worker processes (default 1: timings undisturbed by one another)")
       ->check(CLI::Range(1, 256));
-  cmd->add_flag("--resume", a->resume, "Keep the run directory's valid results and run only the jobs without one");
+  cmd->add_flag("--resume", a->resume, "Keep the run directory's valid results and run only the jobs without one "
+                                      "(with --slurm: a new round of them; with --run-jobs: the listed ones without one)");
   cmd->add_option("--cache", a->cache, "Reference image cache (default OUT/references); shared by runs that name it");
   cmd->add_option("--plan", a->plan, "Write the job manifest to this file and stop");
   cmd->add_option("--manifest", a->manifest, "The manifest the --run-jobs indices refer to");
