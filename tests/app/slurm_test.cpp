@@ -48,8 +48,8 @@ class SlurmSuite : public test::TempDirTest {
     const fs::path log = dir / "slurm-local.log";
     const int status = wait_for_process(start_process({"/bin/bash", kSlurmLocal, "start", cluster.string()}, log));
     if (WIFEXITED(status) && (WEXITSTATUS(status) == 3 || WEXITSTATUS(status) == 4))
-      GTEST_SKIP() << "no single-node Slurm here (scripts/install-deps installs slurmctld, slurmd, slurm-client and "
-                      "munge; the daemons need root or passwordless sudo): "
+      GTEST_SKIP() << "no single-node Slurm here (scripts/install-deps installs slurm-wlm and munge; the daemons "
+                      "need root or passwordless sudo): "
                    << text_of(log);
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text_of(log);
     started = true;
