@@ -64,8 +64,9 @@ int run_scaling(const BenchArgs& args) {
   write_text_atomically(dir / "scaling.svg", bench::scaling_svg(r));
   const nlohmann::json j = {{"points", points}, {"fits", fits},
                             {"rss_10m_mib", {{"raster", r.rss_10m_raster_mib}, {"raytrace", r.rss_10m_raytrace_mib}}}};
-  write_text_atomically(dir / "scaling.json", j.dump(2) + "\n");
-  if (!args.json.empty()) write_text_atomically(args.json, j.dump(2) + "\n");
+  const std::string text = j.dump(2) + "\n";
+  write_text_atomically(dir / "scaling.json", text);
+  if (!args.json.empty()) write_text_atomically(args.json, text);
   std::printf("plot: %s\n", (dir / "scaling.svg").c_str());
   return 0;
 }

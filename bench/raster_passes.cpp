@@ -86,27 +86,19 @@ Scene cornell_with(LightType type, int size) {
   return scene;
 }
 
-const char* type_name(LightType type) {
-  switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
-    case LightType::Point: return "point";
-    case LightType::Area: return "area";
-  }
-  return "?";
-}
-
 }  // namespace
+
+bool counts_in_frame(std::string_view name) {
+  // A per-light or per-mirror pass carries its object's name after a dot
+  // ("shadow.lamp_setup" is a light's shadow map), the setup steps never do.
+  const bool setup = name.ends_with("_setup") && name.find('.') == std::string_view::npos;
+  return !setup && name != "readback";
+}
 
 double frame_ms(const std::vector<PassTime>& passes) {
   double sum = 0.0;
-  for (const PassTime& p : passes) {
-    const std::string_view name = p.name;
-    // A per-light or per-mirror pass carries its object's name after a dot
-    // ("shadow.lamp_setup" is a light's shadow map), the setup steps never do.
-    const bool setup = name.ends_with("_setup") && name.find('.') == std::string_view::npos;
-    if (!setup && name != "readback") sum += p.ms;
-  }
+  for (const PassTime& p : passes)
+    if (counts_in_frame(p.name)) sum += p.ms;
   return sum;
 }
 
@@ -123,9 +115,7 @@ RasterPassBench raster_pass_bench(int runs, bool quick) {
     const Frames frames = render_frames(cornell, {{"shadow.resolution", 2048}}, runs);
     add("gbuffer", "cornell-box 1024^2", frames.ms(named("gbuffer")));
     add("lighting", "cornell-box 1024^2, shadow.resolution=2048", frames.ms(named("lighting")));
-    std::vector<double> frame;
-    for (const std::vector<PassTime>& passes : frames.passes) frame.push_back(frame_ms(passes));
-    out.frame_ms = run_stats(std::move(frame));
+    out.frame_ms = frames.ms(counts_in_frame);
     out.total_ms = run_stats(frames.total_ms);
     out.device = frames.device;
   }
@@ -144,7 +134,7 @@ RasterPassBench raster_pass_bench(int runs, bool quick) {
     const std::string shadow = "shadow." + scene.lights[0].name;
     for (const int resolution : resolutions) {
       const Frames frames = render_frames(scene, {{"shadow.resolution", resolution}}, runs);
-      add(shadow, std::string(type_name(type)) + " light, " + std::to_string(resolution) + "^2 map, cornell-box 256^2",
+      add(shadow, std::string(light_type_name(type)) + " light, " + std::to_string(resolution) + "^2 map, cornell-box 256^2",
           frames.ms(named(shadow)));
     }
   }

@@ -5,6 +5,7 @@
 // SSAO, GTAO), the reflection cube's capture, and issue 9's target frame, a
 // 1024² Cornell box with a 2048² shadow map, under 50 ms on llvmpipe.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/run_stats.h"
@@ -33,7 +34,8 @@ struct RasterPassBench {
 // ao_setup, ...: programs built and warmed; a name ending in _setup with no
 // light or mirror name after a dot) and the readback (a copy to the host, which
 // an interactive frame would not make).
-double frame_ms(const std::vector<PassTime>& passes);
+bool counts_in_frame(std::string_view pass_name);
+double frame_ms(const std::vector<PassTime>& passes);  // the passes that count in it, summed
 
 // Every configuration rendered once untimed (llvmpipe compiles shaders at the
 // first draw), then `runs` times. `quick` leaves out the 4096² shadow maps.

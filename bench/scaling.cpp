@@ -1,7 +1,6 @@
 #include "bench/scaling.h"
 
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -45,11 +44,8 @@ Measured render_process(const fs::path& exe, const Config& c, const fs::path& ou
                                    "--set", "shapes.spheres.triangles=" + std::to_string(c.triangles),
                                    "-o", image.string(), "--json", timing.string(), "--warmup"};
   struct rusage usage {};
-  const int status = wait_for_process(start_process(args, log), &usage);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::ifstream in(log);
-    throw RuntimeFailure("bench --scaling: " + stem + " failed: " + std::string(std::istreambuf_iterator<char>(in), {}));
-  }
+  const ProcessRun render = run_process(args, log, &usage);
+  if (!render.succeeded()) throw RuntimeFailure("bench --scaling: " + stem + " failed: " + render.output);
   const Json t = Json::parse(std::ifstream(timing));
   Measured m;
   m.rss_mib = double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
@@ -81,13 +77,17 @@ fs::path lights_variant(const fs::path& complex, int n, const fs::path& out) {
   return path;
 }
 
-double r_squared_linear(const std::vector<double>& x, const std::vector<double>& y) {
+// The least-squares line y = a + b·x: its slope b and R² (0 without spread).
+struct Line {
+  double slope = 0.0, r2 = 0.0;
+};
+Line least_squares(const std::vector<double>& x, const std::vector<double>& y) {
   const double n = double(x.size());
   double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
   for (std::size_t i = 0; i < x.size(); ++i)
     sx += x[i], sy += y[i], sxx += x[i] * x[i], sxy += x[i] * y[i], syy += y[i] * y[i];
   const double cov = sxy - sx * sy / n, vx = sxx - sx * sx / n, vy = syy - sy * sy / n;
-  return vx > 0 && vy > 0 ? cov * cov / (vx * vy) : 0.0;
+  return {cov / vx, vx > 0 && vy > 0 ? cov * cov / (vx * vy) : 0.0};
 }
 
 }  // namespace
@@ -98,14 +98,11 @@ Fit fit(const std::vector<double>& x, const std::vector<double>& ms) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (x[i] > 0 && ms[i] > 0) lx.push_back(std::log(x[i])), ly.push_back(std::log(ms[i]));
   if (lx.size() >= 2) {
-    const double n = double(lx.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < lx.size(); ++i) sx += lx[i], sy += ly[i], sxx += lx[i] * lx[i], sxy += lx[i] * ly[i];
-    f.exponent = (sxy - sx * sy / n) / (sxx - sx * sx / n);
+    f.exponent = least_squares(lx, ly).slope;
     const std::size_t a = lx.size() - 2, b = lx.size() - 1;
     f.last_exponent = (ly[b] - ly[a]) / (lx[b] - lx[a]);
   }
-  f.r2_linear = r_squared_linear(x, ms);
+  f.r2_linear = least_squares(x, ms).r2;
   return f;
 }
 

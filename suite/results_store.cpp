@@ -103,6 +103,25 @@ std::set<std::size_t> recorded_jobs(const fs::path& run_dir, const std::string& 
   return jobs;
 }
 
+UnrecordedJobs unrecorded_jobs(const Manifest& m, const fs::path& run_dir) {
+  const std::set<std::size_t> have = recorded_jobs(run_dir, m.hash);
+  UnrecordedJobs out;
+  out.recorded = have.size();
+  for (const Job& j : m.jobs)
+    if (!have.count(j.index)) (j.reference ? out.references : out.tests).push_back(j.index);
+  return out;
+}
+
+bool holds_run_of(const Manifest& m, const fs::path& run_dir) {
+  const fs::path path = run_dir / "manifest.json";
+  if (!fs::exists(path)) return false;
+  const Manifest old = read_manifest(path);
+  if (old.hash != m.hash)
+    throw InputError(run_dir.string() + " holds a run of another manifest (suite '" + old.suite + "', " + old.hash +
+                     "): choose another directory or remove it");
+  return true;
+}
+
 void write_results(const fs::path& run_dir, const std::vector<SuiteRecord>& records) {
   std::string jsonl;
   for (const SuiteRecord& r : records) jsonl += to_json(r).dump() + "\n";

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "suite/manifest.h"
 #include "suite/record.h"
 
 namespace duo::suite {
@@ -32,6 +33,17 @@ struct LoadedRecords {
 LoadedRecords load_records(const std::filesystem::path& run_dir, const std::string& manifest_hash);
 // The job indices of those records: what --resume keeps.
 std::set<std::size_t> recorded_jobs(const std::filesystem::path& run_dir, const std::string& manifest_hash);
+
+// The jobs of `manifest` without a record under `run_dir`, references and tests apart, in manifest order.
+struct UnrecordedJobs {
+  std::vector<std::size_t> references, tests;
+  std::size_t recorded = 0;  // the jobs that have one
+};
+UnrecordedJobs unrecorded_jobs(const Manifest& manifest, const std::filesystem::path& run_dir);
+
+// Whether `run_dir` holds a run of `manifest` already (its manifest.json);
+// InputError when it holds a run of another manifest: results never mix.
+bool holds_run_of(const Manifest& manifest, const std::filesystem::path& run_dir);
 
 // results.jsonl and results.csv of `records`, written atomically (the merge).
 void write_results(const std::filesystem::path& run_dir, const std::vector<SuiteRecord>& records);

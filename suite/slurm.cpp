@@ -1,11 +1,7 @@
 #include "suite/slurm.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -159,24 +155,11 @@ std::vector<std::string> read_lines(const fs::path& file) {
 // What `argv` prints on stdout and stderr; empty when it cannot run or fails.
 std::string output_of(const std::vector<std::string>& argv, const fs::path& scratch) {
   try {
-    const int status = wait_for_process(start_process(argv, scratch));
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return {};
+    ProcessRun run = run_process(argv, scratch);
+    return run.succeeded() ? std::move(run.output) : std::string();
   } catch (const RuntimeFailure&) {
     return {};
   }
-  std::ifstream in(scratch);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-// The program's path on PATH, or empty.
-fs::path on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return {};
 }
 
 // Each array task's state ("JOBID_TASK" → RUNNING, PENDING, FAILED, …) from
@@ -196,9 +179,9 @@ std::map<std::string, std::string> task_states(const std::vector<std::string>& j
       states.emplace(line.substr(0, at), state);  // squeue first: a live state wins
     }
   };
-  if (const fs::path squeue = on_path("squeue"); !squeue.empty())
+  if (const fs::path squeue = find_program("squeue"); !squeue.empty())
     read(output_of({squeue.string(), "-h", "-r", "-j", ids, "-o", "%i|%T"}, scratch), '|');
-  if (const fs::path sacct = on_path("sacct"); !sacct.empty())
+  if (const fs::path sacct = find_program("sacct"); !sacct.empty())
     read(output_of({sacct.string(), "-n", "-X", "-P", "-j", ids, "-o", "JobID,State"}, scratch), '|');
   return states;
 }
@@ -207,12 +190,8 @@ std::map<std::string, std::string> task_states(const std::vector<std::string>& j
 
 SlurmRound write_slurm_round(const Manifest& m, const SlurmOptions& o) {
   check(o);
-  const fs::path manifest_path = o.out / "manifest.json", slurm_dir = o.out / "slurm";
-  if (fs::exists(manifest_path)) {
-    const Manifest old = read_manifest(manifest_path);
-    if (old.hash != m.hash)
-      throw InputError(o.out.string() + " holds a run of another manifest (suite '" + old.suite + "', " + old.hash +
-                       "): choose another directory or remove it");
+  const fs::path slurm_dir = o.out / "slurm";
+  if (holds_run_of(m, o.out)) {
     if (!o.resume && fs::exists(slurm_dir))
       throw InputError(o.out.string() + " already holds a Slurm run of this suite: add --resume to submit the "
                        "jobs it has not recorded, or choose another directory");
@@ -220,19 +199,16 @@ SlurmRound write_slurm_round(const Manifest& m, const SlurmOptions& o) {
     throw InputError(o.out.string() + ": no run to resume (no manifest.json)");
   }
   fs::create_directories(o.out / "results");
-  write_manifest(m, manifest_path);
+  write_manifest(m, o.out / "manifest.json");
 
   SlurmRound r;
   r.round = next_round(slurm_dir);
   r.dir = slurm_dir / ("round-" + std::to_string(r.round));
   r.jobs = m.jobs.size();
-  const std::set<std::size_t> have = recorded_jobs(o.out, m.hash);
-  r.recorded = have.size();
-  std::vector<std::size_t> references, tests;
-  for (const Job& j : m.jobs)
-    if (!have.count(j.index)) (j.reference ? references : tests).push_back(j.index);
-  r.reference_slices = slices(references, o.jobs_per_task);
-  r.test_slices = slices(tests, o.jobs_per_task);
+  const UnrecordedJobs todo = unrecorded_jobs(m, o.out);
+  r.recorded = todo.recorded;
+  r.reference_slices = slices(todo.references, o.jobs_per_task);
+  r.test_slices = slices(todo.tests, o.jobs_per_task);
 
   fs::create_directories(r.dir / "logs");
   const std::vector<std::string>* phase_slices[] = {&r.reference_slices, &r.test_slices};
@@ -250,14 +226,10 @@ SlurmRound write_slurm_round(const Manifest& m, const SlurmOptions& o) {
 }
 
 std::string submit_slurm_round(const SlurmRound& r) {
-  if (on_path("sbatch").empty()) throw RuntimeFailure("--submit: sbatch is not on PATH (run " + r.submit_script().string() + " where it is)");
-  const fs::path log = r.dir / "submit.log";
-  const int status = wait_for_process(start_process({"/bin/bash", r.submit_script().string()}, log));
-  std::ifstream in(log);
-  std::string printed(std::istreambuf_iterator<char>(in), {});
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw RuntimeFailure(r.submit_script().string() + " failed: " + printed);
-  return printed;
+  if (find_program("sbatch").empty()) throw RuntimeFailure("--submit: sbatch is not on PATH (run " + r.submit_script().string() + " where it is)");
+  ProcessRun run = run_process({"/bin/bash", r.submit_script().string()}, r.dir / "submit.log");
+  if (!run.succeeded()) throw RuntimeFailure(r.submit_script().string() + " failed: " + run.output);
+  return std::move(run.output);
 }
 
 std::string slurm_status(const fs::path& out) {

@@ -73,24 +73,21 @@ void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const Ru
     return;
   }
   const std::size_t lines_before = count_lines(dir.results_file);
-  std::vector<pid_t> children;
-  std::map<pid_t, ForwardedInterrupt> forwarded;  // a SIGTERM to this process ends the running workers too
+  std::map<pid_t, ForwardedInterrupt> running;  // the workers; a SIGTERM to this process ends them too
   for (int w = 0; w < o.workers && std::size_t(w) < jobs.size(); ++w) {
     std::vector<std::size_t> mine;
     for (std::size_t k = std::size_t(w); k < jobs.size(); k += std::size_t(o.workers)) mine.push_back(jobs[k]);
     const DeferredInterrupts deferred;  // a signal between the start and the registration waits for both
     const pid_t pid = start_process({o.executable.string(), "suite", "--manifest", manifest_path.string(), "--run-jobs",
                                      format_job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()});
-    children.push_back(pid);
-    forwarded.try_emplace(pid, pid);
+    running.try_emplace(pid, pid);
   }
   int failed = 0;
-  for (std::size_t running = children.size(); running > 0;) {
+  while (!running.empty()) {
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid > 0) {
-      forwarded.erase(pid);  // reaped: its pid may be reused
-      --running;
+      running.erase(pid);  // reaped: its pid may be reused
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
       continue;
     }
@@ -114,31 +111,23 @@ RunSummary run_suite(const Manifest& m, const RunOptions& o) {
   const Clock::time_point start = Clock::now();
   fs::create_directories(o.out);
   const fs::path manifest_path = o.out / "manifest.json";
-  if (fs::exists(manifest_path)) {
-    const Manifest old = read_manifest(manifest_path);
-    if (old.hash != m.hash)
-      throw InputError(o.out.string() + " holds a run of another manifest (suite '" + old.suite + "', " + old.hash +
-                       "): choose another directory or remove it");
-  }
+  holds_run_of(m, o.out);
   write_manifest(m, manifest_path);
   const RunDirectory dir = run_directory(o);
   if (!o.resume) {  // a fresh run of the same manifest: new records, the cached references kept
     fs::remove(dir.results_file);
     fs::remove_all(o.out / "results");
   }
-  const std::set<std::size_t> have = recorded_jobs(o.out, m.hash);
-  std::vector<std::size_t> references, tests;
-  for (const Job& j : m.jobs)
-    if (!have.count(j.index)) (j.reference ? references : tests).push_back(j.index);
+  const UnrecordedJobs todo = unrecorded_jobs(m, o.out);
 
   RunSummary summary;
   summary.jobs = m.jobs.size();
-  summary.kept = have.size();
-  summary.ran = references.size() + tests.size();
+  summary.kept = todo.recorded;
+  summary.ran = todo.references.size() + todo.tests.size();
   {
     ProgressLine progress(summary.ran);
-    run_phase(m, references, o, manifest_path, progress, 0);
-    run_phase(m, tests, o, manifest_path, progress, references.size());
+    run_phase(m, todo.references, o, manifest_path, progress, 0);
+    run_phase(m, todo.tests, o, manifest_path, progress, todo.references.size());
   }
   summary.seconds = seconds_since(start);
   merge_runs({o.out}, o.out, summary.seconds);

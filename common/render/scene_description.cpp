@@ -12,10 +12,6 @@ using Json = nlohmann::json;
 Json json_vec3(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
 glm::vec3 read_vec3(const Json& j) { return {j.at(0).get<float>(), j.at(1).get<float>(), j.at(2).get<float>()}; }
 
-const char* type_name(LightType t) {
-  return t == LightType::Directional ? "directional" : t == LightType::Spot ? "spot" : "point";
-}
-
 }  // namespace
 
 void describe_scene(const Scene& scene, Image& image) {
@@ -25,7 +21,7 @@ void describe_scene(const Scene& scene, Image& image) {
                                  .dump();
   Json lights = Json::array();
   for (const Light& l : scene.lights)
-    lights.push_back({{"name", l.name}, {"type", type_name(l.type)}, {"position", json_vec3(l.position)},
+    lights.push_back({{"name", l.name}, {"type", light_type_name(l.type)}, {"position", json_vec3(l.position)},
                       {"direction", json_vec3(l.direction)}, {"irradiance", json_vec3(l.irradiance)},
                       {"intensity", json_vec3(l.intensity)}, {"inner_deg", l.inner_deg}, {"outer_deg", l.outer_deg}});
   image.metadata["lights"] = lights.dump();

@@ -13,6 +13,17 @@ namespace duo {
 
 enum class LightType { Directional, Spot, Point, Area };
 
+// The scene format's name of the type: "directional", "spot", "point", "area".
+inline const char* light_type_name(LightType type) {
+  switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Spot: return "spot";
+    case LightType::Point: return "point";
+    case LightType::Area: return "area";
+  }
+  return "?";
+}
+
 struct Light {
   std::string name;
   LightType type = LightType::Directional;

@@ -4,8 +4,13 @@
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <sstream>
 
 #include "common/util/error.h"
+#include "common/util/text_file.h"
 
 extern char** environ;
 
@@ -30,6 +35,16 @@ pid_t start_process(const std::vector<std::string>& argv, const std::filesystem:
   return pid;
 }
 
+std::filesystem::path find_program(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return {};
+}
+
 std::filesystem::path this_executable() {
   std::error_code ec;
   std::filesystem::path path = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -41,6 +56,15 @@ int wait_for_process(pid_t pid, struct rusage* usage) {
   int status = 0;
   ::wait4(pid, &status, 0, usage);
   return status;
+}
+
+bool ProcessRun::succeeded() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+
+ProcessRun run_process(const std::vector<std::string>& argv, const std::filesystem::path& output, struct rusage* usage) {
+  ProcessRun run;
+  run.status = wait_for_process(start_process(argv, output), usage);
+  run.output = read_text(output);
+  return run;
 }
 
 }  // namespace duo

@@ -17,11 +17,24 @@ namespace duo {
 // when the program cannot be started.
 pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& output = {});
 
+// The executable `program` in the directories of PATH, or empty when none is.
+std::filesystem::path find_program(const std::string& program);
+
 // This program's own path (/proc/self/exe), to start more of itself.
 // Throws RuntimeFailure when it cannot be read.
 std::filesystem::path this_executable();
 
 // Waits for `pid`; returns its wait status, and its resource use in `usage` when given.
 int wait_for_process(pid_t pid, struct rusage* usage = nullptr);
+
+// Runs argv to its end with stdout and stderr into `output`: whether it exited
+// with 0, and what it printed.
+struct ProcessRun {
+  int status = 0;      // the wait status
+  std::string output;  // stdout and stderr, as written to the file
+  bool succeeded() const;
+};
+ProcessRun run_process(const std::vector<std::string>& argv, const std::filesystem::path& output,
+                       struct rusage* usage = nullptr);
 
 }  // namespace duo

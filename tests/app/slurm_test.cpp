@@ -10,13 +10,13 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <regex>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "common/util/subprocess.h"
+#include "common/util/text_file.h"
 #include "tests/app/run_cli.h"
 #include "tests/app/suite_results.h"
 #include "tests/support/temp_dir.h"
@@ -30,11 +30,6 @@ using Clock = std::chrono::steady_clock;
 const std::string kTiny = std::string(DUO_SUITES_DIR) + "/tiny.json";
 const std::string kSlurmLocal = std::string(DUO_SCRIPTS_DIR) + "/slurm-local";
 
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 class SlurmSuite : public test::TempDirTest {
@@ -45,13 +40,13 @@ class SlurmSuite : public test::TempDirTest {
   void SetUp() override {
     TempDirTest::SetUp();
     cluster = dir / "cluster";
-    const fs::path log = dir / "slurm-local.log";
-    const int status = wait_for_process(start_process({"/bin/bash", kSlurmLocal, "start", cluster.string()}, log));
+    const ProcessRun start = run_process({"/bin/bash", kSlurmLocal, "start", cluster.string()}, dir / "slurm-local.log");
+    const int status = start.status;
     if (WIFEXITED(status) && (WEXITSTATUS(status) == 3 || WEXITSTATUS(status) == 4))
       GTEST_SKIP() << "no single-node Slurm here (scripts/install-deps installs slurm-wlm and munge; the daemons "
                       "need root or passwordless sudo): "
-                   << text_of(log);
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text_of(log);
+                   << start.output;
+    ASSERT_TRUE(start.succeeded()) << start.output;
     started = true;
     ::setenv("SLURM_CONF", (cluster / "slurm.conf").c_str(), 1);  // for sbatch, squeue and scancel below
   }
@@ -64,11 +59,10 @@ class SlurmSuite : public test::TempDirTest {
 
   // What `squeue` lists; bounded by its own timeout.
   std::string queue() {
-    const fs::path out = dir / "squeue.txt";
-    wait_for_process(start_process({"/usr/bin/timeout", "30", "squeue", "-h", "-o", "%i %T"}, out));
-    return text_of(out);
+    return run_process({"/usr/bin/timeout", "30", "squeue", "-h", "-o", "%i %T"}, dir / "squeue.txt").output;
   }
-  // Until the queue is empty, at most `seconds`; false on timeout.
+  // Until the queue is empty, at most `seconds`; false on timeout. The rounds
+  // below took 11 s and 6 s here: 300 s is for a loaded 2-core CI machine.
   bool wait_for_empty_queue(double seconds) {
     const Clock::time_point start = Clock::now();
     while (seconds_since(start) < seconds) {
@@ -117,7 +111,7 @@ TEST_F(SlurmSuite, TinySuiteThroughJobArraysMatchesALocalRun) {
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("9 recorded before; round 2: 0 reference task(s), 1 test task(s)"), std::string::npos)
       << resumed.output;
-  EXPECT_EQ(text_of(run / "slurm" / "round-2" / "tests.txt"), "5..7\n");
+  EXPECT_EQ(read_text(run / "slurm" / "round-2" / "tests.txt"), "5..7\n");
   ASSERT_TRUE(wait_for_empty_queue(300)) << "round 2 still queued after 300 s:\n" << queue();
   const double round2_s = seconds_since(start);
 

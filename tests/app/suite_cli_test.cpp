@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/util/subprocess.h"
+#include "common/util/text_file.h"
 #include "tests/app/run_cli.h"
 #include "tests/app/suite_results.h"
 #include "tests/support/temp_dir.h"
@@ -70,8 +71,7 @@ std::vector<pid_t> processes_naming(const std::string& text) {
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream in(e.path() / "cmdline");
-    std::string line((std::istreambuf_iterator<char>(in)), {});
+    std::string line = read_text(e.path() / "cmdline");
     std::replace(line.begin(), line.end(), '\0', ' ');
     if (line.find(text) != std::string::npos) out.push_back(pid_t(std::stoi(name)));
   }
@@ -156,8 +156,7 @@ TEST_F(SuiteCli, BadSuiteFilesAreInputErrorsNamingThePlace) {
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find(bad.string()), std::string::npos) << o.output;
   const fs::path typo = dir / "typo.json";
-  std::ifstream tiny(kTiny);
-  std::string text((std::istreambuf_iterator<char>(tiny)), {});
+  std::string text = read_text(kTiny);
   text.replace(text.find("\"families\""), 10, "\"familys\"");
   std::ofstream(typo) << text;
   const test::Outcome t = test::run("suite " + typo.string() + " --plan " + (dir / "m.json").string());

@@ -19,7 +19,9 @@ TEST(ScalingFit, PowerLawsGiveTheirExponent) {
 }
 
 // A fixed cost plus a linear one: log-log bends (exponent below 1 overall,
-// near 1 at the top), while ms = a + b·x fits exactly (R² = 1).
+// nearer 1 at the top), while ms = a + b·x fits exactly (R² = 1). Worked out
+// for these points: 0.45 overall, 0.69 between 8 and 16; and 0.057 for the
+// logarithmic cost, against the 0.35 that run_scaling judges "log" by.
 TEST(ScalingFit, FixedPlusLinearCostIsLinearButBendsOnLogAxes) {
   const std::vector<double> x = {1, 2, 4, 8, 16};
   std::vector<double> ms;

@@ -65,20 +65,15 @@ TEST(FuzzRegression, GltfAccessorCountWhoseByteSizeWrapsIsRefused) {
 }
 
 // A 921-byte truncated EXR whose header makes OpenEXR's C++ reader (the
-// default in OpenImageIO 2.4) allocate 2 GB while opening it. Disabled until
-// read_image opens EXR files with OpenEXR's core reader (OIIO attribute
-// "openexr:core" = 1), which refuses it in 3 ms; see the fuzzing report.
+// default in OpenImageIO 2.4) allocate 2 GB while opening it. read_image opens
+// EXR files with OpenEXR's core reader (OIIO attribute "openexr:core" = 1),
+// which refuses it in 3 ms. The bound, 512 MB, is a quarter of what the
+// default reader takes and far above what refusing a 921-byte file needs.
 TEST(FuzzRegression, ExrWhoseHeaderAsksForGigabytesIsRefusedInLittleMemory) {
   const long before = peak_rss_mb();
   EXPECT_THROW(read_image(regression("image-exr-header-allocates-2gb.exr")), InputError);
   EXPECT_LT(peak_rss_mb() - before, 512);
 }
-
-}  // namespace
-}  // namespace duo
-
-namespace duo {
-namespace {
 
 // A 60,096,515 × 5 EXR header (4.8 GB of pixels, scripts/fuzz's out-of-memory):
 // read_image checks the declared size against the memory cap before allocating.

@@ -1,7 +1,7 @@
 // libFuzzer target: bytes as an image file through duo::read_image, as a .png
 // when the input starts with 0x89 (PNG's signature), as an .exr otherwise
-// (OpenImageIO falls back to every other format it reads when the extension's
-// reader refuses the bytes). read_image maps every OpenImageIO failure to
+// (read_image turns off OpenImageIO's fallback to its other readers, so only
+// those two are reached). read_image maps every OpenImageIO failure to
 // InputError; anything else is a bug.
 #include <cstdlib>
 #include <cstddef>

@@ -1,11 +1,10 @@
 // The Slurm run directory (suite/slurm.h) without a cluster: its slices, its
 // scripts' #SBATCH lines, the resumed round and the refusals. The real
 // submission is tests/app/slurm_test.cpp.
-#include <fstream>
-
 #include <gtest/gtest.h>
 
 #include "common/util/error.h"
+#include "common/util/text_file.h"
 #include "suite/manifest.h"
 #include "suite/record.h"
 #include "suite/results_store.h"
@@ -17,11 +16,6 @@ namespace duo::suite {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 class SlurmRoundTest : public test::TempDirTest {
  protected:
@@ -43,17 +37,17 @@ TEST_F(SlurmRoundTest, SlicesReferencesAndTestsIntoArraysWithDirectivesBeforeThe
   EXPECT_EQ(r.round, 1);
   EXPECT_EQ(r.reference_slices, (std::vector<std::string>{"0..1"}));
   EXPECT_EQ(r.test_slices, (std::vector<std::string>{"2..4", "5..7", "8..10", "11"}));
-  EXPECT_EQ(text_of(r.dir / "tests.txt"), "2..4\n5..7\n8..10\n11\n");
+  EXPECT_EQ(read_text(r.dir / "tests.txt"), "2..4\n5..7\n8..10\n11\n");
   EXPECT_EQ(read_manifest(dir / "run" / "manifest.json").hash, manifest.hash);
 
-  const std::string tests = text_of(r.dir / "tests.sbatch");
+  const std::string tests = read_text(r.dir / "tests.sbatch");
   EXPECT_NE(tests.find("#SBATCH --array=0-3%2\n"), std::string::npos) << tests;
   EXPECT_NE(tests.find("#SBATCH --mem=2G\n"), std::string::npos);
   EXPECT_NE(tests.find("'/opt/duo render/duorender' suite --manifest"), std::string::npos) << tests;
   // sbatch reads #SBATCH lines only up to the first command.
   EXPECT_LT(tests.rfind("#SBATCH"), tests.find("set -euo pipefail"));
-  EXPECT_LT(text_of(r.dir / "merge.sbatch").rfind("#SBATCH"), text_of(r.dir / "merge.sbatch").find("set -euo"));
-  const std::string submit = text_of(r.submit_script());
+  EXPECT_LT(read_text(r.dir / "merge.sbatch").rfind("#SBATCH"), read_text(r.dir / "merge.sbatch").find("set -euo"));
+  const std::string submit = read_text(r.submit_script());
   EXPECT_LT(submit.find("submit references"), submit.find("submit tests"));
   EXPECT_LT(submit.find("submit tests"), submit.find("submit merge"));
 }
@@ -75,7 +69,7 @@ TEST_F(SlurmRoundTest, ResumedRoundSlicesOnlyTheUnrecordedJobs) {
   EXPECT_TRUE(r.reference_slices.empty());
   EXPECT_EQ(r.test_slices, (std::vector<std::string>{"5..7", "9..11"}));
   EXPECT_FALSE(fs::exists(r.dir / "references.sbatch")) << "no reference left to render";
-  EXPECT_EQ(text_of(r.submit_script()).find("submit references"), std::string::npos);
+  EXPECT_EQ(read_text(r.submit_script()).find("submit references"), std::string::npos);
 }
 
 TEST_F(SlurmRoundTest, RefusesBadOptionsAndAnotherRunsDirectory) {

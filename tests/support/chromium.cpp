@@ -1,31 +1,20 @@
 #include "tests/support/chromium.h"
 
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "common/util/subprocess.h"
+#include "common/util/text_file.h"
+
 namespace duo::test {
-namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-}  // namespace
-
 fs::path find_chromium() {
   if (fs::exists("/usr/bin/chromium")) return "/usr/bin/chromium";
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');)
-    if (!dir.empty() && fs::exists(fs::path(dir) / "chromium")) return fs::path(dir) / "chromium";
-  return {};
+  return find_program("chromium");
 }
 
 std::string load_in_chromium(const fs::path& chromium, const fs::path& page, const fs::path& screenshot) {
