@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <set>
 
 #include "common/scene/mesh_check.h"
@@ -76,27 +75,6 @@ void require_frame_memory(const Scene& scene, const ShadowOptions& shadow, const
                  samples * 16 * 10 + maps + scene.triangle_count() * 3 * 36 + width * height * 4 * 32);
 }
 
-// Where the camera-relative frame has its origin: the camera position
-// snapped to a grid of g = 2^(⌈log₂ S⌉ + 1), S the scene's size (its largest
-// extent or the camera's distance from its centre, per axis). Far from the
-// world origin, world coordinates carry ulp(|p|) (6 cm at 10⁶) into every
-// matrix and stored position; in the frame every coordinate is within ~2g,
-// the size of what is seen. On the grid, v − origin is exact for a vertex
-// near the camera (both are multiples of ulp(v)), so the frame holds the
-// world's geometry unchanged. Nothing read back is a position (depth is a
-// distance to the camera); exported AO points get the origin added back. A camera within g/2 of the world origin gives origin 0: there
-// world coordinates are already as fine, and finer near 0 than a frame
-// around the camera would be (a flat card at z = 0 keeps z = 0, not ulp(4)).
-glm::dvec3 frame_origin(const Scene& scene) {
-  const Bounds3 bounds = scene.bounds();
-  if (bounds.empty()) return glm::dvec3(0.0);
-  const glm::dvec3 extent(bounds.extent());
-  const glm::dvec3 reach = glm::abs(glm::dvec3(scene.camera.position) - glm::dvec3(bounds.center()));
-  const double size = std::max({extent.x, extent.y, extent.z, reach.x, reach.y, reach.z, 1e-30});
-  const double grid = std::exp2(std::ceil(std::log2(size)) + 1.0);
-  return grid * glm::round(glm::dvec3(scene.camera.position) / grid);
-}
-
 }  // namespace
 
 RenderResult render(const Scene& world_scene, Settings& settings) {
@@ -114,16 +92,13 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   const int aa = supersampling.block();
   settings.require_all_used();  // a key no raster technique read is a typo
   validate(world_scene);
-  // The camera-relative frame: the scene translated by −frame_origin, in
-  // double and rounded once (common/scene/translate.h), before anything
-  // becomes a float on the GPU.
-  const glm::dvec3 world_origin = camera_relative ? frame_origin(world_scene) : glm::dvec3(0.0);
-  std::optional<Scene> rebased;
-  if (world_origin != glm::dvec3(0.0)) {
-    rebased = world_scene;
-    translate(*rebased, -world_origin);
-  }
-  const Scene& scene = rebased ? *rebased : world_scene;
+  // The camera-relative frame (common/scene/translate.h): the scene translated
+  // in double and rounded once, before anything becomes a float on the GPU.
+  // Nothing read back is a position (depth is a distance to the camera);
+  // exported AO points get the origin added back.
+  const CameraRelativeScene frame(world_scene, camera_relative);
+  const Scene& scene = frame.scene();
+  const glm::dvec3 world_origin = frame.origin();
 
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);

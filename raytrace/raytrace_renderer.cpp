@@ -37,6 +37,7 @@
 
 #include "common/image/channels.h"
 #include "common/render/supersampling.h"
+#include "common/scene/translate.h"
 #include "common/util/error.h"
 #include "common/util/resource_limits.h"
 #include "raytrace/embree/device.h"
@@ -97,9 +98,9 @@ class Progress {
 
 }  // namespace
 
-RenderResult render(const Scene& scene, Settings& settings, const RenderOptions& options) {
+RenderResult render(const Scene& world_scene, Settings& settings, const RenderOptions& options) {
   const Clock::time_point start = Clock::now();
-  const Camera& camera = scene.camera;
+  const Camera& camera = world_scene.camera;
   if (camera.width <= 0 || camera.height <= 0)
     throw InputError("raytrace: camera size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
                      " is not positive");
@@ -108,15 +109,25 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
   const auto seed = std::uint32_t(settings.get<std::int64_t>("seed", 0));
   const bool robust = settings.get<bool>("raytrace.robust", true);
   const OffsetRule offset = OffsetRule::from_settings(settings);
+  // [raytrace.camera_relative] true: trace in the camera-relative frame
+  // (common/scene/translate.h), where hit points and ray origins keep the
+  // precision of the scene's size however far it is from the world origin;
+  // false: in world coordinates, for comparison. Nothing written is a
+  // position (depth is a distance), so the image is the same either way up
+  // to that precision.
+  const bool camera_relative = settings.get<bool>("raytrace.camera_relative", true);
   // The estimate, before any allocation: the image (its standard channels and
   // a few more), per-triangle hit records (~120 bytes) and Embree's BVH with
   // its triangle copies (~100 bytes per triangle).
   const std::uint64_t pixels = std::uint64_t(camera.width) * std::uint64_t(camera.height);
-  const std::uint64_t triangles = scene.triangle_count();
+  // A scene moved to the camera's frame is a copy (~40 bytes per triangle more).
+  const std::uint64_t triangles = world_scene.triangle_count();
   require_triangles("raytrace: the scene", triangles);
   require_memory("raytrace: a " + std::to_string(camera.width) + "x" + std::to_string(camera.height) + " image of " +
                      std::to_string(triangles) + " triangles",
-                 pixels * 4 * (channels::standard(scene).size() + 8) + triangles * 220);
+                 pixels * 4 * (channels::standard(world_scene).size() + 8) + triangles * 260);
+  const CameraRelativeScene frame(world_scene, camera_relative);
+  const Scene& scene = frame.scene();
 
   RenderResult result;
   // Everything runs inside one arena of the requested size: the tile loop and
@@ -155,7 +166,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
     const int per_stratum = integrator->samples_per_stratum();
     samples_per_pixel = aa * aa * per_stratum;
     const bool single = samples_per_pixel == 1;  // no sums: the mean of one sample is that sample
-    const PrimaryRays primary(camera);
+    const PrimaryRays primary(scene.camera);  // in the frame: its origin is the moved camera
     std::vector<glm::vec2> stratum_centre;  // offset of each stratum's centre in its pixel
     stratum_centre.reserve(std::size_t(aa) * std::size_t(aa));
     for (int row = 0; row < aa; ++row)
@@ -186,7 +197,7 @@ RenderResult render(const Scene& scene, Settings& settings, const RenderOptions&
       // from its hit.
       constexpr int kBatch = kTileSize * kTileSize;
       static_assert(kBatch <= embree::CoherentRays::kCapacity);
-      embree::CoherentRays batch(camera.position);
+      embree::CoherentRays batch(scene.camera.position);
       // Where each queued sample belongs; a cursor walks the tile's samples in
       // order (pixel, stratum, j) by increments, without integer divisions.
       struct SampleKey {

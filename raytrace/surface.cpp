@@ -21,7 +21,7 @@ OffsetRule OffsetRule::from_settings(Settings& settings) {
 }
 
 std::string OffsetRule::to_string() const {
-  return naive ? "naive epsilon " + std::to_string(epsilon) : "Wächter-Binder origins with extent floor";
+  return naive ? "naive epsilon " + std::to_string(epsilon) : "robust origins (interpolation error + Embree plane error)";
 }
 
 SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction) {
@@ -35,7 +35,7 @@ SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec
   s.p = w * tri.p0 + hit.u * tri.p1 + hit.v * tri.p2;
   s.ng = glm::normalize(hit.ng);
   if (glm::dot(s.ng, direction) > 0.0f) s.ng = -s.ng;
-  s.extent = tri.extent;
+  s.lift = interpolation_error({w, hit.u, hit.v}, tri.p0, tri.p1, tri.p2, s.ng) + tri.plane_error;
   const glm::vec3 n = w * tri.n0 + hit.u * tri.n1 + hit.v * tri.n2;
   const float length = glm::length(n);
   s.n = length > 0.0f && std::isfinite(length) ? n / length : s.ng;  // opposing vertex normals can cancel

@@ -17,7 +17,7 @@ namespace duo::raytrace {
 inline constexpr float kShadowEpsilon = 1e-4f;  // relative shortening of shadow rays that end at a point
 
 // How secondary rays leave a surface. Setting raytrace.offset: "robust" (default,
-// raytrace/ray_offset.h: Wächter & Binder with the extent floor) or "naive:EPS",
+// raytrace/ray_offset.h: the hit point's error bound plus Embree's) or "naive:EPS",
 // origin = p + EPS·n (world units), the classic fixed epsilon, kept to measure
 // what the robust offset buys.
 struct OffsetRule {
@@ -26,10 +26,10 @@ struct OffsetRule {
 
   static OffsetRule from_settings(Settings& settings);
   // The origin of a ray leaving p; `n` is the unit geometric normal flipped to the
-  // side the ray leaves through, `extent` the triangle's size (world units).
+  // side the ray leaves through, `lift` the robust distance along it (world units).
   // Inline: every secondary and shadow ray of every integrator starts here.
-  glm::vec3 origin(glm::vec3 p, glm::vec3 n, float extent) const {
-    return naive ? p + epsilon * n : offset_ray_origin(p, n, extent);
+  glm::vec3 origin(glm::vec3 p, glm::vec3 n, float lift) const {
+    return naive ? p + epsilon * n : offset_ray_origin(p, n, lift);
   }
   std::string to_string() const;
 };
@@ -39,20 +39,20 @@ struct SurfacePoint {
   glm::vec3 p;        // interpolated from the triangle's vertices, world units
   glm::vec3 ng;       // unit geometric normal, flipped to the side the ray came from
   glm::vec3 n;        // unit shading normal, flipped to the side the ray came from
-  float extent;       // largest side of the triangle's bounding box, world units
+  float lift;         // world units along ±ng: p's interpolation error plus the triangle's plane error (ray_offset.h)
   std::uint32_t mesh;      // index into Scene::meshes
   std::uint32_t triangle;  // index into that mesh's triangles
 
   // A ray leaving the surface along unit `dir` (to infinity, or to tfar).
   embree::Ray spawn(const OffsetRule& rule, glm::vec3 dir, float tfar = embree::kInfinity) const {
-    return {rule.origin(p, glm::dot(ng, dir) >= 0.0f ? ng : -ng, extent), dir, 0.0f, tfar};
+    return {rule.origin(p, glm::dot(ng, dir) >= 0.0f ? ng : -ng, lift), dir, 0.0f, tfar};
   }
   // The segment from the surface to `target`, ending at (1 − kShadowEpsilon) of it.
   // Aimed from the moved origin, not along the direction from p: a parallel ray
   // would pass the target at the offset's distance. The direction is left
   // unnormalized, so t = 1 is the target (as pbrt-v4's SpawnRayTo).
   embree::Ray spawn_to(const OffsetRule& rule, glm::vec3 target) const {
-    const glm::vec3 origin = rule.origin(p, glm::dot(ng, target - p) >= 0.0f ? ng : -ng, extent);
+    const glm::vec3 origin = rule.origin(p, glm::dot(ng, target - p) >= 0.0f ? ng : -ng, lift);
     return {origin, target - origin, 0.0f, 1.0f - kShadowEpsilon};
   }
 };

@@ -1,5 +1,8 @@
 #include "common/scene/translate.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace duo {
 
 void translate(Scene& scene, glm::dvec3 offset) {
@@ -13,6 +16,28 @@ void translate(Scene& scene, glm::dvec3 offset) {
   }
   move(scene.camera.position);
   move(scene.camera.look_at);
+}
+
+glm::dvec3 camera_frame_origin(const Scene& scene) {
+  const Bounds3 bounds = scene.bounds();
+  if (bounds.empty()) return glm::dvec3(0.0);
+  const glm::dvec3 extent(bounds.extent());
+  const glm::dvec3 reach = glm::abs(glm::dvec3(scene.camera.position) - glm::dvec3(bounds.center()));
+  const double size = std::max({extent.x, extent.y, extent.z, reach.x, reach.y, reach.z, 1e-30});
+  const double grid = std::exp2(std::ceil(std::log2(size)) + 1.0);
+  // A non-finite vertex or camera: no move, so that validation reports the
+  // input as it was given rather than a scene of NaNs.
+  const glm::vec3 camera = scene.camera.position;
+  if (!std::isfinite(grid) || !std::isfinite(camera.x) || !std::isfinite(camera.y) || !std::isfinite(camera.z))
+    return glm::dvec3(0.0);
+  return grid * glm::round(glm::dvec3(scene.camera.position) / grid);
+}
+
+CameraRelativeScene::CameraRelativeScene(const Scene& world, bool enabled) : world_(world) {
+  if (enabled) origin_ = camera_frame_origin(world);
+  if (origin_ == glm::dvec3(0.0)) return;
+  moved_ = world;
+  translate(*moved_, -origin_);
 }
 
 }  // namespace duo

@@ -15,7 +15,7 @@ namespace duo::raytrace {
 struct HitTriangle {
   glm::vec3 p0, p1, p2;  // world-space vertices
   glm::vec3 n0, n1, n2;  // vertex normals
-  float extent;          // largest side of the bounding box (ray_offset.h: triangle_extent)
+  float plane_error;     // world units: the largest ray_offset.h plane_error of the triangles sharing a vertex with it
   std::uint32_t index;   // into the mesh's triangles
 };
 

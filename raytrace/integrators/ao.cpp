@@ -60,7 +60,7 @@ class AoIntegrator final : public Integrator {
       write_visible_point(out, layout_, hit.t, s, albedo_channel(scene_.materials[mesh.material]), mesh);
       // s.spawn(offset_, d, radius_) with its two possible origins (the side of
       // the geometric normal the ray leaves through) computed once, not per ray.
-      const glm::vec3 front = offset_.origin(s.p, s.ng, s.extent), back = offset_.origin(s.p, -s.ng, s.extent);
+      const glm::vec3 front = offset_.origin(s.p, s.ng, s.lift), back = offset_.origin(s.p, -s.ng, s.lift);
       ao = float(occlusion_estimate(
           bvh_, s.n, spp_, rng,
           [&](glm::vec3 d) { return embree::Ray{glm::dot(s.ng, d) >= 0.0f ? front : back, d, 0.0f, radius_}; },

@@ -14,7 +14,7 @@ namespace duo::raytrace {
 // (1/π)∫ V(ω) cos θ dω, 1 = unoccluded. `samples` cosine-distributed rays in
 // jittered strata (sampling.h: stratified2), seeded by `seed` alone, so the same
 // arguments give the same value. Rays leave at the Wächter & Binder offset of
-// `point` (pure, no extent floor: the triangle is not known), so `point`
+// `point` (raytrace/ray_offset.h: the triangle, and so a tighter bound, is not known), so `point`
 // should lie on a surface or in free space. Call after the BVH is built, with
 // flush-to-zero set or not (the result does not depend on it to the tolerance
 // of a check).

@@ -79,8 +79,9 @@ class FarFromOrigin : public ::testing::Test {
     std::map<int, Image> base;
     for (double offset : kOffsets) {
       const Scene scene = far_scene(offset);
-      Row row{offset, {}, {}, {}};
+      Row row{offset, {}, {}, {}, {}};
       const Image rt = test::render_raytrace(scene).image;
+      const Image rt_world = test::render_raytrace(scene, {{"raytrace.camera_relative", false}}).image;
       const Image rebased = test::render_raster(scene, {{"raster.camera_relative", true}}).image;
       const Image world = test::render_raster(scene, {{"raster.camera_relative", false}}).image;
       if (offset == 0.0) {
@@ -89,42 +90,54 @@ class FarFromOrigin : public ::testing::Test {
         base.emplace(2, world);
       }
       row.raytrace = difference(base.at(0), rt);
+      row.raytrace_world = difference(base.at(0), rt_world);
       row.rebased = difference(base.at(1), rebased);
       row.world = difference(base.at(2), world);
       rows_.push_back(row);
     }
     std::printf("far from origin: %% of pixels whose object id or sun visibility (id only) differs from the "
                 "untranslated image\n");
-    std::printf("  offset | ray tracer       | raster rebased   | raster not rebased | rt self-shadowed px\n");
+    std::printf("  offset | ray tracer       | rt not rebased   | raster rebased   | raster not rebased | rt self-shadowed px (not rebased)\n");
     for (const Row& r : rows_)
-      std::printf("  %6.0e | %6.3f (%6.3f) | %6.3f (%6.3f) | %6.3f (%6.3f)   | %d\n", r.offset,
-                  100 * r.raytrace.mismatch, 100 * r.raytrace.id_mismatch, 100 * r.rebased.mismatch,
-                  100 * r.rebased.id_mismatch, 100 * r.world.mismatch, 100 * r.world.id_mismatch,
-                  r.raytrace.self_shadowed);
+      std::printf("  %6.0e | %6.3f (%6.3f) | %6.3f (%6.3f) | %6.3f (%6.3f) | %6.3f (%6.3f)   | %d (%d)\n", r.offset,
+                  100 * r.raytrace.mismatch, 100 * r.raytrace.id_mismatch, 100 * r.raytrace_world.mismatch,
+                  100 * r.raytrace_world.id_mismatch, 100 * r.rebased.mismatch, 100 * r.rebased.id_mismatch,
+                  100 * r.world.mismatch, 100 * r.world.id_mismatch, r.raytrace.self_shadowed,
+                  r.raytrace_world.self_shadowed);
   }
   struct Row {
     double offset;
-    Difference raytrace, rebased, world;
+    Difference raytrace, raytrace_world, rebased, world;
   };
   static inline std::vector<Row> rows_;
 };
 
-// The ray tracer's robust origins (Wächter & Binder, FACTS §3) scale with
-// |p|, so at no offset does a lit pixel shadow itself (measured: 0 at every
-// offset). Primary visibility is unchanged (object id mismatch measured 0 at
-// every offset: the float camera ray still hits the same triangle away from
-// exact edges). Shadow edges do move: a hit point is rounded to ulp(|p|)
-// (7.8 mm at 1e5, 6.25 cm at 1e6, FACTS §4), and under a sun 5° high a
-// vertical error δ moves the shadow ray's contact with a caster's edge by
-// δ/tan 5° ≈ 11δ along the floor (0.7 units at 1e6). Measured mismatch
-// (id or visibility): 0.61 % at 1e4, 4.1 % at 1e5, 5.2 % at 1e6. Bounds: 2 %
-// up to 1e4, 8 % beyond (a half again above the measurement).
-TEST_F(FarFromOrigin, RayTracerKeepsSelfShadowingAtZero) {
+// The ray tracer traces in the camera-relative frame (common/scene/translate.h)
+// with origins lifted by the hit point's error bound plus Embree's
+// (raytrace/ray_offset.h). The frame holds this scene's geometry exactly (every
+// coordinate a multiple of 0.5, the frame's origin on a 64-unit grid), so the
+// moved images equal the unmoved one. Bounds (issue 18): no self-shadowed pixel
+// and no object id change at any offset; id or visibility mismatch at most
+// 0.1 % up to 1e5 and 0.5 % at 1e6 (a few pixels on shadow edges). Measured: 0
+// at every offset. Before (Wächter & Binder's 256 ulps of |p| in world
+// coordinates): 0.61 % at 1e4, 4.1 % at 1e5, 5.2 % at 1e6.
+TEST_F(FarFromOrigin, RayTracerMatchesTheUnmovedSceneAtEveryOffset) {
   for (const Row& r : rows_) {
     EXPECT_EQ(r.raytrace.self_shadowed, 0) << "offset " << r.offset;
     EXPECT_EQ(r.raytrace.id_mismatch, 0.0) << "offset " << r.offset;
-    EXPECT_LT(r.raytrace.mismatch, r.offset <= 1e4 ? 0.02 : 0.08) << "offset " << r.offset;
+    EXPECT_LE(r.raytrace.mismatch, r.offset <= 1e5 ? 0.001 : 0.005) << "offset " << r.offset;
   }
+}
+
+// What the frame buys: in world coordinates (raytrace.camera_relative=false)
+// hit points are rounded to ulp(|p|) and the origins' bound grows with |p|
+// (0.7 units at 1e6); under the 5° sun a vertical error δ moves a shadow edge
+// by δ/tan 5° ≈ 11δ along the floor. Measured: mismatch 0.008 % at 1e4,
+// 0.077 % at 1e5, 2.08 % at 1e6 (32 pixels there lit in the unmoved image
+// with all their neighbours turn dark: moved shadow edges). Bound: above
+// 0.5 % at 1e6, so the rebased bound above separates the two.
+TEST_F(FarFromOrigin, RayTracerInWorldCoordinatesMovesShadowEdges) {
+  EXPECT_GT(rows_.back().raytrace_world.mismatch, 0.005);
 }
 
 // Without rebasing, every transform cancels a translation of ~|p| against

@@ -69,8 +69,9 @@ TEST_P(RaytraceRobustness, GrazingLightLeavesNoAcneOnAnOpenPlane) {
   // all four placements. The bound is there to separate working offsets from
   // broken ones with room to spare on other Embree builds and ISAs: replacing the
   // offset (measured) gave 50-100 % acne for unmoved origins, 50 % at 1e5 for a
-  // fixed 1e-4 epsilon, 1-9 % at 1e5 for 1e-2, and 0.52 % (337 pixels, near the
-  // origin on the tilted plane) for W&B without the extent floor.
+  // fixed 1e-4 epsilon in world coordinates, 1-9 % at 1e5 for 1e-2, and 0.52 %
+  // (337 pixels, near the origin on the tilted plane) for Wächter & Binder's
+  // offset without a term for Embree's own rounding.
   const Image image = render(grazing_scene()).image;
   int plane = 0;
   const double fraction = lit_fraction(image, &plane);
@@ -80,15 +81,18 @@ TEST_P(RaytraceRobustness, GrazingLightLeavesNoAcneOnAnOpenPlane) {
   save_if_failed(image, std::string("raytrace_acne_") + GetParam().name);
 }
 
-TEST_P(RaytraceRobustness, NaiveEpsilonSelfShadowsFarFromTheOrigin) {
-  // raytrace.offset=naive:1e-4 moves the origin 1e-4 along n. At 1e5 float
-  // spacing is 7.8e-3, so the move is rounded away and the shadow ray restarts
-  // on (or under) its own plane: bound > 10 % of the plane self-shadowed (about
-  // 50 % measured when the offset was replaced by hand, see above), while the
-  // robust default shows none (the test above). Near the origin it is skipped:
-  // 1e-4 is many ulps there.
+TEST_P(RaytraceRobustness, NaiveEpsilonSelfShadowsFarFromTheOriginInWorldCoordinates) {
+  // raytrace.offset=naive:1e-4 moves the origin 1e-4 along n. Traced in world
+  // coordinates (raytrace.camera_relative=false), float spacing at 1e5 is
+  // 7.8e-3, so the move is rounded away and the shadow ray restarts on (or
+  // under) its own plane: bound > 10 % of the plane self-shadowed (about 50 %
+  // measured), while the robust default in the camera-relative frame shows
+  // none (the test above). Near the origin it is skipped: 1e-4 is many ulps
+  // there.
   if (glm::length(GetParam().offset) < 1e4f) GTEST_SKIP() << "naive epsilon is adequate near the origin";
-  const Image image = render_with(grazing_scene(), "raytrace", {{"raytrace.offset", "naive:1e-4"}}).image;
+  const Image image =
+      render_with(grazing_scene(), "raytrace", {{"raytrace.offset", "naive:1e-4"}, {"raytrace.camera_relative", false}})
+          .image;
   int plane = 0;
   const double acne = 1.0 - lit_fraction(image, &plane);
   EXPECT_GT(plane, 30000);
