@@ -7,6 +7,7 @@ add_executable(raytrace_tests
   channels_test.cpp
   shadow_test.cpp
   robustness_test.cpp
+  reference_precision_test.cpp
   renderer_test.cpp
   integrators_test.cpp
   phong_environment_test.cpp
