@@ -9,51 +9,36 @@
 namespace duo::raytrace {
 
 SceneLights::SceneLights(const Scene& scene) : scene_(scene) {
+  // An RAII guard (cppcheck cannot see _mm_setcsr): constructing it is its use.
+  // cppcheck-suppress unusedVariable
+  ScopedFlushDenormals flush;  // the normals as the tiles would compute them
   for (const Light& light : scene.lights) {
     lights_.push_back(shading::light_params(light));
-    Quad q{};
-    if (light.type == LightType::Area) {
-      for (int k = 0; k < 4; ++k) q.c[k] = light.corners[k];
-      const glm::vec3 cross = glm::cross(q.c[2] - q.c[0], q.c[3] - q.c[1]);
-      q.normal = glm::length(cross) > 0.0f ? glm::normalize(cross) : glm::vec3(0.0f);
-      q.area0 = 0.5f * glm::length(glm::cross(q.c[1] - q.c[0], q.c[2] - q.c[0]));
-      q.area = q.area0 + 0.5f * glm::length(glm::cross(q.c[2] - q.c[0], q.c[3] - q.c[0]));
-    }
-    quads_.push_back(q);
-  }
-  double total = 0.0;
-  mesh_first_.assign(scene.meshes.size(), std::size_t(-1));
-  for (std::uint32_t m = 0; m < scene.meshes.size(); ++m) {
-    const TriangleMesh& mesh = scene.meshes[m];
-    if (mesh.material >= scene.materials.size()) continue;  // the BVH build rejects it
-    const Material& material = scene.materials[mesh.material];
-    if (material.type != MaterialType::Emissive || !(luminance(material.radiance) > 0.0f)) continue;
-    if (mesh.area_light >= 0) continue;  // sampled as its light
-    mesh_first_[m] = emissive_.size();
-    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-      const glm::uvec3 tri = mesh.triangles[t];
-      const float area = 0.5f * glm::length(glm::cross(mesh.positions[tri.y] - mesh.positions[tri.x],
-                                                       mesh.positions[tri.z] - mesh.positions[tri.x]));
-      const glm::vec3 v0 = mesh.positions[tri.x], v1 = mesh.positions[tri.y], v2 = mesh.positions[tri.z];
-      glm::vec3 ng;
-      {
-        // An RAII guard (cppcheck cannot see _mm_setcsr): constructing it is its use.
-        // cppcheck-suppress unusedVariable
-        ScopedFlushDenormals flush;  // the float mode of the tiles that used to compute it per sample
-        ng = glm::normalize(glm::cross(v1 - v0, v2 - v0));
+    Emitter e;
+    if (light.type == LightType::Area && light.mesh >= 0 && std::size_t(light.mesh) < scene.meshes.size()) {
+      const TriangleMesh& mesh = scene.meshes[std::size_t(light.mesh)];
+      double total = 0.0;
+      for (const glm::uvec3& t : mesh.triangles) {
+        const glm::vec3 v0 = mesh.positions[t.x], v1 = mesh.positions[t.y], v2 = mesh.positions[t.z];
+        const glm::vec3 cross = glm::cross(v1 - v0, v2 - v0);
+        const float twice = glm::length(cross);
+        if (!(twice > 0.0f)) continue;
+        e.triangles.push_back({v0, v1, v2, cross / twice});
+        total += 0.5 * double(twice);
+        e.cdf.push_back(float(total));
       }
-      emissive_.push_back({m, t, area, material.radiance, v0, v1, v2, ng});
-      total += double(area) * luminance(material.radiance);
-      emissive_cdf_.push_back(float(total));
+      for (float& c : e.cdf) c = float(c / total);
+      if (!e.cdf.empty()) e.cdf.back() = 1.0f;
+      e.area = float(total);
     }
+    emitters_.push_back(std::move(e));
   }
-  if (total > 0.0) {
-    for (float& c : emissive_cdf_) c = float(c / total);
-    emissive_cdf_.back() = 1.0f;
-  } else {
-    emissive_.clear();
-    emissive_cdf_.clear();
-  }
+}
+
+float SceneLights::emission_cosine(std::size_t i, glm::vec3 ng, glm::vec3 out) const {
+  const Light& light = scene_.lights[i];
+  const float cosine = glm::dot(light.flat ? light.direction : ng, out);
+  return light.two_sided ? std::fabs(cosine) : cosine;
 }
 
 bool SceneLights::is_hard(std::size_t i) const {
@@ -75,23 +60,25 @@ LightArrival SceneLights::sample(std::size_t i, glm::vec3 p, glm::vec2 u) const 
   const Light& light = scene_.lights[i];
   LightArrival a;
   if (light.type == LightType::Area) {
-    const Quad& q = quads_[i];
-    if (!(q.area > 0.0f)) return a;
-    const bool first = u.x * q.area < q.area0;
-    u.x = first ? u.x * q.area / q.area0 : (u.x * q.area - q.area0) / (q.area - q.area0);
-    u.x = std::min(u.x, 0x1.fffffep-1f);
+    const Emitter& e = emitters_[i];
+    if (!(e.area > 0.0f)) return a;
+    // One triangle by area (u.x, reused within its interval), a uniform point on it.
+    const auto it = std::upper_bound(e.cdf.begin(), e.cdf.end(), u.x);
+    const std::size_t k = std::min<std::size_t>(std::size_t(it - e.cdf.begin()), e.cdf.size() - 1);
+    const float low = k ? e.cdf[k - 1] : 0.0f;
+    u.x = std::min((u.x - low) / std::max(e.cdf[k] - low, 1e-30f), 0x1.fffffep-1f);
+    const EmitterTriangle& tri = e.triangles[k];
     const glm::vec2 b = uniform_triangle(u);
-    const glm::vec3 c1 = first ? q.c[1] : q.c[2], c2 = first ? q.c[2] : q.c[3];
-    const glm::vec3 y = (1.0f - b.x - b.y) * q.c[0] + b.x * c1 + b.y * c2;
+    const glm::vec3 y = (1.0f - b.x - b.y) * tri.v0 + b.x * tri.v1 + b.y * tri.v2;
     const glm::vec3 to = y - p;
     const float d2 = glm::dot(to, to);
     if (!(d2 > 0.0f)) return a;
     a.wi = to / std::sqrt(d2);
-    const float cos_light = -glm::dot(q.normal, a.wi);
-    if (!(cos_light > 0.0f) && !(light.two_sided && cos_light < 0.0f)) return a;
+    const float cos_light = emission_cosine(i, tri.ng, -a.wi);
+    if (!(cos_light > 0.0f)) return a;
     a.valid = true;
     a.target = y;
-    a.pdf = d2 / (std::fabs(cos_light) * q.area);
+    a.pdf = d2 / (cos_light * e.area);
     a.weight = light.radiance / a.pdf;
     return a;
   }
@@ -139,51 +126,14 @@ LightArrival SceneLights::sample(std::size_t i, glm::vec3 p, glm::vec2 u) const 
   return a;
 }
 
-LightArrival SceneLights::sample_emissive(glm::vec3 p, float u_select, glm::vec2 u) const {
-  LightArrival a;
-  const auto it = std::upper_bound(emissive_cdf_.begin(), emissive_cdf_.end(), u_select);
-  const std::size_t k = std::min<std::size_t>(std::size_t(it - emissive_cdf_.begin()), emissive_.size() - 1);
-  const Emissive& e = emissive_[k];
-  const float p_select = emissive_cdf_[k] - (k ? emissive_cdf_[k - 1] : 0.0f);
-  if (!(p_select > 0.0f) || !(e.area > 0.0f)) return a;
-  const glm::vec2 b = uniform_triangle(u);
-  const glm::vec3 y = (1.0f - b.x - b.y) * e.v0 + b.x * e.v1 + b.y * e.v2;
-  const glm::vec3& ng = e.ng;
-  const glm::vec3 to = y - p;
-  const float d2 = glm::dot(to, to);
-  if (!(d2 > 0.0f)) return a;
-  a.wi = to / std::sqrt(d2);
-  const float cos_light = std::fabs(glm::dot(ng, a.wi));
-  if (!(cos_light > 0.0f)) return a;
-  a.valid = true;
-  a.target = y;
-  a.pdf = p_select * d2 / (cos_light * e.area);
-  a.weight = e.radiance / a.pdf;
-  return a;
-}
-
-float SceneLights::emissive_pdf(std::uint32_t mesh, std::uint32_t triangle, glm::vec3 from, glm::vec3 hit,
-                                glm::vec3 ng) const {
-  if (emissive_.empty() || mesh_first_[mesh] == std::size_t(-1)) return 0.0f;
-  const std::size_t k = mesh_first_[mesh] + triangle;
-  const float p_select = emissive_cdf_[k] - (k ? emissive_cdf_[k - 1] : 0.0f);
-  const glm::vec3 to = hit - from;
-  const float d2 = glm::dot(to, to);
-  const float cos_light = std::fabs(glm::dot(ng, to)) / std::sqrt(d2);
-  if (!(cos_light > 0.0f) || !(emissive_[k].area > 0.0f)) return 0.0f;
-  return p_select * d2 / (cos_light * emissive_[k].area);
-}
-
-AreaHit SceneLights::area_hit(std::size_t i, const embree::Ray& ray, float t) const {
+AreaHit SceneLights::area_hit(std::size_t i, const embree::Ray& ray, float t, glm::vec3 ng) const {
   AreaHit hit;
-  const Light& light = scene_.lights[i];
-  const Quad& q = quads_[i];
-  const float cos_light = -glm::dot(q.normal, ray.direction);
-  if (!(q.area > 0.0f) || (!(cos_light > 0.0f) && !(light.two_sided && cos_light < 0.0f))) return hit;  // the back
+  const float cos_light = emission_cosine(i, ng, -ray.direction);
+  if (!(emitters_[i].area > 0.0f) || !(cos_light > 0.0f)) return hit;  // the back of a one-sided light
   hit.light = int(i);
   hit.t = t;
-  hit.radiance = light.radiance;
-  hit.pdf = t * t / (std::fabs(cos_light) * q.area);  // the direction is unit: t is the distance
+  hit.radiance = scene_.lights[i].radiance;
+  hit.pdf = t * t / (cos_light * emitters_[i].area);  // the direction is unit: t is the distance
   return hit;
 }
 

@@ -3,15 +3,14 @@
 // lights (delta), their soft forms (a point or spot light with a radius is a
 // sphere of uniform radiance I/(πr²), sampled by solid angle within its cone; a
 // directional light with an angular radius is a disc of radiance E/(π sin²α),
-// sampled uniformly within its cone), area lights (a quad of radiance L, sampled
-// uniformly by area, emitting on its normal's side, cross(c2 − c0, c3 − c1), or
-// both), and emissive triangles of meshes (sampled by area × luminance, emitting
-// on both sides, as the Whitted integrator shows them).
+// sampled uniformly within its cone), and area lights: every emitter of the
+// scene (common/scene/area_light.h), a mesh of radiance L sampled uniformly by
+// area, emitting towards its normal (a flat one-sided light) or on both sides
+// of each triangle.
 //
-// Area lights are seen through their emitting quad, the mesh the loader adds
-// for each (TriangleMesh::area_light): rays find it in the BVH and area_hit()
-// gives what it emits towards them, while NEE samples the light itself, so the
-// mesh is left out of the emissive triangles and nothing is counted twice.
+// An area light is seen through its emitting mesh (TriangleMesh::area_light):
+// rays find it in the BVH and area_hit() gives what it emits towards them,
+// while NEE samples the light itself, and MIS weighs the two.
 #include <cstdint>
 #include <vector>
 
@@ -53,37 +52,29 @@ class SceneLights {
   // A sample of light i seen from p, u uniform in [0,1)².
   LightArrival sample(std::size_t i, glm::vec3 p, glm::vec2 u) const;
 
-  bool has_emissive() const { return !emissive_.empty(); }
-  // A sample of the emissive triangles seen from p.
-  LightArrival sample_emissive(glm::vec3 p, float u_select, glm::vec2 u) const;
-  // The pdf (per steradian from `from`) with which sample_emissive picks point `hit`
-  // on triangle `triangle` of mesh `mesh`, whose unit geometric normal is ng.
-  float emissive_pdf(std::uint32_t mesh, std::uint32_t triangle, glm::vec3 from, glm::vec3 hit, glm::vec3 ng) const;
-
   // What area light `light` sends back along `ray` (unit direction), whose BVH hit
-  // on the light's quad is at distance t: its radiance on the emitting side(s),
-  // and the pdf with which NEE would have sampled that point.
-  AreaHit area_hit(std::size_t light, const embree::Ray& ray, float t) const;
+  // on the light's mesh is at distance t with unit geometric normal ng (either
+  // orientation): its radiance on the emitting side(s), and the pdf with which
+  // NEE would have sampled that point.
+  AreaHit area_hit(std::size_t light, const embree::Ray& ray, float t, glm::vec3 ng) const;
 
  private:
-  struct Emissive {
-    std::uint32_t mesh, triangle;
-    float area;
-    glm::vec3 radiance;
-    glm::vec3 v0, v1, v2;  // the triangle's vertices
-    glm::vec3 ng;          // its unit normal, computed as sample_emissive would (FTZ/DAZ on)
+  struct EmitterTriangle {
+    glm::vec3 v0, v1, v2;
+    glm::vec3 ng;  // unit, cross(v1 − v0, v2 − v0)
   };
-  struct Quad {
-    glm::vec3 c[4];
-    glm::vec3 normal;  // unit
-    float area0, area;  // of the first triangle (c0 c1 c2), and of both
+  struct Emitter {  // an area light's mesh
+    std::vector<EmitterTriangle> triangles;  // those of non-zero area
+    std::vector<float> cdf;                  // by area, normalized: cdf.back() == 1
+    float area = 0.0f;                       // world units²
   };
+  // Whether light i emits from a point whose unit triangle normal is ng
+  // towards unit direction `out`, and with what cosine (> 0 when it does).
+  float emission_cosine(std::size_t i, glm::vec3 ng, glm::vec3 out) const;
+
   const Scene& scene_;
   std::vector<shading::LightParams> lights_;
-  std::vector<Quad> quads_;              // per light; used for area lights only
-  std::vector<Emissive> emissive_;
-  std::vector<float> emissive_cdf_;      // normalized, emissive_cdf_.back() == 1
-  std::vector<std::size_t> mesh_first_;  // mesh → index of its first entry in emissive_ (or npos)
+  std::vector<Emitter> emitters_;  // per light; used for area lights only
 };
 
 }  // namespace duo::raytrace

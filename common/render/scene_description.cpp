@@ -20,10 +20,14 @@ void describe_scene(const Scene& scene, Image& image) {
                                   {"vfov_deg", c.vfov_deg}, {"width", c.width}, {"height", c.height}}
                                  .dump();
   Json lights = Json::array();
-  for (const Light& l : scene.lights)
-    lights.push_back({{"name", l.name}, {"type", light_type_name(l.type)}, {"position", json_vec3(l.position)},
-                      {"direction", json_vec3(l.direction)}, {"irradiance", json_vec3(l.irradiance)},
-                      {"intensity", json_vec3(l.intensity)}, {"inner_deg", l.inner_deg}, {"outer_deg", l.outer_deg}});
+  for (const Light& l : scene.lights) {
+    Json light = {{"name", l.name}, {"type", light_type_name(l.type)}, {"position", json_vec3(l.position)},
+                  {"direction", json_vec3(l.direction)}, {"irradiance", json_vec3(l.irradiance)},
+                  {"intensity", json_vec3(l.intensity)}, {"inner_deg", l.inner_deg}, {"outer_deg", l.outer_deg}};
+    if (l.type == LightType::Area)  // the summary light_params evaluates (common/scene/area_light.h)
+      light.update({{"radiance", json_vec3(l.radiance)}, {"area", l.area}, {"flat", l.flat}, {"two_sided", l.two_sided}});
+    lights.push_back(light);
+  }
   image.metadata["lights"] = lights.dump();
   Json objects = Json::object();
   for (const TriangleMesh& m : scene.meshes)
@@ -43,10 +47,19 @@ std::optional<SceneDescription> read_scene_description(const Image& image) {
                 c.at("width").get<int>(), c.at("height").get<int>()};
     for (const Json& l : Json::parse(lights->second)) {
       const std::string type = l.at("type").get<std::string>();
-      Light light{l.at("name").get<std::string>(),
-                  type == "directional" ? LightType::Directional : type == "spot" ? LightType::Spot : LightType::Point,
+      const LightType kind = type == "directional" ? LightType::Directional
+                             : type == "spot"      ? LightType::Spot
+                             : type == "area" && l.contains("area") ? LightType::Area
+                                                                    : LightType::Point;  // older files: an area light's centre
+      Light light{l.at("name").get<std::string>(), kind,
                   read_vec3(l.at("position")),       read_vec3(l.at("direction")),          read_vec3(l.at("irradiance")),
                   read_vec3(l.at("intensity")),      l.at("inner_deg").get<float>(), l.at("outer_deg").get<float>()};
+      if (kind == LightType::Area) {
+        light.radiance = read_vec3(l.at("radiance"));
+        light.area = l.at("area").get<float>();
+        light.flat = l.at("flat").get<bool>();
+        light.two_sided = l.at("two_sided").get<bool>();
+      }
       d.lights.push_back(light);
     }
     const Json object_table = Json::parse(objects->second);  // items() refers to it: keep it alive

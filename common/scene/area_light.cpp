@@ -1,19 +1,12 @@
 #include "common/scene/area_light.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/scene/shapes.h"
+#include "common/util/error.h"
 
 namespace duo {
-
-glm::vec3 area_light_centre(const Light& light) {
-  const auto& c = light.corners;
-  return 0.25f * (c[0] + c[1] + c[2] + c[3]);
-}
-
-glm::vec3 area_light_normal(const Light& light) {
-  return make_quad(light.corners).normals[0];  // Newell's method, written once in shapes.cpp
-}
-
-float area_light_area(const Light& light) { return quad_area(light.corners); }
 
 std::string area_light_name(const Light& light) { return "light." + light.name; }
 
@@ -21,6 +14,75 @@ TriangleMesh area_light_mesh(const Light& light) {
   TriangleMesh mesh = make_quad(light.corners);
   mesh.name = area_light_name(light);
   return mesh;
+}
+
+void summarize_emitter(Light& light, const TriangleMesh& mesh) {
+  // In double: a mesh of millions of triangles sums without drift.
+  glm::dvec3 weighted_centre(0.0), weighted_normal(0.0);
+  double area = 0.0;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const glm::dvec3 a(mesh.positions[t.x]), b(mesh.positions[t.y]), c(mesh.positions[t.z]);
+    const glm::dvec3 cross = glm::cross(b - a, c - a);
+    const double twice = glm::length(cross);
+    if (!(twice > 0.0)) continue;
+    area += 0.5 * twice;
+    weighted_centre += (0.5 * twice / 3.0) * (a + b + c);
+    weighted_normal += 0.5 * cross;  // area × unit normal
+  }
+  light.area = float(area);
+  light.position = area > 0.0 ? glm::vec3(weighted_centre / area) : glm::vec3(0.0f);
+  // Flat: |Σ Aᵢ nᵢ| = Σ Aᵢ exactly when every normal agrees; 1e-4 allows float
+  // vertices on a plane (a 0.8° fold of half the area already breaks it).
+  const double aligned = glm::length(weighted_normal);
+  light.flat = area > 0.0 && aligned >= (1.0 - 1e-4) * area;
+  if (light.corners != std::array<glm::vec3, 4>{})  // a quad light of the scene file
+    light.direction = make_quad(light.corners).normals[0];  // the quad's Newell normal (shapes.cpp)
+  else
+    light.direction = light.flat ? glm::vec3(weighted_normal / aligned) : glm::vec3(0.0f);
+}
+
+void add_emitter_lights(Scene& scene) {
+  const std::string where = scene.source.empty() ? std::string("scene") : scene.source.string();
+  // Area lights of the scene file (given by corners) first: their quads
+  // follow the shapes in the order of the lights.
+  const std::size_t shapes = scene.meshes.size();
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    Light& light = scene.lights[i];
+    if (light.type != LightType::Area || light.mesh >= 0) continue;
+    Material emitter;
+    emitter.name = area_light_name(light);
+    emitter.type = MaterialType::Emissive;
+    emitter.radiance = light.radiance;
+    TriangleMesh mesh = area_light_mesh(light);
+    mesh.material = std::uint32_t(scene.materials.size());
+    mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
+    mesh.area_light = std::int32_t(i);
+    light.mesh = std::int32_t(scene.meshes.size());
+    scene.materials.push_back(std::move(emitter));
+    scene.meshes.push_back(std::move(mesh));
+  }
+  // Then emissive shapes (not the quads just added) become lights.
+  for (std::size_t i = 0; i < shapes; ++i) {
+    TriangleMesh& mesh = scene.meshes[i];
+    if (mesh.area_light >= 0 || mesh.material >= scene.materials.size()) continue;
+    const Material& material = scene.materials[mesh.material];
+    if (material.type != MaterialType::Emissive) continue;
+    Light light;
+    light.type = LightType::Area;
+    light.name = mesh.name;
+    std::replace(light.name.begin(), light.name.end(), '.', '_');
+    for (const Light& other : scene.lights)
+      if (other.name == light.name)
+        throw InputError(where + ": the emissive shape '" + mesh.name + "' is an area light named '" + light.name +
+                         "', which another light already is");
+    light.radiance = material.radiance;
+    light.two_sided = true;
+    light.mesh = std::int32_t(i);
+    mesh.area_light = std::int32_t(scene.lights.size());
+    scene.lights.push_back(std::move(light));
+  }
+  for (Light& light : scene.lights)
+    if (light.type == LightType::Area) summarize_emitter(light, scene.meshes[std::size_t(light.mesh)]);
 }
 
 }  // namespace duo

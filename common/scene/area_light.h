@@ -1,22 +1,24 @@
 #pragma once
-// Geometry of an area light (LightType::Area): a quad given by four corners,
-// wound like a `quad` shape. Its normal is the quad's Newell normal, the side a
-// one-sided light emits on. Both backends also see the light as an emissive
-// surface: the loader appends area_light_mesh() after the shapes (object ids
-// shapes + 1, …, in the order of the lights) with an emissive material of the
-// light's radiance, both named area_light_name(light).
+// Area lights (LightType::Area): every emitter of a scene is one. An emitter is
+// a triangle mesh of uniform radiance, either
+// - an `area` light of the scene file, a quad given by four corners wound like
+//   a `quad` shape, emitting on its Newell normal's side (or both): the loader
+//   appends area_light_mesh() after the shapes (object ids shapes + 1, …, in
+//   the order of the lights) with an emissive material of the light's
+//   radiance, both named area_light_name(light); or
+// - a shape (or glTF primitive) with an emissive material: add_emitter_lights
+//   makes it a two-sided area light named after the shape.
+// So every backend that models lights lights the scene with every emitter,
+// and an emitter reflects nothing (scenes/README.md).
 #include <string>
 
 #include <glm/glm.hpp>
 
 #include "common/scene/light.h"
 #include "common/scene/mesh.h"
+#include "common/scene/scene.h"
 
 namespace duo {
-
-glm::vec3 area_light_centre(const Light& light);  // the corners' mean, world units
-glm::vec3 area_light_normal(const Light& light);  // unit Newell normal of the corners
-float area_light_area(const Light& light);        // (c0 c1 c2) + (c0 c2 c3), world units²
 
 // "light.<name>": names the light's mesh and material (a shape name cannot
 // hold '.', so it never collides with one).
@@ -25,5 +27,22 @@ std::string area_light_name(const Light& light);
 // The light's quad as make_quad builds it (name area_light_name; object id
 // and material left for the caller).
 TriangleMesh area_light_mesh(const Light& light);
+
+// Fills an area light's summary from its emitting mesh: position (the
+// area-weighted centroid), area, flat (every triangle in one plane, within
+// 1e-4 of the area) and, for a flat emitter, direction (its unit normal:
+// the light's Newell normal for a quad light, else the triangles' common one).
+void summarize_emitter(Light& light, const TriangleMesh& mesh);
+
+// Makes every emitter a light and every area light an emitter: an area light
+// given by corners and without a mesh gets its quad (area_light_mesh, after
+// the meshes, with its emissive material); every other mesh with an emissive
+// material that is not yet a light becomes an area light (name = the mesh's
+// name with '.' made '_', radiance = the material's, two-sided); then every
+// area light is summarized from its mesh. Throws InputError naming the scene
+// when a new light's name is taken. The scene loader calls it after the
+// shapes; scenes built in code call it before rendering (validate_meshes
+// refuses an emitter that is not a light, and a light without its mesh).
+void add_emitter_lights(Scene& scene);
 
 }  // namespace duo

@@ -27,8 +27,8 @@ struct TriangleMesh {
   std::vector<glm::vec3> positions;  // world space
   std::vector<glm::vec3> normals;    // world space, unit, one per position
   std::vector<glm::uvec3> triangles; // counter-clockwise seen from the normal's side
-  // Index into Scene::lights when this mesh is an area light's emitting quad
-  // (the loader adds one per area light); -1 for shapes.
+  // Index into Scene::lights when this mesh is an emitter: an area light's quad
+  // or an emissive shape (common/scene/area_light.h); -1 otherwise.
   std::int32_t area_light = -1;
 
   Bounds3 bounds() const {

@@ -18,6 +18,11 @@ std::string text(glm::vec3 v) {
 
 void validate_meshes(const Scene& scene) {
   const std::string file = scene.source.empty() ? std::string("scene") : scene.source.string();
+  for (const Light& light : scene.lights)
+    if (light.type == LightType::Area &&
+        (light.mesh < 0 || std::size_t(light.mesh) >= scene.meshes.size() ||
+         scene.meshes[std::size_t(light.mesh)].area_light != std::int32_t(&light - scene.lights.data())))
+      throw InputError(file + ": area light '" + light.name + "' has no emitting mesh (add_emitter_lights gives it one)");
   for (const TriangleMesh& mesh : scene.meshes) {
     const std::string where = file + ": shape '" + mesh.name + "' ";
     if (mesh.normals.size() != mesh.positions.size())
@@ -26,6 +31,14 @@ void validate_meshes(const Scene& scene) {
     if (mesh.material >= scene.materials.size())
       throw InputError(where + "uses material " + std::to_string(mesh.material) + " of " +
                        std::to_string(scene.materials.size()));
+    // Every emitter is a light (common/scene/area_light.h), so every backend lights the scene with it.
+    const bool emissive = scene.materials[mesh.material].type == MaterialType::Emissive;
+    const bool light = mesh.area_light >= 0 && std::size_t(mesh.area_light) < scene.lights.size() &&
+                       scene.lights[std::size_t(mesh.area_light)].mesh == std::int32_t(&mesh - scene.meshes.data());
+    if (emissive != light)
+      throw InputError(where + (emissive ? "is emissive but no area light (add_emitter_lights makes it one)"
+                                         : "names area light " + std::to_string(mesh.area_light) +
+                                               ", which is not an emitter of this mesh"));
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       if (!finite(mesh.positions[i]))
         throw InputError(where + "vertex " + std::to_string(i) + " is not finite: position " + text(mesh.positions[i]));

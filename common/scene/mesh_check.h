@@ -12,7 +12,9 @@ namespace duo {
 // Throws InputError naming the scene file and the shape for: a normal count
 // different from the position count, a material or triangle index out of
 // range, a position or normal that is not a finite number (NaN or ±inf, say
-// from a mesh built in code or a glTF buffer).
+// from a mesh built in code or a glTF buffer), an emissive mesh that is not
+// an area light's (common/scene/area_light.h) or an emitter link that does
+// not hold.
 void validate_meshes(const Scene& scene);
 
 // Zero area in float, as both backends compute it: such a triangle cannot be

@@ -414,22 +414,9 @@ Scene parse_scene(const Json& document, const Path& source) {
     scene.meshes.push_back(std::move(mesh));
   }
 
-  // Area lights are also surfaces the camera sees: one emissive mesh each,
-  // after the shapes, in the order of the lights (common/scene/area_light.h).
-  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light& light = scene.lights[i];
-    if (light.type != LightType::Area) continue;
-    Material emitter;
-    emitter.name = area_light_name(light);
-    emitter.type = MaterialType::Emissive;
-    emitter.radiance = light.radiance;
-    TriangleMesh mesh = area_light_mesh(light);
-    mesh.material = std::uint32_t(scene.materials.size());
-    mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
-    mesh.area_light = std::int32_t(i);
-    scene.materials.push_back(std::move(emitter));
-    scene.meshes.push_back(std::move(mesh));
-  }
+  // Every emitter is a light and every area light an emitting mesh after the
+  // shapes (common/scene/area_light.h).
+  add_emitter_lights(scene);
 
   if (root.has("environment")) scene.environment = parse_environment(root.object("environment"), source.parent_path());
   apply_offset(scene, root);

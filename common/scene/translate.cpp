@@ -10,7 +10,7 @@ void translate(Scene& scene, glm::dvec3 offset) {
   for (TriangleMesh& mesh : scene.meshes)
     for (glm::vec3& p : mesh.positions) move(p);
   for (Light& light : scene.lights) {
-    if (light.type == LightType::Spot || light.type == LightType::Point) move(light.position);
+    if (light.type != LightType::Directional) move(light.position);
     if (light.type == LightType::Area)
       for (glm::vec3& c : light.corners) move(c);
   }

@@ -9,7 +9,7 @@
 
 namespace duo {
 
-// Adds `offset` to every position: mesh vertices, spot and point light
+// Adds `offset` to every position: mesh vertices, spot, point and area light
 // positions, area-light corners, the camera's position and look_at.
 // Directions and the environment (infinitely far) do not move. Each
 // coordinate is summed in double and rounded to float once.

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "common/scene/area_light.h"
 
 namespace duo::shading {
 
@@ -14,8 +13,14 @@ LightParams light_params(const Light& light) {
       return LightParams{DUO_LIGHT_SPOT, light.position, light.direction, light.intensity,
                          std::cos(glm::radians(light.inner_deg)), std::cos(glm::radians(light.outer_deg)), 0};
     case LightType::Area:
-      return LightParams{DUO_LIGHT_AREA, area_light_centre(light), area_light_normal(light),
-                         light.radiance * area_light_area(light), -1.0f, -1.0f, light.two_sided ? 1 : 0};
+      // A flat emitter is its cosine lobe at its centroid; any other shape an
+      // isotropic point there of its mean intensity L·A/4 (Cauchy: a convex
+      // body's projected area averages a quarter of its surface area).
+      if (light.flat)
+        return LightParams{DUO_LIGHT_AREA, light.position, light.direction, light.radiance * light.area, -1.0f, -1.0f,
+                           light.two_sided ? 1 : 0};
+      return LightParams{DUO_LIGHT_POINT, light.position, light.direction, light.radiance * (0.25f * light.area), -1.0f,
+                         -1.0f, 0};
     case LightType::Point:
       break;
   }

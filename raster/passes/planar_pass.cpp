@@ -79,12 +79,7 @@ bool planar_projection(const Light& light, glm::vec4 plane, glm::mat4& projectio
   glm::vec4 l(-light.direction, 0.0f);  // the light, homogeneous: towards it (directional as initialised)
   switch (light.type) {
     case LightType::Directional: break;
-    case LightType::Area: {
-      glm::vec3 centre(0.0f);
-      for (const glm::vec3& c : light.corners) centre += 0.25f * c;
-      l = glm::vec4(centre, 1.0f);
-      break;
-    }
+    case LightType::Area:  // its centroid
     case LightType::Spot:
     case LightType::Point: l = glm::vec4(light.position, 1.0f); break;
   }

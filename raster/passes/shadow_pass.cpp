@@ -210,6 +210,8 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
     program.set("u_away", away);
   }
   set_caster_bias(program, options, view);
+  program.set("u_excluded_object", view.excluded_object);
+  glEnable(GL_CLIP_DISTANCE0);
   glUseProgram(program.get());
 
   // One framebuffer per layer drawn: attaching a layer is cheap next to the draw.
@@ -230,6 +232,7 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CULL_FACE);
+  glDisable(GL_CLIP_DISTANCE0);
   glUseProgram(0);
 }
 

@@ -6,7 +6,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/scene/area_light.h"
 #include "raster/shaders/raster_shared.h"
 
 namespace duo::raster {
@@ -111,13 +110,12 @@ LightView cube(const Light& light, const Bounds3& bounds, bool reversed_z) {
   return result;
 }
 
-// An area light is shadowed from the point at its centre (the emitter's own
-// quad lies edge-on in every face there, so it casts nothing), its size for
-// PCSS the radius of the disk of the same area.
+// An area light is shadowed from the point at its centroid (its own mesh is
+// left out of its map: LightView::excluded_object), its size for PCSS the
+// radius of the disk of the same area.
 Light area_light(const Light& light) {
   Light centre = light;
-  centre.position = area_light_centre(light);
-  centre.radius = std::sqrt(std::max(area_light_area(light), 0.0f) / 3.14159265358979f);
+  centre.radius = std::sqrt(std::max(light.area, 0.0f) / 3.14159265358979f);
   return centre;
 }
 
@@ -130,8 +128,11 @@ LightView fit_light_view(const Light& light, const Bounds3& bounds, bool reverse
     case LightType::Spot:
       if (light.outer_deg <= kMaxSpotHalfAngleDeg) return spot(light, bounds, reversed_z);
       return cube(light, bounds, reversed_z);
-    case LightType::Area:  // a cosine lobe reaches 90° (and both sides when two-sided): a cube at the centre
-      return cube(area_light(light), bounds, reversed_z);
+    case LightType::Area: {  // a cosine lobe reaches 90° (and both sides when two-sided): a cube at the centre
+      LightView view = cube(area_light(light), bounds, reversed_z);
+      view.excluded_object = std::uint32_t(light.mesh + 1);  // meshes[i].object_id == i + 1
+      return view;
+    }
     case LightType::Point: break;
   }
   return cube(light, bounds, reversed_z);

@@ -16,6 +16,7 @@
 // map of 2·80° already spends its texels at the rim (tan 80° ≈ 5.7 times the
 // centre's footprint) and cannot reach 90°.
 #include <array>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
@@ -46,8 +47,11 @@ struct LightView {
                                           // per unit of view depth (perspective: 2·tan(half angle))
   // PCSS's light size: tan(angular radius) for a directional light; the
   // emitter's radius (world units) for spot and point lights; for an area
-  // light the radius of the disk of the quad's area, √(A/π). 0: a hard light.
+  // light the radius of the disk of the emitter's area, √(A/π). 0: a hard light.
   float light_size = 0.0f;
+  // An area light's own mesh (its object id; 0 = none) casts no shadow into
+  // its map: the map's eye sits on or inside it.
+  std::uint32_t excluded_object = 0;
 };
 
 // The light's view of `bounds`; kind DUO_SHADOW_NONE when the box is empty

@@ -13,16 +13,16 @@
 // At each vertex:
 //   diffuse (albedo ρ) and phong (shared phong_brdf): NEE to every scene light
 //     (one sample each: delta lights exactly, soft spheres by solid angle, suns
-//     by cone, area lights by area; raytrace/lights.h), to one emissive triangle
-//     (by area × luminance) and to an equirect or sky environment (one sample,
-//     raytrace/environment_light.h), each weighed with the BSDF f(wi, wo);
+//     by cone, area lights (every emitter) by area; raytrace/lights.h) and to an
+//     equirect or sky environment (one sample, raytrace/environment_light.h),
+//     each weighed with the BSDF f(wi, wo);
 //     then a bounce sampled from the BSDF (raytrace/bsdf.h: cosine-weighted for
 //     diffuse, throughput × ρ; for phong one of the diffuse and Blinn lobes by
 //     luminance, throughput × f·cos/pdf with the lobes' mixture pdf).
 //   mirror: the reflected direction, throughput × reflectance (no NEE).
-//   emissive: adds its radiance; it also reflects as a Lambertian surface of its
-//     `albedo` (0 unless the scene sets it), which the furnace test uses.
-// MIS: area lights, emissive triangles and a sampled environment can be found
+//   an emitter (an area light's mesh): adds its radiance towards the ray and
+//     ends the path: emitters reflect nothing.
+// MIS: area lights and a sampled environment can be found
 // both ways, so NEE weighs a sample by w = p_light²/(p_light² + p_bsdf²) and a
 // bounce that hits them by p_bsdf²/(…), all per steradian (p_bsdf the BSDF's
 // mixture pdf); camera rays and bounces after a mirror count emission in full.
@@ -86,7 +86,6 @@ class PathIntegrator final : public Integrator {
     glm::vec3 radiance(0.0f), throughput(1.0f);
     bool full_weight = true;  // camera ray, or after a mirror: emission is not also NEE-sampled
     float bsdf_pdf = 0.0f;    // per steradian, of the bounce that made `ray`
-    glm::vec3 from(0.0f);     // where `ray` left
     for (int vertex = 0;; ++vertex) {
       const embree::Hit hit = vertex == 0 ? camera_hit : bvh_.bvh.intersect(ray);
       if (!hit.found()) {
@@ -101,15 +100,10 @@ class PathIntegrator final : public Integrator {
       const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;  // phong: its diffuse part
       const Bsdf bsdf = material.type == MaterialType::Phong ? Bsdf::phong(material) : Bsdf::lambertian(albedo);
       if (vertex == 0) write_visible_point(out, layout_, hit.t, s, albedo_channel(material), mesh);
-      if (mesh.area_light >= 0) {  // an area light's quad: NEE samples it too
-        const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t);
+      if (mesh.area_light >= 0) {  // an emitter: NEE samples it too
+        const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng);
         radiance += throughput * area.radiance * (full_weight ? 1.0f : power_heuristic(bsdf_pdf, area.pdf));
-        break;  // area lights absorb
-      }
-      if (material.type == MaterialType::Emissive) {
-        const float w = full_weight ? 1.0f
-                                    : power_heuristic(bsdf_pdf, lights_.emissive_pdf(s.mesh, s.triangle, from, s.p, s.ng));
-        radiance += throughput * material.radiance * w;
+        break;  // emitters reflect nothing
       }
       if (vertex >= max_depth_ || !(mirror ? max_component(albedo) > 0.0f : bsdf.reflects())) break;
 
@@ -134,7 +128,6 @@ class PathIntegrator final : public Integrator {
         if (rng.uniform() >= q) break;
         throughput /= q;
       }
-      from = s.p;
       ray = s.spawn(offset_, dir);
       ++rays.secondary;
     }
@@ -146,13 +139,12 @@ class PathIntegrator final : public Integrator {
     return "PathIntegrator[spp=" + std::to_string(spp_) + ", max_depth=" + std::to_string(max_depth_) +
            ", rr_depth=" + std::to_string(rr_depth_) + ", clamp=" + (clamp_ > 0.0f ? std::to_string(clamp_) : "off") +
            ", NEE + MIS (power heuristic), " + std::to_string(lights_.size()) + " lights" +
-           (lights_.has_emissive() ? " + emissive triangles" : "") +
            (env_sampling_ ? " + environment " + environment_.to_string() : "") + ", " + offset_.to_string() + "]";
   }
 
  private:
   // Light reflected once at point s towards wo (the previous vertex), from every
-  // scene light, one emissive triangle and the sampled environment, MIS-weighted
+  // scene light and the sampled environment, MIS-weighted
   // where a bounce could have found the same light. `out`: the camera hit's
   // pixel, for visibility.
   glm::vec3 next_event(const SurfacePoint& s, const Bsdf& bsdf, glm::vec3 wo, Rng& rng, RayCount& rays,
@@ -168,16 +160,6 @@ class PathIntegrator final : public Integrator {
       const bool hittable = scene_.lights[i].type == LightType::Area;
       const float w = hittable ? power_heuristic(a.pdf, bsdf.pdf(s.n, a.wi, wo)) : 1.0f;
       sum += bsdf.eval(s.n, a.wi, wo) * a.weight * (cos_theta * w);
-    }
-    if (lights_.has_emissive()) {
-      const float u = rng.uniform();
-      const LightArrival a = lights_.sample_emissive(s.p, u, rng.uniform2());
-      const float cos_theta = glm::dot(s.n, a.wi);
-      if (a.valid && cos_theta > 0.0f) {
-        ++rays.shadow;
-        if (!bvh_.bvh.occluded(s.spawn_to(offset_, a.target)))
-          sum += bsdf.eval(s.n, a.wi, wo) * a.weight * (cos_theta * power_heuristic(a.pdf, bsdf.pdf(s.n, a.wi, wo)));
-      }
     }
     if (env_sampling_) {
       const EnvironmentSample e = environment_.sample(rng.uniform2());

@@ -10,8 +10,9 @@
 //             rasterizer's lighting pass term for term (raster/shaders/lighting_fs.glsl)
 //   mirror:   reflectance · L(reflected ray), the reflected ray shaded by these same
 //             rules, to raytrace.max_depth mirror bounces; past it mirror_ambient
-//   emissive: the material's radiance
-//   a miss (camera or reflected ray): environment_radiance; an area light's quad: its radiance on the emitting side.
+//   an emitter (an area light's mesh: every emissive surface is one): its
+//     radiance on the emitting side(s), nothing reflected
+//   a miss (camera or reflected ray): environment_radiance.
 // L_env of the ambient terms: the constant radiance (its mean for equirect/sky).
 //
 // Visibility of a hard light: one shadow ray, 1 or 0; 0 without a ray where the
@@ -23,7 +24,11 @@
 // that fraction. Area lights: the same number of samples by area; visibility =
 // fraction of the samples that reach (front side, above the horizon) which are
 // unoccluded, and the beauty the Monte Carlo estimate (1/N)·Σ f·L·cos θ/pdf·V,
-// f = albedo/π, or phong_brdf(…, wi, wo) at each sample.
+// f = albedo/π, or phong_brdf(…, wi, wo) at each sample. A sample on an
+// emitter that is not flat may face p and still be hidden behind the
+// emitter's own near side: such a sample does not reach p (its shadow ray's
+// first hit is the emitter itself), so visibility counts only what other
+// geometry blocks.
 //
 // Shadow rays start at the robust offset of the hit point (raytrace.offset,
 // raytrace/surface.h); rays to a point end at (1 − 1e-4) of the segment.
@@ -89,10 +94,7 @@ class WhittedIntegrator final : public Integrator {
     const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
     const TriangleMesh& mesh = scene_.meshes[s.mesh];
     const Material& material = scene_.materials[mesh.material];
-    if (out)  // an area light's quad is an emitter: albedo 0
-      write_visible_point(*out, layout_, hit.t, s, mesh.area_light >= 0 ? glm::vec3(0.0f) : albedo_channel(material),
-                          mesh);
-    if (mesh.area_light >= 0) return lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t).radiance;
+    if (out) write_visible_point(*out, layout_, hit.t, s, albedo_channel(material), mesh);
     glm::vec3 beauty(0.0f);
     switch (material.type) {
       case MaterialType::Diffuse:
@@ -112,8 +114,8 @@ class WhittedIntegrator final : public Integrator {
         if (out) write3(*out, reflection_, beauty);
         break;
       }
-      case MaterialType::Emissive:
-        beauty = material.radiance;
+      case MaterialType::Emissive:  // every emitter is an area light's mesh (validate_meshes)
+        beauty = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng).radiance;
         break;
     }
 
@@ -158,15 +160,24 @@ class WhittedIntegrator final : public Integrator {
         direct = shading::phong_direct(material.albedo, material.specular, material.exponent, s.n, wo, centre, visibility);
       return;
     }
+    const Light& emitter = scene_.lights[i];
     int reaching = 0, unoccluded = 0;
     glm::vec3 sum(0.0f);
     for (int k = 0; k < light_samples_; ++k) {
       const LightArrival a = lights_.sample(i, s.p, stratified2(k, light_samples_, rng.uniform2()));
       const float cos_theta = glm::dot(s.n, a.wi);
       if (!a.valid || !(cos_theta > 0.0f)) continue;
-      ++reaching;
       ++rays.shadow;
-      if (bvh_.bvh.occluded(s.spawn_to(offset_, a.target))) continue;
+      const embree::Ray shadow = s.spawn_to(offset_, a.target);
+      if (emitter.flat) {  // a flat emitter cannot hide its own points
+        ++reaching;
+        if (bvh_.bvh.occluded(shadow)) continue;
+      } else {
+        const embree::Hit blocker = bvh_.bvh.intersect(shadow);
+        if (blocker.found() && bvh_.mesh_of_geometry[blocker.geometry] == std::uint32_t(emitter.mesh)) continue;
+        ++reaching;
+        if (blocker.found()) continue;
+      }
       ++unoccluded;
       if (phong)
         sum += shading::phong_brdf(material.albedo, material.specular, material.exponent, s.n, a.wi, wo) * a.weight *

@@ -97,7 +97,7 @@ TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
 
   // A dimmer light: a different image, so a zero-RMSE threshold fails with exit 1.
   r = run("render " + cornell + " --backend raytrace" + small +
-          " --set lights.ceiling.intensity=[1000,1000,1000] -o " + at("dim.exr"));
+          " --set lights.ceiling.radiance=[1,1,1] -o " + at("dim.exr"));
   ASSERT_EQ(r.status, 0) << r.output;
   r = run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail 'beauty.rmse>0.001' --fail 'beauty.ssim<0'");
   EXPECT_EQ(r.status, 1) << r.output;
@@ -193,7 +193,7 @@ TEST_F(Cli, ComparesPlainRgbImagesToo) {
   const std::string small = " --width 48 --height 32";
   ASSERT_EQ(run("render " + cornell + " --backend raytrace" + small + " -o " + at("a.png")).status, 0);
   ASSERT_EQ(run("render " + cornell + " --backend raytrace" + small +
-                " --set lights.ceiling.intensity=[500000,500000,500000] -o " + at("b.png")).status, 0);
+                " --set lights.ceiling.radiance=[8,8,8] -o " + at("b.png")).status, 0);
   Outcome r = run("compare " + at("a.png") + " " + at("b.png") + " --json " + at("c.json") + " --heatmap " +
                   at("flip.png") + " --html " + at("c.html"));
   ASSERT_EQ(r.status, 0) << r.output;

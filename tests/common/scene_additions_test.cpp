@@ -66,10 +66,12 @@ TEST_F(SceneAdditions, EveryNewKindLoads) {
   EXPECT_EQ(panel.type, LightType::Area);
   EXPECT_FALSE(panel.two_sided);
   EXPECT_FLOAT_EQ(panel.radiance.x, 4.0f);
-  EXPECT_FLOAT_EQ(area_light_area(panel), 4.0f);
-  EXPECT_NEAR(glm::distance(area_light_centre(panel), glm::vec3(0, 3, 0)), 0.0f, 1e-6f);
+  EXPECT_FLOAT_EQ(panel.area, 4.0f);
+  EXPECT_TRUE(panel.flat);
+  EXPECT_NEAR(glm::distance(panel.position, glm::vec3(0, 3, 0)), 0.0f, 1e-6f);
   // Corners wound counter-clockwise seen from below: the panel faces −y.
-  EXPECT_NEAR(glm::distance(area_light_normal(panel), glm::vec3(0, -1, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(panel.direction, glm::vec3(0, -1, 0)), 0.0f, 1e-6f);
+  EXPECT_EQ(panel.mesh, 2);  // after the floor and the ball
   EXPECT_FLOAT_EQ(s.lights[1].angular_radius_deg, 0.27f);
   EXPECT_FLOAT_EQ(s.lights[2].radius, 0.1f);
   EXPECT_FLOAT_EQ(s.lights[3].radius, 0.05f);
@@ -101,6 +103,39 @@ TEST_F(SceneAdditions, AreaLightsBecomeEmissiveMeshesAfterTheShapes) {
   EXPECT_EQ(emitter.radiance, glm::vec3(1, 2, 3));
   EXPECT_EQ(s.meshes[3].triangles.size(), 2u);
   EXPECT_NEAR(s.meshes[3].normals[0].z, 1.0f, 1e-6f);
+  EXPECT_EQ(s.lights[4].mesh, 3);
+  EXPECT_EQ(s.meshes[3].area_light, 4);
+}
+
+// Every emitter is a light: an emissive shape becomes a two-sided area light
+// named after it, summarised from its mesh, after the scene file's lights.
+TEST_F(SceneAdditions, EmissiveShapesBecomeAreaLights) {
+  Json doc = Json::parse(kBase);
+  doc["materials"]["glow"] = {{"type", "emissive"}, {"radiance", {2, 3, 4}}};
+  doc["shapes"].push_back({{"type", "box"}, {"name", "lamp"}, {"material", "glow"}, {"size", {2, 1, 1}},
+                           {"transform", {{"translate", {0, 5, 0}}}}});
+  doc["shapes"].push_back({{"type", "quad"}, {"name", "card"}, {"material", "glow"},
+                           {"corners", {{0, 0, 0}, {0, 0, 3}, {3, 0, 3}, {3, 0, 0}}}});
+  const Scene s = load_scene(write(doc));
+  ASSERT_EQ(s.lights.size(), 6u);
+  const Light& lamp = s.lights[4];
+  EXPECT_EQ(lamp.name, "lamp");
+  EXPECT_EQ(lamp.type, LightType::Area);
+  EXPECT_TRUE(lamp.two_sided);
+  EXPECT_FALSE(lamp.flat);
+  EXPECT_EQ(lamp.radiance, glm::vec3(2, 3, 4));
+  EXPECT_FLOAT_EQ(lamp.area, 2 * (2 + 2 + 1));
+  EXPECT_NEAR(glm::distance(lamp.position, glm::vec3(0, 5, 0)), 0.0f, 1e-5f);
+  EXPECT_EQ(s.meshes[std::size_t(lamp.mesh)].name, "lamp");
+  EXPECT_EQ(s.meshes[std::size_t(lamp.mesh)].area_light, 4);
+  const Light& card = s.lights[5];
+  EXPECT_TRUE(card.flat);
+  EXPECT_FLOAT_EQ(card.area, 9.0f);
+  EXPECT_NEAR(std::fabs(card.direction.y), 1.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(card.position, glm::vec3(1.5f, 0, 1.5f)), 0.0f, 1e-5f);
+  // A light of that name already: refused, naming the shape.
+  doc["lights"][0]["name"] = "lamp";
+  EXPECT_NE(error_of(doc).find("emissive shape 'lamp'"), std::string::npos) << error_of(doc);
 }
 
 TEST_F(SceneAdditions, BadInputNamesFileAndJsonPath) {

@@ -75,9 +75,16 @@ TEST_F(SceneFile, ValidSceneFlattensEveryShapeWithObjectIds) {
 
 TEST_F(SceneFile, BundledCornellBoxLoads) {
   Scene s = load_scene(fs::path(DUO_SCENES_DIR) / "cornell-box.json");
-  EXPECT_EQ(s.meshes.size(), 16u);
+  EXPECT_EQ(s.meshes.size(), 16u);  // 15 shapes and the light's quad
   ASSERT_EQ(s.lights.size(), 1u);
-  EXPECT_EQ(s.lights[0].type, LightType::Spot);
+  const Light& light = s.lights[0];
+  EXPECT_EQ(light.type, LightType::Area);
+  EXPECT_EQ(light.name, "ceiling");
+  EXPECT_EQ(light.radiance, glm::vec3(17, 12, 4));  // the measured data's
+  EXPECT_FLOAT_EQ(light.area, 130.0f * 105.0f);
+  EXPECT_EQ(light.direction, glm::vec3(0, -1, 0));  // one-sided, facing the floor
+  EXPECT_FALSE(light.two_sided);
+  EXPECT_EQ(light.mesh, 15);
   EXPECT_NEAR(s.bounds().max.y, 548.8f, 1e-3f);
 }
 

@@ -3,6 +3,9 @@
 
 #include "common/shading/shading.h"
 
+#include "common/scene/area_light.h"
+#include "common/scene/shapes.h"
+
 namespace duo::shading {
 namespace {
 
@@ -125,6 +128,7 @@ TEST(Shading, AreaLightAtItsCentreIsACosineLobe) {
   Light panel{.name = "panel", .type = LightType::Area,
               .corners = {glm::vec3(-1, 3, -1), glm::vec3(1, 3, -1), glm::vec3(1, 3, 1), glm::vec3(-1, 3, 1)},
               .radiance = glm::vec3(4.0f)};
+  summarize_emitter(panel, area_light_mesh(panel));
   const LightParams p = light_params(panel);
   EXPECT_EQ(p.type, DUO_LIGHT_AREA);
   EXPECT_NEAR(p.color.x, 16.0f, 1e-5f);
@@ -140,6 +144,23 @@ TEST(Shading, AreaLightAtItsCentreIsACosineLobe) {
   EXPECT_FALSE(light_reaches(glm::vec3(0, 1, 0), above));
   panel.two_sided = true;
   EXPECT_NEAR(sample_light(light_params(panel), glm::vec3(0, 5, 0)).irradiance.x, 4.0f, 1e-5f);
+}
+
+TEST(Shading, AnEmitterThatIsNotFlatIsAPointOfItsMeanIntensity) {
+  // A unit cube of radiance 2: area 6, so the stand-in is a point at its
+  // centre of intensity L·A/4 = 3 W/sr in every direction (a convex body's
+  // projected area averages A/4).
+  Light lamp{.name = "lamp", .type = LightType::Area, .radiance = glm::vec3(2.0f), .two_sided = true};
+  TriangleMesh cube = make_box(glm::vec3(1.0f));
+  for (glm::vec3& v : cube.positions) v += glm::vec3(0, 5, 0);
+  summarize_emitter(lamp, cube);
+  EXPECT_FALSE(lamp.flat);
+  EXPECT_NEAR(lamp.area, 6.0f, 1e-5f);
+  const LightParams p = light_params(lamp);
+  EXPECT_EQ(p.type, DUO_LIGHT_POINT);
+  EXPECT_NEAR(p.color.x, 3.0f, 1e-5f);
+  for (glm::vec3 at : {glm::vec3(0, 3, 0), glm::vec3(2, 5, 0), glm::vec3(0, 7, 0)})
+    EXPECT_NEAR(sample_light(p, at).irradiance.x, 3.0f / 4.0f, 1e-5f) << "2 units from the centre";
 }
 
 }  // namespace

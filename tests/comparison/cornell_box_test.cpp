@@ -1,5 +1,7 @@
-// The walking skeleton's comparison: the Cornell box (measured geometry, a spot
-// light standing in for the area light) rasterized and ray traced at 512².
+// The walking skeleton's comparison: the Cornell box (measured geometry) lit
+// by a spot in place of its area light (test::spot_lit_cornell_box), so both
+// backends evaluate the one shading contract for the same hard light,
+// rasterized and ray traced at 512². The area-lit box: emitters_test.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include "common/metrics/pixel_mask.h"
 #include "common/metrics/rmse.h"
 #include "render_both.h"
+#include "tests/support/scene_builders.h"
 
 namespace duo {
 namespace {
@@ -19,7 +22,7 @@ namespace {
 class CornellBox : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(test::bundled_scene("cornell-box"));
+    scene_ = new Scene(test::spot_lit_cornell_box(test::bundled_scene("cornell-box")));
     raster_ = new RenderResult(test::render_raster(*scene_));
     reference_ = new RenderResult(test::render_raytrace(*scene_));
     comparison_ = new Comparison(compare_images(reference_->image, raster_->image));

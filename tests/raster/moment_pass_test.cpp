@@ -576,12 +576,12 @@ TEST(RasterMoments, BadSettingsNameTheSetting) {
 }
 
 // What the pass costs at 1024², timed by GL_TIME_ELAPSED queries: printed,
-// not asserted (speed is the benchmarks' business). The Cornell box's spot.
+// not asserted (speed is the benchmarks' business). The Cornell box lit by a spot.
 TEST(RasterMoments, PassTimesAt1024) {
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);
   const MomentPass pass;
-  const Scene scene = load_scene(std::filesystem::path(DUO_SOURCE_DIR) / "scenes/cornell-box.json");
+  const Scene scene = test::spot_lit_cornell_box(load_scene(std::filesystem::path(DUO_SOURCE_DIR) / "scenes/cornell-box.json"));
   const GpuScene gpu(scene);
   const LightView view = fit_light_view(scene.lights.at(0), scene.bounds());
   ASSERT_EQ(view.kind, shared::DUO_SHADOW_2D);

@@ -98,7 +98,7 @@ TEST(RasterBeauty, MirrorAndEmitterFollowTheContract) {
   };
   add_mesh(scene, quad_at(-1.5f, -0.5f), add_material(scene, diffuse({0.5f, 0.4f, 0.3f})), "diffuse");
   add_mesh(scene, quad_at(-0.5f, 0.5f), add_material(scene, test::mirror({0.9f, 0.8f, 0.7f})), "mirror");
-  add_mesh(scene, quad_at(0.5f, 1.5f), add_material(scene, test::emissive({5, 4, 3})), "emitter");
+  test::add_emitter(scene, quad_at(0.5f, 1.5f), {5, 4, 3}, "emitter");
   const RenderResult r = render_scene(scene);
   const Image& image = r.image;
   const int albedo_r = image.channel("albedo.R");

@@ -112,7 +112,7 @@ TEST(RasterAreaLight, LightsAsACosineLobeAndShadowsFromItsCentre) {
   EXPECT_EQ(c.wrongly_lit, 0);
 
   // Lit ground pixels: lambert_direct of the area sample plus the ambient.
-  const shading::LightParams params = shading::light_params(light);
+  const shading::LightParams params = shading::light_params(scene.lights[0]);  // as summarized from its quad
   const int vis = r.image.channel("visibility.panel");
   int lit = 0, wrong = 0;
   for (int y = 0; y < r.image.height(); ++y)

@@ -123,7 +123,7 @@ TEST(RasterShadowTechniques, EveryDepthFormatAndReversedZRendersClean) {
 // cube faces): 0 wrongly shadowed or lit of 1850 judged pixels for every
 // combination.
 TEST(RasterShadowTechniques, PointLightUnderTheCeilingIsCleanInEveryDepthFormat) {
-  Scene scene = load_scene(std::filesystem::path(DUO_SOURCE_DIR) / "scenes/cornell-box.json");
+  Scene scene = test::spot_lit_cornell_box(load_scene(std::filesystem::path(DUO_SOURCE_DIR) / "scenes/cornell-box.json"));
   scene.camera.width = scene.camera.height = 64;
   const Light spot = scene.lights.at(0);
   scene.lights = {test::point(spot.name, spot.position, spot.intensity)};

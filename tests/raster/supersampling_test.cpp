@@ -50,8 +50,8 @@ struct Cards {
     auto card = [&](float x0, float y0, float x1, float y1) {
       return make_quad({plane_point(x0, y0), plane_point(x0, y1), plane_point(x1, y1), plane_point(x1, y0)});
     };
-    test::add_mesh(scene, card(ax, ay, 80.0f, 80.0f), test::add_material(scene, test::emissive(radiance_a)), "a");
-    test::add_mesh(scene, card(-16.0f, -16.0f, bx, by), test::add_material(scene, test::emissive(radiance_b)), "b");
+    test::add_emitter(scene, card(ax, ay, 80.0f, 80.0f), radiance_a, "a");
+    test::add_emitter(scene, card(-16.0f, -16.0f, bx, by), radiance_b, "b");
     scene.lights.push_back(test::directional("sun", {0, 0, -1}, glm::vec3(1.0f)));
     scene.environment.radiance = glm::vec3(0.0f);
   }
@@ -263,7 +263,9 @@ TEST(RasterSupersampling, ResolveIsItsOwnPass) {
   const RenderResult r = render_with_aa(Cards().scene, 4);
   std::vector<std::string> names;
   for (const PassTime& p : r.passes) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.sun", "lighting_setup", "lighting", "resolve", "readback"}));
+  // The cards are emitters, so area lights with shadow maps of their own (common/scene/area_light.h).
+  EXPECT_EQ(names, (std::vector<std::string>{"gbuffer", "shadow.a", "shadow.b", "shadow.sun", "lighting_setup", "lighting",
+                                              "resolve", "readback"}));
   EXPECT_EQ(r.image.metadata.at("raster.aa"), "4x4 stratum centres, box filter");
 }
 

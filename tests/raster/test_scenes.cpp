@@ -38,6 +38,7 @@ Scene box_over_plane(const Light& light, int size) {
   add_mesh(scene, translated(make_box(glm::vec3(1.0f)), {0, 1.5f, 0}),
            add_material(scene, diffuse(glm::vec3(0.5f, 0.6f, 0.7f))), "box");
   scene.lights.push_back(light);
+  add_emitter_lights(scene);  // an area light gets its quad
   scene.environment.radiance = glm::vec3(0.1f);
   return scene;
 }
@@ -74,11 +75,13 @@ float ray_cast_visibility(const Scene& scene, const Light& light, glm::vec3 p, g
   const float scale = glm::length(scene.bounds().extent());
   const glm::vec3 origin = p + n * (1e-4f * scale);
   const float t_max = light.type == LightType::Directional ? 1e30f : s.distance - 1e-4f * scale;
-  for (const TriangleMesh& mesh : scene.meshes)
+  for (const TriangleMesh& mesh : scene.meshes) {
+    if (&mesh - scene.meshes.data() == light.mesh) continue;  // an area light's own mesh casts nothing from its centroid
     for (glm::uvec3 t : mesh.triangles) {
       const float hit = intersect(origin, s.wi, mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
       if (hit > 0.0f && hit < t_max) return 0.0f;
     }
+  }
   return 1.0f;
 }
 
@@ -125,6 +128,7 @@ LightHit first_light_hit(const Scene& scene, const Light& light, glm::vec3 q, fl
   float best = 1e30f;
   for (std::size_t m = 0; m < scene.meshes.size(); ++m)
     for (glm::uvec3 t : scene.meshes[m].triangles) {
+      if (int(m) == light.mesh) break;  // as the map: an area light's own mesh is left out
       const glm::vec3 a = scene.meshes[m].positions[t.x], b = scene.meshes[m].positions[t.y],
                       c = scene.meshes[m].positions[t.z];
       const float h = intersect(origin, d, a, b, c);
@@ -144,9 +148,9 @@ bool same_surface(const LightHit& a, const LightHit& b) {
 
 VisibilityComparison compare_visibility(const Scene& scene, const Image& image, std::size_t light_index, int band,
                                         int resolution) {
-  // An area light is shadowed from its centre (raster/shadow/light_view.h): judge it from there.
-  Light light = scene.lights[light_index];
-  if (light.type == LightType::Area) light.position = area_light_centre(light);
+  // An area light is shadowed from its centroid (raster/shadow/light_view.h),
+  // Light::position: judge it from there.
+  const Light& light = scene.lights[light_index];
   const shading::LightParams params = shading::light_params(light);
   const raster::LightView view = raster::fit_light_view(light, scene.bounds());
   const float scale = glm::length(scene.bounds().extent());

@@ -1,5 +1,5 @@
 // The three integrators against analytic answers (FACTS §6): path-tracer furnace
-// and closed-box tests, Monte Carlo convergence, ambient occlusion of a plane and
+// and closed-sphere tests, Monte Carlo convergence, ambient occlusion of a plane and
 // of a wall's foot, mirror reflection of an emitter, determinism, the registry
 // and the sample loop's bookkeeping. Images are small and spp low so the whole
 // file runs in seconds on two cores.
@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/scene/area_light.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "raytrace/embree/scene_build.h"
@@ -55,30 +56,60 @@ TEST(PathTracer, FurnaceConvexLambertianReflectsAlbedoTimesEnvironment) {
   }
 }
 
-// Inside a closed cube whose walls emit Le and reflect ρ (an emissive material
-// with an albedo): L = Le·(1 − ρ^(N+1))/(1 − ρ) for max_depth N (integrators/path.cpp:
-// N = the most reflections).
-TEST(PathTracer, ClosedBoxSumsTheBouncesUpToMaxDepth) {
-  const float le = 1.0f, rho = 0.5f;
+// Inside a closed sphere every surface element sees every other with the
+// same form factor, dA/(4πR²) (the cosines at both ends are r/2R), so a cap
+// of area fraction f emitting Le (emitters reflect nothing) and the rest of
+// albedo ρ give the diffuse part, after N reflections at most,
+//   L_N = Le·f·ρ·Σ_{k<N} (ρ(1 − f))^k,
+// and the cap Le. With max_depth N (integrators/path.cpp: N = the most
+// reflections) the image's diffuse pixels converge to L_N.
+TEST(PathTracer, ClosedSphereSumsTheBouncesUpToMaxDepth) {
+  const float le = 1.0f, rho = 0.6f;
+  const TriangleMesh sphere = make_sphere(1.0f, 4);
+  TriangleMesh cap = sphere, rest = sphere;  // the same vertices; the triangles split at y = 0.5
+  cap.triangles.clear();
+  rest.triangles.clear();
+  double cap_area = 0.0, total_area = 0.0;
+  for (const glm::uvec3& t : sphere.triangles) {
+    const glm::vec3 a = sphere.positions[t.x], b = sphere.positions[t.y], c = sphere.positions[t.z];
+    const double area = 0.5 * glm::length(glm::cross(glm::dvec3(b - a), glm::dvec3(c - a)));
+    total_area += area;
+    const bool in_cap = (a.y + b.y + c.y) / 3.0f > 0.5f;
+    (in_cap ? cap : rest).triangles.push_back(t);
+    cap_area += in_cap ? area : 0.0;
+  }
+  const double f = cap_area / total_area;
   Scene scene;
-  scene.camera = camera({0.1f, 0.05f, 0}, {0.3f, -0.2f, -1}, 12, 12, 100.0f);
-  Material walls = emissive(glm::vec3(le));
-  walls.albedo = glm::vec3(rho);
-  add_mesh(scene, make_box(glm::vec3(2)), add_material(scene, walls), "box");
+  scene.camera = camera({0.1f, 0.05f, 0}, {0.3f, 0.4f, -1}, 16, 16, 120.0f);
+  add_mesh(scene, rest, add_material(scene, diffuse(glm::vec3(rho))), "walls");
+  add_emitter(scene, cap, glm::vec3(le), "cap");
   for (int n : {0, 1, 3, 8}) {
-    const Image image = render_with(scene, "pathtrace", {{"spp", 128}, {"pathtrace.max_depth", n}}).image;
-    // Bound: the image mean within 5σ of the mean (σ² = Σ variance / pixels²)
-    // plus 1e-4 for float sums; σ = 0 (exact) for N = 0.
+    const Image image = render_with(scene, "pathtrace", {{"spp", 256}, {"pathtrace.max_depth", n}}).image;
+    // Bound: the mean of the diffuse pixels within 5σ of L_N (σ² = Σ variance /
+    // pixels²) plus 2e-3·Le for the flat facets (a facet's normal is up to 2°
+    // off the radius its form factors assume) and float sums; σ = 0 for N = 0.
+    // The cap's pixels are Le exactly.
     double mean = 0.0, var = 0.0;
-    const int pixels = 144;
-    for (int y = 0; y < 12; ++y)
-      for (int x = 0; x < 12; ++x) {
-        mean += grey(image, x, y) / pixels;
-        var += value(image, x, y, "variance") / (double(pixels) * pixels);
+    int pixels = 0, cap_pixels = 0;
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        if (value(image, x, y, "objectid") == 2.0f) {
+          ++cap_pixels;
+          EXPECT_NEAR(grey(image, x, y), le, 1e-6) << "the emitter reflects nothing, max_depth " << n;
+          continue;
+        }
+        mean += grey(image, x, y);
+        var += value(image, x, y, "variance");
+        ++pixels;
       }
-    const double want = le * (1.0 - std::pow(rho, n + 1)) / (1.0 - rho);
-    EXPECT_NEAR(mean, want, 5.0 * std::sqrt(var) + 1e-4) << "max_depth " << n;
-    RecordProperty("closed_box_depth_" + std::to_string(n), std::to_string(mean) + " vs " + std::to_string(want));
+    ASSERT_GT(pixels, 50);
+    ASSERT_GT(cap_pixels, 20);
+    mean /= pixels;
+    var /= double(pixels) * pixels;
+    const double q = rho * (1.0 - f);
+    const double want = le * f * rho * (1.0 - std::pow(q, n)) / (1.0 - q);
+    EXPECT_NEAR(mean, want, 5.0 * std::sqrt(var) + 2e-3 * le) << "max_depth " << n;
+    RecordProperty("closed_sphere_depth_" + std::to_string(n), std::to_string(mean) + " vs " + std::to_string(want));
   }
 }
 
@@ -243,7 +274,7 @@ TEST(Whitted, MirrorShowsTheEmitterTimesReflectance) {
   Scene scene;
   scene.camera = camera({0, 2, 2}, {0, 0, 0}, 8, 8);
   add_mesh(scene, ground({0, 0, 0}, 3), add_material(scene, mirror(reflectance)), "floor");
-  add_mesh(scene, ground({0, 10, 0}, 100), add_material(scene, emissive(radiance)), "sky_lamp");
+  add_emitter(scene, ground({0, 10, 0}, 100), radiance, "sky_lamp");
   const Image image = render_with(scene, "raytrace", {}).image;
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) {
@@ -294,7 +325,7 @@ Scene busy_scene() {
   add_mesh(scene, translated(make_box(glm::vec3(1.2f)), {1.5f, 0.6f, 0}), add_material(scene, diffuse({0.8f, 0.2f, 0.1f})), "box");
   add_mesh(scene, translated(make_sphere(0.5f, 2), {0, 0.5f, 1.5f}),
            add_material(scene, phong({0.4f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 40.0f)), "shiny");
-  add_mesh(scene, translated(make_box({3, 0.1f, 0.5f}), {0, 3, -2}), add_material(scene, emissive({5, 5, 4})), "lamp");
+  add_emitter(scene, translated(make_box({3, 0.1f, 0.5f}), {0, 3, -2}), {5, 5, 4}, "lamp");
   scene.lights.push_back(directional("sun", {0.4f, -1, -0.3f}, {2, 2, 1.8f}));
   scene.lights.back().angular_radius_deg = 2.0f;
   scene.lights.push_back(spot("spot", {0, 5, 2}, {0, -1, -0.4f}, {30, 25, 20}, 15, 30));
@@ -306,6 +337,7 @@ Scene busy_scene() {
   area.radiance = glm::vec3(2);
   area.two_sided = true;
   scene.lights.push_back(area);
+  add_emitter_lights(scene);  // the panel's quad
   return scene;
 }
 

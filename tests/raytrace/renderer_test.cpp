@@ -13,7 +13,10 @@
 namespace duo::test {
 namespace {
 
-Scene cornell_box() { return load_scene(std::filesystem::path(DUO_SCENES_DIR) / "cornell-box.json"); }
+// Lit by one hard light: a shadow ray per point it reaches.
+Scene cornell_box() {
+  return spot_lit_cornell_box(load_scene(std::filesystem::path(DUO_SCENES_DIR) / "cornell-box.json"));
+}
 
 // A scene exercising every path: several lights, shadows, all three materials.
 Scene busy_scene() {
@@ -23,7 +26,7 @@ Scene busy_scene() {
   add_mesh(scene, ground({0, 0, 0}, 10), add_material(scene, diffuse({0.7f, 0.7f, 0.7f})), "floor");
   add_mesh(scene, translated(make_sphere(1.0f, 3), {-1.5f, 1, 0}), add_material(scene, mirror(glm::vec3(0.9f))), "ball");
   add_mesh(scene, translated(make_box(glm::vec3(1.2f)), {1.5f, 0.6f, 0}), add_material(scene, diffuse({0.8f, 0.2f, 0.1f})), "box");
-  add_mesh(scene, translated(make_box({3, 0.1f, 0.5f}), {0, 3, -2}), add_material(scene, emissive({5, 5, 4})), "lamp");
+  add_emitter(scene, translated(make_box({3, 0.1f, 0.5f}), {0, 3, -2}), {5, 5, 4}, "lamp");
   scene.lights.push_back(directional("sun", {0.4f, -1, -0.3f}, {2, 2, 1.8f}));
   scene.lights.push_back(spot("spot", {0, 5, 2}, {0, -1, -0.4f}, {30, 25, 20}, 15, 30));
   scene.lights.push_back(point("bulb", {-2, 2.5f, 2}, {8, 8, 10}));
@@ -49,12 +52,13 @@ TEST(Raytrace, ReportsPassesTotalAndDevice) {
   EXPECT_EQ(result.device, "Embree 3.13.5, 2 threads");
   EXPECT_EQ(render(busy_scene(), 1).device, "Embree 3.13.5, 1 thread");
   EXPECT_EQ(render(busy_scene(), 5).device, "Embree 3.13.5, 5 threads");  // more than the cores, if asked
-  // Rays: one primary per pixel; at most one shadow ray per light for every visible point.
+  // Rays: one primary per pixel; for every visible point at most one shadow ray
+  // per hard light and raytrace.light_samples (16) for the lamp, an area light.
   const std::uint64_t primary = std::stoull(result.image.metadata.at("raytrace.primary_rays"));
   const std::uint64_t shadow = std::stoull(result.image.metadata.at("raytrace.shadow_rays"));
   EXPECT_EQ(primary, 123u * 77u);
   EXPECT_GT(shadow, 0u);
-  EXPECT_LE(shadow, 3 * primary);
+  EXPECT_LE(shadow, (3 + 16) * primary);
 }
 
 TEST(Raytrace, RejectsInconsistentInput) {

@@ -120,7 +120,7 @@ TEST(RaytraceShading, EmitterShowsItsRadianceAndZeroAlbedo) {
   Scene scene;
   scene.camera = camera({0, 0, 4}, {0, 0, 0}, 32, 32);
   scene.environment.radiance = env;
-  add_mesh(scene, make_box(glm::vec3(1)), add_material(scene, emissive(radiance)), "lamp");
+  add_emitter(scene, make_box(glm::vec3(1)), radiance, "lamp");
   scene.lights.push_back(point("bulb", {0, 0, 3}, {100, 100, 100}));
   const Image image = render(scene).image;
   // Exact: the radiance is copied; neither lights nor the environment add to it.

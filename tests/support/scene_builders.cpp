@@ -1,5 +1,7 @@
 #include "tests/support/scene_builders.h"
 
+#include "common/scene/area_light.h"
+
 #include <utility>
 
 namespace duo::test {
@@ -23,6 +25,19 @@ Material diffuse(glm::vec3 albedo) {
 
 Material mirror(glm::vec3 reflectance) {
   return {.name = "mirror", .type = MaterialType::Mirror, .reflectance = reflectance};
+}
+
+std::uint32_t add_emitter(Scene& scene, TriangleMesh mesh, glm::vec3 radiance, const std::string& name) {
+  const std::uint32_t id = add_mesh(scene, std::move(mesh), add_material(scene, emissive(radiance)), name);
+  add_emitter_lights(scene);
+  return id;
+}
+
+Scene spot_lit_cornell_box(Scene cornell) {
+  for (auto light = cornell.lights.rbegin(); light != cornell.lights.rend(); ++light)  // its quads follow the shapes
+    if (light->type == LightType::Area) cornell.meshes.erase(cornell.meshes.begin() + light->mesh);
+  cornell.lights = {spot("ceiling", {278.0f, 547.5f, 279.5f}, {0, -1, 0}, {1e6f, 8.5e5f, 6.5e5f}, 40.0f, 65.0f)};
+  return cornell;
 }
 
 Material emissive(glm::vec3 radiance) {
