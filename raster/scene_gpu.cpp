@@ -39,6 +39,7 @@ GpuScene::GpuScene(const Scene& scene) {
     const auto base = std::uint32_t(vertices.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
       vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material});
+    vertex_ranges_.emplace_back(base, std::uint32_t(vertices.size()));
     for (glm::uvec3 t : mesh.triangles) {
       indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
       zero_area_triangles_ += zero_area(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);

@@ -3,6 +3,7 @@
 // index buffer, so each pass draws the whole scene with a single call, and the
 // material table as a shader storage buffer indexed per vertex.
 #include <cstdint>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -40,12 +41,18 @@ class GpuScene {
   // Triangles of zero area (mesh_check.h's zero_area), counted while uploading:
   // drawn, they produce no fragment.
   std::uint64_t zero_area_triangles() const { return zero_area_triangles_; }
+  // Where Scene::meshes[mesh]'s vertices sit in the vertex buffer: [first, end)
+  // (gl_VertexID in draw()); an empty range for an index out of range (−1: none).
+  glm::uvec2 vertex_range(std::int32_t mesh) const {
+    return mesh >= 0 && std::size_t(mesh) < vertex_ranges_.size() ? vertex_ranges_[std::size_t(mesh)] : glm::uvec2(0);
+  }
 
  private:
   gl::VertexArray vertex_array_;
   gl::Buffer vertices_, indices_, materials_;
   GLsizei index_count_ = 0;
   std::uint64_t zero_area_triangles_ = 0;
+  std::vector<glm::uvec2> vertex_ranges_;  // per mesh
 };
 
 }  // namespace duo::raster

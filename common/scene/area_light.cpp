@@ -69,12 +69,18 @@ void add_emitter_lights(Scene& scene) {
     if (material.type != MaterialType::Emissive) continue;
     Light light;
     light.type = LightType::Area;
-    light.name = mesh.name;
-    std::replace(light.name.begin(), light.name.end(), '.', '_');
+    // A glTF shape's meshes share its name: the second and later are <name>_2, _3, ….
+    std::string base = mesh.name;
+    std::replace(base.begin(), base.end(), '.', '_');
+    const auto taken = [&](const std::string& name) {
+      return std::any_of(scene.lights.begin(), scene.lights.end(), [&](const Light& l) { return l.name == name; });
+    };
     for (const Light& other : scene.lights)
-      if (other.name == light.name)
-        throw InputError(where + ": the emissive shape '" + mesh.name + "' is an area light named '" + light.name +
+      if (other.name == base && !(other.mesh >= 0 && scene.meshes[std::size_t(other.mesh)].name == mesh.name))
+        throw InputError(where + ": the emissive shape '" + mesh.name + "' is an area light named '" + base +
                          "', which another light already is");
+    light.name = base;
+    for (int k = 2; taken(light.name); ++k) light.name = base + "_" + std::to_string(k);
     light.radiance = material.radiance;
     light.two_sided = true;
     light.mesh = std::int32_t(i);

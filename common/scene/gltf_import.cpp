@@ -196,8 +196,9 @@ class Importer {
       const tinygltf::Material& g = model_.materials[std::size_t(index)];
       m.name = g.name.empty() ? "material" + std::to_string(index) : g.name;
       const glm::vec3 emission = rgb(g.emissiveFactor, glm::vec3(0.0f));
-      if (emission != glm::vec3(0.0f)) {
+      if (emission != glm::vec3(0.0f)) {  // an emitter: a light, reflecting nothing (common/scene/area_light.h)
         m.type = MaterialType::Emissive;
+        m.albedo = glm::vec3(0.0f);
         m.radiance = glm::max(emission, glm::vec3(0.0f));
       } else {
         m.albedo = glm::clamp(rgb(g.pbrMetallicRoughness.baseColorFactor, glm::vec3(1.0f)), 0.0f, 1.0f);

@@ -78,6 +78,7 @@ Program Program::build(std::string name, const std::vector<Stage>& stages) {
 
 void Program::set(const char* u, int v) const { glProgramUniform1i(get(), location(u), v); }
 void Program::set(const char* u, unsigned v) const { glProgramUniform1ui(get(), location(u), v); }
+void Program::set(const char* u, glm::uvec2 v) const { glProgramUniform2uiv(get(), location(u), 1, glm::value_ptr(v)); }
 void Program::set(const char* u, float v) const { glProgramUniform1f(get(), location(u), v); }
 void Program::set(const char* u, glm::vec2 v) const { glProgramUniform2fv(get(), location(u), 1, glm::value_ptr(v)); }
 void Program::set(const char* u, glm::vec3 v) const { glProgramUniform3fv(get(), location(u), 1, glm::value_ptr(v)); }

@@ -38,6 +38,7 @@ class Program {
   // compiler removed as unused has location -1, which GL ignores.
   void set(const char* uniform, int value) const;
   void set(const char* uniform, unsigned value) const;
+  void set(const char* uniform, glm::uvec2 value) const;
   void set(const char* uniform, float value) const;
   void set(const char* uniform, glm::vec2 value) const;
   void set(const char* uniform, glm::vec3 value) const;

@@ -210,7 +210,7 @@ void ShadowPass::execute(const GpuScene& scene, const ShadowOptions& options, Sh
     program.set("u_away", away);
   }
   set_caster_bias(program, options, view);
-  program.set("u_excluded_object", view.excluded_object);
+  program.set("u_excluded_vertices", scene.vertex_range(view.excluded_mesh));
   glEnable(GL_CLIP_DISTANCE0);
   glUseProgram(program.get());
 

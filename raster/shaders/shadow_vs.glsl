@@ -7,10 +7,9 @@
 // receiver.
 layout(location = DUO_ATTRIBUTE_POSITION) in vec3 a_position;
 layout(location = DUO_ATTRIBUTE_NORMAL) in vec3 a_normal;
-layout(location = DUO_ATTRIBUTE_OBJECT_ID) in uint a_object_id;
 
 uniform mat4 u_light_view_projection;
-uniform uint u_excluded_object;  // an area light's own mesh (LightView::excluded_object), clipped away; 0 = none
+uniform uvec2 u_excluded_vertices;  // an area light's own mesh, [first, end) (LightView::excluded_mesh): clipped away
 
 uniform bool u_caster_bias;           // shadow.bias_side=caster with constant or normal_offset
 uniform int u_caster_kind;            // DUO_SHADOW_2D or DUO_SHADOW_CUBE
@@ -44,5 +43,6 @@ vec3 caster_point(vec3 p, vec3 n) {
 void main() {
   vec3 p = u_caster_bias ? caster_point(a_position, normalize(a_normal)) : a_position;
   gl_Position = u_light_view_projection * vec4(p, 1.0);
-  gl_ClipDistance[0] = a_object_id == u_excluded_object ? -1.0 : 1.0;
+  uint vertex = uint(gl_VertexID);
+  gl_ClipDistance[0] = vertex >= u_excluded_vertices.x && vertex < u_excluded_vertices.y ? -1.0 : 1.0;
 }

@@ -111,7 +111,7 @@ LightView cube(const Light& light, const Bounds3& bounds, bool reversed_z) {
 }
 
 // An area light is shadowed from the point at its centroid (its own mesh is
-// left out of its map: LightView::excluded_object), its size for PCSS the
+// left out of its map: LightView::excluded_mesh), its size for PCSS the
 // radius of the disk of the same area.
 Light area_light(const Light& light) {
   Light centre = light;
@@ -130,7 +130,7 @@ LightView fit_light_view(const Light& light, const Bounds3& bounds, bool reverse
       return cube(light, bounds, reversed_z);
     case LightType::Area: {  // a cosine lobe reaches 90° (and both sides when two-sided): a cube at the centre
       LightView view = cube(area_light(light), bounds, reversed_z);
-      view.excluded_object = std::uint32_t(light.mesh + 1);  // meshes[i].object_id == i + 1
+      view.excluded_mesh = light.mesh;
       return view;
     }
     case LightType::Point: break;

@@ -49,9 +49,9 @@ struct LightView {
   // emitter's radius (world units) for spot and point lights; for an area
   // light the radius of the disk of the emitter's area, √(A/π). 0: a hard light.
   float light_size = 0.0f;
-  // An area light's own mesh (its object id; 0 = none) casts no shadow into
-  // its map: the map's eye sits on or inside it.
-  std::uint32_t excluded_object = 0;
+  // An area light's own mesh (index into Scene::meshes; −1 = none) casts no
+  // shadow into its map: the map's eye sits on or inside it.
+  std::int32_t excluded_mesh = -1;
 };
 
 // The light's view of `bounds`; kind DUO_SHADOW_NONE when the box is empty
