@@ -47,6 +47,11 @@ GpuScene::GpuScene(const Scene& scene) {
   }
   std::vector<GpuMaterial> materials;
   for (const Material& m : scene.materials) materials.push_back(gpu_material(m));
+  // A one-sided area light's quad emits only on its normals' side (the quad's
+  // material is its own: common/scene/area_light.h).
+  for (const Light& light : scene.lights)
+    if (light.type == LightType::Area && !light.two_sided && light.mesh >= 0)
+      materials[scene.meshes[std::size_t(light.mesh)].material].emission.a = 1.0f;
   if (materials.empty()) materials.push_back({});  // a zero-size buffer cannot be bound
 
   index_count_ = GLsizei(indices.size());

@@ -23,7 +23,7 @@ struct GpuVertex {
 // One material as gbuffer_fs.glsl reads it (std430: three vec4).
 struct GpuMaterial {
   glm::vec4 albedo_type;  // rgb: the albedo channel (diffuse and phong albedo, mirror reflectance, emitter 0); a: DUO_MATERIAL_*
-  glm::vec4 emission;     // rgb: emitted radiance (emitters only), W/(m²·sr)
+  glm::vec4 emission;     // rgb: emitted radiance (emitters only), W/(m²·sr); a: 1 = only towards the vertex normals
   glm::vec4 specular;     // rgb: specular reflectance, a: Blinn-Phong exponent (phong only; else 0)
 };
 

@@ -2,7 +2,7 @@
 // channels need about the visible surface, one concept per attachment.
 struct GpuMaterial {
   vec4 albedo_type;  // rgb: the albedo channel; a: DUO_MATERIAL_*
-  vec4 emission;     // rgb: emitted radiance
+  vec4 emission;     // rgb: emitted radiance; a: 1 = one-sided, emitting towards the vertex normals
   vec4 specular;     // rgb: phong specular reflectance; a: phong exponent
 };
 layout(std430, binding = DUO_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial u_materials[]; };
@@ -19,6 +19,7 @@ flat in uint v_material;
 void main() {
   vec3 to_camera = u_camera_position - v_position;
   vec3 n = v_normal;
+  bool front = dot(n, to_camera) > 0.0;  // the side the vertex normals face
   // Vertex normals that cancel (a crease interpolated to zero) fall back to
   // the geometric normal, from the screen derivatives of the position.
   if (dot(n, n) < 1e-12) n = cross(dFdx(v_position), dFdy(v_position));
@@ -29,7 +30,8 @@ void main() {
   o_position = vec4(v_position, length(to_camera));
   o_normal = vec4(n, 0.0);
   o_albedo = material.albedo_type;
-  o_emission = vec4(material.emission.rgb, 0.0);
+  // The back of a one-sided emitter is dark, as the ray tracers' area_hit has it.
+  o_emission = vec4(material.emission.a > 0.5 && !front ? vec3(0.0) : material.emission.rgb, 0.0);
   o_object_id = v_object_id;
   o_specular = material.specular;
 }

@@ -12,7 +12,9 @@
 
 #include "common/metrics/beauty_metrics.h"
 #include "common/metrics/metric.h"
+#include "common/scene/area_light.h"
 #include "render_both.h"
+#include "tests/support/scene_builders.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo {
@@ -147,6 +149,33 @@ TEST_F(Emitters, GltfEmitterIsALightInEveryBackendAndReflectsNothing) {
   EXPECT_GT(floor_mean["raytrace"], 0.01);
   EXPECT_NEAR(floor_mean["pathtrace"] / floor_mean["raytrace"], 1.0, 0.02);
   EXPECT_NEAR(floor_mean["raster"] / floor_mean["raytrace"], 1.0, 0.25);
+}
+
+// A one-sided area light shows its radiance from its front only, a two-sided
+// one from both, in every backend (the rasterizer's G-buffer reads the side
+// as the ray tracers' area_hit does). Exact: the radiance is copied or 0.
+TEST_F(Emitters, AOneSidedLightIsDarkFromBehindInEveryBackend) {
+  for (bool two_sided : {false, true})
+    for (float side : {1.0f, -1.0f}) {
+      Scene scene;
+      scene.camera = test::camera({0, 0, 3 * side}, {0, 0, 0}, 16, 16, 30.0f);
+      Light panel;
+      panel.name = "panel";
+      panel.type = LightType::Area;
+      panel.corners = {glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)};  // faces +z
+      panel.radiance = glm::vec3(3, 2, 1);
+      panel.two_sided = two_sided;
+      scene.lights.push_back(panel);
+      add_emitter_lights(scene);
+      const glm::vec3 expected = two_sided || side > 0 ? panel.radiance : glm::vec3(0.0f);
+      Settings path;
+      path.set("spp", 4);
+      for (const Image& image : {test::render_raster(scene).image, test::render_raytrace(scene).image,
+                                 raytrace::render(scene, path, {.integrator = "pathtrace", .progress = false}).image})
+        EXPECT_EQ(glm::vec3(image.at(8, 8, 0), image.at(8, 8, 1), image.at(8, 8, 2)), expected)
+            << image.metadata.at("backend") << (two_sided ? ", two-sided" : ", one-sided") << ", seen from "
+            << (side > 0 ? "the front" : "behind");
+    }
 }
 
 }  // namespace
