@@ -51,7 +51,9 @@ Reflection render_reflections(const ReflectionPass& pass, gl::ErrorLog& errors, 
         const std::string suffix = mirror ? "." + mirror->name : std::string();
         gl::Texture cube;
         run_pass(errors, timer, "reflection_capture" + suffix,
-                 [&, &probe = probe] { cube = pass.capture_cube(gpu, scene, probe, options.resolution); });
+                 [&, &probe = probe, mirror = mirror] {
+                   cube = pass.capture_cube(gpu, scene, probe, options.resolution, mirror ? mirror->object_id : 0);
+                 });
         const CubeLookup lookup{cube.get(), probe, box};
         run_pass(errors, timer, "reflection" + suffix,
                  [&, mirror = mirror] { pass.apply_cube(gbuffer, scene, lookup, out, mirror ? mirror->object_id : 0); });

@@ -19,9 +19,8 @@ namespace {
 
 using namespace reflection_shared;
 
-// Environment uniforms and the equirect map of reflection_environment.glsl,
-// bound on DUO_UNIT_ENVIRONMENT; the returned texture must outlive the draw.
-gl::Texture bind_environment(const gl::Program& program, const Environment& environment) {
+// The environment uniforms of reflection_environment.glsl.
+void set_environment(const gl::Program& program, const Environment& environment) {
   using namespace shared;
   const bool equirect = environment.type == EnvironmentType::Equirect && environment.equirect;
   const int type = equirect ? DUO_ENVIRONMENT_EQUIRECT
@@ -33,6 +32,14 @@ gl::Texture bind_environment(const gl::Program& program, const Environment& envi
   program.set("u_environment_rotation", glm::radians(environment.rotation_deg));
   program.set("u_environment_scale", environment.scale);
   program.set("u_sun_direction", environment.sun_direction);
+}
+
+// Those uniforms, and the equirect map bound on DUO_UNIT_ENVIRONMENT; the
+// returned texture must outlive the draw.
+gl::Texture bind_environment(const gl::Program& program, const Environment& environment) {
+  using namespace shared;
+  set_environment(program, environment);
+  const bool equirect = environment.type == EnvironmentType::Equirect && environment.equirect;
   gl::Texture texture = equirect ? upload_equirect(*environment.equirect) : gl::Texture();
   glBindTextureUnit(GLuint(DUO_UNIT_ENVIRONMENT), texture.get());
   return texture;
@@ -121,7 +128,7 @@ ReflectionPass::ReflectionPass() : no_vertices_(gl::create_vertex_array()) {
   forward_ = gl::Program::build(
       "reflection forward",
       {shader_stage(GL_VERTEX_SHADER, {{"reflection_forward_vs.glsl", glsl::reflection_forward_vs}}),
-       shader_stage(GL_FRAGMENT_SHADER, {{"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
+       shader_stage(GL_FRAGMENT_SHADER, {environment, {"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
                     WithShading::Yes)});
   sky_ = gl::Program::build(
       "reflection sky",
@@ -191,7 +198,8 @@ void ReflectionPass::set_lights(const Scene& scene) const {
   set_light_uniforms(forward_, scene.lights);
 }
 
-gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size) const {
+gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size,
+                                         std::uint32_t own_object) const {
   require_cube_size(size);
   gl::Texture cube = gl::create_texture(GL_TEXTURE_CUBE_MAP);
   glTextureStorage2D(cube.get(), 1, GL_RGBA32F, size, size);
@@ -208,7 +216,9 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
   }
   const glm::mat4 projection = reversed_perspective(glm::radians(90.0f), 1.0f, far * 1e-5f, far);
   const gl::Texture equirect = bind_environment(sky_, scene.environment);
+  set_environment(forward_, scene.environment);  // the same map stays bound for the mirrors' lookups
   set_lights(scene);
+  forward_.set("u_own_object", own_object);
   forward_.set("u_mirror", glm::mat4(1.0f));
   forward_.set("u_clip_plane", glm::vec4(0, 0, 0, 1));
   forward_.set("u_eye", probe);
@@ -280,7 +290,9 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
     glViewport(0, 0, out.width, out.height);
     forward_state();
     glEnable(GL_CLIP_DISTANCE0);
+    const gl::Texture equirect = bind_environment(forward_, scene.environment);  // other mirrors' lookups
     set_lights(scene);
+    forward_.set("u_own_object", mirror.object_id);
     forward_.set("u_view_projection", view_projection);
     forward_.set("u_mirror", reflect);
     forward_.set("u_clip_plane", plane);
@@ -291,6 +303,7 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
     glUseProgram(0);
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_DEPTH_TEST);
+    unbind_units();
   }
   glStencilMask(0xFF);
   glDisable(GL_STENCIL_TEST);

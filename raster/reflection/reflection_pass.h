@@ -9,7 +9,8 @@
 //                      parallax corrected against a proxy box.
 //   capture_cube:      the scene rendered into a cube from a probe: the
 //                      environment, then the forward shading of
-//                      reflection_forward_fs.glsl (unshadowed, mirrors left out).
+//                      reflection_forward_fs.glsl (unshadowed; other mirrors
+//                      show the environment along their reflected ray).
 //   planar:            for one planar mirror, its pixels marked in the stencil
 //                      (with the environment along the reflected ray beneath),
 //                      then the scene reflected about its plane, clipped to the
@@ -50,7 +51,9 @@ class ReflectionPass {
   void apply_cube(const GBuffer& gbuffer, const Scene& scene, const CubeLookup& cube, Reflection& out,
                   std::uint32_t object_id) const;
   // `size` texels per face edge; throws InputError naming reflection.resolution beyond GL_MAX_CUBE_MAP_TEXTURE_SIZE.
-  gl::Texture capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size) const;
+  // own_object: the mirror the cube is for, left out of it (0: none).
+  gl::Texture capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size,
+                           std::uint32_t own_object) const;
   void planar(const GpuScene& gpu, const GBuffer& gbuffer, const Scene& scene, const Mirror& mirror,
               Reflection& out) const;
 

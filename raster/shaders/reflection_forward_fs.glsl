@@ -3,8 +3,11 @@
 // (the mirrored camera, or the cube's probe), every light unshadowed (V = 1:
 // no shadow lookups in reflections), the ambient unoccluded:
 //   diffuse: Σ lambert_direct + lambert_ambient; phong: Σ phong_direct + phong_ambient;
-//   emissive: its radiance; mirrors: discarded (no second bounce; the
-//   environment drawn beneath shows through).
+//   emissive: its radiance; mirrors: mirror_ambient of the environment along
+//   their reflected ray, the one bounce's end as engines shade a mirror inside
+//   a reflection (Whitted's deeper bounces are what this technique lacks),
+//   except the mirror this reflection is for (u_own_object), which is not drawn:
+//   the planar mirror's own plane, a probe's own sphere seen from inside.
 // The radiance is scaled by u_tint (the planar mirror's reflectance; 1 for cubes).
 struct GpuMaterial {
   vec4 albedo_type;
@@ -18,9 +21,11 @@ uniform LightParams u_lights[DUO_MAX_LIGHTS];
 uniform vec3 u_ambient;  // the environment's mean radiance, W/(m²·sr)
 uniform vec3 u_eye;      // world units
 uniform vec3 u_tint;
+uniform uint u_own_object;  // the mirror being reflected in (0: none)
 
 in vec3 v_position;
 in vec3 v_normal;
+flat in uint v_object_id;
 flat in uint v_material;
 
 layout(location = 0) out vec4 o_radiance;
@@ -28,7 +33,7 @@ layout(location = 0) out vec4 o_radiance;
 void main() {
   GpuMaterial m = u_materials[v_material];
   int type = int(m.albedo_type.a + 0.5);
-  if (type == DUO_MATERIAL_MIRROR) discard;
+  if (type == DUO_MATERIAL_MIRROR && v_object_id == u_own_object) discard;
   vec3 p = v_position;
   vec3 wo = normalize(u_eye - p);
   vec3 n = v_normal;
@@ -36,6 +41,7 @@ void main() {
   n = normalize(n);
   if (dot(n, wo) < 0.0) n = -n;  // faces the eye, as the G-buffer's normal faces the camera
   vec3 radiance = m.emission.rgb;
+  if (type == DUO_MATERIAL_MIRROR) radiance = mirror_ambient(m.albedo_type.rgb, environment_radiance(reflect(-wo, n)));
   if (type == DUO_MATERIAL_DIFFUSE) radiance = lambert_ambient(m.albedo_type.rgb, u_ambient);
   if (type == DUO_MATERIAL_PHONG) radiance = phong_ambient(m.albedo_type.rgb, m.specular.rgb, u_ambient);
   if (type == DUO_MATERIAL_DIFFUSE || type == DUO_MATERIAL_PHONG)

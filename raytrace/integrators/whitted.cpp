@@ -10,6 +10,9 @@
 //             rasterizer's lighting pass term for term (raster/shaders/lighting_fs.glsl)
 //   mirror:   reflectance · L(reflected ray), the reflected ray shaded by these same
 //             rules, to raytrace.max_depth mirror bounces; past it mirror_ambient
+//             of the environment along the reflected ray (no geometry: what the
+//             rasterizer's mirrors show without a reflection technique, and a
+//             mirror inside its single-bounce reflections)
 //   an emitter (an area light's mesh: every emissive surface is one): its
 //     radiance on the emitting side(s), nothing reflected
 //   a miss (camera or reflected ray): environment_radiance.
@@ -39,7 +42,7 @@
 // elsewhere).
 //
 // Parameters:
-//   raytrace.max_depth      int, default 8: mirror bounces followed (0: mirrors show mirror_ambient)
+//   raytrace.max_depth      int, default 8: mirror bounces followed (0: mirrors show the environment only)
 //   raytrace.light_samples  int, default 16: shadow rays per soft or area light
 //   spp                     int, default 1: camera samples per aa stratum
 #include <algorithm>
@@ -105,7 +108,8 @@ class WhittedIntegrator final : public Integrator {
         break;
       case MaterialType::Mirror: {
         if (depth >= max_depth_) {
-          beauty = shading::mirror_ambient(material.reflectance, ambient_);
+          beauty = shading::mirror_ambient(material.reflectance,
+                                           environment_radiance(scene_, mirror_direction(ray.direction, s.n)));
         } else {
           ++rays.secondary;
           const embree::Ray reflected = s.spawn(offset_, mirror_direction(ray.direction, s.n));

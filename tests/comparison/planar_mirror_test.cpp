@@ -80,5 +80,50 @@ TEST(PlanarMirror, SupersampledReflectionsResolveLikeTheRayTracers) {
   EXPECT_LT(all.rmse, 0.01);
 }
 
+// mirror-room: the mirror floor's planar reflection holds the mirror sphere,
+// shaded as engines shade a mirror inside a single-bounce reflection: the
+// environment along its reflected ray (reflection_forward_fs.glsl). That is
+// the ray tracer's image at raytrace.max_depth=1 (past its last bounce a
+// mirror shows the same). Judged on the floor pixels whose reflected primary
+// ray surely meets the sphere (its closest approach to the centre under 0.95
+// of the radius: the tessellated sphere lies within 0.1 % of it), from both
+// images' reflection.R/G/B. Bound: RMSE 1 % of the mean reflected radiance
+// there, the sphere's interpolated normals evaluated at the same reflected
+// points (measured when written: 2.1e-4 of it). Before, mirrors were left out
+// of the reflected view and these pixels showed the wall behind the sphere.
+TEST(PlanarMirror, TheMirrorFloorsReflectionHoldsTheMirrorSphere) {
+  const Scene scene = test::bundled_scene("mirror-room");
+  const RenderResult reference = test::render_raytrace(scene, {{"raytrace.max_depth", 1}});
+  const RenderResult planar = test::render_raster(scene, {{"reflection.technique", "planar"}});
+  const glm::dvec3 centre(1.2, 1.5, -0.5);
+  constexpr double kRadius = 1.2;
+  const Image& ref = reference.image;
+  const Image& test = planar.image;
+  const int id = ref.channel("objectid"), rr = ref.channel("reflection.R"), tr = test.channel("reflection.R");
+  int pixels = 0;
+  double squared = 0.0, sum = 0.0;
+  for (int y = 0; y < ref.height(); ++y)
+    for (int x = 0; x < ref.width(); ++x) {
+      if (ref.at(x, y, id) != 1.0f || test.at(x, y, test.channel("objectid")) != 1.0f) continue;  // the floor
+      const glm::dvec3 o(scene.camera.position);
+      const glm::dvec3 d(primary_ray_direction(scene.camera, float(x) + 0.5f, float(y) + 0.5f));
+      const glm::dvec3 p = o + d * (-o.y / d.y);
+      const glm::dvec3 r = glm::normalize(glm::dvec3(d.x, -d.y, d.z));
+      const double along = glm::dot(centre - p, r);
+      if (!(along > 0.0) || glm::length(p + along * r - centre) > 0.95 * kRadius) continue;
+      ++pixels;
+      for (int c = 0; c < 3; ++c) {
+        const double e = double(test.at(x, y, tr + c)) - double(ref.at(x, y, rr + c));
+        squared += e * e;
+        sum += ref.at(x, y, rr + c);
+      }
+    }
+  ASSERT_GT(pixels, 1000);
+  const double rmse = std::sqrt(squared / (3.0 * pixels)), mean = sum / (3.0 * pixels);
+  std::printf("mirror-room: the sphere in the floor's planar reflection, %d px: RMSE %.3g of mean %.3g\n", pixels,
+              rmse, mean);
+  EXPECT_LT(rmse, 0.01 * mean);
+}
+
 }  // namespace
 }  // namespace duo

@@ -74,5 +74,42 @@ TEST(ReflectionCube, ParallaxCorrectionBeatsPlainLookupsOnAMirrorFloor) {
   EXPECT_LT(c.rmse, 0.25 * p.rmse);
 }
 
+// mirror-room's floor with a parallax-corrected dynamic cube (its probe at the
+// floor's centre): the sphere (a mirror, shaded in the capture with the
+// environment along its reflected ray) and the crate are in the floor's
+// reflection: leaving either out of the scene changes the floor's
+// reflection.R/G/B (by more than 1 %) on many pixels. Both stand inside the
+// proxy box, which the correction is exact for only on its walls, so they
+// appear displaced and stretched (the crate over the red wall's reflection):
+// the technique's own error, which compare measures. Measured when written
+// (480 × 320): 10708 pixels for the sphere, 7052 for the crate. Bound: 1000
+// each. Before, mirrors were left out of captures: 0 for the sphere.
+TEST(ReflectionCube, TheParallaxCorrectedFloorReflectsTheSphereAndTheCrate) {
+  const Scene scene = test::bundled_scene("mirror-room");
+  const std::vector<std::pair<std::string, nlohmann::json>> parallax = {{"reflection.technique", "cube_dynamic"},
+                                                                        {"reflection.parallax", true}};
+  const Image with = test::render_raster(scene, parallax).image;
+  for (const std::string& name : {std::string("ball"), std::string("crate")}) {
+    Scene without = scene;
+    for (TriangleMesh& m : without.meshes)
+      if (m.name == name) m.triangles.clear();  // kept as an empty mesh: the object ids stay the same
+    const Image image = test::render_raster(without, parallax).image;
+    const int id = with.channel("objectid"), r = with.channel("reflection.R");
+    int changed = 0;
+    for (int y = 0; y < with.height(); ++y)
+      for (int x = 0; x < with.width(); ++x) {
+        if (with.at(x, y, id) != 1.0f || image.at(x, y, id) != 1.0f) continue;  // the floor in both
+        bool differs = false;
+        for (int c = 0; c < 3; ++c) {
+          const float a = with.at(x, y, r + c), b = image.at(x, y, r + c);
+          differs |= std::abs(a - b) > 0.01f * std::max(a, b);
+        }
+        changed += differs ? 1 : 0;
+      }
+    std::printf("mirror-room floor, parallax cube: %d pixels change without the %s\n", changed, name.c_str());
+    EXPECT_GT(changed, 1000) << name;
+  }
+}
+
 }  // namespace
 }  // namespace duo
