@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "bench/tutorial_pathtracer.h"
+#include "common/scene/area_light.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/shapes.h"
 #include "raytrace/raytrace_renderer.h"
@@ -105,15 +106,16 @@ RayBench ray_bench(const Scene& scene, int spp, int runs) {
 }
 
 std::optional<TutorialComparison> compare_with_tutorial(const Scene& scene, int spp, int max_path_length, int repeats) {
-  // One light both path tracers sample the same way: spots become points (the
-  // tutorial has no spots) and emitters black, in our scene and in the OBJ the
-  // tutorial reads (no Ke), so neither spends rays on emissive geometry.
+  // Lights both path tracers sample the same way (the tutorial has no spots
+  // and no area lights): spots become points, and an area light a point at its
+  // centroid of its on-axis intensity L·A, its emitting mesh dropped, in our
+  // scene and in the OBJ the tutorial reads, so neither spends rays on emitters.
   Scene lit = scene;
+  for (const Light& area : remove_area_lights(lit))
+    lit.lights.push_back(
+        Light{.name = area.name, .type = LightType::Point, .position = area.position, .intensity = area.radiance * area.area});
   for (Light& l : lit.lights)
     if (l.type == LightType::Spot) l.type = LightType::Point;
-  for (Material& m : lit.materials)
-    if (m.type == MaterialType::Emissive)
-      m = Material{.name = m.name, .type = MaterialType::Diffuse, .albedo = glm::vec3(0.0f)};
   const auto ours = [&](int samples) {
     const auto start = std::chrono::steady_clock::now();
     Settings settings;

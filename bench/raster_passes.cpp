@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/scene/area_light.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/settings.h"
 #include "raster/raster_renderer.h"
@@ -67,22 +68,30 @@ Scene scene_at(const std::string& path, int width, int height) {
   return load_scene(path, {{"camera.width", std::to_string(width)}, {"camera.height", std::to_string(height)}});
 }
 
-// The Cornell box's one light (a spot under the ceiling) as `type`, where it hangs
-// and as strong: a sun through the box (the ceiling shadows everything; the map
-// costs the same) or a bare bulb.
+// The Cornell box lit by one light of `type` in place of its area light (whose
+// quad is dropped): the spot that stood in for the area light before area
+// lights existed, so the figures compare with earlier ones (2 mm under the
+// light, 40°/65° cone); a sun through the box (the ceiling shadows everything;
+// the map costs the same); or a bare bulb 10 cm under the spot, as strong.
 Scene cornell_with(LightType type, int size) {
   Scene scene = scene_at("scenes/cornell-box.json", size, size);
-  Light& light = scene.lights.at(0);
+  remove_area_lights(scene);
+  Light spot{.name = "ceiling", .type = LightType::Spot, .position = {278.0f, 547.5f, 279.5f}};
+  spot.direction = {0.0f, -1.0f, 0.0f};
+  spot.intensity = {1e6f, 8.5e5f, 6.5e5f};
+  spot.inner_deg = 40.0f;
+  spot.outer_deg = 65.0f;
+  Light light = spot;
   if (type == LightType::Directional) {
     light = Light{.name = "sun", .type = LightType::Directional};
     light.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
     light.irradiance = glm::vec3(3.0f);
   } else if (type == LightType::Point) {
-    const Light spot = light;
     light = Light{.name = "bulb", .type = LightType::Point};
     light.position = spot.position - glm::vec3(0.0f, 100.0f, 0.0f);
     light.intensity = spot.intensity;
   }
+  scene.lights = {light};
   return scene;
 }
 
@@ -109,7 +118,7 @@ RasterPassBench raster_pass_bench(int runs, bool quick) {
     out.rows.push_back({std::move(pass), std::move(configuration), ms});
   };
 
-  // Issue 9's target frame: the Cornell box as shipped (one spot), 1024², a 2048² map.
+  // Issue 9's target frame: the Cornell box lit by its spot stand-in, 1024², a 2048² map.
   const Scene cornell = cornell_with(LightType::Spot, 1024);
   {
     const Frames frames = render_frames(cornell, {{"shadow.resolution", 2048}}, runs);

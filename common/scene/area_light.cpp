@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "common/scene/shapes.h"
 #include "common/util/error.h"
@@ -89,6 +90,23 @@ void add_emitter_lights(Scene& scene) {
   }
   for (Light& light : scene.lights)
     if (light.type == LightType::Area) summarize_emitter(light, scene.meshes[std::size_t(light.mesh)]);
+}
+
+std::vector<Light> remove_area_lights(Scene& scene) {
+  std::vector<Light> removed;
+  std::vector<std::int32_t> meshes;
+  for (auto light = scene.lights.begin(); light != scene.lights.end();)
+    if (light->type == LightType::Area) {
+      meshes.push_back(light->mesh);
+      removed.push_back(std::move(*light));
+      light = scene.lights.erase(light);
+    } else {
+      ++light;
+    }
+  std::sort(meshes.begin(), meshes.end(), std::greater<>());
+  for (std::int32_t m : meshes)
+    if (m >= 0 && std::size_t(m) < scene.meshes.size()) scene.meshes.erase(scene.meshes.begin() + m);
+  return removed;
 }
 
 }  // namespace duo

@@ -11,6 +11,7 @@
 // So every backend that models lights lights the scene with every emitter,
 // and an emitter reflects nothing (scenes/README.md).
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -44,5 +45,10 @@ void summarize_emitter(Light& light, const TriangleMesh& mesh);
 // shapes; scenes built in code call it before rendering (validate_meshes
 // refuses an emitter that is not a light, and a light without its mesh).
 void add_emitter_lights(Scene& scene);
+
+// Takes every area light out of the scene with its emitting mesh and returns
+// them (their `mesh` fields then index nothing): for studies that light a
+// scene otherwise (a benchmark's fixed light, a peer without area lights).
+std::vector<Light> remove_area_lights(Scene& scene);
 
 }  // namespace duo

@@ -34,8 +34,7 @@ std::uint32_t add_emitter(Scene& scene, TriangleMesh mesh, glm::vec3 radiance, c
 }
 
 Scene spot_lit_cornell_box(Scene cornell) {
-  for (auto light = cornell.lights.rbegin(); light != cornell.lights.rend(); ++light)  // its quads follow the shapes
-    if (light->type == LightType::Area) cornell.meshes.erase(cornell.meshes.begin() + light->mesh);
+  remove_area_lights(cornell);
   cornell.lights = {spot("ceiling", {278.0f, 547.5f, 279.5f}, {0, -1, 0}, {1e6f, 8.5e5f, 6.5e5f}, 40.0f, 65.0f)};
   return cornell;
 }
