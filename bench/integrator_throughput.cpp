@@ -70,7 +70,10 @@ RayBench ray_bench(const Scene& scene, int spp, int runs) {
       const int repeats = p.visibility_stage ? std::max(runs, kShortRuns) : runs;  // as the primary ceilings
       if (round >= repeats) continue;
       Scene s = scene;
-      if (!p.lights) s.lights.clear();
+      if (!p.lights) {  // no light: the emitters go too (every emitter is a light)
+        remove_area_lights(s);
+        s.lights.clear();
+      }
       Settings settings;
       for (const auto& [key, value] : p.settings) settings.set(key, value);
       const RenderResult result = raytrace::render(s, settings, {.integrator = p.integrator, .progress = false});

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/integrator_throughput.h"
+#include "common/scene/area_light.h"
 #include "raytrace/raytrace_renderer.h"
 
 namespace duo::bench {
@@ -12,6 +13,7 @@ namespace {
 
 void BM_PrimaryVisibilityPass(benchmark::State& state) {
   Scene scene = bench_scene(DUO_SOURCE_DIR "/scenes/cornell-box.json");
+  remove_area_lights(scene);  // no light, and so no emitter
   scene.lights.clear();
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     Settings settings;

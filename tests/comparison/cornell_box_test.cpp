@@ -106,5 +106,49 @@ TEST_F(CornellBox, BeautyRmseIsWithinTheShadowEdgeBound) {
   EXPECT_LT(comparison_->beauty_value("rmse"), 0.052);
 }
 
+// The Cornell box as shipped, with its area light: the ray tracer's shadows
+// are soft (16 samples of the light per pixel), the rasterizer's hard, from
+// the light's centroid (its stand-in: scenes/README.md). Most of what the
+// stand-in gets wrong (acne, leak) is the penumbrae it cannot draw: pixels in
+// the reference's penumbra (0 < visibility < 1) or within 2 pixels of it (16
+// samples can read 0 or 1 at a penumbra's fringe). The rest is shadow-map
+// acne, the artefact the scene exercises: measured when written, 950 of 979
+// disagreeing pixels in penumbrae (acne 0.47 %, leak 0.067 % of 181,268
+// facing pixels), and 29 (0.016 %) outside, a row of acne along the top edge
+// of the tall block's front face (the spot-lit box has it too). Bounds: at
+// least 90 % in penumbrae, at most 0.05 % of the facing pixels outside.
+TEST(CornellBoxAreaLight, TheHardStandInDisagreesMostlyInPenumbrae) {
+  const Scene scene = test::bundled_scene("cornell-box");
+  const RenderResult raster = test::render_raster(scene);
+  const RenderResult reference = test::render_raytrace(scene);
+  const Comparison c = compare_images(reference.image, raster.image);
+  ASSERT_EQ(c.shadows.size(), 1u);
+  const ShadowArtefacts& s = c.shadows[0];
+  const Image& ref = reference.image;
+  const int w = ref.width(), h = ref.height(), v = ref.channel("visibility.ceiling");
+  auto penumbra_near = [&](int x, int y) {
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int u = std::clamp(x + dx, 0, w - 1), t = std::clamp(y + dy, 0, h - 1);
+        const float value = ref.at(u, t, v);
+        if (value > 0.0f && value < 1.0f) return true;
+      }
+    return false;
+  };
+  std::size_t disagree = 0, outside = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (s.classes[std::size_t(y) * w + x] != 0) {
+        ++disagree;
+        outside += penumbra_near(x, y) ? 0 : 1;
+      }
+  std::printf("cornell-box (area light): acne %.3f %%, leak %.3f %% of %zu facing pixels; %zu of %zu disagreeing "
+              "pixels outside the penumbrae\n",
+              100 * s.acne_rate, 100 * s.leak_rate, s.facing_pixels, outside, disagree);
+  EXPECT_GT(disagree, 100u) << "the hard stand-in must miss some penumbra: the check could fail";
+  EXPECT_GE(double(disagree - outside), 0.9 * double(disagree));
+  EXPECT_LE(double(outside), 5e-4 * double(s.facing_pixels));
+}
+
 }  // namespace
 }  // namespace duo
