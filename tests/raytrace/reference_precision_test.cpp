@@ -72,16 +72,22 @@ std::vector<AoWallBin> ao_beside_a_wall(const std::string& offset_rule) {
 
 TEST(ReferencePrecision, AoBesideAWallOnAHugeFloorIsTheAnalyticViewFactor) {
   // Bound (issue 18): within 0.01 of 1 − F(d) in every bin from d = 0.05 to 2.5.
-  // Noise: the smallest bin holds ~150 pixels × 512 rays, a standard error of
-  // ~0.002. Measured when written: at most 0.0021 off. Before, the floor's
-  // rays rose 0.3 units (1/65536 of its 20 000-unit extent) and read 0.024–0.032
-  // too bright: the control below lifts them by that much again.
+  // Noise: the smallest bin holds 128 pixels × 512 rays, a standard error of
+  // ~0.002. Measured when written: at most 0.0007 off. Before, the floor's
+  // rays rose 0.3 units (1/65536 of its 20 000-unit extent) and read up to 0.03
+  // too bright: the control below lifts them by that much again (measured:
+  // +0.0035 at d < 0.1 rising to +0.031 at d ≈ 1.4).
   for (const AoWallBin& bin : ao_beside_a_wall("robust")) {
+    std::printf("AO beside the wall, d in [%.2f, %.2f): %d px, mean error %+.4f\n", bin.low, bin.high, bin.pixels,
+                bin.mean_error);
     EXPECT_GT(bin.pixels, 100) << "d in [" << bin.low << ", " << bin.high << ")";
     EXPECT_LT(std::fabs(bin.mean_error), 0.01) << "d in [" << bin.low << ", " << bin.high << ")";
   }
   double worst = 0.0;
-  for (const AoWallBin& bin : ao_beside_a_wall("naive:0.3")) worst = std::max(worst, bin.mean_error);
+  for (const AoWallBin& bin : ao_beside_a_wall("naive:0.3")) {
+    std::printf("  lifted 0.3: d in [%.2f, %.2f) mean error %+.4f\n", bin.low, bin.high, bin.mean_error);
+    worst = std::max(worst, bin.mean_error);
+  }
   EXPECT_GT(worst, 0.02) << "a 0.3-unit lift must show as brighter AO: the check above could fail";
 }
 
@@ -183,8 +189,11 @@ TEST(ReferencePrecision, AThinSlabKeepsItsContactShadowFarFromTheOrigin) {
   // the slab's edge is 2.4 cm wide. Each floor pixel's answer is the slab's
   // own triangles (as loaded: at 1e5 they are rounded to 7.8 mm) crossed in
   // double by the ray towards the sun; pixels whose answer changes within
-  // 2 pixels (3 mm) of them are left out. Tolerance: every other pixel agrees.
-  // Before, the 2-unit lift at 1e5 erased the whole shadow.
+  // 2 pixels (3 mm) of them are left out. Tolerance: every other pixel agrees
+  // (measured when written: 1611 shadow and 6283 lit pixels at 0, 1932 and 6089
+  // at 1e5, where the rounded slab is 2.3 cm thick). The check can fail: with
+  // raytrace.offset=naive:0.01 684 of the 1611 contact-shadow pixels are lit;
+  // before, the lift at 1e5 was 2 units.
   for (const char* offset : {"0", "1e5"}) {
     const Scene scene = bundled("contact", {{"offset", offset},
                                             {"camera.position", "[2.0, 0.6, 0.06]"},
