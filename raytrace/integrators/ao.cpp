@@ -6,7 +6,7 @@
 //
 // Channels: standard (visibility.* stays 0: no light is traced), then ao (1 =
 // unoccluded, background 1: nothing occludes the sky). Beauty = (ao, ao, ao).
-// AO rays count as shadow rays. An area light occludes through its emitting quad, a mesh like any other.
+// AO rays count as shadow rays. An emitter (an area light's mesh) occludes like any other mesh.
 //
 // Parameters:
 //   ao.radius  float, world units, default ∞: occluders farther than this are ignored

@@ -10,6 +10,7 @@
 #include "tests/support/temp_dir.h"
 
 #include "common/image/image_io.h"
+#include "common/render/scene_description.h"
 #include "common/scene/area_light.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
@@ -136,6 +137,25 @@ TEST_F(SceneAdditions, EmissiveShapesBecomeAreaLights) {
   // A light of that name already: refused, naming the shape.
   doc["lights"][0]["name"] = "lamp";
   EXPECT_NE(error_of(doc).find("emissive shape 'lamp'"), std::string::npos) << error_of(doc);
+}
+
+// What compare reads back of a render's lights: an area light's summary, so
+// the shadow metrics judge facing pixels from the same stand-in.
+TEST_F(SceneAdditions, AnAreaLightsSummaryRoundTripsThroughTheImageMetadata) {
+  const Scene s = load_scene(write(Json::parse(kBase)));
+  Image image(1, 1, {"R", "G", "B"});
+  describe_scene(s, image);
+  const std::optional<SceneDescription> d = read_scene_description(image);
+  ASSERT_TRUE(d.has_value());
+  ASSERT_EQ(d->lights.size(), s.lights.size());
+  const Light& panel = d->lights[0];
+  EXPECT_EQ(panel.type, LightType::Area);
+  EXPECT_EQ(panel.position, s.lights[0].position);
+  EXPECT_EQ(panel.direction, s.lights[0].direction);
+  EXPECT_EQ(panel.radiance, s.lights[0].radiance);
+  EXPECT_EQ(panel.area, s.lights[0].area);
+  EXPECT_EQ(panel.flat, s.lights[0].flat);
+  EXPECT_EQ(panel.two_sided, s.lights[0].two_sided);
 }
 
 TEST_F(SceneAdditions, BadInputNamesFileAndJsonPath) {
