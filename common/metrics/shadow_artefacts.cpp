@@ -38,6 +38,12 @@ void finish(std::vector<ArtefactBin>& bins, const std::vector<std::size_t>& acne
     }
 }
 
+// The nearest-rank percentile q of sorted values (q in (0, 1]).
+double percentile(const std::vector<float>& sorted, double q) {
+  const auto rank = std::size_t(std::ceil(q * double(sorted.size())));
+  return sorted[std::max<std::size_t>(rank, 1) - 1];
+}
+
 ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMask& mask, const SceneDescription& scene,
                               const Light& light) {
   const int w = ref.width(), h = ref.height();
@@ -51,10 +57,9 @@ ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMa
   a.light = light.name;
   const std::size_t n = std::size_t(w) * h;
   std::vector<std::uint8_t> analysed(n, 0), lit_ref(n, 0), lit_test(n, 0);
-  std::vector<float> ndotl(n, 0.0f);
+  std::vector<float> ndotl(n, 0.0f), v_ref(n, 0.0f), v_test(n, 0.0f);
   a.classes.assign(n, 0);
   double squared = 0.0;
-  std::size_t acne = 0, leak = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const std::size_t i = std::size_t(y) * w + x;
@@ -65,38 +70,66 @@ ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMa
       if (!shading::light_reaches(nrm, s)) continue;
       analysed[i] = 1;
       ndotl[i] = glm::dot(nrm, s.wi);
-      const float r = ref.at(x, y, vr), t = test.at(x, y, vt);
-      lit_ref[i] = r >= 0.5f;
-      lit_test[i] = t >= 0.5f;
-      squared += double(t - r) * double(t - r);
+      v_ref[i] = ref.at(x, y, vr);
+      v_test[i] = test.at(x, y, vt);
+      lit_ref[i] = v_ref[i] >= 0.5f;
+      lit_test[i] = v_test[i] >= 0.5f;
+      squared += double(v_test[i] - v_ref[i]) * double(v_test[i] - v_ref[i]);
       ++a.facing_pixels;
-      if (lit_ref[i] && !lit_test[i]) a.classes[i] = 1, ++acne;
-      if (!lit_ref[i] && lit_test[i]) a.classes[i] = 2, ++leak;
     }
-  if (a.facing_pixels) {
-    a.acne_rate = double(acne) / double(a.facing_pixels);
-    a.leak_rate = double(leak) / double(a.facing_pixels);
-    a.visibility_rmse = std::sqrt(squared / double(a.facing_pixels));
-  }
+  if (a.facing_pixels) a.visibility_rmse = std::sqrt(squared / double(a.facing_pixels));
 
   // Boundaries and their distance: directed distances both ways.
   const std::vector<std::uint8_t> b_ref = boundary(lit_ref, analysed, w, h), b_test = boundary(lit_test, analysed, w, h);
   const std::vector<float> to_ref = distance_transform(b_ref, w, h), to_test = distance_transform(b_test, w, h);
   const bool has_ref = std::count(b_ref.begin(), b_ref.end(), 1) > 0, has_test = std::count(b_test.begin(), b_test.end(), 1) > 0;
   if (has_ref && has_test) {
-    double sum = 0.0, worst = 0.0;
-    std::size_t count = 0;
+    std::vector<float> distances;  // every boundary pixel's distance to the other image's boundary
     for (std::size_t i = 0; i < n; ++i) {
-      if (b_test[i]) sum += to_ref[i], worst = std::max(worst, double(to_ref[i])), ++count;
-      if (b_ref[i]) sum += to_test[i], worst = std::max(worst, double(to_test[i])), ++count;
+      if (b_test[i]) distances.push_back(to_ref[i]);
+      if (b_ref[i]) distances.push_back(to_test[i]);
     }
-    a.boundary_mean_px = sum / double(count);
-    a.boundary_hausdorff_px = worst;
+    std::sort(distances.begin(), distances.end());
+    double sum = 0.0;
+    for (float d : distances) sum += d;
+    a.boundary_mean_px = sum / double(distances.size());
+    a.boundary_hausdorff_px = distances.back();
+    a.boundary_p50_px = percentile(distances, 0.50);
+    a.boundary_p95_px = percentile(distances, 0.95);
   } else if (!has_ref && !has_test) {
-    a.boundary_mean_px = a.boundary_hausdorff_px = 0.0;
+    a.boundary_mean_px = a.boundary_hausdorff_px = a.boundary_p50_px = a.boundary_p95_px = 0.0;
   }
 
-  // Bins: N·L in tenths; distance to the reference boundary in octaves of pixels.
+  // Interior (kEdgeBandPx or more from the reference's boundary) against the
+  // edge band: acne, leak and the continuous measures are the interior's.
+  std::size_t acne = 0, leak = 0, edge_flips = 0, lit_pixels = 0, shadowed_pixels = 0;
+  double deficit = 0.0, excess = 0.0;
+  std::vector<std::uint8_t> interior(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!analysed[i]) continue;
+    const bool flipped = lit_ref[i] != lit_test[i];
+    if (has_ref && to_ref[i] < kEdgeBandPx) {
+      ++a.edge_pixels;
+      if (flipped) a.classes[i] = 3, ++edge_flips;
+      continue;
+    }
+    interior[i] = 1;
+    ++a.interior_pixels;
+    if (flipped) (lit_ref[i] ? acne : leak) += 1, a.classes[i] = lit_ref[i] ? 1 : 2;
+    if (v_ref[i] >= 1.0f) ++lit_pixels, deficit += std::max(0.0f, v_ref[i] - v_test[i]);
+    if (v_ref[i] <= 0.0f) ++shadowed_pixels, excess += std::max(0.0f, v_test[i] - v_ref[i]);
+  }
+  if (a.interior_pixels) {
+    a.acne_rate = double(acne) / double(a.interior_pixels);
+    a.leak_rate = double(leak) / double(a.interior_pixels);
+  }
+  if (a.edge_pixels) a.edge_error_rate = double(edge_flips) / double(a.edge_pixels);
+  if (lit_pixels) a.lit_deficit = deficit / double(lit_pixels);
+  if (shadowed_pixels) a.shadow_excess = excess / double(shadowed_pixels);
+
+  // Bins: N·L in tenths (the interior's acne and leak); distance to the
+  // reference boundary in octaves of pixels (every flip: the edge band is
+  // the first bins).
   const std::vector<double> distance_edges = {0, 1, 2, 4, 8, 16, std::numeric_limits<double>::infinity()};
   for (int k = 0; k < 10; ++k) a.by_ndotl.push_back({k / 10.0, (k + 1) / 10.0});
   for (std::size_t k = 0; k + 1 < distance_edges.size(); ++k)
@@ -104,16 +137,19 @@ ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMa
   std::vector<std::size_t> acne_n(10), leak_n(10), acne_d(distance_edges.size() - 1), leak_d(distance_edges.size() - 1);
   for (std::size_t i = 0; i < n; ++i) {
     if (!analysed[i]) continue;
-    const std::size_t kn = std::min<std::size_t>(9, std::size_t(ndotl[i] * 10.0f));
-    ++a.by_ndotl[kn].pixels;
-    acne_n[kn] += a.classes[i] == 1;
-    leak_n[kn] += a.classes[i] == 2;
+    const bool acne_here = lit_ref[i] && !lit_test[i], leak_here = !lit_ref[i] && lit_test[i];
+    if (interior[i]) {
+      const std::size_t kn = std::min<std::size_t>(9, std::size_t(ndotl[i] * 10.0f));
+      ++a.by_ndotl[kn].pixels;
+      acne_n[kn] += acne_here;
+      leak_n[kn] += leak_here;
+    }
     if (!has_ref) continue;
     std::size_t kd = 0;
     while (kd + 2 < distance_edges.size() && to_ref[i] >= distance_edges[kd + 1]) ++kd;
     ++a.by_boundary_distance[kd].pixels;
-    acne_d[kd] += a.classes[i] == 1;
-    leak_d[kd] += a.classes[i] == 2;
+    acne_d[kd] += acne_here;
+    leak_d[kd] += leak_here;
   }
   finish(a.by_ndotl, acne_n, leak_n);
   finish(a.by_boundary_distance, acne_d, leak_d);

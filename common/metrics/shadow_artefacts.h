@@ -16,17 +16,35 @@ namespace duo {
 
 // The definitions, written once: compare.json documents itself with them and the
 // HTML report prints them.
+// Pixels closer than this to the reference's shadow boundary are the edge
+// band: a shadow map quantised to texels may move an edge by a pixel or two
+// there without a bias or filter being wrong, so flips there are edge error,
+// not acne or leak.
+inline constexpr float kEdgeBandPx = 3.0f;
+
 inline const std::vector<std::pair<std::string, std::string>> kShadowDefinitions = {
     {"facing pixels", "pixels in the comparison mask whose reference normal faces the light, inside its cone"},
-    {"acne_rate", "fraction of facing pixels the ray tracer lights (visibility ≥ 0.5) and the rasterizer shadows"},
-    {"leak_rate", "fraction of facing pixels the ray tracer shadows and the rasterizer lights"},
+    {"interior_pixels", "facing pixels at least 3 px from the reference's shadow boundary (all of them when the "
+                        "reference has none): the pixels acne_rate, leak_rate, lit_deficit and shadow_excess judge"},
+    {"edge_pixels", "facing pixels within 3 px of the reference's shadow boundary"},
+    {"acne_rate", "fraction of interior pixels the ray tracer lights (visibility ≥ 0.5) and the rasterizer shadows"},
+    {"leak_rate", "fraction of interior pixels the ray tracer shadows and the rasterizer lights"},
+    {"edge_error_rate", "fraction of edge pixels whose lit state (visibility ≥ 0.5) the two images disagree on"},
+    {"lit_deficit", "mean of max(0, v_ref − v_test) over interior pixels the reference lights fully (v_ref = 1): "
+                    "partial and full acne"},
+    {"shadow_excess", "mean of max(0, v_test − v_ref) over interior pixels the reference shadows fully (v_ref = 0): "
+                      "partial and full leaks"},
     {"visibility_rmse", "RMSE of visibility over facing pixels"},
-    {"boundary_mean_px", "mean distance, in pixels, from each shadow-boundary pixel of one image to the nearest of "
-                         "the other, over both images' boundary pixels (boundary: a facing pixel with a 4-neighbour "
-                         "facing pixel on the other side of visibility 0.5)"},
-    {"boundary_hausdorff_px", "largest such distance (symmetric Hausdorff distance of the two boundaries)"},
-    {"by_ndotl", "acne and leak rates of facing pixels binned by N·L in tenths"},
-    {"by_boundary_distance", "acne and leak rates binned by distance to the reference's shadow boundary, pixels"},
+    {"boundary_p50_px", "median distance, in pixels, from each shadow-boundary pixel of one image to the nearest of the "
+                        "other, over both images' boundary pixels (boundary: a facing pixel with a 4-neighbour facing "
+                        "pixel on the other side of visibility 0.5); nearest rank"},
+    {"boundary_p95_px", "95th percentile of those distances (nearest rank): a few isolated speckles cannot move it"},
+    {"boundary_mean_px", "mean of those distances"},
+    {"boundary_hausdorff_px", "largest of those distances (symmetric Hausdorff distance; one speckle sets it)"},
+    {"by_ndotl", "acne and leak rates of interior pixels binned by N·L in tenths"},
+    {"by_boundary_distance", "rates of facing pixels the ray tracer lights and the rasterizer shadows (acne_rate) or "
+                             "the reverse (leak_rate), edge band included, binned by distance to the reference's "
+                             "shadow boundary, pixels"},
 };
 
 struct ArtefactBin {
@@ -37,11 +55,13 @@ struct ArtefactBin {
 
 struct ShadowArtefacts {
   std::string light;
-  std::size_t facing_pixels = 0;
-  double acne_rate = 0.0, leak_rate = 0.0, visibility_rmse = 0.0;
-  std::optional<double> boundary_mean_px, boundary_hausdorff_px;  // absent when only one image has a boundary
+  std::size_t facing_pixels = 0, interior_pixels = 0, edge_pixels = 0;
+  double acne_rate = 0.0, leak_rate = 0.0, edge_error_rate = 0.0, visibility_rmse = 0.0;
+  std::optional<double> lit_deficit, shadow_excess;  // absent without such interior pixels
+  // Absent when only one image has a boundary.
+  std::optional<double> boundary_p50_px, boundary_p95_px, boundary_mean_px, boundary_hausdorff_px;
   std::vector<ArtefactBin> by_ndotl, by_boundary_distance;
-  std::vector<std::uint8_t> classes;  // per pixel: 0 agree or not analysed, 1 acne, 2 leak
+  std::vector<std::uint8_t> classes;  // per pixel: 0 agree or not analysed, 1 acne, 2 leak, 3 edge error
 };
 
 // One entry per light of `scene` whose visibility channel both images have.

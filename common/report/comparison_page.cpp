@@ -29,7 +29,7 @@ ReportPage comparison_page(const Comparison& c, const nlohmann::json& json, cons
   page.heatmaps.push_back({"LDR-FLIP", c.flip_map, c.width, c.height, 1.0f});
   page.heatmaps.push_back({"absolute error, mean over R, G, B", c.abs_error_map, c.width, c.height, 0.0f});
   for (const ShadowArtefacts& s : c.shadows)
-    page.overlays.push_back({"shadow " + s.light + ": acne (ray tracer lit, raster shadowed) and leaks", &test, s.classes});
+    page.overlays.push_back({"shadow " + s.light + ": acne (ray tracer lit, raster shadowed), leaks and edge errors", &test, s.classes});
   // One point per test render: its time and its FLIP, so pages of many jobs plot a front.
   if (auto ms = test.metadata.find("total_ms"); ms != test.metadata.end())
     page.speed_vs_error.push_back(

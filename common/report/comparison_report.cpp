@@ -59,9 +59,16 @@ Json comparison_json(const Comparison& c, const Image& reference, const Image& t
     j["shadow"] = Json::object();
     for (const ShadowArtefacts& s : c.shadows)
       j["shadow"][s.light] = {{"facing_pixels", s.facing_pixels},
+                              {"interior_pixels", s.interior_pixels},
+                              {"edge_pixels", s.edge_pixels},
                               {"acne_rate", s.acne_rate},
                               {"leak_rate", s.leak_rate},
+                              {"edge_error_rate", s.edge_error_rate},
+                              {"lit_deficit", number(s.lit_deficit)},
+                              {"shadow_excess", number(s.shadow_excess)},
                               {"visibility_rmse", s.visibility_rmse},
+                              {"boundary_p50_px", number(s.boundary_p50_px)},
+                              {"boundary_p95_px", number(s.boundary_p95_px)},
                               {"boundary_mean_px", number(s.boundary_mean_px)},
                               {"boundary_hausdorff_px", number(s.boundary_hausdorff_px)},
                               {"by_ndotl", bins(s.by_ndotl, "ndotl_min", "ndotl_max")},
@@ -94,9 +101,14 @@ std::string comparison_summary(const Comparison& c, const Image& reference, cons
   s += "\n";
   for (const ShadowArtefacts& sh : c.shadows) {
     s += "shadow " + sh.light + ": acne " + format("%.3f %%", 100.0 * sh.acne_rate) + ", leak " +
-         format("%.3f %%", 100.0 * sh.leak_rate) + " of " + std::to_string(sh.facing_pixels) + " facing pixels";
-    if (sh.boundary_mean_px) s += ", boundary mean " + format("%.2f px", *sh.boundary_mean_px);
-    if (sh.boundary_hausdorff_px) s += ", Hausdorff " + format("%.1f px", *sh.boundary_hausdorff_px);
+         format("%.3f %%", 100.0 * sh.leak_rate) + " of " + std::to_string(sh.interior_pixels) +
+         " interior pixels (3+ px from the reference's shadow edge); edge error " +
+         format("%.3f %%", 100.0 * sh.edge_error_rate) + " of " + std::to_string(sh.edge_pixels) + " edge pixels\n";
+    s += "  lit deficit " + (sh.lit_deficit ? format("%.4f", *sh.lit_deficit) : std::string("-")) +
+         ", shadow excess " + (sh.shadow_excess ? format("%.4f", *sh.shadow_excess) : std::string("-"));
+    if (sh.boundary_p50_px)
+      s += ", boundary p50 " + format("%.1f px", *sh.boundary_p50_px) + ", p95 " + format("%.1f px", *sh.boundary_p95_px) +
+           " (Hausdorff " + format("%.1f px", *sh.boundary_hausdorff_px) + ")";
     s += "\n";
   }
   if (c.ao)

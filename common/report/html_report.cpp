@@ -21,6 +21,7 @@ using nlohmann::json;
 // Overlay colours, chosen to stay apart for the common colour-vision deficiencies.
 constexpr Rgb8 kAcneColour = {255, 77, 77};   // red: lit in the reference, shadowed in the raster
 constexpr Rgb8 kLeakColour = {51, 195, 255};  // cyan: shadowed in the reference, lit in the raster
+constexpr Rgb8 kEdgeColour = {255, 204, 51};  // amber: either flip, within the edge band of the reference's boundary
 constexpr float kBackdropDim = 0.4f;          // overlay backdrop brightness, fraction of the grey
 
 std::string fmt(double v) { return std::isfinite(v) ? format_number(json(v)) : std::string("&mdash;"); }
@@ -105,13 +106,13 @@ std::string overlay(const ReportOverlay& o) {
     throw InputError("report overlay '" + o.title + "': " + std::to_string(o.classes.size()) + " classes for " +
                      std::to_string(n) + " pixels");
   Rgb8Image image{base.width, base.height, std::vector<std::uint8_t>(n * 3)};
-  std::size_t counts[3] = {0, 0, 0};
+  std::size_t counts[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = &base.rgb[i * 3];
-    // A dim grey backdrop, so that the two artefact colours are the only colour.
+    // A dim grey backdrop, so that the artefact colours are the only colour.
     const auto grey = std::uint8_t(std::lround(kBackdropDim * (0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2])));
-    const std::uint8_t cls = o.classes[i] <= 2 ? o.classes[i] : 0;
-    const Rgb8 c = cls == 1 ? kAcneColour : cls == 2 ? kLeakColour : Rgb8{grey, grey, grey};
+    const std::uint8_t cls = o.classes[i] <= 3 ? o.classes[i] : 0;
+    const Rgb8 c = cls == 1 ? kAcneColour : cls == 2 ? kLeakColour : cls == 3 ? kEdgeColour : Rgb8{grey, grey, grey};
     std::copy(c.begin(), c.end(), image.rgb.begin() + std::ptrdiff_t(i * 3));
     ++counts[cls];
   }
@@ -122,6 +123,7 @@ std::string overlay(const ReportOverlay& o) {
   };
   return "<figure><figcaption class=\"title\">" + html_escape(o.title) + "</figcaption>" + img_tag(image, o.title) +
          "<div class=\"legend\">" + item(kAcneColour, "acne", counts[1]) + item(kLeakColour, "leak", counts[2]) +
+         item(kEdgeColour, "edge error", counts[3]) +
          "</div></figure>\n";
 }
 

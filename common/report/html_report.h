@@ -37,7 +37,7 @@ struct ReportHeatmap {
 struct ReportOverlay {
   std::string title;                  // e.g. "shadow artefacts: sun"
   const Image* base = nullptr;        // not owned; its beauty is the backdrop
-  std::vector<std::uint8_t> classes;  // base width * height: 0 none, 1 acne, 2 leak
+  std::vector<std::uint8_t> classes;  // base width * height: 0 none, 1 acne, 2 leak, 3 edge error
 };
 
 struct ReportPage {

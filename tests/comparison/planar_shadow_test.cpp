@@ -14,13 +14,13 @@ namespace duo {
 namespace {
 
 struct Split {
-  std::size_t floor = 0, floor_wrong = 0;     // analysed floor pixels; acne or leak among them
-  std::size_t others = 0, others_leak = 0, others_acne = 0;
+  std::size_t floor = 0, floor_wrong = 0;     // analysed floor pixels; flips (acne, leak, edge error) among them
+  std::size_t others = 0, others_leak = 0, others_acne = 0;  // flips the reference shadows / lights, edge band included
 };
 
-Split split_by_floor(const Image& image, const ShadowArtefacts& s, float floor_id) {
+Split split_by_floor(const Image& reference, const Image& image, const ShadowArtefacts& s, float floor_id) {
   Split out;
-  const int id = image.channel("objectid");
+  const int id = image.channel("objectid"), vis = reference.channel("visibility.sun");
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
       const std::uint8_t c = s.classes[std::size_t(y) * std::size_t(image.width()) + std::size_t(x)];
@@ -29,8 +29,9 @@ Split split_by_floor(const Image& image, const ShadowArtefacts& s, float floor_i
         out.floor_wrong += c != 0;
       } else if (image.at(x, y, id) != 0.0f) {
         ++out.others;
-        out.others_leak += c == 2;
-        out.others_acne += c == 1;
+        const bool lit = reference.at(x, y, vis) >= 0.5f;
+        out.others_leak += c != 0 && !lit;
+        out.others_acne += c != 0 && lit;
       }
     }
   return out;
@@ -47,7 +48,7 @@ TEST(PlanarShadows, AgreeOnTheFloorAndLeakOnTheCasters) {
   const RenderResult reference = test::render_raytrace(scene);
   const RenderResult planar = test::render_raster(scene, {{"shadow.technique", "planar"}});
   const ShadowArtefacts s = compare_images(reference.image, planar.image).shadows.at(0);
-  const Split split = split_by_floor(planar.image, s, 1.0f);  // the floor is the first shape
+  const Split split = split_by_floor(reference.image, planar.image, s, 1.0f);  // the floor is the first shape
   std::printf("planar on acne-grazing: floor %zu px, wrong %.3f %%; casters %zu px, leak %zu, acne %zu\n",
               split.floor, 100.0 * double(split.floor_wrong) / double(split.floor), split.others,
               split.others_leak, split.others_acne);
