@@ -38,6 +38,37 @@ void finish(std::vector<ArtefactBin>& bins, const std::vector<std::size_t>& acne
     }
 }
 
+// One 3×3 erosion (keep = false: a pixel stays set only if its analysed
+// 8-neighbours are) or dilation (a pixel becomes set if any analysed
+// 8-neighbour is) of `set` over the analysed pixels.
+std::vector<std::uint8_t> morph(const std::vector<std::uint8_t>& set, const std::vector<std::uint8_t>& analysed, int w,
+                                int h, bool dilate) {
+  std::vector<std::uint8_t> out(set);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * w + x;
+      if (!analysed[i]) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int u = x + dx, v = y + dy;
+          if (u < 0 || v < 0 || u >= w || v >= h) continue;
+          const std::size_t j = std::size_t(v) * w + u;
+          if (!analysed[j]) continue;
+          if (dilate && set[j]) out[i] = 1;
+          if (!dilate && !set[j]) out[i] = 0;
+        }
+    }
+  return out;
+}
+
+// The lit mask without features under 3 px: an opening (removes lit specks
+// and slivers) then a closing (removes shadowed ones), 3×3.
+std::vector<std::uint8_t> cleaned(const std::vector<std::uint8_t>& lit, const std::vector<std::uint8_t>& analysed, int w,
+                                  int h) {
+  const auto opened = morph(morph(lit, analysed, w, h, false), analysed, w, h, true);
+  return morph(morph(opened, analysed, w, h, true), analysed, w, h, false);
+}
+
 // The nearest-rank percentile q of sorted values (q in (0, 1]).
 double percentile(const std::vector<float>& sorted, double q) {
   const auto rank = std::size_t(std::ceil(q * double(sorted.size())));
@@ -79,25 +110,44 @@ ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMa
     }
   if (a.facing_pixels) a.visibility_rmse = std::sqrt(squared / double(a.facing_pixels));
 
-  // Boundaries and their distance: directed distances both ways.
+  // Boundaries and their distance: directed distances both ways. The raw
+  // boundaries give the mean and Hausdorff distance (and the edge band); the
+  // percentiles are those of the shadow edges, the boundaries of the masks
+  // cleaned of features under 3 px, which speckles and thin rows of acne or
+  // leak (acne_rate's and leak_rate's business) cannot move.
   const std::vector<std::uint8_t> b_ref = boundary(lit_ref, analysed, w, h), b_test = boundary(lit_test, analysed, w, h);
   const std::vector<float> to_ref = distance_transform(b_ref, w, h), to_test = distance_transform(b_test, w, h);
   const bool has_ref = std::count(b_ref.begin(), b_ref.end(), 1) > 0, has_test = std::count(b_test.begin(), b_test.end(), 1) > 0;
-  if (has_ref && has_test) {
-    std::vector<float> distances;  // every boundary pixel's distance to the other image's boundary
+  // Every boundary pixel's distance to the other image's boundary, sorted.
+  const auto directed = [n](const std::vector<std::uint8_t>& b1, const std::vector<float>& to2,
+                            const std::vector<std::uint8_t>& b2, const std::vector<float>& to1) {
+    std::vector<float> d;
     for (std::size_t i = 0; i < n; ++i) {
-      if (b_test[i]) distances.push_back(to_ref[i]);
-      if (b_ref[i]) distances.push_back(to_test[i]);
+      if (b1[i]) d.push_back(to2[i]);
+      if (b2[i]) d.push_back(to1[i]);
     }
-    std::sort(distances.begin(), distances.end());
+    std::sort(d.begin(), d.end());
+    return d;
+  };
+  if (has_ref && has_test) {
+    const std::vector<float> distances = directed(b_test, to_ref, b_ref, to_test);
     double sum = 0.0;
     for (float d : distances) sum += d;
     a.boundary_mean_px = sum / double(distances.size());
     a.boundary_hausdorff_px = distances.back();
+  } else if (!has_ref && !has_test) {
+    a.boundary_mean_px = a.boundary_hausdorff_px = 0.0;
+  }
+  const std::vector<std::uint8_t> e_ref = boundary(cleaned(lit_ref, analysed, w, h), analysed, w, h),
+                                  e_test = boundary(cleaned(lit_test, analysed, w, h), analysed, w, h);
+  const bool edges_ref = std::count(e_ref.begin(), e_ref.end(), 1) > 0, edges_test = std::count(e_test.begin(), e_test.end(), 1) > 0;
+  if (edges_ref && edges_test) {
+    const std::vector<float> distances =
+        directed(e_test, distance_transform(e_ref, w, h), e_ref, distance_transform(e_test, w, h));
     a.boundary_p50_px = percentile(distances, 0.50);
     a.boundary_p95_px = percentile(distances, 0.95);
-  } else if (!has_ref && !has_test) {
-    a.boundary_mean_px = a.boundary_hausdorff_px = a.boundary_p50_px = a.boundary_p95_px = 0.0;
+  } else if (!edges_ref && !edges_test) {
+    a.boundary_p50_px = a.boundary_p95_px = 0.0;
   }
 
   // Interior (kEdgeBandPx or more from the reference's boundary) against the

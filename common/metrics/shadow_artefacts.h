@@ -35,12 +35,15 @@ inline const std::vector<std::pair<std::string, std::string>> kShadowDefinitions
     {"shadow_excess", "mean of max(0, v_test − v_ref) over interior pixels the reference shadows fully (v_ref = 0): "
                       "partial and full leaks"},
     {"visibility_rmse", "RMSE of visibility over facing pixels"},
-    {"boundary_p50_px", "median distance, in pixels, from each shadow-boundary pixel of one image to the nearest of the "
-                        "other, over both images' boundary pixels (boundary: a facing pixel with a 4-neighbour facing "
-                        "pixel on the other side of visibility 0.5); nearest rank"},
-    {"boundary_p95_px", "95th percentile of those distances (nearest rank): a few isolated speckles cannot move it"},
-    {"boundary_mean_px", "mean of those distances"},
-    {"boundary_hausdorff_px", "largest of those distances (symmetric Hausdorff distance; one speckle sets it)"},
+    {"boundary_p50_px", "median distance, in pixels, from each shadow-edge pixel of one image to the nearest of the "
+                        "other, over both images' edge pixels, nearest rank. Shadow edge: the boundary (a facing pixel "
+                        "with a 4-neighbour facing pixel on the other side of visibility 0.5) of the lit mask cleaned "
+                        "of features under 3 px (3×3 opening, then closing), so speckles and thin rows of acne or leak "
+                        "do not move it"},
+    {"boundary_p95_px", "95th percentile of those distances, nearest rank"},
+    {"boundary_mean_px", "mean distance from each boundary pixel (uncleaned) of one image to the other's boundary"},
+    {"boundary_hausdorff_px", "largest of those (symmetric Hausdorff distance of the uncleaned boundaries; one "
+                              "speckle sets it)"},
     {"by_ndotl", "acne and leak rates of interior pixels binned by N·L in tenths"},
     {"by_boundary_distance", "rates of facing pixels the ray tracer lights and the rasterizer shadows (acne_rate) or "
                              "the reverse (leak_rate), edge band included, binned by distance to the reference's "

@@ -19,8 +19,10 @@ class AcneGrazing : public ::testing::Test {
     const RenderResult biased = test::render_raster(scene);
     const RenderResult unbiased =
         test::render_raster(scene, {{"shadow.polygon_offset_factor", 0}, {"shadow.polygon_offset_units", 0}});
+    const RenderResult pcf = test::render_raster(scene, {{"shadow.filter", "pcf"}, {"shadow.pcf_size", 5}});
     default_bias_ = new ShadowArtefacts(compare_images(reference.image, biased.image).shadows.at(0));
     no_bias_ = new ShadowArtefacts(compare_images(reference.image, unbiased.image).shadows.at(0));
+    pcf_ = new ShadowArtefacts(compare_images(reference.image, pcf.image).shadows.at(0));
     for (const ShadowArtefacts* s : {default_bias_, no_bias_})
       std::printf("acne-grazing (%s): %zu facing pixels, acne %.3f %%, leak %.3f %%, floor-bin acne %.3f %%\n",
                   s == no_bias_ ? "no bias" : "default bias", s->facing_pixels, 100 * s->acne_rate,
@@ -32,9 +34,11 @@ class AcneGrazing : public ::testing::Test {
   static void TearDownTestSuite() {
     delete default_bias_;
     delete no_bias_;
+    delete pcf_;
   }
   static inline ShadowArtefacts* default_bias_ = nullptr;
   static inline ShadowArtefacts* no_bias_ = nullptr;
+  static inline ShadowArtefacts* pcf_ = nullptr;
   static inline double reference_boundary_fraction_ = 0.0;
 };
 
@@ -50,13 +54,27 @@ TEST_F(AcneGrazing, UnbiasedMapShowsAcneOnTheGrazingFloor) {
 }
 
 // With the default bias (slope factor 2, 4 depth steps) what is left is the
-// hard map's texel quantisation along shadow edges: at most the reference's
-// boundary pixels (counted at run time from the reference: 1.8 % here) can flip.
-// Measured: acne 0.016 %, leak 0.042 %.
+// hard map's texel quantisation along shadow edges: edge error, and no acne or
+// leak 3+ px from the reference's boundary, nor partial acne (lit_deficit).
+// Bounds: acne + leak below the reference's boundary pixels (counted at run
+// time: 1.8 % of facing pixels), lit_deficit ≤ 0.005 (issue 19). Measured:
+// acne 0, leak 0, lit_deficit 0, edge error 0.97 % of the edge band.
 TEST_F(AcneGrazing, DefaultBiasLeavesOnlyEdgeQuantisation) {
   EXPECT_GT(reference_boundary_fraction_, 0.0);
   EXPECT_LT(default_bias_->acne_rate + default_bias_->leak_rate, reference_boundary_fraction_);
   EXPECT_LT(default_bias_->acne_rate, no_bias_->acne_rate / 100);
+  EXPECT_LE(*default_bias_->lit_deficit, 0.005);
+}
+
+// PCF 5×5 averages 25 depth tests around the texel, some of them into the
+// floor's own texels at the 5° grazing slope, so it dims most of the fully lit
+// floor a little without turning it dark: acne_rate (at 0.5) misses it and
+// lit_deficit sees it. Bound (issue 19): lit_deficit ≥ 0.03. Measured when
+// written: 0.100, acne 0 %.
+TEST_F(AcneGrazing, PcfDimsTheLitFloorWhichOnlyTheLitDeficitSees) {
+  std::printf("acne-grazing (pcf 5x5): acne %.3f %%, lit deficit %.4f\n", 100 * pcf_->acne_rate, *pcf_->lit_deficit);
+  EXPECT_GE(*pcf_->lit_deficit, 0.03);
+  EXPECT_LT(pcf_->acne_rate, 0.01);
 }
 
 }  // namespace

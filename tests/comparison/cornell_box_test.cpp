@@ -117,11 +117,27 @@ TEST_F(CornellBox, BeautyRmseIsWithinTheShadowEdgeBound) {
 // facing pixels), and 29 (0.016 %) outside, a row of acne along the top edge
 // of the tall block's front face (the spot-lit box has it too). Bounds: at
 // least 90 % in penumbrae, at most 0.05 % of the facing pixels outside.
-TEST(CornellBoxAreaLight, TheHardStandInDisagreesMostlyInPenumbrae) {
-  const Scene scene = test::bundled_scene("cornell-box");
-  const RenderResult raster = test::render_raster(scene);
-  const RenderResult reference = test::render_raytrace(scene);
-  const Comparison c = compare_images(reference.image, raster.image);
+class CornellBoxAreaLight : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Scene scene = test::bundled_scene("cornell-box");
+    raster_ = new RenderResult(test::render_raster(scene));
+    reference_ = new RenderResult(test::render_raytrace(scene));
+    comparison_ = new Comparison(compare_images(reference_->image, raster_->image));
+  }
+  static void TearDownTestSuite() {
+    delete comparison_;
+    delete reference_;
+    delete raster_;
+  }
+  static inline RenderResult* raster_ = nullptr;
+  static inline RenderResult* reference_ = nullptr;
+  static inline Comparison* comparison_ = nullptr;
+};
+
+TEST_F(CornellBoxAreaLight, TheHardStandInDisagreesMostlyInPenumbrae) {
+  const RenderResult& reference = *reference_;
+  const Comparison& c = *comparison_;
   ASSERT_EQ(c.shadows.size(), 1u);
   const ShadowArtefacts& s = c.shadows[0];
   const Image& ref = reference.image;
@@ -148,6 +164,19 @@ TEST(CornellBoxAreaLight, TheHardStandInDisagreesMostlyInPenumbrae) {
   EXPECT_GT(disagree, 100u) << "the hard stand-in must miss some penumbra: the check could fail";
   EXPECT_GE(double(disagree - outside), 0.9 * double(disagree));
   EXPECT_LE(double(outside), 5e-4 * double(s.facing_pixels));
+}
+
+// The demo's shadow edges (issue 19): where the two images put the shadow
+// edges, with speckles and thin rows of acne cleaned away (the row along the
+// tall block's front face is acne_rate's). Bounds: p50 ≤ 1.5 px, p95 ≤ 3 px.
+// Measured when written: p50 0, p95 3.0 (the hard stand-in's corners against
+// the soft reference's 0.5 contour), Hausdorff 154.5 px (the acne row).
+TEST_F(CornellBoxAreaLight, ShadowEdgesAgreeWithinAFewPixels) {
+  const ShadowArtefacts& s = comparison_->shadows.at(0);
+  std::printf("cornell-box (area light): boundary p50 %.1f px, p95 %.1f px, Hausdorff %.1f px\n", *s.boundary_p50_px,
+              *s.boundary_p95_px, *s.boundary_hausdorff_px);
+  EXPECT_LE(*s.boundary_p50_px, 1.5);
+  EXPECT_LE(*s.boundary_p95_px, 3.0);
 }
 
 }  // namespace
