@@ -75,8 +75,13 @@ Json comparison_json(const Comparison& c, const Image& reference, const Image& t
                               {"by_boundary_distance", bins(s.by_boundary_distance, "distance_min_px", "distance_max_px")}};
   }
   if (c.ao)
-    j["ao"] = {{"pixels", c.ao->pixels}, {"rmse", c.ao->rmse}, {"bias", c.ao->bias}, {"halo_rate", c.ao->halo_rate},
-               {"missing_occlusion_rate", c.ao->missing_occlusion_rate}};
+    j["ao"] = {{"pixels", c.ao->pixels},
+               {"rmse", c.ao->rmse},
+               {"bias", c.ao->bias},
+               {"over_occlusion_rate", c.ao->over_occlusion_rate},
+               {"missing_occlusion_rate", c.ao->missing_occlusion_rate},
+               {"halo_band_pixels", c.ao->halo_band_pixels},
+               {"halo_rate", number(c.ao->halo_rate)}};
   if (c.reflection) j["reflection"] = {{"pixels", c.reflection->pixels}, {"rmse", c.reflection->rmse}, {"flip", c.reflection->flip}};
   Json definitions = Json::object();
   for (const MetricDefinition& m : beauty_metrics()) definitions["beauty." + m.name] = m.formula;
@@ -112,10 +117,13 @@ std::string comparison_summary(const Comparison& c, const Image& reference, cons
     s += "\n";
   }
   if (c.ao)
-    s += "ao: rmse " + format("%.4f", c.ao->rmse) + ", bias " + format("%+.4f", c.ao->bias) + ", halo " +
-         format("%.3f %%", 100.0 * c.ao->halo_rate) + "\n";
+    s += "ao: rmse " + format("%.4f", c.ao->rmse) + ", bias " + format("%+.4f", c.ao->bias) + ", over-occlusion " +
+         format("%.3f %%", 100.0 * c.ao->over_occlusion_rate) + " of " + std::to_string(c.ao->pixels) + " pixels, halo " +
+         (c.ao->halo_rate ? format("%.3f %%", 100.0 * *c.ao->halo_rate) : std::string("-")) + " of " +
+         std::to_string(c.ao->halo_band_pixels) + " halo-band pixels\n";
   if (c.reflection)
-    s += "reflection: rmse " + format("%.4f", c.reflection->rmse) + ", flip " + format("%.4f", c.reflection->flip) + "\n";
+    s += "reflection: flip " + format("%.4f", c.reflection->flip) + ", rmse " + format("%.4f", c.reflection->rmse) +
+         " (glint-dominated) over " + std::to_string(c.reflection->pixels) + " reflective pixels\n";
   return s;
 }
 

@@ -1,6 +1,7 @@
 // The AO and reflection sections and the masks by material and by image, on
 // hand-made images whose answers can be counted.
 #include <filesystem>
+#include <functional>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -35,9 +36,41 @@ TEST(AoSection, BiasHaloAndMissingOcclusion) {
   EXPECT_EQ(c.ao->pixels, 10u);
   EXPECT_NEAR(c.ao->bias, (-0.2 - 0.05 + 0.2) / 10, 1e-6);
   EXPECT_NEAR(c.ao->rmse, std::sqrt((0.04 + 0.0025 + 0.04) / 10), 1e-6);
-  EXPECT_DOUBLE_EQ(c.ao->halo_rate, 0.1);
+  EXPECT_DOUBLE_EQ(c.ao->over_occlusion_rate, 0.1);
   EXPECT_DOUBLE_EQ(c.ao->missing_occlusion_rate, 0.1);
+  EXPECT_FALSE(c.ao->halo_rate.has_value());  // no depth channel: no halo band
   EXPECT_FALSE(compare_images(Image(10, 1, {"R", "G", "B"}), Image(10, 1, {"R", "G", "B"})).ao.has_value());
+}
+
+// 40×20: a near card (depth 2) over x in [15, 25) in front of a far wall
+// (depth 10). The halo band is the wall within 8 px of the card: x in [7, 15)
+// and [25, 33), 16 columns of 20 rows. A test darker than the reference by
+// 0.3 on the band is all halo; darker by 0.3 everywhere but the band is
+// over-occlusion with no halo.
+Image card_over_wall(const std::function<float(int)>& ao) {
+  Image img(40, 20, {"R", "G", "B", "depth", "objectid", "ao"});
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const bool card = x >= 15 && x < 25;
+      img.at(x, y, img.channel("depth")) = card ? 2.0f : 10.0f;
+      img.at(x, y, img.channel("objectid")) = card ? 2.0f : 1.0f;
+      img.at(x, y, img.channel("ao")) = ao(x);
+    }
+  return img;
+}
+
+TEST(AoSection, HaloesAreOverOcclusionNextToNearerSurfaces) {
+  const auto in_band = [](int x) { return (x >= 7 && x < 15) || (x >= 25 && x < 33); };
+  const Image ref = card_over_wall([](int) { return 0.9f; });
+  const CompareOptions all{.mask = MaskSpec::parse("all")};
+  const Comparison halo = compare_images(ref, card_over_wall([&](int x) { return in_band(x) ? 0.6f : 0.9f; }), all);
+  ASSERT_TRUE(halo.ao.has_value());
+  EXPECT_EQ(halo.ao->halo_band_pixels, 16u * 20u);
+  EXPECT_DOUBLE_EQ(*halo.ao->halo_rate, 1.0);
+  EXPECT_DOUBLE_EQ(halo.ao->over_occlusion_rate, 16.0 / 40.0);
+  const Comparison dark = compare_images(ref, card_over_wall([&](int x) { return in_band(x) ? 0.9f : 0.6f; }), all);
+  EXPECT_DOUBLE_EQ(*dark.ao->halo_rate, 0.0);
+  EXPECT_DOUBLE_EQ(dark.ao->over_occlusion_rate, 24.0 / 40.0);
 }
 
 TEST(ReflectionSection, OnlyReflectivePixelsCount) {

@@ -111,5 +111,35 @@ TEST(ReflectionCube, TheParallaxCorrectedFloorReflectsTheSphereAndTheCrate) {
   }
 }
 
+// The reflection error that ranks (issue 19): mean LDR-FLIP of reflection.R/G/B
+// (tone-mapped, so the sun's glints in the mirrors, 22–30 pixels of radiance
+// up to ~40, count as the bright pixels they are, not as squared outliers).
+// On mirror-room (480 × 320, against Whitted's 8 bounces) it orders the
+// techniques as their images do: planar (walls, crate and sphere in the floor)
+// before the parallax-corrected cube (walls right, objects displaced) before
+// the plain cube (the floor shows the sky) before the environment. RMSE puts
+// the parallax cube last. Measured when written: FLIP planar 0.121,
+// parallax 0.303, cube 0.536, environment 0.608; RMSE 0.173, 0.349, 0.261,
+// 0.290.
+TEST(ReflectionCube, ReflectionFlipRanksTheMirrorRoomTechniquesAsTheImagesShow) {
+  const Scene scene = test::bundled_scene("mirror-room");
+  const Image reference = test::render_raytrace(scene).image;
+  using Sets = std::vector<std::pair<std::string, nlohmann::json>>;
+  const std::vector<std::pair<std::string, Sets>> techniques = {
+      {"planar", {{"reflection.technique", "planar"}}},
+      {"parallax", {{"reflection.technique", "cube_dynamic"}, {"reflection.parallax", true}}},
+      {"cube", {{"reflection.technique", "cube_dynamic"}}},
+      {"environment", {{"reflection.technique", "environment"}}}};
+  std::vector<double> flip, rmse;
+  for (const auto& [name, sets] : techniques) {
+    const ReflectionErrors e = compare_images(reference, test::render_raster(scene, sets).image).reflection.value();
+    std::printf("mirror-room %s: reflection FLIP %.4f, RMSE %.4f\n", name.c_str(), e.flip, e.rmse);
+    flip.push_back(e.flip);
+    rmse.push_back(e.rmse);
+  }
+  for (std::size_t k = 1; k < flip.size(); ++k) EXPECT_LT(flip[k - 1], flip[k]) << techniques[k].first;
+  EXPECT_GT(rmse[1], rmse[3]) << "RMSE ranks the parallax cube below the environment: the glints";
+}
+
 }  // namespace
 }  // namespace duo

@@ -116,6 +116,36 @@ TEST(ScreenSpaceAo, GtaoBeatsSsaoAtEqualSampleCount) {
   }
 }
 
+// Halos, on ao-crevices at the suite's 320 × 240 and ao.radius 1: where a
+// nearer surface is close by on screen (the halo band of ao_artefacts.h: the
+// box's and the stairs' silhouettes over what lies well behind them), SSAO's
+// volume estimate counts the nearer surface as occluding the far one; GTAO's
+// horizons fall off with distance. The halo rate (over-occlusion by more than
+// 0.1 within the band) separates them. Reference 256 rays per pixel (σ 0.03:
+// noise alone crosses 0.1 on ~0.1 % of pixels). Measured when written:
+// SSAO halo 4.6 %, GTAO 0.07 % of the band's 1377 pixels; their
+// over-occlusion rates over the whole image 0.11 % and 0.02 %. Bounds: SSAO
+// above 2 %, GTAO below 1 %.
+TEST(ScreenSpaceAo, SsaoDrawsHalosGtaoDoesNot) {
+  Scene scene = test::bundled_scene("ao-crevices");
+  scene.camera.width = 320;
+  scene.camera.height = 240;
+  Settings settings;
+  settings.set("ao.radius", 1.0);
+  settings.set("spp", 256);
+  const Image reference = raytrace::render(scene, settings, {.integrator = "ao", .progress = false}).image;
+  const SettingList ssao = {{"ao.technique", "ssao"}, {"ao.radius", 1.0}}, gtao = {{"ao.technique", "gtao"}, {"ao.radius", 1.0}};
+  const AoErrors s = ao_errors(reference, test::render_raster(scene, ssao).image);
+  const AoErrors g = ao_errors(reference, test::render_raster(scene, gtao).image);
+  std::printf("ao-crevices halo band %zu px: ssao halo %.3f %% (over-occlusion %.3f %%), gtao halo %.3f %% "
+              "(over-occlusion %.3f %%)\n",
+              s.halo_band_pixels, 100 * s.halo_rate.value_or(-1), 100 * s.over_occlusion_rate,
+              100 * g.halo_rate.value_or(-1), 100 * g.over_occlusion_rate);
+  ASSERT_GT(s.halo_band_pixels, 500u);
+  EXPECT_GT(*s.halo_rate, 0.02);
+  EXPECT_LT(*g.halo_rate, 0.01);
+}
+
 // GTAO's two options only ever brighten: the thickness heuristic lowers
 // horizons, and the multi-bounce fit is max(x, fit(x)). Measured mean ao
 // (same-object pixels, 16 taps): plain 0.9566, thickness 0.5 0.9607,
