@@ -76,6 +76,24 @@ Comparison compare_images(const Image& reference_in, const Image& test_in, const
     c.shadows = analyse_shadows(reference, test, mask, *scene);
   c.ao = analyse_ao(reference, test, mask);
   c.reflection = analyse_reflection(reference, test, mask, options.pixels_per_degree);
+  if (reference.has_channel("variance")) {
+    const int v = reference.channel("variance");
+    double variance = 0.0, squared = 0.0;
+    for (int y = 0; y < c.height; ++y)
+      for (int x = 0; x < c.width; ++x) {
+        if (!mask[std::size_t(y) * c.width + x]) continue;
+        variance += reference.at(x, y, v);
+        double d = 0.0;
+        for (int k = 0; k < 3; ++k) d += (double(test.at(x, y, k)) - double(reference.at(x, y, k))) / 3.0;
+        squared += d * d;
+      }
+    ReferenceNoise noise;
+    noise.grey_mse = squared / double(c.mask.pixels_compared);
+    noise.mse_floor = variance / double(c.mask.pixels_compared);
+    noise.noise_corrected_mse = noise.grey_mse - noise.mse_floor;
+    noise.within_floor = noise.noise_corrected_mse <= noise.mse_floor;
+    c.reference_noise = noise;
+  }
   return c;
 }
 

@@ -32,6 +32,19 @@ struct MaskSummary {
   std::size_t nonfinite_pixels = 0; // pixels with a NaN or ±inf in either image
 };
 
+// What a noisy reference's own error costs the comparison, from its
+// `variance` channel (the variance of each pixel's mean of grey = (R+G+B)/3:
+// the path tracer writes it). E[(T − R)²] = (T − truth)² + Var R, so the grey
+// MSE a perfect test would score is the mean of that variance: the floor.
+// (Grey, not per channel: the channels' noise is correlated, and the variance
+// channel is of their mean.)
+struct ReferenceNoise {
+  double grey_mse = 0.0;             // mean of (grey_t − grey_r)² over the compared pixels
+  double mse_floor = 0.0;            // mean reference variance over the compared pixels
+  double noise_corrected_mse = 0.0;  // grey_mse − mse_floor (negative: the floor's own noise)
+  bool within_floor = false;         // noise_corrected_mse ≤ mse_floor: the reference's noise is as large as the difference
+};
+
 struct Comparison {
   int width = 0, height = 0;
   MaskSummary mask;
@@ -42,6 +55,7 @@ struct Comparison {
   std::vector<ShadowArtefacts> shadows;
   std::optional<AoErrors> ao;
   std::optional<ReflectionErrors> reflection;
+  std::optional<ReferenceNoise> reference_noise;  // when the reference has a variance channel
 
   double beauty_value(const std::string& metric) const;  // InputError when unknown
 };

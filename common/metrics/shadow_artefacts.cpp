@@ -111,10 +111,13 @@ ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMa
   if (a.facing_pixels) a.visibility_rmse = std::sqrt(squared / double(a.facing_pixels));
 
   // Boundaries and their distance: directed distances both ways. The raw
-  // boundaries give the mean and Hausdorff distance (and the edge band); the
-  // percentiles are those of the shadow edges, the boundaries of the masks
-  // cleaned of features under 3 px, which speckles and thin rows of acne or
-  // leak (acne_rate's and leak_rate's business) cannot move.
+  // boundaries give the mean and Hausdorff distance (and the edge band). The
+  // percentiles are taken over the shadow edges, the boundaries of the masks
+  // cleaned of features under 3 px, each measured to the other image's raw
+  // boundary: a speckle or a thin row of acne or leak (acne_rate's and
+  // leak_rate's business) has no edge pixels of its own, and as a raw
+  // boundary it can only shorten the other image's distances. A cleaned edge
+  // lies within 2 px of its own raw boundary, so p95 ≤ Hausdorff + 2.
   const std::vector<std::uint8_t> b_ref = boundary(lit_ref, analysed, w, h), b_test = boundary(lit_test, analysed, w, h);
   const std::vector<float> to_ref = distance_transform(b_ref, w, h), to_test = distance_transform(b_test, w, h);
   const bool has_ref = std::count(b_ref.begin(), b_ref.end(), 1) > 0, has_test = std::count(b_test.begin(), b_test.end(), 1) > 0;
@@ -141,9 +144,8 @@ ShadowArtefacts analyse_light(const Image& ref, const Image& test, const PixelMa
   const std::vector<std::uint8_t> e_ref = boundary(cleaned(lit_ref, analysed, w, h), analysed, w, h),
                                   e_test = boundary(cleaned(lit_test, analysed, w, h), analysed, w, h);
   const bool edges_ref = std::count(e_ref.begin(), e_ref.end(), 1) > 0, edges_test = std::count(e_test.begin(), e_test.end(), 1) > 0;
-  if (edges_ref && edges_test) {
-    const std::vector<float> distances =
-        directed(e_test, distance_transform(e_ref, w, h), e_ref, distance_transform(e_test, w, h));
+  if (edges_ref && edges_test && has_ref && has_test) {
+    const std::vector<float> distances = directed(e_test, to_ref, e_ref, to_test);
     a.boundary_p50_px = percentile(distances, 0.50);
     a.boundary_p95_px = percentile(distances, 0.95);
   } else if (!edges_ref && !edges_test) {

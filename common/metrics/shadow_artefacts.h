@@ -35,11 +35,11 @@ inline const std::vector<std::pair<std::string, std::string>> kShadowDefinitions
     {"shadow_excess", "mean of max(0, v_test − v_ref) over interior pixels the reference shadows fully (v_ref = 0): "
                       "partial and full leaks"},
     {"visibility_rmse", "RMSE of visibility over facing pixels"},
-    {"boundary_p50_px", "median distance, in pixels, from each shadow-edge pixel of one image to the nearest of the "
-                        "other, over both images' edge pixels, nearest rank. Shadow edge: the boundary (a facing pixel "
-                        "with a 4-neighbour facing pixel on the other side of visibility 0.5) of the lit mask cleaned "
-                        "of features under 3 px (3×3 opening, then closing), so speckles and thin rows of acne or leak "
-                        "do not move it"},
+    {"boundary_p50_px", "median distance, in pixels, from each shadow-edge pixel of one image to the nearest boundary "
+                        "pixel of the other, over both images' edge pixels, nearest rank. Boundary: a facing pixel with "
+                        "a 4-neighbour facing pixel on the other side of visibility 0.5. Shadow edge: the boundary of "
+                        "the lit mask cleaned of features under 3 px (3×3 opening, then closing), so speckles and thin "
+                        "rows of acne or leak have none"},
     {"boundary_p95_px", "95th percentile of those distances, nearest rank"},
     {"boundary_mean_px", "mean distance from each boundary pixel (uncleaned) of one image to the other's boundary"},
     {"boundary_hausdorff_px", "largest of those (symmetric Hausdorff distance of the uncleaned boundaries; one "

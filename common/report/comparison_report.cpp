@@ -83,10 +83,23 @@ Json comparison_json(const Comparison& c, const Image& reference, const Image& t
                {"halo_band_pixels", c.ao->halo_band_pixels},
                {"halo_rate", number(c.ao->halo_rate)}};
   if (c.reflection) j["reflection"] = {{"pixels", c.reflection->pixels}, {"rmse", c.reflection->rmse}, {"flip", c.reflection->flip}};
+  if (c.reference_noise)
+    j["reference_noise"] = {{"grey_mse", c.reference_noise->grey_mse},
+                            {"mse_floor", c.reference_noise->mse_floor},
+                            {"noise_corrected_mse", c.reference_noise->noise_corrected_mse},
+                            {"within_floor", c.reference_noise->within_floor}};
   Json definitions = Json::object();
   for (const MetricDefinition& m : beauty_metrics()) definitions["beauty." + m.name] = m.formula;
   for (const auto& [key, text] : kShadowDefinitions) definitions["shadow." + key] = text;
   for (const auto& [key, text] : kAoDefinitions) definitions[key] = text;
+  definitions["reference_noise.grey_mse"] = "mean of (grey_test − grey_reference)², grey = (R+G+B)/3, over the compared pixels";
+  definitions["reference_noise.mse_floor"] =
+      "mean of the reference's variance channel (variance of each pixel's mean of grey) over the compared pixels: "
+      "the grey MSE a perfect test would score against this reference";
+  definitions["reference_noise.noise_corrected_mse"] = "grey_mse − mse_floor: the test's own squared error, unbiased";
+  definitions["reference_noise.within_floor"] =
+      "noise_corrected_mse ≤ mse_floor: the reference's noise is as large as the difference, so beauty metrics "
+      "(FLIP included) rank noise here; render the reference with more samples";
   j["definitions"] = definitions;
   j["reference"] = render_info(reference);
   j["test"] = render_info(test);
@@ -124,6 +137,13 @@ std::string comparison_summary(const Comparison& c, const Image& reference, cons
   if (c.reflection)
     s += "reflection: flip " + format("%.4f", c.reflection->flip) + ", rmse " + format("%.4f", c.reflection->rmse) +
          " (glint-dominated) over " + std::to_string(c.reflection->pixels) + " reflective pixels\n";
+  if (c.reference_noise)
+    s += "reference noise: grey MSE " + format("%.4g", c.reference_noise->grey_mse) + ", its floor " +
+         format("%.4g", c.reference_noise->mse_floor) + ", noise-corrected " +
+         format("%.4g", c.reference_noise->noise_corrected_mse) +
+         (c.reference_noise->within_floor ? " — within the reference's noise floor: its noise, not the test, dominates "
+                                            "the beauty metrics; render the reference with more samples\n"
+                                          : " (above the floor)\n");
   return s;
 }
 

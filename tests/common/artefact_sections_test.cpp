@@ -73,6 +73,31 @@ TEST(AoSection, HaloesAreOverOcclusionNextToNearerSurfaces) {
   EXPECT_DOUBLE_EQ(dark.ao->over_occlusion_rate, 24.0 / 40.0);
 }
 
+// A reference whose pixels' means have variance 0.01: a test off by 0.1
+// everywhere scores MSE 0.01, all of it explainable by the reference's noise
+// (corrected 0: within the floor); off by 0.3, MSE 0.09, corrected 0.08.
+TEST(ReferenceNoiseSection, TheVarianceChannelGivesTheFloorAndTheCorrectedMse) {
+  const auto make = [](float value, bool variance) {
+    Image img(8, 8, variance ? std::vector<std::string>{"R", "G", "B", "variance"} : std::vector<std::string>{"R", "G", "B"});
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) {
+        for (int c = 0; c < 3; ++c) img.at(x, y, c) = value;
+        if (variance) img.at(x, y, 3) = 0.01f;
+      }
+    return img;
+  };
+  const Image reference = make(0.5f, true);
+  const Comparison close = compare_images(reference, make(0.6f, false));
+  ASSERT_TRUE(close.reference_noise.has_value());
+  EXPECT_NEAR(close.reference_noise->mse_floor, 0.01, 1e-7);
+  EXPECT_NEAR(close.reference_noise->noise_corrected_mse, 0.0, 1e-6);
+  EXPECT_TRUE(close.reference_noise->within_floor);
+  const Comparison far = compare_images(reference, make(0.8f, false));
+  EXPECT_NEAR(far.reference_noise->noise_corrected_mse, 0.08, 1e-6);
+  EXPECT_FALSE(far.reference_noise->within_floor);
+  EXPECT_FALSE(compare_images(make(0.5f, false), make(0.6f, false)).reference_noise.has_value());
+}
+
 TEST(ReflectionSection, OnlyReflectivePixelsCount) {
   auto make = [](float value_on_mirror) {
     Image img(16, 16, {"R", "G", "B", "reflection.R", "reflection.G", "reflection.B"});

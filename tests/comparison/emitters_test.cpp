@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "common/metrics/beauty_metrics.h"
+#include "common/metrics/comparison.h"
 #include "common/metrics/metric.h"
 #include "common/scene/area_light.h"
 #include "render_both.h"
@@ -50,6 +51,28 @@ TEST_F(Emitters, CornellBoxPathTracerAtDepthOneIsTheRayTracer) {
   std::printf("cornell-box, environment off: relMSE(raytrace, pathtrace max_depth 1) = %.5f\n", error);
   RecordProperty("relmse", std::to_string(error));
   EXPECT_LT(error, 0.01);
+}
+
+// The reference-noise floor (comparison.h: ReferenceNoise) is the right size:
+// two path-traced images of different seeds at the same spp differ by both
+// noises, so their grey MSE is twice the floor the reference's variance
+// channel gives. Cornell box at 64², 16 spp. Bound: within 10 % of 2 × floor
+// (4096 pixels: the MSE's own sampling spread is ~3 %). Measured when
+// written: 0.964.
+TEST_F(Emitters, TwoPathTracedImagesDifferByTwiceTheReferenceNoiseFloor) {
+  Scene scene = test::bundled_scene("cornell-box");
+  scene.camera.width = scene.camera.height = 64;
+  const auto path = [&](int seed) {
+    Settings s;
+    s.set("spp", 16);
+    s.set("seed", seed);
+    return raytrace::render(scene, s, {.integrator = "pathtrace", .progress = false}).image;
+  };
+  const Comparison c = compare_images(path(0), path(1));
+  ASSERT_TRUE(c.reference_noise.has_value());
+  const double ratio = c.reference_noise->grey_mse / (2.0 * c.reference_noise->mse_floor);
+  std::printf("path tracer against itself (seeds 0, 1): grey MSE / (2 × floor) = %.3f\n", ratio);
+  EXPECT_NEAR(ratio, 1.0, 0.1);
 }
 
 // The asset: Blender 3.4's glTF export (tests/assets/make_emitter_gltf.py) of
