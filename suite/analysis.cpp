@@ -53,18 +53,21 @@ std::vector<Group> group_records(const std::vector<SuiteRecord>& records) {
     if (!r.id.empty() && referenced.count(r.id)) continue;  // a baseline, not a contender
     auto g = std::find_if(groups.begin(), groups.end(),
                           [&](const Group& x) { return x.study == r.study && x.scene == r.scene; });
-    if (g == groups.end()) g = groups.insert(groups.end(), Group{r.study, r.scene, r.error_metric, {}, {}, {}});
+    if (g == groups.end()) g = groups.insert(groups.end(), Group{r.study, r.scene, r.error_metric, {}, {}, {}, {}});
     if (g->error_metric.empty()) g->error_metric = r.error_metric;
-    if (std::isfinite(r.error) && std::isfinite(r.cost_ms.median))
-      g->points.push_back({i, r.family, r.label, r.curve, r.cost_ms.median, r.error});
-    else
+    if (!std::isfinite(r.error) || !std::isfinite(r.cost_ms.median))
       g->unmeasured.push_back(i);
+    else if (r.error == 0.0 && r.backend != "raster")
+      g->identical.push_back(i);  // a ray tracer reproducing the reference's own values: nothing was measured
+    else
+      g->points.push_back({i, r.family, r.label, r.curve, r.cost_ms.median, r.error});
   }
   // Each group's references: the records its members name, wherever they sit.
   for (Group& g : groups) {
     std::set<std::string> ids;
     for (const AnalysisPoint& p : g.points) ids.insert(records[p.record].reference);
     for (std::size_t i : g.unmeasured) ids.insert(records[i].reference);
+    for (std::size_t i : g.identical) ids.insert(records[i].reference);
     for (std::size_t i = 0; i < records.size(); ++i)
       if (!records[i].id.empty() && ids.count(records[i].id)) g.references.push_back(i);
   }

@@ -27,8 +27,13 @@ struct AnalysisPoint {
 // The records of one study on one scene.
 struct Group {
   std::string study, scene, error_metric;
-  std::vector<AnalysisPoint> points;       // finite error, in record order
+  std::vector<AnalysisPoint> points;       // finite, non-zero error, in record order
   std::vector<std::size_t> unmeasured;     // records with a non-finite error: listed, not analysed
+  // Ray-traced records whose error is exactly 0: the reference's own values (a
+  // copy of its configuration, or a channel computed as the reference
+  // computes it). Listed, never plotted or advised: they measure nothing. A
+  // rasterizer's 0 is a perfect score, and a point like any other.
+  std::vector<std::size_t> identical;
   std::vector<std::size_t> references;     // records that other records of the group are judged against
 };
 

@@ -179,7 +179,10 @@ Manifest plan(const Suite& input, bool quick) {
         j.curve = true;
         j.label = study.curve.name + " · spp=" + std::to_string(spp);
         j.backend = study.curve.render.backend;
-        j.settings = merged(merged(scene.set, study.curve.render.set), Json{{"spp", spp}});
+        // Seed 1 unless the curve sets one: its samples independent of the
+        // reference's (seed 0), so a curve point with the reference's spp
+        // scores that noise, not a copy's 0.
+        j.settings = merged(merged(Json{{"seed", 1}}, merged(scene.set, study.curve.render.set)), Json{{"spp", spp}});
         planner.test(study, scene, std::move(j), study.curve.render.repeats, study.reference);
       }
     }

@@ -125,6 +125,12 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
     s.curve.render = render_spec(c, "pathtrace");
     if (c.has("repeats")) s.curve.render.repeats = repeats_of(c, 1);
     if (s.curve.render.backend == "raster") c.fail("backend", "the curve is ray traced: raytrace, ao or pathtrace");
+    // Every integrator traces a light's visibility exactly (a hard light's is
+    // the reference's own 0 or 1), so a shadow study would score the curve 0
+    // and advise it as free and perfect: judge it on the beauty instead.
+    if (s.effect == "shadow")
+      c.fail("backend", "a ray-traced curve on a shadow study is scored on visibility, which every integrator "
+                        "traces exactly: give it a study of effect \"beauty\" against a converged reference");
     const Json& spp = c.required("spp");
     if (!spp.is_array() || spp.empty()) c.fail("spp", "expected a non-empty list of sample counts");
     for (std::size_t i = 0; i < spp.size(); ++i) {

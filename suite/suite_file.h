@@ -20,6 +20,10 @@
 //                    "repeats": 1}],              optional, replaces the suite's (long renders)
 //      "curve": {"name": "pathtrace", "backend": "pathtrace", "set": {…}, "spp": [1, 4, 16], "repeats": 1}}]}
 //
+// A curve renders with seed 1 unless its `set` names one, so its samples are
+// independent of its reference's (seed 0). A shadow study takes no curve: every
+// integrator traces visibility exactly, so it would score 0 there.
+//
 // KEY is a renderer setting (shadow.resolution) or a scene value (lights.sun.angular_radius_deg),
 // as `duorender render --set` takes them. A sweep is the Cartesian product of its lists.
 // --quick keeps the first and last value of every list (sweep and spp), halves image

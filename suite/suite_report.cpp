@@ -168,6 +168,7 @@ std::string crossover_table(const GroupAnalysis& a) {
 std::string jobs_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& records) {
   const Group& g = a.group;
   std::vector<std::size_t> rows = g.unmeasured;  // record indices, with the point (if any) beside
+  rows.insert(rows.end(), g.identical.begin(), g.identical.end());
   for (const AnalysisPoint& p : g.points) rows.push_back(p.record);
   std::sort(rows.begin(), rows.end());
   std::set<std::string> keys;
@@ -210,6 +211,9 @@ std::string group_section(std::size_t n, const GroupAnalysis& a, const SuiteRepo
                   "</code> &middot; " + std::to_string(g.points.size()) + " measured configuration(s)";
   if (!g.unmeasured.empty())
     s += " &middot; " + std::to_string(g.unmeasured.size()) + " without a finite error or cost";
+  if (!g.identical.empty())
+    s += " &middot; " + std::to_string(g.identical.size()) +
+         " identical to the reference (error exactly 0: nothing measured, not ranked)";
   s += "</p>\n";
   if (g.points.empty()) return s + note("Nothing measured: no configuration has a finite error.") + "</section>\n";
 

@@ -88,6 +88,7 @@ svg.plot { width: 100%; max-width: 900px; height: auto; background: var(--panel)
 svg.plot .frame { fill: none; stroke: var(--line); }
 svg.plot .grid { stroke: #2c3039; }
 svg.plot .minor { stroke: #5a6070; }
+svg.plot .zero { stroke: var(--dim); stroke-dasharray: 4 3; }
 svg.plot .tick, svg.plot .legend { fill: var(--dim); }
 svg.plot .axis { fill: var(--text); font-size: 12px; }
 svg.plot .label { fill: var(--text); }

@@ -77,7 +77,7 @@ struct Box {
 }  // namespace
 
 bool plottable(const SpeedErrorPoint& p) {
-  return std::isfinite(p.ms) && std::isfinite(p.error) && p.ms > 0 && p.error > 0;
+  return std::isfinite(p.ms) && std::isfinite(p.error) && p.ms > 0 && p.error >= 0;
 }
 
 std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric,
@@ -85,11 +85,19 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   std::vector<SpeedErrorPoint> pts;
   std::copy_if(points.begin(), points.end(), std::back_inserter(pts), plottable);
   if (pts.empty()) return "";
+  // An error of 0 (a perfect score) has no place on a log axis: such points sit
+  // on a "0" line a third of a decade below the least positive error.
+  double least = std::numeric_limits<double>::infinity(), most = 0.0;
+  for (const SpeedErrorPoint& p : pts)
+    if (p.error > 0) least = std::min(least, p.error), most = std::max(most, p.error);
+  const bool zeros = std::any_of(pts.begin(), pts.end(), [](const SpeedErrorPoint& p) { return p.error == 0; });
+  const double zero_at = std::isfinite(least) ? least / std::pow(10.0, 1.0 / 3.0) : 1e-6;
+  if (!std::isfinite(least)) least = most = zero_at;
+  std::vector<double> shown(pts.size());  // the error each point is drawn at
+  for (std::size_t i = 0; i < pts.size(); ++i) shown[i] = pts[i].error > 0 ? pts[i].error : zero_at;
   const auto by_ms = [](const SpeedErrorPoint& a, const SpeedErrorPoint& b) { return a.ms < b.ms; };
-  const auto by_error = [](const SpeedErrorPoint& a, const SpeedErrorPoint& b) { return a.error < b.error; };
   const auto [tmin, tmax] = std::minmax_element(pts.begin(), pts.end(), by_ms);
-  const auto [emin, emax] = std::minmax_element(pts.begin(), pts.end(), by_error);
-  const LogAxis ax(tmin->ms, tmax->ms), ay(emin->error, emax->error);
+  const LogAxis ax(tmin->ms, tmax->ms), ay(zeros ? zero_at : least, most);
   auto X = [&](double ms) { return kLeft + ax.frac(ms) * kPlotW; };
   auto Y = [&](double e) { return kTop + (1.0 - ay.frac(e)) * kPlotH; };
   const std::string metric = html_escape(error_metric.empty() ? std::string("error") : error_metric);
@@ -113,10 +121,12 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   ay.ticks(major, minor);
   for (double v : minor) s += line("minor", kLeft, Y(v), kLeft + 4, Y(v));
   for (double v : major) {
+    if (zeros && v <= zero_at * 1.5) continue;  // the zero line's place
     char label[32];
     std::snprintf(label, sizeof label, "%g", v);
     s += line("grid", kLeft, Y(v), kLeft + kPlotW, Y(v)) + text("tick", kLeft - 6, Y(v) + 4, "end", label);
   }
+  if (zeros) s += line("zero", kLeft, Y(zero_at), kLeft + kPlotW, Y(zero_at)) + text("tick", kLeft - 6, Y(zero_at) + 4, "end", "0");
   s += text("axis", kLeft + kPlotW / 2, kHeight - 14, "middle", "render time (ms, log scale)");
   s += "<text class=\"axis\" transform=\"translate(18 " + num(kTop + kPlotH / 2) +
        ") rotate(-90)\" text-anchor=\"middle\">" + metric + " (log scale)</text>\n";
@@ -124,14 +134,14 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   // The front as a staircase: after each front point the best error stays
   // until a slower point lowers it; the last step runs to the right edge. Its
   // segments are kept clear of labels, as the points are.
-  const std::vector<std::size_t> front = pareto_front(pts);
+  const std::vector<std::size_t> front = pareto_front(pts);  // on the true errors: 0 is the least
   std::vector<Box> taken;
   std::string path;
   for (std::size_t k = 0; k < front.size(); ++k) {
-    const double x = X(pts[front[k]].ms), y = Y(pts[front[k]].error);
+    const double x = X(pts[front[k]].ms), y = Y(shown[front[k]]);
     const bool more = k + 1 < front.size();
     const double next_x = more ? X(pts[front[k + 1]].ms) : kLeft + kPlotW;
-    const double next_y = more ? Y(pts[front[k + 1]].error) : y;
+    const double next_y = more ? Y(shown[front[k + 1]]) : y;
     if (k == 0) path.append("M").append(num(x)).append(" ").append(num(y));
     else path.append(" V").append(num(y));
     path.append(" H").append(num(next_x));
@@ -151,15 +161,15 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
 
   // Curves: their points joined by time, under the points themselves.
   for (const std::string& f : line_families) {
-    std::vector<const SpeedErrorPoint*> curve;
-    for (const SpeedErrorPoint& p : pts)
-      if (p.family == f) curve.push_back(&p);
-    std::stable_sort(curve.begin(), curve.end(), [](const auto* a, const auto* b) { return a->ms < b->ms; });
+    std::vector<std::size_t> curve;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (pts[i].family == f) curve.push_back(i);
+    std::stable_sort(curve.begin(), curve.end(), [&](std::size_t a, std::size_t b) { return pts[a].ms < pts[b].ms; });
     if (curve.size() < 2) continue;
     std::string at;
-    for (const SpeedErrorPoint* p : curve) {
+    for (std::size_t i : curve) {
       if (!at.empty()) at += ' ';
-      at += num(X(p->ms)) + "," + num(Y(p->error));
+      at += num(X(pts[i].ms)) + "," + num(Y(shown[i]));
     }
     s += std::string("<polyline class=\"curve\" fill=\"none\" stroke=\"") + colour(f) +
          "\" stroke-width=\"1.5\" points=\"" + at + "\"/>\n";
@@ -172,18 +182,24 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
     char numbers[96];
     std::snprintf(numbers, sizeof numbers, ": %.4g ms, %.4g", p.ms, p.error);
     s += "<g class=\"pt\"><title>" + html_escape(p.label) + " (" + html_escape(p.family) + ")" + numbers + "</title>" +
-         circle(X(p.ms), Y(p.error), on_front ? 6 : 4.5, colour(p.family), on_front ? "on-front" : nullptr) + "</g>\n";
-    taken.push_back({X(p.ms) - 5, Y(p.error) - 5, X(p.ms) + 5, Y(p.error) + 5});
+         circle(X(p.ms), Y(shown[i]), on_front ? 6 : 4.5, colour(p.family), on_front ? "on-front" : nullptr) + "</g>\n";
+    taken.push_back({X(p.ms) - 5, Y(shown[i]) - 5, X(p.ms) + 5, Y(shown[i]) + 5});
   }
 
   // Labels, placed greedily beside their point where they overlap least with
-  // the points, the front and the labels already placed. A crowded plot
-  // labels only its front (every point keeps its tooltip).
+  // the points, the front and the labels already placed, front points first;
+  // a label that would still cover another label is left out (thinned). A
+  // crowded plot labels only its front. Every point keeps its tooltip.
   constexpr std::size_t kLabelAll = 16;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
+  std::vector<std::size_t> order(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) order[i] = i;
+  const auto is_front = [&](std::size_t i) { return std::find(front.begin(), front.end(), i) != front.end(); };
+  std::stable_partition(order.begin(), order.end(), is_front);
+  std::vector<Box> labels;
+  for (std::size_t i : order) {
     const SpeedErrorPoint& p = pts[i];
-    if (pts.size() > kLabelAll && std::find(front.begin(), front.end(), i) == front.end()) continue;
-    const double x = X(p.ms), y = Y(p.error), w = kCharWidth * double(p.label.size()), h = 12;
+    if (pts.size() > kLabelAll && !is_front(i)) continue;
+    const double x = X(p.ms), y = Y(shown[i]), w = kCharWidth * double(p.label.size()), h = 12;
     const Box candidates[] = {{x + 8, y - h / 2, x + 8 + w, y + h / 2}, {x - 8 - w, y - h / 2, x - 8, y + h / 2},
                               {x - w / 2, y - 9 - h, x + w / 2, y - 9}, {x - w / 2, y + 9, x + w / 2, y + 9 + h},
                               {x + 6, y - 6 - h, x + 6 + w, y - 6},     {x + 6, y + 6, x + 6 + w, y + 6 + h}};
@@ -192,11 +208,14 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
     for (const Box& c : candidates) {
       double cost = 0;
       for (const Box& t : taken) cost += c.overlap(t);
-      // Leaving the plot area costs as much as covering another label.
+      for (const Box& l : labels) cost += 1e6 * c.overlap(l);  // covering a label is worse than anything
+      // Leaving the plot area costs as much as covering a point.
       cost += w * h * double(c.x0 < kLeft || c.x1 > kLeft + kPlotW || c.y0 < kTop || c.y1 > kTop + kPlotH);
       if (cost < best) best = cost, chosen = c;
     }
+    if (best >= 1e6) continue;  // thinned: it would cover another label
     taken.push_back(chosen);
+    labels.push_back(chosen);
     s += text("label", chosen.x0, chosen.y1 - 2, "start", html_escape(p.label));
   }
 

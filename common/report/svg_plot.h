@@ -1,8 +1,9 @@
 #pragma once
 // The speed-vs-error plot as inline SVG: log-log axes, a point per technique
 // configuration coloured by family and labelled (only the front's points when
-// more than 16 crowd the plot; each keeps its tooltip), and the Pareto front drawn as
-// the staircase "least error reachable within this time".
+// more than 16 crowd the plot, and no label over another: each point keeps its
+// tooltip), and the Pareto front drawn as the staircase "least error reachable
+// within this time". Errors of exactly 0 sit on a line marked 0 below the rest.
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace duo {
 
-// Whether a point can sit on log axes: finite, positive time and error.
+// Whether a point can be drawn: finite, positive time, finite error ≥ 0.
 bool plottable(const SpeedErrorPoint& p);
 
 // An <svg> element (escaped labels), or "" when no point is plottable.

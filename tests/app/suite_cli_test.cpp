@@ -7,7 +7,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <map>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -162,6 +164,35 @@ TEST_F(SuiteCli, BadSuiteFilesAreInputErrorsNamingThePlace) {
   const test::Outcome t = test::run("suite " + typo.string() + " --plan " + (dir / "m.json").string());
   EXPECT_EQ(t.status, 2) << t.output;
   EXPECT_NE(t.output.find("/studies/0"), std::string::npos) << t.output;
+}
+
+// The default suite --quick end to end (about 30 s on 2 cores): every study's
+// error means the same for every configuration it plots (issue 19), so no
+// ray-traced configuration scores exactly 0 by reproducing its reference (its
+// curves render with their own seed, and shadow studies take none), every
+// test record has a finite error, and the advice names only measured
+// configurations. A rasterizer's 0 is a perfect score (thin-wall's 2048² hard
+// map at 240 × 160, measured when written) and may be advised.
+TEST_F(SuiteCli, QuickDefaultSuiteAdvisesOnlyHonestErrors) {
+  const test::Outcome run = test::run("suite --quick -o " + (dir / "quick").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const std::vector<Json> all = records(dir / "quick" / "results.jsonl");
+  std::set<std::string> references;
+  for (const Json& r : all)
+    if (r.contains("reference") && !r["reference"].get<std::string>().empty()) references.insert(r["reference"]);
+  std::size_t tests = 0;
+  for (const Json& r : all) {
+    if (references.count(r["id"].get<std::string>())) continue;  // a reference record
+    ++tests;
+    ASSERT_TRUE(r["error"].is_number()) << r["label"];
+    EXPECT_TRUE(std::isfinite(r["error"].get<double>())) << r["label"];
+    if (r["backend"] != "raster") {
+      EXPECT_GT(r["error"].get<double>(), 0.0) << r["study"] << " " << r["label"] << ": a copy of its reference";
+    }
+  }
+  EXPECT_GT(tests, 60u);
+  const std::string report = read_text(dir / "quick" / "report.html");
+  EXPECT_EQ(report.find("identical to the reference"), std::string::npos) << "nothing copies its reference";
 }
 
 }  // namespace

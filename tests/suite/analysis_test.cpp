@@ -210,5 +210,24 @@ TEST(SuiteAnalysis, WhatToPick) {
   EXPECT_FALSE(c.advice.good_enough);
 }
 
+// A ray-traced record whose error is exactly 0 reproduces its reference (a
+// copy of its configuration, or a channel computed as the reference computes
+// it): it is listed as identical, never a point, so neither the front nor
+// what to pick can name it. A rasterizer's 0 is a perfect score and stays.
+TEST(SuiteAnalysis, ZeroErrorRayTracedRecordsAreIdenticalNotPoints) {
+  std::vector<SuiteRecord> records = shadow_records();
+  records.push_back(rec("shadow", "a", "pt", 0.1, 0.0, true));  // as fast as anything, and "perfect"
+  const GroupAnalysis a = analyse(records).at(0);
+  ASSERT_EQ(a.group.identical.size(), 1u);
+  EXPECT_EQ(records[a.group.identical[0]].label, "pt@0.1");
+  EXPECT_EQ(a.group.points.size(), shadow_analysis({}).group.points.size());
+  EXPECT_EQ(label(a.group, a.advice.fastest), "hard@1");
+  EXPECT_EQ(label(a.group, a.advice.lowest_error), "pt@160");
+  records.back().backend = "raster";
+  const GroupAnalysis perfect = analyse(records).at(0);
+  EXPECT_TRUE(perfect.group.identical.empty());
+  EXPECT_EQ(label(perfect.group, perfect.advice.lowest_error), "pt@0.1");
+}
+
 }  // namespace
 }  // namespace duo::suite

@@ -1,6 +1,6 @@
 // The suite's plan, run and results (suite/manifest.h, suite/suite_run.h) on
-// the bundled CI suite, suites/tiny.json: 2 scenes, 6 rasterizer
-// configurations, 2 ray-traced curves of 2 points, 2 references.
+// the bundled CI suite, suites/tiny.json: 2 scenes, 8 rasterizer
+// configurations, a ray-traced AO curve of 2 points, 2 references.
 #include <fstream>
 #include <set>
 
@@ -31,7 +31,7 @@ std::size_t lines(const fs::path& file) {
 
 TEST(SuitePlan, TinySuiteExpandsToReferencesFirstThenEveryConfiguration) {
   const Manifest m = plan(load_suite(kTiny), false);
-  ASSERT_EQ(m.jobs.size(), 12u);  // 2 references, 4 + 2 raster configurations, 2 + 2 curve points
+  ASSERT_EQ(m.jobs.size(), 12u);  // 2 references, 6 + 2 raster configurations, 2 curve points
   EXPECT_TRUE(m.jobs[0].reference);
   EXPECT_TRUE(m.jobs[1].reference);
   std::set<std::string> ids;
@@ -42,11 +42,14 @@ TEST(SuitePlan, TinySuiteExpandsToReferencesFirstThenEveryConfiguration) {
     if (j.reference) continue;
     raster += j.backend == "raster";
     curve += j.curve;
+    if (j.curve) {
+      EXPECT_EQ(j.settings["seed"], 1) << j.label << ": independent of the reference's samples";
+    }
     ASSERT_NE(m.reference(j.reference_id), nullptr) << j.label;
     EXPECT_EQ(m.reference(j.reference_id)->scene, j.scene);
   }
-  EXPECT_EQ(raster, 6);
-  EXPECT_EQ(curve, 4);
+  EXPECT_EQ(raster, 8);
+  EXPECT_EQ(curve, 2);
   EXPECT_EQ(m.jobs[2].label, "hard · shadow.bias=none");
   EXPECT_EQ(m.jobs[2].width, 48);
   EXPECT_EQ(m.jobs[2].settings["shadow.resolution"], 512);
@@ -127,6 +130,25 @@ TEST_F(SuiteRun, TinySuiteRecordsEveryJobOnceAndReusesItsReferences) {
   const LoadedRecords again = load_records(dir / "run", m.hash);
   ASSERT_EQ(again.records.size(), m.jobs.size());
   EXPECT_EQ(again.records[0].device.rfind("cached: ", 0), 0u) << again.records[0].device;
+}
+
+// A ray-traced curve on a shadow study would be scored on visibility, which
+// every integrator traces exactly (error 0, advised as free and perfect):
+// the suite file is refused, naming the curve and the remedy.
+TEST_F(SuiteRun, ACurveOnAShadowStudyIsRefused) {
+  nlohmann::json doc = nlohmann::json::parse(std::ifstream(kTiny));
+  doc["studies"][0]["curve"] = {{"name", "pathtrace"}, {"backend", "pathtrace"}, {"spp", {1, 4}}};
+  for (auto& [name, scene] : doc["scenes"].items())  // relative to tiny.json
+    scene["file"] = (kTiny.parent_path() / scene["file"].get<std::string>()).string();
+  const fs::path file = dir / "curve-on-shadow.json";
+  std::ofstream(file) << doc.dump();
+  try {
+    load_suite(file);
+    ADD_FAILURE() << "a curve on a shadow study must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/studies/0/curve"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"beauty\""), std::string::npos) << e.what();
+  }
 }
 
 // A torn last line (a write cut short) is skipped, and --resume redoes only
