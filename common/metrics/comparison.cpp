@@ -56,6 +56,7 @@ Comparison compare_images(const Image& reference_in, const Image& test_in, const
   for (std::size_t i = 0; i < n; ++i) mask[i] = mask[i] && !nonfinite[i];
   c.mask = {options.mask.to_string(), mask_count(mask), n - mask_count(mask), mask_count(nonfinite)};
   if (c.mask.pixels_compared == 0) throw InputError("--mask " + c.mask.spec + ": selects no pixel to compare");
+  c.compared = mask;
 
   const MetricInput input{reference, test, mask, options.pixels_per_degree};
   for (const MetricDefinition& metric : beauty_metrics()) {

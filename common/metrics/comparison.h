@@ -48,6 +48,7 @@ struct ReferenceNoise {
 struct Comparison {
   int width = 0, height = 0;
   MaskSummary mask;
+  PixelMask compared;  // the pixels every number is over (the mask, less non-finite pixels)
   std::vector<std::pair<std::string, double>> beauty;  // beauty_metrics() order
   std::vector<float> abs_error_map;  // per pixel, mean |t − r| over R, G, B (all pixels)
   std::vector<float> flip_map;       // per pixel LDR-FLIP (all pixels)

@@ -26,15 +26,20 @@ ReportPage comparison_page(const Comparison& c, const nlohmann::json& json, cons
   page.comparison = json;
   page.reference = {metadata(reference, "backend", "reference") + " (reference)", &reference};
   page.test = {metadata(test, "backend", "test"), &test};
-  page.heatmaps.push_back({"LDR-FLIP", c.flip_map, c.width, c.height, 1.0f});
-  page.heatmaps.push_back({"absolute error, mean over R, G, B", c.abs_error_map, c.width, c.height, 0.0f});
+  // The maps' means over the compared pixels, as beauty.flip and beauty.mae are.
+  const std::string compared = "compared pixels (mask " + c.mask.spec + ")";
+  page.heatmaps.push_back({"LDR-FLIP", c.flip_map, c.width, c.height, 1.0f, c.compared, compared});
+  page.heatmaps.push_back(
+      {"absolute error, mean over R, G, B", c.abs_error_map, c.width, c.height, 0.0f, c.compared, compared});
   for (const ShadowArtefacts& s : c.shadows)
-    page.overlays.push_back({"shadow " + s.light + ": acne (ray tracer lit, raster shadowed), leaks and edge errors", &test, s.classes});
-  // One point per test render: its time and its FLIP, so pages of many jobs plot a front.
+    page.overlays.push_back({"shadow " + s.light + ": acne (ray tracer lit, raster shadowed), leaks and edge errors",
+                             &test, s.classes, s.interior_pixels, s.edge_pixels});
+  // One point per test render: its time and its FLIP, so pages of many jobs
+  // (duorender report) plot a front; one alone draws no plot.
   if (auto ms = test.metadata.find("total_ms"); ms != test.metadata.end())
     page.speed_vs_error.push_back(
         {metadata(test, "raster.shadow", metadata(test, "backend", "test")), metadata(test, "backend", "test"),
-         std::stod(ms->second), c.beauty_value("flip")});
+         std::stod(ms->second), c.beauty_value("flip"), ""});
   page.error_metric = "beauty.flip";
   for (const MetricDefinition& m : beauty_metrics()) page.definitions.emplace_back("beauty." + m.name, m.formula);
   for (const auto& [term, text] : kShadowDefinitions) page.definitions.emplace_back("shadow." + term, text);

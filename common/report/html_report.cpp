@@ -85,17 +85,24 @@ std::string heatmap(const ReportHeatmap& h) {
   if (h.width < 1 || h.height < 1 || h.values.size() != std::size_t(h.width) * std::size_t(h.height))
     throw InputError("report heat map '" + h.title + "': " + std::to_string(h.values.size()) + " values for " +
                      std::to_string(h.width) + " x " + std::to_string(h.height) + " pixels");
+  if (!h.mask.empty() && h.mask.size() != h.values.size())
+    throw InputError("report heat map '" + h.title + "': a mask of " + std::to_string(h.mask.size()) + " for " +
+                     std::to_string(h.values.size()) + " values");
   double sum = 0;
   float largest = 0;
   std::size_t finite = 0;
-  for (float v : h.values)
-    if (std::isfinite(v)) sum += v, largest = std::max(largest, v), ++finite;
+  for (std::size_t i = 0; i < h.values.size(); ++i) {
+    const float v = h.values[i];
+    if (std::isfinite(v)) largest = std::max(largest, v);
+    if (std::isfinite(v) && (h.mask.empty() || h.mask[i])) sum += v, ++finite;
+  }
   const float max = h.max > 0 && std::isfinite(h.max) ? h.max : (largest > 0 ? largest : 1.0f);
   const Rgb8Image image = magma_image(h.values, h.width, h.height, max);
   return "<figure><figcaption class=\"title\">" + html_escape(h.title) + "</figcaption>" + img_tag(image, h.title) +
          "<div class=\"cbar\"></div><div class=\"cbar-labels\"><span>0</span><span>" + fmt(max / 2) + "</span><span>" +
          fmt(max) + (largest > max ? " and above" : "") + "</span></div><div class=\"legend\">mean " +
-         fmt(finite ? sum / double(finite) : NAN) + " &middot; largest " + fmt(largest) + "</div></figure>\n";
+         fmt(finite ? sum / double(finite) : NAN) + " over the " + format_number(json(finite)) + " " +
+         html_escape(h.pixel_set) + " &middot; largest " + fmt(largest) + "</div></figure>\n";
 }
 
 std::string overlay(const ReportOverlay& o) {
@@ -116,25 +123,42 @@ std::string overlay(const ReportOverlay& o) {
     std::copy(c.begin(), c.end(), image.rgb.begin() + std::ptrdiff_t(i * 3));
     ++counts[cls];
   }
-  auto item = [&](const Rgb8& colour, const char* name, std::size_t count) {
+  auto item = [&](const Rgb8& colour, const char* name, std::size_t count, std::size_t of, const char* set) {
+    const std::size_t total = of ? of : n;
     return "<span><span class=\"swatch\" style=\"background:" + css_rgb(colour) + "\"></span>" + name + ": " +
-           format_number(json(count)) + " px (" + fmt(100.0 * double(count) / double(std::max<std::size_t>(n, 1))) +
-           " %)</span>";
+           format_number(json(count)) + " px (" + fmt(100.0 * double(count) / double(std::max<std::size_t>(total, 1))) +
+           " % of " + format_number(json(total)) + " " + (of ? set : "pixels") + ")</span>";
   };
   return "<figure><figcaption class=\"title\">" + html_escape(o.title) + "</figcaption>" + img_tag(image, o.title) +
-         "<div class=\"legend\">" + item(kAcneColour, "acne", counts[1]) + item(kLeakColour, "leak", counts[2]) +
-         item(kEdgeColour, "edge error", counts[3]) +
+         "<div class=\"legend\">" + item(kAcneColour, "acne", counts[1], o.interior_pixels, "interior pixels") +
+         item(kLeakColour, "leak", counts[2], o.interior_pixels, "interior pixels") +
+         item(kEdgeColour, "edge error", counts[3], o.edge_pixels, "edge pixels") +
          "</div></figure>\n";
 }
 
+// One plot per group of points (per reference: errors against different
+// references are not comparable), each only when it has two points to set
+// against each other; "" when none has.
 std::string plot(const ReportPage& page) {
-  const std::string svg = speed_error_svg(page.speed_vs_error, page.error_metric);
-  const auto hidden = std::count_if(page.speed_vs_error.begin(), page.speed_vs_error.end(),
-                                    [](const SpeedErrorPoint& p) { return !plottable(p); });
-  std::string s = svg + "<p class=\"hint-text\">Each point is one technique configuration. The blue staircase is "
-                        "the Pareto front: the least error any configuration reaches within the time.";
-  if (hidden > 0) s += " " + std::to_string(hidden) + " point(s) with a zero or missing time or error are not shown.";
-  return s + "</p>\n";
+  std::vector<std::string> groups;
+  for (const SpeedErrorPoint& p : page.speed_vs_error)
+    if (std::find(groups.begin(), groups.end(), p.group) == groups.end()) groups.push_back(p.group);
+  std::string s;
+  for (const std::string& g : groups) {
+    std::vector<SpeedErrorPoint> points;
+    for (const SpeedErrorPoint& p : page.speed_vs_error)
+      if (p.group == g) points.push_back(p);
+    const auto drawn = std::count_if(points.begin(), points.end(), plottable);
+    if (drawn < 2) continue;
+    if (!g.empty()) s += "<h3>Against " + html_escape(g) + "</h3>\n";
+    s += speed_error_svg(points, page.error_metric) +
+         "<p class=\"hint-text\">Each point is one technique configuration. The blue staircase is the Pareto front: "
+         "the least error any configuration reaches within the time.";
+    if (std::size_t(drawn) < points.size())
+      s += " " + std::to_string(points.size() - std::size_t(drawn)) + " point(s) with a missing time or error are not shown.";
+    s += "</p>\n";
+  }
+  return s;
 }
 
 // The colour bar's gradient, from the same table as the heat maps.
@@ -191,7 +215,7 @@ std::string html_report(const ReportPage& page) {
   if (!defs.empty()) defs = "<dl class=\"defs\">\n" + defs + "</dl>\n";
   section("errors", "Error maps", maps);
   section("artefacts", "Shadow artefacts", overlays);
-  section("speed", "Speed against error", page.speed_vs_error.empty() ? "" : plot(page));
+  section("speed", "Speed against error", plot(page));
   section("metrics", "Metrics", json_tables_html(page.comparison, hints_from(definitions)));
   section("definitions", "Definitions", defs);
   if (!page.comparison.is_null())

@@ -31,6 +31,9 @@ struct ReportHeatmap {
   std::vector<float> values;  // width * height, row 0 at the top; NaN shows as 0
   int width = 0, height = 0;  // pixels
   float max = 1.0f;           // the value shown brightest; larger values clamp. <= 0: the largest value
+  // The pixels its mean is over, as the page's numbers are (empty: all), and their name.
+  std::vector<std::uint8_t> mask{};
+  std::string pixel_set{"pixels"};
 };
 
 // Shadow artefacts over a dimmed grey copy of a render.
@@ -38,6 +41,9 @@ struct ReportOverlay {
   std::string title;                  // e.g. "shadow artefacts: sun"
   const Image* base = nullptr;        // not owned; its beauty is the backdrop
   std::vector<std::uint8_t> classes;  // base width * height: 0 none, 1 acne, 2 leak, 3 edge error
+  // The pixel sets the rates are of, as in compare.json (0: the image's pixels).
+  std::size_t interior_pixels{0};  // acne and leak
+  std::size_t edge_pixels{0};      // edge error
 };
 
 struct ReportPage {
@@ -46,7 +52,7 @@ struct ReportPage {
   ReportImage reference, test;
   std::vector<ReportHeatmap> heatmaps;
   std::vector<ReportOverlay> overlays;
-  std::vector<SpeedErrorPoint> speed_vs_error;  // empty: no plot
+  std::vector<SpeedErrorPoint> speed_vs_error;  // a plot per group of two or more points; none otherwise
   std::string error_metric;                     // the y axis of the plot, e.g. "beauty.flip"
   // (term, definition) pairs for the definitions section, followed there by
   // the terms of compare.json's own "definitions" object that these leave out.

@@ -12,6 +12,7 @@ struct SpeedErrorPoint {
   std::string family;  // the technique it belongs to, e.g. "pcf"; points of a family share a colour
   double ms = 0.0;     // render time, milliseconds
   double error = 0.0;  // the page's error metric (ReportPage::error_metric), lower is better
+  std::string group{};  // the reference it is judged against: a page plots each group apart ("" = one plot)
 };
 
 // Indices of the front, by increasing time: the points with the least error
