@@ -5,6 +5,8 @@
 #include <regex>
 
 #include "common/image/image_io.h"
+#include "common/report/comparison_page.h"
+#include "common/util/atomic_file.h"
 #include "common/metrics/comparison.h"
 #include "common/render/scene_description.h"
 #include "common/report/comparison_report.h"
@@ -164,6 +166,9 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   const fs::path png = dir.root / "images" / (job.id + ".png");
   fs::create_directories(png.parent_path());
   write_image(image, png);
+  // The FLIP heat map against the reference, which the report shows beside the image.
+  const std::vector<std::uint8_t> heatmap = flip_heatmap_png(c);
+  write_text_atomically(flip_heatmap_path(png), std::string_view(reinterpret_cast<const char*>(heatmap.data()), heatmap.size()));
   r.image = fs::relative(png, dir.root).string();
   return r;
 }

@@ -9,7 +9,8 @@
 //     last image with the reference (common/metrics/comparison.h) and records
 //     the median, min and max of each pass, of the cost (the passes the study
 //     counts) and of the wall clock, every compare.json number, and the
-//     study's error.
+//     study's error; its image goes to images/<id>.png, with its FLIP heat map
+//     against the reference beside it (flip_heatmap_path).
 #include <filesystem>
 #include <map>
 #include <string>
@@ -29,6 +30,11 @@ struct RunDirectory {
 // reference jobs first) or the study's error metric names no number of the
 // comparison; what the renderers and loaders throw passes through.
 SuiteRecord run_job(const Manifest& manifest, const Job& job, const RunDirectory& dir);
+
+// A test job's FLIP heat map beside its image: images/<id>.flip.png.
+inline std::filesystem::path flip_heatmap_path(const std::filesystem::path& image) {
+  return std::filesystem::path(image).replace_extension(".flip.png");
+}
 
 // The compare.json numbers as "a.b.c" keys (arrays, definitions and the
 // images' metadata left out; nulls dropped).

@@ -132,13 +132,14 @@ void write_results(const fs::path& run_dir, const std::vector<SuiteRecord>& reco
   for (const SuiteRecord& r : records)
     for (const auto& [name, value] : r.metrics) metric_names.insert(name);
   std::string csv =
-      "job,id,study,effect,scene,family,label,curve,backend,width,height,repeats,cost_ms_median,cost_ms_min,"
+      "job,id,study,effect,scene,family,label,image,curve,backend,width,height,repeats,cost_ms_median,cost_ms_min,"
       "cost_ms_max,total_ms_median,error_metric,error";
   for (const std::string& m : metric_names) csv += "," + csv_field(m);
   csv += "\n";
   for (const SuiteRecord& r : records) {
     csv += std::to_string(r.job) + "," + r.id + "," + csv_field(r.study) + "," + r.effect + "," + csv_field(r.scene) +
-           "," + csv_field(r.family) + "," + csv_field(r.label) + "," + (r.curve ? "1" : "0") + "," + r.backend + "," +
+           "," + csv_field(r.family) + "," + csv_field(r.label) + "," + csv_field(r.image) + "," + (r.curve ? "1" : "0") +
+           "," + r.backend + "," +
            std::to_string(r.width) + "," + std::to_string(r.height) + "," + std::to_string(r.repeats) + "," +
            csv_number(r.cost_ms.median) + "," + csv_number(r.cost_ms.min) + "," + csv_number(r.cost_ms.max) + "," +
            csv_number(r.total_ms.median) + "," + csv_field(r.error_metric) + "," + csv_number(r.error);

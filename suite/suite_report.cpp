@@ -14,6 +14,7 @@
 #include "common/report/html_escape.h"
 #include "common/report/json_tables.h"
 #include "common/report/svg_plot.h"
+#include "suite/job_runner.h"
 
 namespace duo::suite {
 namespace {
@@ -27,7 +28,6 @@ constexpr std::size_t kMaxKeyMetrics = 6;
 
 // Additions to the single-comparison page's style sheet.
 constexpr const char* kSuiteCss = R"CSS(
-.scroll { overflow-x: auto; max-width: 100%; }
 .figs { display: grid; grid-template-columns: repeat(auto-fill, minmax(220px, 1fr)); gap: 16px; }
 .figs figure { max-width: 420px; }
 .figs figure.reference figcaption { color: var(--accent); }
@@ -50,19 +50,23 @@ std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t at) {
   return std::uint32_t(b[at]) << 24 | std::uint32_t(b[at + 1]) << 16 | std::uint32_t(b[at + 2]) << 8 | b[at + 3];
 }
 
-// The record's PNG as an <img> (its size from the IHDR chunk), or a note saying
-// why there is none.
-std::string image_html(const SuiteRecord& r, const fs::path& run_dir) {
-  if (r.image.empty()) return note("no image recorded");
-  std::ifstream in(run_dir / r.image, std::ios::binary);
-  if (!in) return note("image not found: " + esc(r.image));
+// A PNG of the run (relative to it) as an <img> (its size from the IHDR chunk)
+// that opens the file itself at full size, or a note saying why there is none.
+std::string png_html(const std::string& file, const std::string& alt, const fs::path& run_dir) {
+  if (file.empty()) return note("no image recorded");
+  std::ifstream in(run_dir / file, std::ios::binary);
+  if (!in) return note("image not found: " + esc(file));
   const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
   constexpr std::uint8_t kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 24 || !std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin()))
-    return note("not a PNG: " + esc(r.image));
-  return "<img src=\"data:image/png;base64," + base64_encode(bytes) + "\" width=\"" + std::to_string(be32(bytes, 16)) +
-         "\" height=\"" + std::to_string(be32(bytes, 20)) + "\" alt=\"" + esc(r.label) + "\">";
+    return note("not a PNG: " + esc(file));
+  return "<a href=\"" + esc(fs::path(file).generic_string()) + "\" title=\"open " + esc(file) +
+         " at full size\"><img src=\"data:image/png;base64," + base64_encode(bytes) + "\" width=\"" +
+         std::to_string(be32(bytes, 16)) + "\" height=\"" + std::to_string(be32(bytes, 20)) + "\" alt=\"" + esc(alt) +
+         "\"></a>";
 }
+
+std::string image_html(const SuiteRecord& r, const fs::path& run_dir) { return png_html(r.image, r.label, run_dir); }
 
 std::string name(const AnalysisPoint& p) { return "<b>" + esc(p.label) + "</b> (" + esc(p.family) + ")"; }
 
@@ -76,8 +80,16 @@ std::string pictures(const GroupAnalysis& a, const SuiteReportInput& in) {
   }
   for (std::size_t i : a.front) {
     const AnalysisPoint& p = a.group.points[i];
-    s += "<figure class=\"pareto\">" + image_html(in.records[p.record], in.run_dir) + "<figcaption>" + name(p) +
-         "<br>" + ms(p.ms) + " &middot; error " + num(p.error) + "</figcaption></figure>\n";
+    const SuiteRecord& r = in.records[p.record];
+    s += "<figure class=\"pareto\">" + image_html(r, in.run_dir) + "<figcaption>" + name(p) + "<br>" + ms(p.ms) +
+         " &middot; error " + num(p.error) + "</figcaption></figure>\n";
+    if (!r.image.empty()) {
+      const auto flip = r.metrics.find("beauty.flip");
+      s += "<figure class=\"heatmap\">" +
+           png_html(flip_heatmap_path(r.image).generic_string(), "FLIP of " + r.label, in.run_dir) +
+           "<figcaption>its LDR-FLIP against the reference (0 black … 1 white, magma)" +
+           (flip == r.metrics.end() ? std::string() : ": mean " + num(flip->second)) + "</figcaption></figure>\n";
+    }
   }
   return "<div class=\"figs\">\n" + s + "</div>\n";
 }
@@ -182,7 +194,7 @@ std::string jobs_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& r
 
   std::string s = "<table class=\"jobs\">\n<tr><th class=\"left\">configuration</th><th class=\"left\">family</th>"
                   "<th>backend</th><th>cost (median)</th><th>min&ndash;max</th><th>total (median)</th><th>runs</th>"
-                  "<th>error</th><th>Pareto</th>";
+                  "<th>error</th><th>Pareto</th><th class=\"left\">image</th>";
   for (const std::string& k : keys) s += "<th>" + esc(k) + "</th>";
   s += "</tr>\n";
   for (std::size_t i : rows) {
@@ -191,6 +203,10 @@ std::string jobs_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& r
          (r.curve ? " (curve)" : "") + "</td><td>" + esc(r.backend) + "</td><td>" + ms(r.cost_ms.median) + "</td><td>" +
          num(r.cost_ms.min) + "&ndash;" + num(r.cost_ms.max) + "</td><td>" + ms(r.total_ms.median) + "</td><td>" +
          std::to_string(r.repeats) + "</td><td>" + num(r.error) + "</td><td>" + (on_front.count(i) ? "&#9733;" : "") +
+         "</td><td class=\"left\">" +
+         (r.image.empty() ? std::string("&mdash;")
+                          : "<a href=\"" + esc(fs::path(r.image).generic_string()) + "\">" + esc(fs::path(r.image).filename().string()) +
+                                "</a>") +
          "</td>";
     for (const std::string& k : keys) {
       const auto m = r.metrics.find(k);
@@ -226,11 +242,11 @@ std::string group_section(std::size_t n, const GroupAnalysis& a, const SuiteRepo
   s += "</p>\n<h3>Pareto-optimal configurations</h3>\n" + pictures(a, in);
   s += "<h3>What to pick</h3>\n" + picks(a);
   s += "<h3>Equal time</h3>\n<p class=\"hint-text\">Per budget, the least error each family reaches at that cost or "
-       "less.</p>\n" + level_table(a, a.equal_time, true);
+       "less.</p>\n<div class=\"scroll\">" + level_table(a, a.equal_time, true) + "</div>\n";
   s += "<h3>Equal error</h3>\n<p class=\"hint-text\">Per target, the least cost at which each family's error is at "
-       "most that.</p>\n" + level_table(a, a.equal_error, false);
+       "most that.</p>\n<div class=\"scroll\">" + level_table(a, a.equal_error, false) + "</div>\n";
   s += "<h3>Crossover</h3>\n<p class=\"hint-text\">The first curve point whose error is at most the family's best "
-       "within the same time.</p>\n" + crossover_table(a);
+       "within the same time.</p>\n<div class=\"scroll\">" + crossover_table(a) + "</div>\n";
   s += "<h3>Every job</h3>\n<div class=\"scroll\">" + jobs_table(a, in.records) + "</div>\n";
   return s + "</section>\n";
 }

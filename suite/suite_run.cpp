@@ -149,11 +149,13 @@ std::size_t merge_runs(const std::vector<fs::path>& dirs, const fs::path& out, d
     torn += loaded.torn_lines;
     for (SuiteRecord& r : loaded.records) {
       if (!have.insert(r.job).second) continue;
-      // The images travel with their records, so the merged report shows them.
-      const fs::path from = d / r.image, to = out / r.image;
-      if (fs::path(r.image).is_relative() && fs::exists(from) && !fs::exists(to)) {
-        fs::create_directories(to.parent_path());
-        fs::copy_file(from, to);
+      // The images (and their FLIP heat maps) travel with their records, so the merged report shows them.
+      for (const fs::path& file : {fs::path(r.image), flip_heatmap_path(r.image)}) {
+        const fs::path from = d / file, to = out / file;
+        if (!r.image.empty() && file.is_relative() && fs::exists(from) && !fs::exists(to)) {
+          fs::create_directories(to.parent_path());
+          fs::copy_file(from, to);
+        }
       }
       records.push_back(std::move(r));
     }

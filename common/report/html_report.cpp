@@ -211,12 +211,14 @@ std::string html_report(const ReportPage& page) {
   if (!maps.empty()) maps = "<div class=\"grid\">" + maps + "</div>\n";
   if (!overlays.empty())
     overlays = "<div class=\"grid\">" + overlays + "</div>\n<p class=\"hint-text\">Acne: lit in the reference, "
-               "shadowed in the raster image. Leak: shadowed in the reference, lit in the raster image.</p>\n";
+               "shadowed in the raster image. Leak: shadowed in the reference, lit in the raster image. Both 3 px or "
+               "more from the reference's shadow edge; edge error: either, nearer.</p>\n";
   if (!defs.empty()) defs = "<dl class=\"defs\">\n" + defs + "</dl>\n";
   section("errors", "Error maps", maps);
   section("artefacts", "Shadow artefacts", overlays);
   section("speed", "Speed against error", plot(page));
-  section("metrics", "Metrics", json_tables_html(page.comparison, hints_from(definitions)));
+  const std::string tables = json_tables_html(page.comparison, hints_from(definitions));
+  section("metrics", "Metrics", tables.empty() ? "" : "<div class=\"scroll\">" + tables + "</div>\n");
   section("definitions", "Definitions", defs);
   if (!page.comparison.is_null())
     section("json", "Raw data", "<details><summary>compare.json</summary><pre>" +

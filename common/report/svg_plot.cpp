@@ -14,7 +14,7 @@ namespace {
 // Plot geometry, SVG user units (CSS pixels at 100 %).
 constexpr double kWidth = 820, kHeight = 480;
 constexpr double kLeft = 78, kRight = 24, kTop = 40, kBottom = 56;
-constexpr double kPlotW = kWidth - kLeft - kRight, kPlotH = kHeight - kTop - kBottom;
+constexpr double kPlotW = kWidth - kLeft - kRight;
 constexpr double kCharWidth = 6.4;  // average advance of the 11 px label font
 // Family colours: distinguishable with the common colour-vision deficiencies.
 constexpr const char* kPalette[] = {"#56b4e9", "#e69f00", "#009e73", "#f0e442",
@@ -85,6 +85,22 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   std::vector<SpeedErrorPoint> pts;
   std::copy_if(points.begin(), points.end(), std::back_inserter(pts), plottable);
   if (pts.empty()) return "";
+  // Families in first-seen order, one colour each; the legend wraps into rows
+  // above the plot, which moves down to make room.
+  std::vector<std::string> families;
+  for (const SpeedErrorPoint& p : pts)
+    if (std::find(families.begin(), families.end(), p.family) == families.end()) families.push_back(p.family);
+  const auto legend_name = [](const std::string& f) { return f.empty() ? std::string("(no family)") : f; };
+  const auto item_width = [&](const std::string& name) { return 28 + kCharWidth * double(name.size()); };
+  const std::string front_legend = "Pareto front (least error for the time)";
+  int rows = 1;
+  for (double lx = kLeft; const std::string& f : families) {
+    if (lx + item_width(legend_name(f)) > kWidth - kRight && lx > kLeft) ++rows, lx = kLeft;
+    lx += item_width(legend_name(f));
+  }
+  constexpr double kLegendRow = 18;
+  const double top = kTop + kLegendRow * (rows - 1), height = kHeight + kLegendRow * (rows - 1);
+  const double kPlotH = height - top - kBottom;
   // An error of 0 (a perfect score) has no place on a log axis: such points sit
   // on a "0" line a third of a decade below the least positive error.
   double least = std::numeric_limits<double>::infinity(), most = 0.0;
@@ -99,22 +115,22 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   const auto [tmin, tmax] = std::minmax_element(pts.begin(), pts.end(), by_ms);
   const LogAxis ax(tmin->ms, tmax->ms), ay(zeros ? zero_at : least, most);
   auto X = [&](double ms) { return kLeft + ax.frac(ms) * kPlotW; };
-  auto Y = [&](double e) { return kTop + (1.0 - ay.frac(e)) * kPlotH; };
+  auto Y = [&](double e) { return top + (1.0 - ay.frac(e)) * kPlotH; };
   const std::string metric = html_escape(error_metric.empty() ? std::string("error") : error_metric);
 
-  std::string s = "<svg class=\"plot\" viewBox=\"0 0 " + num(kWidth) + " " + num(kHeight) +
+  std::string s = "<svg class=\"plot\" viewBox=\"0 0 " + num(kWidth) + " " + num(height) +
                   "\" role=\"img\" aria-label=\"render time against " + metric + "\">\n";
-  s += "<rect class=\"frame\" x=\"" + num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(kPlotW) +
+  s += "<rect class=\"frame\" x=\"" + num(kLeft) + "\" y=\"" + num(top) + "\" width=\"" + num(kPlotW) +
        "\" height=\"" + num(kPlotH) + "\"/>\n";
 
   // Grid lines and labels at the major ticks, short marks at the minor ones.
   std::vector<double> major, minor;
   ax.ticks(major, minor);
-  for (double v : minor) s += line("minor", X(v), kTop + kPlotH, X(v), kTop + kPlotH - 4);
+  for (double v : minor) s += line("minor", X(v), top + kPlotH, X(v), top + kPlotH - 4);
   for (double v : major) {
     char label[32];
     std::snprintf(label, sizeof label, "%g", v);
-    s += line("grid", X(v), kTop, X(v), kTop + kPlotH) + text("tick", X(v), kTop + kPlotH + 16, "middle", label);
+    s += line("grid", X(v), top, X(v), top + kPlotH) + text("tick", X(v), top + kPlotH + 16, "middle", label);
   }
   major.clear();
   minor.clear();
@@ -127,8 +143,8 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
     s += line("grid", kLeft, Y(v), kLeft + kPlotW, Y(v)) + text("tick", kLeft - 6, Y(v) + 4, "end", label);
   }
   if (zeros) s += line("zero", kLeft, Y(zero_at), kLeft + kPlotW, Y(zero_at)) + text("tick", kLeft - 6, Y(zero_at) + 4, "end", "0");
-  s += text("axis", kLeft + kPlotW / 2, kHeight - 14, "middle", "render time (ms, log scale)");
-  s += "<text class=\"axis\" transform=\"translate(18 " + num(kTop + kPlotH / 2) +
+  s += text("axis", kLeft + kPlotW / 2, height - 14, "middle", "render time (ms, log scale)");
+  s += "<text class=\"axis\" transform=\"translate(18 " + num(top + kPlotH / 2) +
        ") rotate(-90)\" text-anchor=\"middle\">" + metric + " (log scale)</text>\n";
 
   // The front as a staircase: after each front point the best error stays
@@ -150,10 +166,6 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   }
   s += "<path class=\"front\" d=\"" + path + "\"/>\n";
 
-  // Families in first-seen order, one colour each.
-  std::vector<std::string> families;
-  for (const SpeedErrorPoint& p : pts)
-    if (std::find(families.begin(), families.end(), p.family) == families.end()) families.push_back(p.family);
   auto colour = [&](const std::string& f) {
     const auto i = std::size_t(std::find(families.begin(), families.end(), f) - families.begin());
     return kPalette[i % std::size(kPalette)];
@@ -210,7 +222,7 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
       for (const Box& t : taken) cost += c.overlap(t);
       for (const Box& l : labels) cost += 1e6 * c.overlap(l);  // covering a label is worse than anything
       // Leaving the plot area costs as much as covering a point.
-      cost += w * h * double(c.x0 < kLeft || c.x1 > kLeft + kPlotW || c.y0 < kTop || c.y1 > kTop + kPlotH);
+      cost += w * h * double(c.x0 < kLeft || c.x1 > kLeft + kPlotW || c.y0 < top || c.y1 > top + kPlotH);
       if (cost < best) best = cost, chosen = c;
     }
     if (best >= 1e6) continue;  // thinned: it would cover another label
@@ -219,15 +231,17 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
     s += text("label", chosen.x0, chosen.y1 - 2, "start", html_escape(p.label));
   }
 
-  // Legend across the top: families, then the front.
-  double lx = kLeft;
+  // Legend across the top, in rows: families, then the front.
+  double lx = kLeft, ly = 20;
   for (const std::string& f : families) {
-    const std::string name = f.empty() ? std::string("(no family)") : f;
-    s += circle(lx + 5, 20, 5, colour(f)) + text("legend", lx + 14, 24, "start", html_escape(name));
-    lx += 28 + kCharWidth * double(name.size());
+    const std::string name = legend_name(f);
+    if (lx + item_width(name) > kWidth - kRight && lx > kLeft) lx = kLeft, ly += kLegendRow;
+    s += circle(lx + 5, ly, 5, colour(f)) + text("legend", lx + 14, ly + 4, "start", html_escape(name));
+    lx += item_width(name);
   }
-  s += "<path class=\"front\" d=\"M" + num(lx) + " 14 H" + num(lx + 10) + " V26 H" + num(lx + 20) + "\"/>" +
-       text("legend", lx + 26, 24, "start", "Pareto front (least error for the time)");
+  if (lx + 26 + kCharWidth * double(front_legend.size()) > kWidth - kRight) lx = kLeft, ly += kLegendRow;
+  s += "<path class=\"front\" d=\"M" + num(lx) + " " + num(ly - 6) + " H" + num(lx + 10) + " V" + num(ly + 6) + " H" +
+       num(lx + 20) + "\"/>" + text("legend", lx + 26, ly + 4, "start", front_legend);
   return s + "</svg>\n";
 }
 
