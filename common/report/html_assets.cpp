@@ -68,6 +68,7 @@ figure.single { max-width: 900px; }
 .tables { display: flex; flex-wrap: wrap; gap: 0 40px; align-items: flex-start; }
 table { border-collapse: collapse; margin: 4px 0 10px; font-variant-numeric: tabular-nums; }
 .scroll { overflow-x: auto; max-width: 100%; }
+.warn { color: #e69f00; border-left: 3px solid #e69f00; padding: 4px 10px; max-width: 60em; }
 th, td { padding: 3px 12px; border-bottom: 1px solid var(--line); text-align: right; white-space: nowrap; }
 th { font-weight: 500; color: var(--dim); }
 table.kv th, th.row { text-align: left; color: var(--text); }

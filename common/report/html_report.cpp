@@ -209,6 +209,13 @@ std::string html_report(const ReportPage& page) {
   for (const auto& [term, text] : definitions)
     defs += "<dt>" + html_escape(term) + "</dt><dd>" + html_escape(text) + "</dd>\n";
   if (!maps.empty()) maps = "<div class=\"grid\">" + maps + "</div>\n";
+  // A noisy reference: say when the difference is no larger than its own noise.
+  const json& c = page.comparison;
+  if (c.is_object() && c.contains("reference_noise") && c["reference_noise"].value("within_floor", false))
+    maps = "<p class=\"warn\">Within the reference's noise: the difference (noise-corrected grey MSE " +
+           fmt(c["reference_noise"].value("noise_corrected_mse", NAN)) + ") is no larger than the reference's own noise (" +
+           fmt(c["reference_noise"].value("mse_floor", NAN)) + "), so these maps and the beauty metrics show that noise "
+           "more than the test's error. Render the reference with more samples.</p>\n" + maps;
   if (!overlays.empty())
     overlays = "<div class=\"grid\">" + overlays + "</div>\n<p class=\"hint-text\">Acne: lit in the reference, "
                "shadowed in the raster image. Leak: shadowed in the reference, lit in the raster image. Both 3 px or "

@@ -2,6 +2,7 @@
 // or usage, 3 runtime failure), errors that name the file and place, and outputs
 // that are complete or absent.
 #include <fstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -12,6 +13,7 @@
 
 #include "common/image/image_io.h"
 #include "common/util/subprocess.h"
+#include "common/util/text_file.h"
 #include "tests/app/run_cli.h"
 #include "tests/support/temp_dir.h"
 
@@ -205,11 +207,32 @@ TEST_F(Cli, ComparesPlainRgbImagesToo) {
   EXPECT_EQ(heatmap.width(), 48);
   EXPECT_NE(std::ifstream(at("c.html")).peek(), EOF);
 
-  // The folder's report gathers the comparison.
+  // The folder's report gathers the comparison: one result, so no plot.
   r = run("report " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "report.html"));
+  EXPECT_EQ(read_text(dir / "report.html").find("<svg class=\"plot\""), std::string::npos);
   EXPECT_EQ(run("report " + at("nowhere")).status, 2);
+
+  // Results against two references are plotted apart, each once it has two
+  // points (renders, whose metadata carries their time): a against b and c,
+  // b against c and a.
+  fs::remove(at("c.json"));
+  for (const auto& [name, radiance] : {std::pair{"a", "17,12,4"}, std::pair{"b", "8,8,8"}, std::pair{"c", "4,4,4"}})
+    ASSERT_EQ(run("render " + cornell + " --backend raytrace" + small + " --set lights.ceiling.radiance=[" + radiance +
+                  "] -o " + at(std::string(name) + ".exr")).status, 0);
+  for (const auto& [ref, test, name] : {std::tuple{"a", "b", "ab"}, std::tuple{"a", "c", "ac"}, std::tuple{"b", "c", "bc"},
+                                        std::tuple{"b", "a", "ba"}})
+    ASSERT_EQ(run(std::string("compare ") + at(std::string(ref) + ".exr") + " " + at(std::string(test) + ".exr") +
+                  " --json " + at(std::string(name) + ".json")).status, 0);
+  r = run("report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string html = read_text(dir / "report.html");
+  EXPECT_NE(html.find("<h3>Against "), std::string::npos) << "one heading per reference";
+  std::size_t plots = 0;
+  for (std::size_t at_ = html.find("<svg class=\"plot\""); at_ != std::string::npos; at_ = html.find("<svg class=\"plot\"", at_ + 1))
+    ++plots;
+  EXPECT_EQ(plots, 2u) << "a's two results and b's two results, each against its own reference";
 }
 
 TEST_F(Cli, CompareRejectsMissingAndMismatchedImages) {

@@ -393,5 +393,16 @@ TEST(HtmlReport, LoadsInChromiumWithoutErrors) {
   else fs::remove_all(dir);
 }
 
+// A comparison within its reference's noise floor says so, above the error maps.
+TEST(HtmlReport, SaysWhenTheDifferenceIsWithinTheReferencesNoise) {
+  ReportPage p;
+  p.title = "noisy";
+  p.comparison = {{"reference_noise", {{"grey_mse", 0.015}, {"mse_floor", 0.01}, {"noise_corrected_mse", 0.005},
+                                       {"within_floor", true}}}};
+  EXPECT_NE(html_report(p).find("Within the reference's noise"), std::string::npos);
+  p.comparison["reference_noise"]["within_floor"] = false;
+  EXPECT_EQ(html_report(p).find("Within the reference's noise"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace duo

@@ -182,6 +182,11 @@ TEST_F(SuiteReport, EmbedsTheParetoImagesAndTheReferenceAndNotesMissingOnes) {
   EXPECT_NE(html.find("<p class=\"note\">image not found: images/missing.png</p>"), std::string::npos);
   EXPECT_NE(html.find("<p class=\"note\">no image recorded</p>"), std::string::npos);
   EXPECT_NE(html.find("reference: reference rt (raytrace)"), std::string::npos);
+  // Each thumbnail opens its file; each Pareto-optimal one has its FLIP heat
+  // map beside it (the job writes images/<id>.flip.png; none here yet: noted).
+  EXPECT_NE(html.find("<a href=\"images/hard.png\""), std::string::npos);
+  EXPECT_NE(html.find("its LDR-FLIP against the reference"), std::string::npos);
+  EXPECT_NE(html.find("image not found: images/hard.flip.png"), std::string::npos);
 
   // A file that is not a PNG is a note too, not an embedded blob.
   std::ofstream(dir / "images/hard.png") << "not a png";
