@@ -47,11 +47,11 @@ int run_report(const std::string& run_dir, const std::string& output) {
     if (!t.contains("total_ms")) continue;
     // Grouped by reference image: a FLIP against a path-traced reference is not
     // one against the Whitted image.
-    const std::string reference = j["files"].value("reference", std::string("?"));
+    const std::string reference_file = j["files"].value("reference", std::string("?"));
     const std::string backend = j["reference"].is_object() ? j["reference"].value("backend", std::string("?")) : "?";
     page.speed_vs_error.push_back({fs::relative(path, run_dir).string(), t.value("backend", "test"),
                                    std::stod(t["total_ms"].get<std::string>()), flip(j),
-                                   backend + " reference " + fs::path(reference).filename().string()});
+                                   backend + " reference " + fs::path(reference_file).filename().string()});
   }
   const fs::path out = output.empty() ? fs::path(run_dir) / "report.html" : fs::path(output);
   write_text_atomically(out, html_report(page));
