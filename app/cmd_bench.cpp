@@ -14,6 +14,7 @@
 #include "bench/embree_ceilings.h"
 #include "bench/integrator_throughput.h"
 #include "bench/metric_throughput.h"
+#include "bench/pass_clock_check.h"
 #include "bench/raster_passes.h"
 #include "bench/scaling.h"
 #include "common/util/atomic_file.h"
@@ -125,8 +126,22 @@ int run_bench(const BenchArgs& args) {
     out["metrics"][m.metric] = {{"ms", stats_json(m.ms)}, {"megapixels_per_s", m.megapixels_per_s}, {"runs", runs}};
   }
 
+  // Whether each pass clock measures the work (raster/gl/timer.h), before the
+  // figures it times.
+  std::printf("pass clocks against the wall clock around a 1024^2 fill pass of known cost (trusted at >= %.0f %%):\n",
+              100 * bench::PassClockCheck::kTrustedRatio);
+  for (const bench::PassClockCheck& c : bench::check_pass_clocks(std::max(runs, 5))) {
+    std::printf("  %-10s registers %8.3f ms of %8.3f ms wall: %5.1f %% %s\n", c.clock.c_str(), c.reported_ms.median,
+                c.wall_ms.median, 100 * c.ratio, c.trusted() ? "(trusted)" : "(misses the work: not used)");
+    out["raster"]["pass_clock_check"].push_back({{"clock", c.clock},
+                                                 {"reported_ms", stats_json(c.reported_ms)},
+                                                 {"wall_ms", stats_json(c.wall_ms)},
+                                                 {"ratio", c.ratio},
+                                                 {"trusted", c.trusted()}});
+  }
   const bench::RasterPassBench raster = bench::raster_pass_bench(runs, args.quick);
-  std::printf("rasterizer: %s, GL timer queries, %d runs after a warm-up frame\n", raster.device.c_str(), runs);
+  std::printf("rasterizer: %s, passes timed by the %s clock, %d runs after a warm-up frame\n", raster.device.c_str(),
+              raster.pass_clock.c_str(), runs);
   std::printf("%-22s %-58s %10s %10s %10s\n", "raster pass", "configuration", "median ms", "min", "max");
   for (const bench::RasterPassRow& r : raster.rows) {
     std::printf("%-22s %-58s %10.3f %10.3f %10.3f\n", r.pass.c_str(), r.configuration.c_str(), r.ms.median, r.ms.min,
@@ -140,6 +155,7 @@ int run_bench(const BenchArgs& args) {
               bench::RasterPassBench::kTargetMs, raster.meets_target() ? "meets the target" : "misses the target",
               raster.total_ms.median, raster.total_ms.min, raster.total_ms.max);
   out["raster"]["device"] = raster.device;
+  out["raster"]["pass_clock"] = raster.pass_clock;
   out["raster"]["runs"] = runs;
   out["raster"]["target_frame"] = {{"configuration", "cornell-box 1024^2, shadow.resolution=2048"},
                                    {"frame_ms", stats_json(raster.frame_ms)},

@@ -5,6 +5,7 @@ add_library(duo_bench STATIC
   embree_ceilings.cpp
   integrator_throughput.cpp
   metric_throughput.cpp
+  pass_clock_check.cpp
   raster_passes.cpp
   tutorial_pathtracer.cpp
   scaling.cpp

@@ -33,7 +33,7 @@ PassFilter named_or_dotted(std::string_view stem) {
 struct Frames {
   std::vector<std::vector<PassTime>> passes;
   std::vector<double> total_ms;
-  std::string device;
+  std::string device, pass_clock;
 
   RunStats ms(const PassFilter& counts, double divisor = 1.0) const {
     std::vector<double> runs;
@@ -57,6 +57,7 @@ Frames render_frames(const Scene& scene, const nlohmann::json& settings, int run
     for (const auto& [key, value] : settings.items()) s.set(key, value);
     RenderResult result = raster::render(scene, s);
     out.device = result.device;
+    out.pass_clock = result.image.metadata["raster.pass_clock"];
     if (r == 0) continue;
     out.passes.push_back(std::move(result.passes));
     out.total_ms.push_back(result.total_ms);
@@ -127,6 +128,7 @@ RasterPassBench raster_pass_bench(int runs, bool quick) {
     out.frame_ms = frames.ms(counts_in_frame);
     out.total_ms = run_stats(frames.total_ms);
     out.device = frames.device;
+    out.pass_clock = frames.pass_clock;
   }
   {
     const Frames frames = render_frames(cornell, {{"shadow.resolution", 2048}, {"aa", 2}}, runs);

@@ -1,6 +1,7 @@
 #pragma once
-// The rasterizer's passes in `duorender bench`, in milliseconds from GL timer
-// queries (raster::render's RenderResult::passes): the shadow map per light type
+// The rasterizer's passes in `duorender bench`, in milliseconds by the
+// renderer's default pass clock (raster::render's RenderResult::passes: wall
+// time closed by glFinish, raster/gl/timer.h): the shadow map per light type
 // and map size, the G-buffer, lighting and the aa = 2 resolve, AO (the bake per direction,
 // SSAO, GTAO), the reflection cube's capture, and issue 9's target frame, a
 // 1024² Cornell box with a 2048² shadow map, under 50 ms on llvmpipe.
@@ -16,11 +17,12 @@ namespace duo::bench {
 struct RasterPassRow {
   std::string pass;           // the pass names summed, e.g. "shadow.ceiling", "ssao + ao_blur"
   std::string configuration;  // scene, size and settings, e.g. "point light, 2048² map, cornell-box 1024²"
-  RunStats ms;                // GL timer-query milliseconds over the timed runs
+  RunStats ms;                // milliseconds over the timed runs
 };
 
 struct RasterPassBench {
   std::string device;  // the GL renderer string
+  std::string pass_clock;  // the clock the passes were timed by (raster.pass_clock metadata)
   int runs = 0;        // timed frames per configuration, after one untimed warm-up
   std::vector<RasterPassRow> rows;
   // Issue 9's target: cornell-box at 1024², shadow.resolution=2048.

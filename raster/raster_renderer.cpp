@@ -88,6 +88,13 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   // [raster.camera_relative] true: every pass works in the camera-relative
   // frame below; false: in world coordinates, for comparison.
   const bool camera_relative = settings.get<bool>("raster.camera_relative", true);
+  // [raster.pass_clock] wall (default) | gpu_query: how each pass is timed
+  // (raster/gl/timer.h). Wall time closed by glFinish includes the work on
+  // every driver; GL timer queries miss llvmpipe's rasterization.
+  const std::string clock_name = settings.get<std::string>("raster.pass_clock", "wall");
+  if (clock_name != "wall" && clock_name != "gpu_query")
+    throw InputError("--set raster.pass_clock=" + clock_name + ": expected wall or gpu_query");
+  const gl::PassClock pass_clock = clock_name == "wall" ? gl::PassClock::Wall : gl::PassClock::GpuQuery;
   // Samples per pixel side of the frame after the G-buffer: aa, or 2 for msaa = 4.
   const int aa = supersampling.block();
   settings.require_all_used();  // a key no raster technique read is a typo
@@ -116,7 +123,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   const GpuScene gpu_scene(scene);
   const Bounds3 bounds = scene.bounds();
 
-  gl::PassTimer timer;
+  gl::PassTimer timer(pass_clock);
   GBuffer gbuffer;
   run_pass(errors, timer, "gbuffer",
            [&] { gbuffer = device.gbuffer_pass().execute(gpu_scene, scene.camera, bounds, supersampling, camera_depth); });
@@ -263,6 +270,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();
   result.image.metadata["raster.device"] = result.device;
+  result.image.metadata["raster.pass_clock"] = gl::pass_clock_name(pass_clock);
   result.total_ms = ms_since(start);
   return result;
 }

@@ -145,6 +145,8 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
     costs.push_back(cost);
     totals.push_back(result.total_ms);
     r.device = result.device;
+    if (const auto clock = result.image.metadata.find("raster.pass_clock"); clock != result.image.metadata.end())
+      r.pass_clock = clock->second;
     image = std::move(result.image);
   }
   r.repeats = job.repeats;

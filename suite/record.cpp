@@ -43,7 +43,8 @@ Json to_json(const SuiteRecord& r) {
           {"error", r.error},
           {"image", r.image},
           {"reference", r.reference},
-          {"device", r.device}};
+          {"device", r.device},
+          {"pass_clock", r.pass_clock}};
 }
 
 SuiteRecord record_from_json(const Json& j, const std::string& where) {
@@ -72,6 +73,7 @@ SuiteRecord record_from_json(const Json& j, const std::string& where) {
     r.image = j.at("image").get<std::string>();
     r.reference = j.at("reference").get<std::string>();
     r.device = j.at("device").get<std::string>();
+    r.pass_clock = j.value("pass_clock", std::string("gpu_query"));  // records from before the key timed by queries
     return r;
   } catch (const Json::exception& e) {
     throw InputError(where + ": not a suite result record (" + e.what() + ")");

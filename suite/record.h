@@ -43,6 +43,9 @@ struct SuiteRecord {
   std::string image;         // the image's tone-mapped PNG, relative to the run directory (absolute: a shared cache elsewhere)
   std::string reference;     // the reference job's id
   std::string device;        // the renderer's device string
+  // How the passes were timed: "wall" (the steady clock, closed by glFinish on
+  // the rasterizer: raster/gl/timer.h) or "gpu_query" (GL timer queries).
+  std::string pass_clock = "wall";
 };
 
 nlohmann::json to_json(const SuiteRecord& r);

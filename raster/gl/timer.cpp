@@ -2,16 +2,30 @@
 
 namespace duo::raster::gl {
 
+const char* pass_clock_name(PassClock clock) { return clock == PassClock::Wall ? "wall" : "gpu_query"; }
+
 void PassTimer::begin(std::string name) {
-  Entry entry{std::move(name), create_query(GL_TIME_ELAPSED), 0.0};
-  glBeginQuery(GL_TIME_ELAPSED, entry.query.get());
-  entries_.push_back(std::move(entry));
+  if (clock_ == PassClock::Wall) {
+    glFinish();  // what earlier passes left running is theirs
+    entries_.push_back({std::move(name), Query(), 0.0});
+    started_ = std::chrono::steady_clock::now();
+  } else {
+    Entry entry{std::move(name), create_query(GL_TIME_ELAPSED), 0.0};
+    glBeginQuery(GL_TIME_ELAPSED, entry.query.get());
+    entries_.push_back(std::move(entry));
+  }
   open_ = true;
 }
 
 void PassTimer::end() {
   if (!open_) return;
-  glEndQuery(GL_TIME_ELAPSED);
+  if (clock_ == PassClock::Wall) {
+    glFinish();  // the pass's work, done
+    entries_.back().ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+  } else {
+    glEndQuery(GL_TIME_ELAPSED);
+  }
   open_ = false;
 }
 

@@ -1,8 +1,15 @@
 #pragma once
-// GPU time per pass from GL_TIME_ELAPSED queries, which measure when the GPU
-// (or llvmpipe's rasterizer threads) actually runs the pass's commands, not
-// when the CPU issued them. Results are read once, after the last pass, so
-// the queries never stall the pipeline between passes.
+// Time per pass, by one of two clocks:
+//   wall (the default): glFinish, then the steady clock around the pass, then
+//     glFinish again before the clock stops, so the time includes all the work
+//     the pass's commands cause, on any driver. The finishes serialise the
+//     frame, which is what a cost per pass means.
+//   gpu_query: GL_TIME_ELAPSED queries, read once after the last pass, which
+//     do not stall the pipeline between passes. On Mesa's llvmpipe they miss
+//     the rasterization itself (a 1024² MRT fill of 11.3 ms wall registers
+//     0.14 ms), so they are trusted only where `duorender bench` validates them
+//     (bench/raster_passes.h: the clock check).
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -11,9 +18,17 @@
 
 namespace duo::raster::gl {
 
+enum class PassClock { Wall, GpuQuery };
+
+// "wall" or "gpu_query": the name the setting raster.pass_clock takes and metadata records.
+const char* pass_clock_name(PassClock clock);
+
 class PassTimer {
  public:
-  // Starts timing the pass `name`; queries of this kind cannot nest.
+  explicit PassTimer(PassClock clock = PassClock::Wall) : clock_(clock) {}
+  PassClock clock() const { return clock_; }
+
+  // Starts timing the pass `name`; passes cannot nest.
   void begin(std::string name);
   void end();
   // A time measured elsewhere (wall-clock), kept in order with the others.
@@ -24,11 +39,13 @@ class PassTimer {
  private:
   struct Entry {
     std::string name;
-    Query query;   // empty for add()ed times
+    Query query;   // gpu_query passes; empty for the others
     double ms = 0.0;
   };
+  PassClock clock_;
   std::vector<Entry> entries_;
   bool open_ = false;
+  std::chrono::steady_clock::time_point started_;  // wall: when the open pass began
 };
 
 }  // namespace duo::raster::gl
