@@ -154,6 +154,25 @@ int run_bench(const BenchArgs& args) {
               raster.frame_ms.median, raster.frame_ms.min, raster.frame_ms.max, raster.meets_target() ? "<" : ">=",
               bench::RasterPassBench::kTargetMs, raster.meets_target() ? "meets the target" : "misses the target",
               raster.total_ms.median, raster.total_ms.min, raster.total_ms.max);
+  std::printf("issue 20 frame (cornell-box as shipped, area light, 1024^2, shadow.resolution=2048): %.2f ms (min "
+              "%.2f, max %.2f) against a fill floor of %.2f ms (",
+              raster.area_frame_ms.median, raster.area_frame_ms.min, raster.area_frame_ms.max, raster.floor_ms());
+  for (std::size_t i = 0; i < raster.floors.size(); ++i)
+    std::printf("%s%s %.2f", i ? ", " : "", raster.floors[i].pass.c_str(), raster.floors[i].ms.median);
+  std::printf("): %.2fx, %s; whole render call %.2f ms (min %.2f, max %.2f): %s %.0f ms\n",
+              raster.floor_ms() > 0 ? raster.area_frame_ms.median / raster.floor_ms() : 0.0,
+              raster.frame_near_floor() ? "within 2x" : "OVER 2x", raster.area_total_ms.median,
+              raster.area_total_ms.min, raster.area_total_ms.max, raster.whole_render_in_time() ? "under" : "OVER",
+              bench::RasterPassBench::kWholeRenderMs);
+  nlohmann::json floors = nlohmann::json::array();
+  for (const bench::FillFloor& f : raster.floors) floors.push_back({{"pass", f.pass}, {"ms", stats_json(f.ms)}});
+  out["raster"]["area_light_frame"] = {{"configuration", "cornell-box 1024^2, shadow.resolution=2048"},
+                                       {"frame_ms", stats_json(raster.area_frame_ms)},
+                                       {"total_ms", stats_json(raster.area_total_ms)},
+                                       {"fill_floors", floors},
+                                       {"floor_ms", raster.floor_ms()},
+                                       {"within_2x_floor", raster.frame_near_floor()},
+                                       {"whole_render_under_250_ms", raster.whole_render_in_time()}};
   out["raster"]["device"] = raster.device;
   out["raster"]["pass_clock"] = raster.pass_clock;
   out["raster"]["runs"] = runs;

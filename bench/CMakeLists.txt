@@ -3,6 +3,7 @@
 # here, never by timed unit tests.
 add_library(duo_bench STATIC
   embree_ceilings.cpp
+  fill_floor.cpp
   integrator_throughput.cpp
   metric_throughput.cpp
   pass_clock_check.cpp

@@ -131,6 +131,16 @@ RasterPassBench raster_pass_bench(int runs, bool quick) {
     out.pass_clock = frames.pass_clock;
   }
   {
+    const Frames frames = render_frames(scene_at("scenes/cornell-box.json", 1024, 1024), {{"shadow.resolution", 2048}}, runs);
+    add("gbuffer", "cornell-box (area light) 1024^2", frames.ms(named("gbuffer")));
+    add("shadow.ceiling", "area light: 2048^2 cube map", frames.ms(named("shadow.ceiling")));
+    add("lighting", "cornell-box (area light) 1024^2, shadow.resolution=2048", frames.ms(named("lighting")));
+    add("readback", "cornell-box (area light) 1024^2, 12 channels", frames.ms(named("readback")));
+    out.area_frame_ms = frames.ms(counts_in_frame);
+    out.area_total_ms = run_stats(frames.total_ms);
+    out.floors = fill_floors(cornell_frame_shapes(1024, 1024, 2048), runs);
+  }
+  {
     const Frames frames = render_frames(cornell, {{"shadow.resolution", 2048}, {"aa", 2}}, runs);
     add("resolve", "cornell-box 1024^2, aa=2 (2048^2 G-buffer)", frames.ms(named("resolve")));
   }

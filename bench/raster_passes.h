@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench/fill_floor.h"
 #include "bench/run_stats.h"
 #include "common/render/render_result.h"
 
@@ -30,6 +31,21 @@ struct RasterPassBench {
   RunStats total_ms;  // wall clock of each whole raster::render call
   static constexpr double kTargetMs = 50.0;
   bool meets_target() const { return frame_ms.median < kTargetMs; }
+
+  // Issue 20's targets: scenes/cornell-box.json as it is (its area light,
+  // shadowed by a cube map), 1024², shadow.resolution=2048.
+  RunStats area_frame_ms;  // frame_ms() of each run
+  RunStats area_total_ms;  // the whole raster::render call, as the CLI prints it
+  std::vector<FillFloor> floors;  // the fill floor of each of its passes' shapes (bench/fill_floor.h)
+  double floor_ms() const {
+    double sum = 0.0;
+    for (const FillFloor& f : floors) sum += f.ms.median;
+    return sum;
+  }
+  static constexpr double kFloorFactor = 2.0;     // the frame within 2× its floor
+  static constexpr double kWholeRenderMs = 250.0;  // the whole call under 250 ms
+  bool frame_near_floor() const { return area_frame_ms.median <= kFloorFactor * floor_ms(); }
+  bool whole_render_in_time() const { return area_total_ms.median < kWholeRenderMs; }
 };
 
 // What a frame costs: every pass but the one-off CPU preparation (lighting_setup,

@@ -6,6 +6,7 @@ add_library(raster STATIC
   gl/egl_context.cpp
   gl/framebuffer.cpp
   gl/program.cpp
+  gl/target_cache.cpp
   gl/timer.cpp
   passes/gbuffer_pass.cpp
   passes/lighting_pass.cpp

@@ -21,6 +21,7 @@
 #include "common/util/resource_limits.h"
 #include "raster/ao/ao_options.h"
 #include "raster/gl/framebuffer.h"
+#include "raster/gl/target_cache.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
@@ -118,6 +119,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
                                    aa * scene.camera.width, aa * scene.camera.height);
   // Before any GL allocation, and after the GL size limits (whose message is the more specific).
   require_frame_memory(scene, shadow_options, supersampling);
+  gl::target_cache::begin_frame();  // the previous frame's targets are taken back by this one
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
   const GpuScene gpu_scene(scene);

@@ -1,6 +1,7 @@
 #include "raster/render_device.h"
 
 #include "raster/gl/framebuffer.h"
+#include "raster/gl/target_cache.h"
 #include "raster/gl/timer.h"
 
 namespace duo::raster {
@@ -70,6 +71,7 @@ RenderDevice::~RenderDevice() {
   try {
     context_.make_current();
     passes_.reset();
+    gl::target_cache::clear();
   } catch (...) {
     // At exit nothing can be done about a context that will not bind; the
     // process's end frees it.

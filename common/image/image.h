@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/util/large_buffer.h"
+
 namespace duo {
 
 class Image {
@@ -31,8 +33,8 @@ class Image {
   std::span<float> pixel(int x, int y) { return {data_.data() + index(x, y), channels_.size()}; }
   std::span<const float> pixel(int x, int y) const { return {data_.data() + index(x, y), channels_.size()}; }
 
-  std::vector<float>& data() { return data_; }
-  const std::vector<float>& data() const { return data_; }
+  FloatBuffer& data() { return data_; }
+  const FloatBuffer& data() const { return data_; }
 
   // Free-form string metadata, stored as EXR header attributes "duorender:<key>".
   std::map<std::string, std::string> metadata;
@@ -43,7 +45,7 @@ class Image {
   }
   int width_ = 0, height_ = 0;
   std::vector<std::string> channels_;
-  std::vector<float> data_;
+  FloatBuffer data_;  // huge pages: common/util/large_buffer.h
 };
 
 }  // namespace duo

@@ -14,11 +14,11 @@ namespace {
 // `image` with every non-finite value zeroed, flagging the pixels that had one:
 // `image` itself when it has none, else a copy of it kept in `copy`.
 const Image& zero_nonfinite(const Image& image, std::optional<Image>& copy, std::vector<std::uint8_t>& bad) {
-  const std::vector<float>& in = image.data();
+  const FloatBuffer& in = image.data();
   if (std::all_of(in.begin(), in.end(), [](float v) { return std::isfinite(v); })) return image;
   Image& out = copy.emplace(image);
   const int channels = out.channel_count();
-  std::vector<float>& data = out.data();
+  FloatBuffer& data = out.data();
   for (std::size_t p = 0; p < bad.size(); ++p)
     for (int c = 0; c < channels; ++c) {
       float& v = data[p * channels + c];

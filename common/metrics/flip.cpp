@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <span>
 #include <sstream>
 
 #include <tbb/blocked_range.h>
@@ -22,9 +23,9 @@ namespace duo {
 namespace {
 
 // The beauty as interleaved linear RGB, 3 floats a pixel.
-std::vector<float> beauty(const Image& image) {
+FloatBuffer beauty(const Image& image) {
   const int c[3] = {image.channel("R"), image.channel("G"), image.channel("B")};
-  std::vector<float> rgb(std::size_t(image.width()) * image.height() * 3);
+  FloatBuffer rgb(std::size_t(image.width()) * image.height() * 3);
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x)
       for (int k = 0; k < 3; ++k) rgb[(std::size_t(y) * image.width() + x) * 3 + k] = image.at(x, y, c[k]);
@@ -40,20 +41,21 @@ void check_inputs(const Image& reference, const Image& test, const FlipOptions& 
     throw InputError("FLIP: pixels_per_degree must be > 0, got " + std::to_string(options.pixels_per_degree));
 }
 
-// LDR-FLIP of two images already in linear RGB [0, 1].
-std::vector<float> flip_of_unit_rgb(const std::vector<float>& ref, const std::vector<float>& test, int w, int h,
-                                    double ppd) {
+// LDR-FLIP of two images already in linear RGB [0, 1], each pixel's value
+// passed to combine(i, flip), in the workspace's planes.
+template <class Combine>
+void flip_of_unit_rgb(std::span<const float> ref, std::span<const float> test, int w, int h, double ppd,
+                      flip::Workspace& ws, Combine combine) {
   // 1. Linear RGB → YCxCz.
-  const flip::Opponent r = flip::opponent_from_linear_rgb(ref, w, h);
-  const flip::Opponent t = flip::opponent_from_linear_rgb(test, w, h);
+  flip::opponent_from_linear_rgb(ref, w, h, ws.reference);
+  flip::opponent_from_linear_rgb(test, w, h, ws.test);
   // 2. Colour and feature differences.
-  std::vector<float> color = flip::color_difference(r, t, ppd);
-  const std::vector<float> feature = flip::feature_difference(r, t, ppd);
+  flip::color_difference(ws, ppd);
+  flip::feature_difference(ws, ppd);
   // 3. FLIP = ΔEc^(1 − ΔEf): features raise the colour error towards 1.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, color.size()), [&](const tbb::blocked_range<std::size_t>& s) {
-    for (std::size_t i = s.begin(); i < s.end(); ++i) color[i] = std::pow(color[i], 1.0f - feature[i]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ws.color.size()), [&](const tbb::blocked_range<std::size_t>& s) {
+    for (std::size_t i = s.begin(); i < s.end(); ++i) combine(i, std::pow(ws.color[i], 1.0f - ws.feature[i]));
   });
-  return color;
 }
 
 // Tone curves as (a·c² + b·c + c0) / (d·c² + e·c + f) per channel, the reference's
@@ -73,14 +75,15 @@ Curve curve(FlipToneMapper tm) {
 
 float luminance(const float* rgb) { return 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2]; }
 
-// Exposes by 2^exposure, tone-maps and clamps to [0, 1], in place.
-void expose_and_tone_map(std::vector<float>& rgb, double exposure, FlipToneMapper tm) {
+// `rgb` exposed by 2^exposure, tone-mapped and clamped to [0, 1], into `out`.
+void expose_and_tone_map(const FloatBuffer& rgb, double exposure, FlipToneMapper tm, FloatBuffer& out) {
   const float m = float(std::exp2(exposure));
   const Curve k = curve(tm);
+  out.resize(rgb.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rgb.size() / 3), [&](const tbb::blocked_range<std::size_t>& s) {
     for (std::size_t i = s.begin(); i < s.end(); ++i) {
-      float* p = &rgb[3 * i];
-      for (int c = 0; c < 3; ++c) p[c] *= m;
+      float* p = &out[3 * i];
+      for (int c = 0; c < 3; ++c) p[c] = rgb[3 * i + std::size_t(c)] * m;
       if (tm == FlipToneMapper::reinhard) {
         const float r = 1.0f / (1.0f + luminance(p));
         for (int c = 0; c < 3; ++c) p[c] *= r;
@@ -129,11 +132,15 @@ std::string to_string(const FlipOptions& o) {
 
 std::vector<float> ldr_flip_map(const Image& reference, const Image& test, const FlipOptions& options) {
   check_inputs(reference, test, options);
-  std::vector<float> ref = beauty(reference), tst = beauty(test);
+  FloatBuffer ref = beauty(reference), tst = beauty(test);
   // What the PNG shows: each channel clamped to [0, 1].
   for (auto* v : {&ref, &tst})
     for (float& c : *v) c = std::clamp(c, 0.0f, 1.0f);
-  return flip_of_unit_rgb(ref, tst, reference.width(), reference.height(), options.pixels_per_degree);
+  std::vector<float> out(std::size_t(reference.width()) * reference.height());
+  flip::Workspace ws;
+  flip_of_unit_rgb(ref, tst, reference.width(), reference.height(), options.pixels_per_degree, ws,
+                   [&](std::size_t i, float v) { out[i] = v; });
+  return out;
 }
 
 FlipExposures flip_exposures(const Image& reference, const FlipOptions& options) {
@@ -147,7 +154,7 @@ FlipExposures flip_exposures(const Image& reference, const FlipOptions& options)
     const double x85 = qa == 0.0 ? -qc / qb : -0.5 * qb / qa + std::sqrt(0.25 * qb * qb / (qa * qa) - qc / qa);
     // Start: the brightest reference luminance maps to 0.85; stop: the median does
     // (upper median, std::nth_element at n/2, as the reference).
-    const std::vector<float> rgb = beauty(reference);
+    const FloatBuffer rgb = beauty(reference);
     std::vector<float> lum(rgb.size() / 3);
     for (std::size_t i = 0; i < lum.size(); ++i) lum[i] = luminance(&rgb[3 * i]);
     const float ymax = lum.empty() ? 0.0f : *std::max_element(lum.begin(), lum.end());
@@ -184,17 +191,19 @@ FlipExposures flip_exposures(const Image& reference, const FlipOptions& options)
 std::vector<float> hdr_flip_map(const Image& reference, const Image& test, const FlipOptions& options) {
   check_inputs(reference, test, options);
   const FlipExposures e = flip_exposures(reference, options);
-  const std::vector<float> ref = beauty(reference), tst = beauty(test);
+  const FloatBuffer ref = beauty(reference), tst = beauty(test);
   std::vector<float> out(std::size_t(reference.width()) * reference.height(), 0.0f);
   const double step = e.count > 1 ? (e.stop - e.start) / (e.count - 1) : 0.0;
+  // One workspace and one pair of exposed images for every exposure.
+  flip::Workspace ws;
+  FloatBuffer r, t;
   for (int i = 0; i < e.count; ++i) {
     // 1. Expose both images by 2^e, tone-map, clamp to [0, 1].
-    std::vector<float> r = ref, t = tst;
-    expose_and_tone_map(r, e.start + i * step, options.tone_mapper);
-    expose_and_tone_map(t, e.start + i * step, options.tone_mapper);
+    expose_and_tone_map(ref, e.start + i * step, options.tone_mapper, r);
+    expose_and_tone_map(tst, e.start + i * step, options.tone_mapper, t);
     // 2. LDR-FLIP of that exposure; keep each pixel's maximum.
-    const std::vector<float> m = flip_of_unit_rgb(r, t, reference.width(), reference.height(), options.pixels_per_degree);
-    for (std::size_t k = 0; k < out.size(); ++k) out[k] = std::max(out[k], m[k]);
+    flip_of_unit_rgb(r, t, reference.width(), reference.height(), options.pixels_per_degree, ws,
+                     [&](std::size_t k, float v) { out[k] = std::max(out[k], v); });
   }
   return out;
 }

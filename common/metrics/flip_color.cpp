@@ -111,15 +111,11 @@ SpatialFilters spatial_filters(double ppd) {
   return f;
 }
 
-// The four horizontally filtered planes of one image: Y, Cx, and Cz twice.
-struct Filtered {
-  std::vector<float> y, cx, cz1, cz2;
-};
-
 }  // namespace
 
-Opponent opponent_from_linear_rgb(std::span<const float> rgb, int width, int height) {
-  Opponent o{width, height, {}, {}, {}};
+void opponent_from_linear_rgb(std::span<const float> rgb, int width, int height, Opponent& o) {
+  o.width = width;
+  o.height = height;
   const std::size_t n = std::size_t(width) * height;
   o.y.resize(n), o.cx.resize(n), o.cz.resize(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& s) {
@@ -131,18 +127,19 @@ Opponent opponent_from_linear_rgb(std::span<const float> rgb, int width, int hei
       o.cz[i] = 200.0f * (y - z);
     }
   });
-  return o;
 }
 
-std::vector<float> color_difference(const Opponent& ref, const Opponent& test, double ppd) {
+void color_difference(Workspace& ws, double ppd) {
+  const Opponent &ref = ws.reference, &test = ws.test;
   const int w = ref.width, h = ref.height;
   const std::size_t n = std::size_t(w) * h;
   const SpatialFilters f = spatial_filters(ppd);
   const std::size_t taps = f.y.size();
 
   // 1. Spatial filter, horizontal pass.
-  Filtered fr{std::vector<float>(n), std::vector<float>(n), std::vector<float>(n), std::vector<float>(n)};
-  Filtered ft = fr;
+  ColorPlanes &fr = ws.color_reference, &ft = ws.color_test;
+  for (ColorPlanes* planes : {&fr, &ft})
+    for (Plane* plane : {&planes->y, &planes->cx, &planes->cz1, &planes->cz2}) plane->resize(n);
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     std::vector<float> pad(w + taps - 1);
     for (int y = rows.begin(); y < rows.end(); ++y) {
@@ -158,12 +155,13 @@ std::vector<float> color_difference(const Opponent& ref, const Opponent& test, d
 
   // 2. Vertical pass, then each pixel's colour difference.
   const float cmax = max_color_distance(), pccmax = kPc * cmax;
-  std::vector<float> out(n);
+  Plane& out = ws.color;
+  out.resize(n);
   vertical_pass(
       w, h,
       [&](int y, float* const* col) {
         int i = 0;
-        for (const Filtered* src : {&fr, &ft}) {
+        for (const ColorPlanes* src : {&fr, &ft}) {
           convolve_column(src->y.data(), w, h, y, f.y, col[i++]);
           convolve_column(src->cx.data(), w, h, y, f.cx, col[i++]);
           convolve_column(src->cz1.data(), w, h, y, f.cz1, col[i++]);
@@ -185,7 +183,6 @@ std::vector<float> color_difference(const Opponent& ref, const Opponent& test, d
         out[std::size_t(y) * w + x] =
             d < pccmax ? d * kPt / pccmax : kPt + (d - pccmax) / (cmax - pccmax) * (1.0f - kPt);
       });
-  return out;
 }
 
 }  // namespace duo::flip

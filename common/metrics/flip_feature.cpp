@@ -43,22 +43,19 @@ FeatureFilters feature_filters(double ppd) {
   return f;
 }
 
-// The horizontal pass of one image: dG_x ∗ Y, ddG_x ∗ Y and G_x ∗ Y.
-struct Intermediate {
-  std::vector<float> dx, ddx, g;
-};
-
 }  // namespace
 
-std::vector<float> feature_difference(const Opponent& ref, const Opponent& test, double ppd) {
+void feature_difference(Workspace& ws, double ppd) {
+  const Opponent &ref = ws.reference, &test = ws.test;
   const int w = ref.width, h = ref.height;
   const std::size_t n = std::size_t(w) * h;
   const FeatureFilters f = feature_filters(ppd);
 
   // 1. Achromatic channel normalised to [0, 1]: (Y + 16) / 116, then the
   //    horizontal pass of the separable filters.
-  Intermediate ir{std::vector<float>(n), std::vector<float>(n), std::vector<float>(n)};
-  Intermediate it = ir;
+  FeaturePlanes &ir = ws.feature_reference, &it = ws.feature_test;
+  for (FeaturePlanes* planes : {&ir, &it})
+    for (Plane* plane : {&planes->dx, &planes->ddx, &planes->g}) plane->resize(n);
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     std::vector<float> pad(w + f.g.size() - 1), lum(w);
     for (int y = rows.begin(); y < rows.end(); ++y) {
@@ -73,12 +70,13 @@ std::vector<float> feature_difference(const Opponent& ref, const Opponent& test,
   });
 
   // 2. Vertical pass: the gradient (dx, dy) and the second derivatives (ddx, ddy).
-  std::vector<float> out(n);
+  Plane& out = ws.feature;
+  out.resize(n);
   vertical_pass(
       w, h,
       [&](int y, float* const* col) {
         int i = 0;
-        for (const Intermediate* src : {&ir, &it}) {
+        for (const FeaturePlanes* src : {&ir, &it}) {
           convolve_column(src->dx.data(), w, h, y, f.g, col[i++]);   // dx
           convolve_column(src->g.data(), w, h, y, f.dg, col[i++]);   // dy
           convolve_column(src->ddx.data(), w, h, y, f.g, col[i++]);  // ddx
@@ -93,7 +91,6 @@ std::vector<float> feature_difference(const Opponent& ref, const Opponent& test,
         // 4. ΔEf = (max(edge, point) / √2)^qf, qf = 1/2.
         out[std::size_t(y) * w + x] = std::sqrt(std::max(edge, point) / std::sqrt(2.0f));
       });
-  return out;
 }
 
 }  // namespace duo::flip

@@ -8,26 +8,50 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "common/util/large_buffer.h"
+
 namespace duo::flip {
+
+using Plane = FloatBuffer;  // one float a pixel, huge pages (common/util/large_buffer.h)
 
 // One image in YCxCz, the opponent space FLIP filters in (CIELAB's L*, a*, b* with
 // the cube root left out, D65 white): y = 116·Y/Yn − 16, cx = 500·(X/Xn − Y/Yn),
 // cz = 200·(Y/Yn − Z/Zn).
 struct Opponent {
   int width = 0, height = 0;
-  std::vector<float> y, cx, cz;
+  Plane y, cx, cz;
 };
 
-// Linear RGB in [0, 1] (interleaved, 3 floats a pixel) to YCxCz.
-Opponent opponent_from_linear_rgb(std::span<const float> rgb, int width, int height);
+// One image's horizontally filtered planes: the colour pipeline's Y, Cx and
+// Cz twice; the feature pipeline's dG_x ∗ Y, ddG_x ∗ Y and G_x ∗ Y.
+struct ColorPlanes {
+  Plane y, cx, cz1, cz2;
+};
+struct FeaturePlanes {
+  Plane dx, ddx, g;
+};
 
-// The colour pipeline: ΔEc in [0, 1] per pixel, from the CSF-filtered images'
-// Hunt-adjusted HyAB distance, compressed and remapped (HPG 2020).
-std::vector<float> color_difference(const Opponent& reference, const Opponent& test, double pixels_per_degree);
+// Every plane one LDR-FLIP evaluation uses, sized on first use and reused by
+// the next (HDR-FLIP's exposures), so no evaluation allocates or faults in
+// image-sized memory after the first.
+struct Workspace {
+  Opponent reference, test;
+  ColorPlanes color_reference, color_test;
+  FeaturePlanes feature_reference, feature_test;
+  Plane color, feature;  // ΔEc, ΔEf
+};
 
-// The feature pipeline: ΔEf in [0, 1] per pixel, from the difference in edge and
-// point strength of the luminance (HPG 2020).
-std::vector<float> feature_difference(const Opponent& reference, const Opponent& test, double pixels_per_degree);
+// Linear RGB in [0, 1] (interleaved, 3 floats a pixel) to YCxCz, into `out`.
+void opponent_from_linear_rgb(std::span<const float> rgb, int width, int height, Opponent& out);
+
+// The colour pipeline: ΔEc in [0, 1] per pixel into ws.color, from the
+// CSF-filtered images' Hunt-adjusted HyAB distance, compressed and remapped
+// (HPG 2020). Reads ws.reference and ws.test.
+void color_difference(Workspace& ws, double pixels_per_degree);
+
+// The feature pipeline: ΔEf in [0, 1] per pixel into ws.feature, from the
+// difference in edge and point strength of the luminance (HPG 2020).
+void feature_difference(Workspace& ws, double pixels_per_degree);
 
 // A row of `width` floats convolved with `taps` (odd count, centred), edges
 // clamped. `padded` is scratch of width + taps.size() − 1 floats. The taps are

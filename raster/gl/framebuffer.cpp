@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/util/error.h"
+#include "raster/gl/target_cache.h"
 
 namespace duo::raster::gl {
 namespace {
@@ -45,20 +46,35 @@ void require_render_target_size(std::string_view what, int width, int height) {
 }
 
 Texture create_target_2d(GLenum internal_format, int width, int height) {
+  const TargetShape shape{GL_TEXTURE_2D, internal_format, width, height, 1, 1};
+  if (const GLuint reused = target_cache::take(shape)) {
+    set_target_parameters(reused);  // a pass may have changed the filter it samples with
+    return Texture(reused);
+  }
   Texture texture = create_texture(GL_TEXTURE_2D);
+  target_cache::register_target(texture.get(), shape);
   glTextureStorage2D(texture.get(), 1, internal_format, width, height);
   set_target_parameters(texture.get());
   return texture;
 }
 
 Texture create_target_2d_multisample(GLenum internal_format, int width, int height, int samples) {
+  const TargetShape shape{GL_TEXTURE_2D_MULTISAMPLE, internal_format, width, height, 1, samples};
+  if (const GLuint reused = target_cache::take(shape)) return Texture(reused);
   Texture texture = create_texture(GL_TEXTURE_2D_MULTISAMPLE);
+  target_cache::register_target(texture.get(), shape);
   glTextureStorage2DMultisample(texture.get(), samples, internal_format, width, height, GL_TRUE);
   return texture;
 }
 
 Texture create_target_layers(GLenum target, GLenum internal_format, int size, int layers) {
+  const TargetShape shape{target, internal_format, size, size, layers, 1};
+  if (const GLuint reused = target_cache::take(shape)) {
+    set_target_parameters(reused);
+    return Texture(reused);
+  }
   Texture texture = create_texture(target);
+  target_cache::register_target(texture.get(), shape);
   glTextureStorage3D(texture.get(), 1, internal_format, size, size, layers);
   set_target_parameters(texture.get());
   return texture;

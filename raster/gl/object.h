@@ -37,8 +37,12 @@ class Object {
   GLuint name_ = 0;
 };
 
+namespace target_cache {
+void release(GLuint texture);  // raster/gl/target_cache.h: keeps render targets for reuse
+}
+
 namespace detail {
-inline void delete_texture(GLuint n) { glDeleteTextures(1, &n); }
+inline void delete_texture(GLuint n) { target_cache::release(n); }
 inline void delete_framebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
 inline void delete_buffer(GLuint n) { glDeleteBuffers(1, &n); }
 inline void delete_vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }

@@ -17,10 +17,13 @@ GBufferPass::GBufferPass()
                                                 {"gbuffer_unpack_fs.glsl", glsl::gbuffer_unpack_fs}})})),
       no_vertices_(gl::create_vertex_array()) {}
 
-namespace {
+const std::array<GLenum, shared::DUO_GBUFFER_COUNT>& gbuffer_formats() {
+  static constexpr std::array<GLenum, shared::DUO_GBUFFER_COUNT> formats = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
+                                                                           GL_RGBA32F, GL_R32UI,   GL_RGBA32F};
+  return formats;
+}
 
-constexpr GLenum kFormats[shared::DUO_GBUFFER_COUNT] = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
-                                                        GL_RGBA32F, GL_R32UI,   GL_RGBA32F};
+namespace {
 
 // The G-buffer's formats take `samples` samples: float colour, depth and the
 // integer object id each have their own GL limit (queried, never assumed).
@@ -49,7 +52,7 @@ GBuffer create_targets(int width, int height, int samples, const CameraDepth& de
   };
   std::vector<GLuint> colors;
   for (int i = 0; i < DUO_GBUFFER_COUNT; ++i) {
-    g.targets[std::size_t(i)] = target(kFormats[i]);
+    g.targets[std::size_t(i)] = target(gbuffer_formats()[std::size_t(i)]);
     colors.push_back(g.targets[std::size_t(i)].get());
   }
   g.depth = target(depth.internal_format());

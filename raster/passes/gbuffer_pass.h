@@ -40,6 +40,10 @@ struct GBuffer {
 };
 
 
+// The attachments' internal formats, indexed by DUO_GBUFFER_* (the bench's
+// fill floor draws into the same shapes).
+const std::array<GLenum, shared::DUO_GBUFFER_COUNT>& gbuffer_formats();
+
 class GBufferPass {
  public:
   GBufferPass();  // compiles the program; needs a current context

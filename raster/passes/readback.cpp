@@ -1,5 +1,7 @@
 #include "raster/passes/readback.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,17 +11,64 @@
 namespace duo::raster {
 namespace {
 
-std::vector<float> read_rgba(GLuint texture, int width, int height) {
-  std::vector<float> texels(std::size_t(width) * std::size_t(height) * 4);
-  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, GLsizei(texels.size() * sizeof(float)), texels.data());
-  return texels;
-}
+// One texture's share of the image: which image channel each of its
+// components becomes (-1: none), box-averaged over scale × scale texels.
+struct Source {
+  GLuint texture = 0;
+  bool integer = false;  // R32UI: component 0 only, as a float
+  std::array<int, 4> channel = {-1, -1, -1, -1};
+  int scale = 1;
+};
 
-std::vector<std::uint32_t> read_uint(GLuint texture, int width, int height) {
-  std::vector<std::uint32_t> texels(std::size_t(width) * std::size_t(height));
-  glGetTextureImage(texture, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, GLsizei(texels.size() * sizeof(std::uint32_t)),
-                    texels.data());
-  return texels;
+// Copies each source into `image`, a strip of rows at a time through one
+// small buffer: the strip stays in cache, and no texture-sized buffer is
+// allocated, zeroed and faulted in per texture (which cost more than the
+// copies themselves). GL's row 0 is the picture's bottom row.
+void copy_into(Image& image, const std::vector<Source>& sources) {
+  const int w = image.width(), h = image.height(), stride = image.channel_count();
+  constexpr std::size_t kStripBytes = std::size_t(1) << 20;
+  std::vector<float> strip;
+  float* const out = image.data().data();
+  for (const Source& source : sources) {
+    const int k = source.scale, texel_floats = source.integer ? 1 : 4;
+    const std::size_t row_floats = std::size_t(k * w) * std::size_t(texel_floats);
+    const int rows = std::max(1, int(kStripBytes / (row_floats * sizeof(float) * std::size_t(k))));
+    strip.resize(row_floats * std::size_t(k) * std::size_t(rows));
+    const float inverse_area = 1.0f / float(k * k);
+    for (int g0 = 0; g0 < h; g0 += rows) {
+      const int n = std::min(rows, h - g0);
+      const auto bytes = GLsizei(row_floats * std::size_t(k * n) * sizeof(float));
+      if (source.integer)
+        glGetTextureSubImage(source.texture, 0, 0, k * g0, 0, k * w, k * n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                             bytes, strip.data());
+      else
+        glGetTextureSubImage(source.texture, 0, 0, k * g0, 0, k * w, k * n, 1, GL_RGBA, GL_FLOAT, bytes, strip.data());
+      for (int gy = g0; gy < g0 + n; ++gy) {
+        float* const row = out + std::size_t(h - 1 - gy) * std::size_t(w) * std::size_t(stride);
+        const float* const texels = strip.data() + std::size_t(k * (gy - g0)) * row_floats;
+        for (int x = 0; x < w; ++x) {
+          float* const pixel = row + std::size_t(x) * std::size_t(stride);
+          if (source.integer) {
+            pixel[source.channel[0]] = float(reinterpret_cast<const std::uint32_t*>(texels)[x]);
+            continue;
+          }
+          for (int c = 0; c < 4; ++c) {
+            const int channel = source.channel[std::size_t(c)];
+            if (channel < 0) continue;
+            if (k == 1) {
+              pixel[channel] = texels[4 * std::size_t(x) + std::size_t(c)];
+              continue;
+            }
+            float sum = 0.0f;
+            for (int sy = 0; sy < k; ++sy)
+              for (int sx = 0; sx < k; ++sx)
+                sum += texels[std::size_t(sy) * row_floats + 4 * std::size_t(k * x + sx) + std::size_t(c)];
+            pixel[channel] = sum * inverse_area;
+          }
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -48,72 +97,50 @@ void add_cascade_targets(ImageTargets& targets, const Lighting& lighting, int sc
 
 Image read_back(const Scene& scene, const ImageTargets& targets) {
   using namespace shared;
-  const int w = targets.width, h = targets.height;
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  const std::vector<float> beauty = read_rgba(targets.beauty, w, h);
-  const std::vector<float> position = read_rgba(targets.position, w, h);
-  const std::vector<float> normal = read_rgba(targets.normal, w, h);
-  const std::vector<float> albedo = read_rgba(targets.albedo, w, h);
-  const std::vector<std::uint32_t> ids = read_uint(targets.object_id, w, h);
-  std::vector<std::vector<float>> visibility;
-  for (const GLuint t : targets.visibility) visibility.push_back(read_rgba(t, w, h));
-
   std::vector<std::string> names = channels::standard(scene);
-  if (targets.ambient_occlusion) names.push_back("ao");
-  const std::size_t first_cascade = names.size();
-  // cascade.<light>: the lighting pass's cascade index (+ blend weight), the
-  // mean over the scale × scale samples of each pixel.
-  std::vector<std::vector<float>> cascade;
-  const int k = targets.cascade_scale;
-  if (!targets.cascade.empty()) {
-    for (const Light& light : scene.lights) names.push_back("cascade." + light.name);
-    for (const GLuint t : targets.cascade) cascade.push_back(read_rgba(t, k * w, k * h));
-  }
-  // reflection.R/G/B: the mean over the scale × scale samples of each pixel (0 off mirrors).
-  const std::size_t first_reflection = names.size();
-  const int r = targets.reflection_scale;
-  std::vector<float> reflection;
-  if (targets.reflection != 0) {
-    for (const char* c : {"reflection.R", "reflection.G", "reflection.B"}) names.push_back(c);
-    reflection = read_rgba(targets.reflection, r * w, r * h);
-  }
-  Image image(w, h, names);
   const channels::StandardLayout layout = channels::standard_layout(scene);
-  for (int y = 0; y < h; ++y) {
-    const std::size_t gl_row = std::size_t(h - 1 - y) * std::size_t(w);
-    for (int x = 0; x < w; ++x) {
-      const std::size_t t = gl_row + std::size_t(x);
-      std::span<float> out = image.pixel(x, y);
-      for (int c = 0; c < 3; ++c) {
-        out[std::size_t(layout.beauty[c])] = beauty[4 * t + std::size_t(c)];
-        out[std::size_t(layout.normal[c])] = normal[4 * t + std::size_t(c)];
-        out[std::size_t(layout.albedo[c])] = albedo[4 * t + std::size_t(c)];
+  std::vector<Source> sources = {
+      {targets.beauty, false, {layout.beauty[0], layout.beauty[1], layout.beauty[2], -1}, 1},
+      {targets.position, false, {-1, -1, -1, layout.depth}, 1},  // a: the distance to the camera
+      {targets.normal, false, {layout.normal[0], layout.normal[1], layout.normal[2], -1}, 1},
+      {targets.albedo, false, {layout.albedo[0], layout.albedo[1], layout.albedo[2], -1}, 1},
+      {targets.object_id, true, {layout.objectid, -1, -1, -1}, 1}};
+  // ao.technique ≠ none: the beauty's alpha (the lighting pass's occlusion) is the `ao` channel.
+  if (targets.ambient_occlusion) {
+    sources[0].channel[3] = int(names.size());
+    names.push_back("ao");
+  }
+  for (std::size_t t = 0; t < targets.visibility.size(); ++t) {
+    Source visibility{targets.visibility[t], false, {-1, -1, -1, -1}, 1};
+    for (std::size_t c = 0; c < DUO_VISIBILITY_PER_TARGET; ++c) {
+      const std::size_t l = t * DUO_VISIBILITY_PER_TARGET + c;
+      if (l < layout.visibility.size()) visibility.channel[c] = layout.visibility[l];
+    }
+    sources.push_back(visibility);
+  }
+  // cascade.<light>: the lighting pass's cascade index (+ blend weight), the
+  // mean over the cascade_scale² samples of each pixel.
+  if (!targets.cascade.empty()) {
+    const int first = int(names.size());
+    for (const Light& light : scene.lights) names.push_back("cascade." + light.name);
+    for (std::size_t t = 0; t < targets.cascade.size(); ++t) {
+      Source cascade{targets.cascade[t], false, {-1, -1, -1, -1}, targets.cascade_scale};
+      for (std::size_t c = 0; c < DUO_VISIBILITY_PER_TARGET; ++c) {
+        const std::size_t l = t * DUO_VISIBILITY_PER_TARGET + c;
+        if (l < scene.lights.size()) cascade.channel[c] = first + int(l);
       }
-      out[std::size_t(layout.depth)] = position[4 * t + 3];  // distance to the camera
-      out[std::size_t(layout.objectid)] = float(ids[t]);
-      if (targets.ambient_occlusion) out[first_cascade - 1] = beauty[4 * t + 3];
-      for (std::size_t l = 0; l < layout.visibility.size(); ++l)
-        out[std::size_t(layout.visibility[l])] =
-            visibility[l / DUO_VISIBILITY_PER_TARGET][4 * t + l % DUO_VISIBILITY_PER_TARGET];
-      for (std::size_t l = 0; l < cascade.size() * DUO_VISIBILITY_PER_TARGET && l < scene.lights.size(); ++l) {
-        float sum = 0.0f;
-        const int gy = h - 1 - y;
-        for (int sy = 0; sy < k; ++sy)
-          for (int sx = 0; sx < k; ++sx) {
-            const std::size_t s = std::size_t(k * gy + sy) * std::size_t(k * w) + std::size_t(k * x + sx);
-            sum += cascade[l / DUO_VISIBILITY_PER_TARGET][4 * s + l % DUO_VISIBILITY_PER_TARGET];
-          }
-        out[first_cascade + l] = sum / float(k * k);
-      }
-      if (reflection.empty()) continue;
-      const int gy = h - 1 - y;
-      for (int sy = 0; sy < r; ++sy)
-        for (int sx = 0; sx < r; ++sx) {
-          const std::size_t s = std::size_t(r * gy + sy) * std::size_t(r * w) + std::size_t(r * x + sx);
-          for (int c = 0; c < 3; ++c) out[first_reflection + std::size_t(c)] += reflection[4 * s + std::size_t(c)] / float(r * r);
-        }
+      sources.push_back(cascade);
     }
   }
+  // reflection.R/G/B: the mean over the reflection_scale² samples of each pixel (0 off mirrors).
+  if (targets.reflection != 0) {
+    const int first = int(names.size());
+    for (const char* c : {"reflection.R", "reflection.G", "reflection.B"}) names.push_back(c);
+    sources.push_back({targets.reflection, false, {first, first + 1, first + 2, -1}, targets.reflection_scale});
+  }
+  Image image(targets.width, targets.height, names);
+  copy_into(image, sources);
   return image;
 }
 

@@ -21,6 +21,7 @@ add_executable(raster_tests
   shadow_techniques_test.cpp
   shadow_test.cpp
   supersampling_test.cpp
+  target_cache_test.cpp
   scene_additions_test.cpp
   test_scenes.cpp
 )
