@@ -4,6 +4,7 @@
 // tracer against Embree's tutorial path tracer, the rasterizer's passes (GL timer
 // queries) and every beauty metric at 1080p; --scaling: bench/scaling.h.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -12,12 +13,17 @@
 
 #include "app/commands.h"
 #include "bench/embree_ceilings.h"
+#include "bench/exr_write_check.h"
+#include "bench/flip_peer.h"
 #include "bench/integrator_throughput.h"
 #include "bench/metric_throughput.h"
 #include "bench/pass_clock_check.h"
 #include "bench/raster_passes.h"
 #include "bench/scaling.h"
+#include "common/scene/scene_loader.h"
 #include "common/util/atomic_file.h"
+#include "common/util/settings.h"
+#include "raster/raster_renderer.h"
 #include "common/util/subprocess.h"
 
 namespace duo::app {
@@ -126,6 +132,32 @@ int run_bench(const BenchArgs& args) {
     out["metrics"][m.metric] = {{"ms", stats_json(m.ms)}, {"megapixels_per_s", m.megapixels_per_s}, {"runs", runs}};
   }
 
+  if (const auto flip = bench::flip_peer_bench(this_executable(), DUO_SCENES_DIR, std::max(runs, 3))) {
+    std::printf("compare vs NVIDIA's FLIP tool (%s), %dx%d Cornell box pair, whole processes, interleaved, median "
+                "of %d:\n",
+                flip->peer.c_str(), flip->width, flip->height, flip->runs);
+    for (const bench::FlipPeerRow& r : flip->rows) {
+      std::printf("  %-48s ours %6.2f s, tool %6.2f s: %.2fx (target <= %.1fx) %s", r.what.c_str(), r.ours_s.median,
+                  r.peer_s.median, r.ratio, r.limit, r.meets() ? "meets" : "MISSES");
+      if (r.peer_mean > 0)
+        std::printf("; mean %.6f vs %.6f (%+.2f %%, within %.0f %%: %s)", r.ours_mean, r.peer_mean,
+                    100 * r.mean_difference(), 100 * bench::FlipPeerBench::kMeanTolerance,
+                    std::abs(r.mean_difference()) <= bench::FlipPeerBench::kMeanTolerance ? "yes" : "NO");
+      std::printf("\n");
+      out["flip_peer"]["rows"].push_back({{"what", r.what},
+                                          {"ours_s", stats_json(r.ours_s)},
+                                          {"peer_s", stats_json(r.peer_s)},
+                                          {"ratio", r.ratio},
+                                          {"target_ratio", r.limit},
+                                          {"ours_mean", r.ours_mean},
+                                          {"peer_mean", r.peer_mean}});
+    }
+    out["flip_peer"]["tool"] = flip->peer;
+  } else {
+    std::printf("NVIDIA's FLIP tool not found at %s (scripts/build-flip-peer builds it): no comparison\n",
+                bench::flip_peer_path(this_executable()).c_str());
+  }
+
   // Whether each pass clock measures the work (raster/gl/timer.h), before the
   // figures it times.
   std::printf("pass clocks against the wall clock around a 1024^2 fill pass of known cost (trusted at >= %.0f %%):\n",
@@ -173,6 +205,25 @@ int run_bench(const BenchArgs& args) {
                                        {"floor_ms", raster.floor_ms()},
                                        {"within_2x_floor", raster.frame_near_floor()},
                                        {"whole_render_under_250_ms", raster.whole_render_in_time()}};
+  {
+    // The EXR of the render the CLI writes: the Cornell box's 1024² raster frame.
+    Settings settings;
+    settings.set("shadow.resolution", 2048);
+    Scene cornell = load_scene(std::string(DUO_SCENES_DIR) + "/cornell-box.json",
+                               {{"camera.width", "1024"}, {"camera.height", "1024"}});
+    const Image frame = raster::render(cornell, settings).image;
+    const bench::ExrWriteCheck w = bench::check_exr_write(frame, std::max(runs, 3));
+    std::printf("EXR write (%dx%d, %d float channels, %s compression): ours %.1f ms", w.width, w.height, w.channels,
+                w.compression.c_str(), w.ours_ms.median);
+    if (w.oiiotool_ms)
+      std::printf(", oiiotool's -o %.1f ms: %.2fx %s\n", w.oiiotool_ms->median, w.ratio(),
+                  w.ratio() <= 1.0 ? "(no slower)" : "(SLOWER)");
+    else
+      std::printf(" (oiiotool not found: no comparison)\n");
+    out["exr_write"] = {{"width", w.width}, {"channels", w.channels}, {"compression", w.compression},
+                        {"ours_ms", stats_json(w.ours_ms)}};
+    if (w.oiiotool_ms) out["exr_write"]["oiiotool_ms"] = stats_json(*w.oiiotool_ms);
+  }
   out["raster"]["device"] = raster.device;
   out["raster"]["pass_clock"] = raster.pass_clock;
   out["raster"]["runs"] = runs;

@@ -1,5 +1,5 @@
 // duorender compare REF TEST [--json OUT.json] [--heatmap OUT.png] [--html OUT.html]
-//                  [--mask M] [--ppd P] [--fail METRIC>VALUE ...]
+//                  [--mask M] [--metrics LIST] [--ppd P] [--fail METRIC>VALUE ...]
 #include <iostream>
 #include <memory>
 
@@ -16,7 +16,7 @@ namespace duo::app {
 namespace {
 
 struct CompareArgs {
-  std::string reference, test, json, heatmap, html, mask = "auto";
+  std::string reference, test, json, heatmap, html, mask = "auto", metrics = "all";
   double ppd = 67.02;
   std::vector<std::string> fail;
 };
@@ -24,7 +24,9 @@ struct CompareArgs {
 int run_compare(const CompareArgs& args) {
   std::vector<Threshold> thresholds;
   for (const std::string& f : args.fail) thresholds.push_back(Threshold::parse(f));
-  const CompareOptions options{MaskSpec::parse(args.mask), args.ppd};
+  const CompareOptions options{MaskSpec::parse(args.mask), args.ppd, MetricSelection::parse(args.metrics)};
+  if (!args.heatmap.empty() && !options.metrics.wants("flip"))
+    throw InputError("--heatmap " + args.heatmap + ": the heat map is LDR-FLIP's; add flip to --metrics " + args.metrics);
   const Image reference = read_image(args.reference);
   const Image test = read_image(args.test);
   Comparison c;
@@ -70,6 +72,10 @@ Subcommand add_compare_command(CLI::App& app) {
   cmd->add_option("--mask", args->mask,
                   "Pixels to compare: auto (same-object when both have objectid), all, same-object, object=ID, "
                   "material=NAME, or a mask image (first channel > 0.5)")
+      ->capture_default_str();
+  cmd->add_option("--metrics", args->metrics,
+                  "What to compute, comma-separated: beauty metrics (mae, mse, rmse, max_error, psnr, relmse, smape, "
+                  "ssim, flip, hdrflip) and analyses (objectid, shadow, ao, reflection, noise); all = everything")
       ->capture_default_str();
   cmd->add_option("--ppd", args->ppd, "FLIP's pixels per degree of visual angle")
       ->check(CLI::Range(1.0, 1000.0))

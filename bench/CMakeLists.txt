@@ -3,7 +3,9 @@
 # here, never by timed unit tests.
 add_library(duo_bench STATIC
   embree_ceilings.cpp
+  exr_write_check.cpp
   fill_floor.cpp
+  flip_peer.cpp
   integrator_throughput.cpp
   metric_throughput.cpp
   pass_clock_check.cpp

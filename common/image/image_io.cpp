@@ -123,7 +123,7 @@ void write_image(const Image& input, const fs::path& path) {
   if (ext == ".exr") {
     OIIO::ImageSpec spec(image.width(), image.height(), image.channel_count(), OIIO::TypeDesc::FLOAT);
     spec.channelnames = image.channels();
-    spec.attribute("compression", "zip");
+    spec.attribute("compression", kExrCompression);
     for (const auto& [key, value] : image.metadata) spec.attribute("duorender:" + key, value);
     write_atomically(path, spec, image.data().data(), OIIO::TypeDesc::FLOAT);
   } else if (ext == ".png") {

@@ -20,6 +20,13 @@ Image read_image(const std::filesystem::path& path);
 // Throws RuntimeFailure on failure.
 void write_image(const Image& image, const std::filesystem::path& path);
 
+// The EXR compression: ZIP (deflate over 16-scanline blocks), lossless, as
+// the metrics read the floats back exactly. A 1024² 12-channel raster frame
+// (oiiotool -o, 2 threads): ZIP 11.9 MB in 0.23 s; none 50.4 MB in 0.05 s;
+// RLE 37.2 MB in 0.09 s; PIZ 10.9 MB in 0.35 s. ZIP buys a quarter of the
+// size, which the suite multiplies by every job it keeps, for 0.2 s a file.
+inline constexpr const char* kExrCompression = "zip";
+
 // The values of `image` that are NaN or ±inf.
 std::size_t count_nonfinite(const Image& image);
 

@@ -27,7 +27,40 @@ const Image& zero_nonfinite(const Image& image, std::optional<Image>& copy, std:
   return out;
 }
 
+constexpr const char* kAnalyses[] = {"objectid", "shadow", "ao", "reflection", "noise"};
+
 }  // namespace
+
+std::vector<std::string> MetricSelection::every_name() {
+  std::vector<std::string> names;
+  for (const MetricDefinition& m : beauty_metrics()) names.push_back(m.name);
+  for (const char* a : kAnalyses) names.emplace_back(a);
+  return names;
+}
+
+MetricSelection MetricSelection::parse(const std::string& list) {
+  MetricSelection selection;
+  if (list.empty() || list == "all") return selection;
+  const std::vector<std::string> valid = every_name();
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, end - start);
+    if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
+      std::string names;
+      for (const std::string& v : valid) names += (names.empty() ? "" : ", ") + v;
+      throw InputError("--metrics " + list + ": unknown name '" + name + "' (all, or a comma-separated list of: " +
+                       names + ")");
+    }
+    selection.names.push_back(name);
+    start = end + 1;
+  }
+  return selection;
+}
+
+bool MetricSelection::wants(const std::string& name) const {
+  return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+}
 
 double Comparison::beauty_value(const std::string& metric) const {
   for (const auto& [name, value] : beauty)
@@ -59,25 +92,28 @@ Comparison compare_images(const Image& reference_in, const Image& test_in, const
   c.compared = mask;
 
   const MetricInput input{reference, test, mask, options.pixels_per_degree};
+  const MetricSelection& wanted = options.metrics;
   for (const MetricDefinition& metric : beauty_metrics()) {
+    if (!wanted.wants(metric.name)) continue;
     MetricResult r = metric.compute(input);
     c.beauty.emplace_back(metric.name, r.value);
     if (metric.name == "mae") c.abs_error_map = std::move(r.error_map);
     else if (metric.name == "flip") c.flip_map = std::move(r.error_map);
   }
 
-  if (reference.has_channel(channels::objectid) && test.has_channel(channels::objectid)) {
+  if (wanted.wants("objectid") && reference.has_channel(channels::objectid) && test.has_channel(channels::objectid)) {
     const int ir = reference.channel(channels::objectid), it = test.channel(channels::objectid);
     std::size_t agree = 0;
     for (int y = 0; y < c.height; ++y)
       for (int x = 0; x < c.width; ++x) agree += reference.at(x, y, ir) == test.at(x, y, it);
     c.objectid_agreement = double(agree) / double(n);
   }
-  if (const std::optional<SceneDescription> scene = read_scene_description(reference_in))
-    c.shadows = analyse_shadows(reference, test, mask, *scene);
-  c.ao = analyse_ao(reference, test, mask);
-  c.reflection = analyse_reflection(reference, test, mask, options.pixels_per_degree);
-  if (reference.has_channel("variance")) {
+  if (wanted.wants("shadow"))
+    if (const std::optional<SceneDescription> scene = read_scene_description(reference_in))
+      c.shadows = analyse_shadows(reference, test, mask, *scene);
+  if (wanted.wants("ao")) c.ao = analyse_ao(reference, test, mask);
+  if (wanted.wants("reflection")) c.reflection = analyse_reflection(reference, test, mask, options.pixels_per_degree);
+  if (wanted.wants("noise") && reference.has_channel("variance")) {
     const int v = reference.channel("variance");
     double variance = 0.0, squared = 0.0;
     for (int y = 0; y < c.height; ++y)

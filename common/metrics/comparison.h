@@ -20,9 +20,21 @@
 
 namespace duo {
 
+// What a comparison computes, by name: each beauty metric (beauty_metrics()),
+// and the analyses objectid, shadow, ao, reflection and noise (the
+// reference's noise floor). Empty: everything.
+struct MetricSelection {
+  std::vector<std::string> names;
+  // Throws InputError naming the valid names when one is unknown.
+  static MetricSelection parse(const std::string& comma_separated);
+  bool wants(const std::string& name) const;
+  static std::vector<std::string> every_name();
+};
+
 struct CompareOptions {
   MaskSpec mask;                     // default: same-object when both have objectid
   double pixels_per_degree = 67.02;  // FLIP's viewing condition
+  MetricSelection metrics = {};      // default: every metric and analysis
 };
 
 struct MaskSummary {
@@ -50,8 +62,8 @@ struct Comparison {
   MaskSummary mask;
   PixelMask compared;  // the pixels every number is over (the mask, less non-finite pixels)
   std::vector<std::pair<std::string, double>> beauty;  // beauty_metrics() order
-  std::vector<float> abs_error_map;  // per pixel, mean |t − r| over R, G, B (all pixels)
-  std::vector<float> flip_map;       // per pixel LDR-FLIP (all pixels)
+  std::vector<float> abs_error_map;  // per pixel, mean |t − r| over R, G, B (all pixels); empty without mae
+  std::vector<float> flip_map;       // per pixel LDR-FLIP (all pixels); empty without flip
   std::optional<double> objectid_agreement;
   std::vector<ShadowArtefacts> shadows;
   std::optional<AoErrors> ao;

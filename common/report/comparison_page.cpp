@@ -7,6 +7,7 @@
 #include "common/metrics/shadow_artefacts.h"
 #include "common/report/colormap.h"
 #include "common/report/png_codec.h"
+#include "common/util/error.h"
 
 namespace duo {
 namespace {
@@ -28,15 +29,16 @@ ReportPage comparison_page(const Comparison& c, const nlohmann::json& json, cons
   page.test = {metadata(test, "backend", "test"), &test};
   // The maps' means over the compared pixels, as beauty.flip and beauty.mae are.
   const std::string compared = "compared pixels (mask " + c.mask.spec + ")";
-  page.heatmaps.push_back({"LDR-FLIP", c.flip_map, c.width, c.height, 1.0f, c.compared, compared});
-  page.heatmaps.push_back(
-      {"absolute error, mean over R, G, B", c.abs_error_map, c.width, c.height, 0.0f, c.compared, compared});
+  if (!c.flip_map.empty()) page.heatmaps.push_back({"LDR-FLIP", c.flip_map, c.width, c.height, 1.0f, c.compared, compared});
+  if (!c.abs_error_map.empty())
+    page.heatmaps.push_back(
+        {"absolute error, mean over R, G, B", c.abs_error_map, c.width, c.height, 0.0f, c.compared, compared});
   for (const ShadowArtefacts& s : c.shadows)
     page.overlays.push_back({"shadow " + s.light + ": acne (ray tracer lit, raster shadowed), leaks and edge errors",
                              &test, s.classes, s.interior_pixels, s.edge_pixels});
   // One point per test render: its time and its FLIP, so pages of many jobs
   // (duorender report) plot a front; one alone draws no plot.
-  if (auto ms = test.metadata.find("total_ms"); ms != test.metadata.end())
+  if (auto ms = test.metadata.find("total_ms"); ms != test.metadata.end() && !c.flip_map.empty())
     page.speed_vs_error.push_back(
         {metadata(test, "raster.shadow", metadata(test, "backend", "test")), metadata(test, "backend", "test"),
          std::stod(ms->second), c.beauty_value("flip"), ""});
@@ -49,6 +51,7 @@ ReportPage comparison_page(const Comparison& c, const nlohmann::json& json, cons
 }
 
 std::vector<std::uint8_t> flip_heatmap_png(const Comparison& c) {
+  if (c.flip_map.empty()) throw InputError("the FLIP heat map needs the flip metric (--metrics ...,flip)");
   return encode_png(magma_image(c.flip_map, c.width, c.height, 1.0f));
 }
 

@@ -207,6 +207,19 @@ TEST_F(Cli, ComparesPlainRgbImagesToo) {
   EXPECT_EQ(heatmap.width(), 48);
   EXPECT_NE(std::ifstream(at("c.html")).peek(), EOF);
 
+  // --metrics: only what it names, the same value; a heat map needs flip.
+  r = run("compare " + at("a.png") + " " + at("b.png") + " --metrics hdrflip --json " + at("h.json"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json h = nlohmann::json::parse(std::ifstream(at("h.json")));
+  EXPECT_EQ(h["beauty"].size(), 1u);
+  EXPECT_EQ(h["beauty"]["hdrflip"], c["beauty"]["hdrflip"]);
+  r = run("compare " + at("a.png") + " " + at("b.png") + " --metrics hdrflip --heatmap " + at("h.png"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("add flip to --metrics"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(at("h.png")));
+  EXPECT_EQ(run("compare " + at("a.png") + " " + at("b.png") + " --metrics ssim,nonsense").status, 2);
+  fs::remove(at("h.json"));
+
   // The folder's report gathers the comparison: one result, so no plot.
   r = run("report " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;

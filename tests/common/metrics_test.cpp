@@ -145,6 +145,36 @@ TEST(Comparison, DefaultMaskIsSameObjectAndCountsAgreement) {
   EXPECT_THROW(compare_images(r, t, {MaskSpec::parse("object=2")}), InputError);  // only in the test: no pixel
 }
 
+TEST(Comparison, MetricSelectionComputesOnlyWhatItNames) {
+  Image r = rgb(24, 16, [](int x, int y, int c) { return 0.02f * float(x + y + c); });
+  Image t = rgb(24, 16, [](int x, int y, int c) { return 0.02f * float(x + y + c) + (x > 12 ? 0.1f : 0.0f); });
+  const Comparison every = compare_images(r, t);
+  CompareOptions options;
+  options.metrics = MetricSelection::parse("flip,mae");
+  const Comparison two = compare_images(r, t, options);
+  ASSERT_EQ(two.beauty.size(), 2u);
+  // The same values as in the full comparison, in the table's order.
+  EXPECT_EQ(two.beauty[0].first, "mae");
+  EXPECT_EQ(two.beauty_value("mae"), every.beauty_value("mae"));
+  EXPECT_EQ(two.beauty_value("flip"), every.beauty_value("flip"));
+  EXPECT_EQ(two.flip_map, every.flip_map);
+  EXPECT_THROW(two.beauty_value("hdrflip"), InputError);
+  options.metrics = MetricSelection::parse("hdrflip");
+  const Comparison hdr = compare_images(r, t, options);
+  EXPECT_TRUE(hdr.flip_map.empty());
+  EXPECT_TRUE(hdr.abs_error_map.empty());
+  EXPECT_EQ(hdr.beauty_value("hdrflip"), every.beauty_value("hdrflip"));
+  EXPECT_EQ(MetricSelection::parse("all").names.size(), 0u);  // everything
+  try {
+    MetricSelection::parse("flip,acne");
+    FAIL() << "an unknown name is accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'acne'"), std::string::npos) << what;
+    EXPECT_NE(what.find("hdrflip"), std::string::npos) << what;  // the valid names are listed
+  }
+}
+
 TEST(Comparison, NonFinitePixelsAreCountedAndExcluded) {
   Image r = flat(4, 4, 0.5f), t = flat(4, 4, 0.5f);
   t.at(1, 1, 0) = std::numeric_limits<float>::quiet_NaN();
