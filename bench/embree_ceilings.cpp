@@ -1,6 +1,7 @@
 #include "bench/embree_ceilings.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -11,6 +12,7 @@
 #include <embree3/rtcore.h>
 #include <pmmintrin.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <xmmintrin.h>
 
 #include "common/util/error.h"
@@ -69,17 +71,29 @@ glm::vec3 cosine_direction(glm::vec3 n, unsigned seed) {
   return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0f, 1 - u1)) * n);
 }
 
-// Runs body over 8×8 tiles in parallel, FTZ/DAZ on, and returns Mrays/s for `rays` rays.
-double timed_tiles(int w, int h, std::size_t rays, const std::function<void(int, int)>& tile) {
+// Mrays/s of one timed run: by the wall clock, and by the summed time of the
+// tiles divided by the thread count.
+struct TiledRate {
+  double wall, thread_clock;
+};
+
+// Runs body over 8×8 tiles in parallel, FTZ/DAZ on.
+TiledRate timed_tiles(int w, int h, std::size_t rays, const std::function<void(int, int)>& tile) {
   const int tx = (w + 7) / 8, ty = (h + 7) / 8;
+  std::atomic<long long> tile_ns{0};
   const auto start = std::chrono::steady_clock::now();
   tbb::parallel_for(0, tx * ty, [&](int i) {
+    const auto tile_start = std::chrono::steady_clock::now();
     _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
     tile((i % tx) * 8, (i / tx) * 8);
+    tile_ns.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - tile_start)
+                          .count(),
+                      std::memory_order_relaxed);
   });
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return double(rays) / s * 1e-6;
+  const double thread_s = double(tile_ns.load()) * 1e-9 / double(tbb::this_task_arena::max_concurrency());
+  return {double(rays) / s * 1e-6, double(rays) / thread_s * 1e-6};
 }
 
 }  // namespace
@@ -228,7 +242,11 @@ std::vector<RayThroughput> embree_ceilings(const Scene& s, int runs, const std::
   const int rounds = *std::max_element(repeats.begin(), repeats.end());
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t k = 0; k < cases.size(); ++k)
-      if (r < repeats[k]) out[k].runs.push_back(timed_tiles(w, h, cases[k].rays, cases[k].tile));
+      if (r < repeats[k]) {
+        const TiledRate rate = timed_tiles(w, h, cases[k].rays, cases[k].tile);
+        out[k].runs.push_back(rate.wall);
+        out[k].thread_clock_runs.push_back(rate.thread_clock);
+      }
     if (after_round) after_round(r);
   }
   for (RayThroughput& t : out) t.mrays_per_s = run_stats(t.runs);

@@ -17,7 +17,12 @@ namespace duo::bench {
 struct RayThroughput {
   std::string name;          // e.g. "primary rtcIntersect1"
   RunStats mrays_per_s;      // over the runs
-  std::vector<double> runs;  // Mrays/s of each run, in round order
+  std::vector<double> runs;  // Mrays/s of each run, in round order, by the wall clock
+  // Mrays/s of each run by the tiles' summed thread time divided by the
+  // thread count: the clock the ray tracer's primary-visibility stage reports
+  // (raytrace.primary_visibility_thread_ms), so that stage is compared on one
+  // clock. Under contention it runs above the wall-clock rate.
+  std::vector<double> thread_clock_runs;
 };
 
 // Primary rays through every pixel centre (rtcIntersect1, rtcIntersect8 packets of

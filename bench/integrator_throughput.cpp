@@ -100,7 +100,9 @@ RayBench ray_bench(const Scene& scene, int spp, int runs) {
     // Each run against the ceiling's run of the same round.
     if (const RayThroughput* bar = find_ceiling(bench.ceilings, ceiling)) {
       std::vector<double> ratios;
-      for (std::size_t r = 0; r < mrays[k].size() && r < bar->runs.size(); ++r) ratios.push_back(mrays[k][r] / bar->runs[r]);
+      // One clock for both sides: the visibility stage's thread clock against the ceiling's.
+      const std::vector<double>& bar_runs = p.visibility_stage ? bar->thread_clock_runs : bar->runs;
+      for (std::size_t r = 0; r < mrays[k].size() && r < bar_runs.size(); ++r) ratios.push_back(mrays[k][r] / bar_runs[r]);
       t.ratio = run_stats(std::move(ratios)).median;
     }
     bench.passes.push_back(std::move(t));

@@ -22,16 +22,6 @@
 namespace duo {
 namespace {
 
-// The beauty as interleaved linear RGB, 3 floats a pixel.
-FloatBuffer beauty(const Image& image) {
-  const int c[3] = {image.channel("R"), image.channel("G"), image.channel("B")};
-  FloatBuffer rgb(std::size_t(image.width()) * image.height() * 3);
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x)
-      for (int k = 0; k < 3; ++k) rgb[(std::size_t(y) * image.width() + x) * 3 + k] = image.at(x, y, c[k]);
-  return rgb;
-}
-
 void check_inputs(const Image& reference, const Image& test, const FlipOptions& options) {
   if (reference.width() != test.width() || reference.height() != test.height())
     throw InputError("FLIP: images differ in size: " + std::to_string(reference.width()) + "x" +
@@ -41,14 +31,14 @@ void check_inputs(const Image& reference, const Image& test, const FlipOptions& 
     throw InputError("FLIP: pixels_per_degree must be > 0, got " + std::to_string(options.pixels_per_degree));
 }
 
-// LDR-FLIP of two images already in linear RGB [0, 1], each pixel's value
-// passed to combine(i, flip), in the workspace's planes.
+// LDR-FLIP of two images, each through `tone` into [0, 1], each pixel's
+// value passed to combine(i, flip), in the workspace's planes.
 template <class Combine>
-void flip_of_unit_rgb(std::span<const float> ref, std::span<const float> test, int w, int h, double ppd,
-                      flip::Workspace& ws, Combine combine) {
-  // 1. Linear RGB → YCxCz.
-  flip::opponent_from_linear_rgb(ref, w, h, ws.reference);
-  flip::opponent_from_linear_rgb(test, w, h, ws.test);
+void flip_of(const Image& ref, const Image& test, const flip::ToneStage& tone, double ppd, flip::Workspace& ws,
+             Combine combine) {
+  // 1. RGB in [0, 1] → YCxCz.
+  flip::opponent_from_image(ref, tone, ws.reference);
+  flip::opponent_from_image(test, tone, ws.test);
   // 2. Colour and feature differences.
   flip::color_difference(ws, ppd);
   flip::feature_difference(ws, ppd);
@@ -75,25 +65,18 @@ Curve curve(FlipToneMapper tm) {
 
 float luminance(const float* rgb) { return 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2]; }
 
-// `rgb` exposed by 2^exposure, tone-mapped and clamped to [0, 1], into `out`.
-void expose_and_tone_map(const FloatBuffer& rgb, double exposure, FlipToneMapper tm, FloatBuffer& out) {
-  const float m = float(std::exp2(exposure));
+// HDR-FLIP's stage for one exposure: 2^exposure, then the tone mapper.
+flip::ToneStage exposure_stage(double exposure, FlipToneMapper tm) {
+  flip::ToneStage t;
+  t.scale = float(std::exp2(exposure));
+  if (tm == FlipToneMapper::reinhard) {
+    t.curve = flip::ToneStage::Curve::reinhard;
+    return t;
+  }
   const Curve k = curve(tm);
-  out.resize(rgb.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rgb.size() / 3), [&](const tbb::blocked_range<std::size_t>& s) {
-    for (std::size_t i = s.begin(); i < s.end(); ++i) {
-      float* p = &out[3 * i];
-      for (int c = 0; c < 3; ++c) p[c] = rgb[3 * i + std::size_t(c)] * m;
-      if (tm == FlipToneMapper::reinhard) {
-        const float r = 1.0f / (1.0f + luminance(p));
-        for (int c = 0; c < 3; ++c) p[c] *= r;
-      } else {
-        for (int c = 0; c < 3; ++c)
-          p[c] = (k.a * p[c] * p[c] + k.b * p[c] + k.c) / (k.d * p[c] * p[c] + k.e * p[c] + k.f);
-      }
-      for (int c = 0; c < 3; ++c) p[c] = std::clamp(p[c], 0.0f, 1.0f);
-    }
-  });
+  t.curve = flip::ToneStage::Curve::rational;
+  t.a = k.a, t.b = k.b, t.c0 = k.c, t.d = k.d, t.e = k.e, t.f = k.f;
+  return t;
 }
 
 const char* name(FlipToneMapper tm) {
@@ -132,14 +115,11 @@ std::string to_string(const FlipOptions& o) {
 
 std::vector<float> ldr_flip_map(const Image& reference, const Image& test, const FlipOptions& options) {
   check_inputs(reference, test, options);
-  FloatBuffer ref = beauty(reference), tst = beauty(test);
-  // What the PNG shows: each channel clamped to [0, 1].
-  for (auto* v : {&ref, &tst})
-    for (float& c : *v) c = std::clamp(c, 0.0f, 1.0f);
   std::vector<float> out(std::size_t(reference.width()) * reference.height());
   flip::Workspace ws;
-  flip_of_unit_rgb(ref, tst, reference.width(), reference.height(), options.pixels_per_degree, ws,
-                   [&](std::size_t i, float v) { out[i] = v; });
+  // What the PNG shows: each channel clamped to [0, 1] (ToneStage's default).
+  flip_of(reference, test, flip::ToneStage{}, options.pixels_per_degree, ws,
+          [&](std::size_t i, float v) { out[i] = v; });
   return out;
 }
 
@@ -154,9 +134,13 @@ FlipExposures flip_exposures(const Image& reference, const FlipOptions& options)
     const double x85 = qa == 0.0 ? -qc / qb : -0.5 * qb / qa + std::sqrt(0.25 * qb * qb / (qa * qa) - qc / qa);
     // Start: the brightest reference luminance maps to 0.85; stop: the median does
     // (upper median, std::nth_element at n/2, as the reference).
-    const FloatBuffer rgb = beauty(reference);
-    std::vector<float> lum(rgb.size() / 3);
-    for (std::size_t i = 0; i < lum.size(); ++i) lum[i] = luminance(&rgb[3 * i]);
+    const int r = reference.channel("R"), g = reference.channel("G"), b = reference.channel("B");
+    std::vector<float> lum(std::size_t(reference.width()) * std::size_t(reference.height()));
+    for (int y = 0; y < reference.height(); ++y)
+      for (int x = 0; x < reference.width(); ++x) {
+        const float rgb[3] = {reference.at(x, y, r), reference.at(x, y, g), reference.at(x, y, b)};
+        lum[std::size_t(y) * std::size_t(reference.width()) + std::size_t(x)] = luminance(rgb);
+      }
     const float ymax = lum.empty() ? 0.0f : *std::max_element(lum.begin(), lum.end());
     auto median = [](std::vector<float> v) {
       std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -191,19 +175,13 @@ FlipExposures flip_exposures(const Image& reference, const FlipOptions& options)
 std::vector<float> hdr_flip_map(const Image& reference, const Image& test, const FlipOptions& options) {
   check_inputs(reference, test, options);
   const FlipExposures e = flip_exposures(reference, options);
-  const FloatBuffer ref = beauty(reference), tst = beauty(test);
   std::vector<float> out(std::size_t(reference.width()) * reference.height(), 0.0f);
   const double step = e.count > 1 ? (e.stop - e.start) / (e.count - 1) : 0.0;
-  // One workspace and one pair of exposed images for every exposure.
-  flip::Workspace ws;
-  FloatBuffer r, t;
+  flip::Workspace ws;  // one for every exposure
   for (int i = 0; i < e.count; ++i) {
-    // 1. Expose both images by 2^e, tone-map, clamp to [0, 1].
-    expose_and_tone_map(ref, e.start + i * step, options.tone_mapper, r);
-    expose_and_tone_map(tst, e.start + i * step, options.tone_mapper, t);
-    // 2. LDR-FLIP of that exposure; keep each pixel's maximum.
-    flip_of_unit_rgb(r, t, reference.width(), reference.height(), options.pixels_per_degree, ws,
-                     [&](std::size_t k, float v) { out[k] = std::max(out[k], v); });
+    // LDR-FLIP of both images exposed by 2^e, tone-mapped and clamped; each pixel keeps its maximum.
+    flip_of(reference, test, exposure_stage(e.start + i * step, options.tone_mapper), options.pixels_per_degree, ws,
+            [&](std::size_t k, float v) { out[k] = std::max(out[k], v); });
   }
   return out;
 }

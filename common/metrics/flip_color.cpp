@@ -113,14 +113,26 @@ SpatialFilters spatial_filters(double ppd) {
 
 }  // namespace
 
-void opponent_from_linear_rgb(std::span<const float> rgb, int width, int height, Opponent& o) {
-  o.width = width;
-  o.height = height;
-  const std::size_t n = std::size_t(width) * height;
+void opponent_from_image(const Image& image, const ToneStage& tone, Opponent& o) {
+  o.width = image.width();
+  o.height = image.height();
+  const std::size_t n = std::size_t(o.width) * std::size_t(o.height);
   o.y.resize(n), o.cx.resize(n), o.cz.resize(n);
+  const int channels = image.channel_count();
+  const int r = image.channel("R"), g = image.channel("G"), b = image.channel("B");
+  const float* const pixels = image.data().data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& s) {
     for (std::size_t i = s.begin(); i < s.end(); ++i) {
-      const Vec3 xyz = xyz_from_linear_rgb({rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]});
+      const float* p = pixels + i * std::size_t(channels);
+      Vec3 c = {p[r] * tone.scale, p[g] * tone.scale, p[b] * tone.scale};
+      if (tone.curve == ToneStage::Curve::reinhard) {
+        const float k = 1.0f / (1.0f + 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]);
+        for (float& v : c) v *= k;
+      } else if (tone.curve == ToneStage::Curve::rational) {
+        for (float& v : c) v = (tone.a * v * v + tone.b * v + tone.c0) / (tone.d * v * v + tone.e * v + tone.f);
+      }
+      for (float& v : c) v = std::clamp(v, 0.0f, 1.0f);
+      const Vec3 xyz = xyz_from_linear_rgb(c);
       const float x = xyz[0] / kWhiteD65[0], y = xyz[1], z = xyz[2] / kWhiteD65[2];
       o.y[i] = 116.0f * y - 16.0f;
       o.cx[i] = 500.0f * (x - y);
@@ -137,9 +149,9 @@ void color_difference(Workspace& ws, double ppd) {
   const std::size_t taps = f.y.size();
 
   // 1. Spatial filter, horizontal pass.
-  ColorPlanes &fr = ws.color_reference, &ft = ws.color_test;
-  for (ColorPlanes* planes : {&fr, &ft})
-    for (Plane* plane : {&planes->y, &planes->cx, &planes->cz1, &planes->cz2}) plane->resize(n);
+  for (Plane& plane : ws.filtered) plane.resize(n);
+  ColorPlanes fr{ws.filtered[0], ws.filtered[1], ws.filtered[2], ws.filtered[3]};
+  ColorPlanes ft{ws.filtered[4], ws.filtered[5], ws.filtered[6], ws.filtered[7]};
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     std::vector<float> pad(w + taps - 1);
     for (int y = rows.begin(); y < rows.end(); ++y) {

@@ -53,9 +53,9 @@ void feature_difference(Workspace& ws, double ppd) {
 
   // 1. Achromatic channel normalised to [0, 1]: (Y + 16) / 116, then the
   //    horizontal pass of the separable filters.
-  FeaturePlanes &ir = ws.feature_reference, &it = ws.feature_test;
-  for (FeaturePlanes* planes : {&ir, &it})
-    for (Plane* plane : {&planes->dx, &planes->ddx, &planes->g}) plane->resize(n);
+  for (Plane& plane : ws.filtered) plane.resize(n);
+  FeaturePlanes ir{ws.filtered[0], ws.filtered[1], ws.filtered[2]};
+  FeaturePlanes it{ws.filtered[3], ws.filtered[4], ws.filtered[5]};
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
     std::vector<float> pad(w + f.g.size() - 1), lum(w);
     for (int y = rows.begin(); y < rows.end(); ++y) {

@@ -2,12 +2,14 @@
 // Internals of FLIP (flip.h) shared by flip.cpp, flip_color.cpp and flip_feature.cpp.
 // Images here are planar float arrays, row-major, row 0 at top.
 #include <algorithm>
+#include <array>
 #include <span>
 #include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "common/image/image.h"
 #include "common/util/large_buffer.h"
 
 namespace duo::flip {
@@ -22,27 +24,40 @@ struct Opponent {
   Plane y, cx, cz;
 };
 
-// One image's horizontally filtered planes: the colour pipeline's Y, Cx and
-// Cz twice; the feature pipeline's dG_x ∗ Y, ddG_x ∗ Y and G_x ∗ Y.
-struct ColorPlanes {
-  Plane y, cx, cz1, cz2;
-};
-struct FeaturePlanes {
-  Plane dx, ddx, g;
-};
-
 // Every plane one LDR-FLIP evaluation uses, sized on first use and reused by
 // the next (HDR-FLIP's exposures), so no evaluation allocates or faults in
-// image-sized memory after the first.
+// image-sized memory after the first. The eight horizontally filtered planes
+// serve the colour pipeline (Y, Cx and Cz twice, per image) and then the
+// feature pipeline (dG_x ∗ Y, ddG_x ∗ Y and G_x ∗ Y, per image): a fresh page
+// costs more than the arithmetic that fills it on these machines.
 struct Workspace {
   Opponent reference, test;
-  ColorPlanes color_reference, color_test;
-  FeaturePlanes feature_reference, feature_test;
+  std::array<Plane, 8> filtered;
   Plane color, feature;  // ΔEc, ΔEf
 };
 
-// Linear RGB in [0, 1] (interleaved, 3 floats a pixel) to YCxCz, into `out`.
-void opponent_from_linear_rgb(std::span<const float> rgb, int width, int height, Opponent& out);
+// One image's filtered planes, as each pipeline names them.
+struct ColorPlanes {
+  Plane &y, &cx, &cz1, &cz2;
+};
+struct FeaturePlanes {
+  Plane &dx, &ddx, &g;
+};
+
+// How an image's linear R, G, B become the RGB in [0, 1] LDR-FLIP compares:
+// multiplied by `scale` (HDR-FLIP's 2^exposure), tone-mapped, clamped.
+// Rational: (a·c² + b·c + c0) / (d·c² + e·c + f) per channel; Reinhard:
+// c / (1 + luminance); none: the clamp alone (LDR-FLIP, what a PNG shows).
+struct ToneStage {
+  enum class Curve { none, reinhard, rational };
+  Curve curve = Curve::none;
+  float scale = 1.0f;
+  float a = 0, b = 0, c0 = 0, d = 0, e = 0, f = 1;
+};
+
+// The image's R, G, B through `tone`, to YCxCz, into `out`: one pass over
+// the image, no copy of it.
+void opponent_from_image(const Image& image, const ToneStage& tone, Opponent& out);
 
 // The colour pipeline: ΔEc in [0, 1] per pixel into ws.color, from the
 // CSF-filtered images' Hunt-adjusted HyAB distance, compressed and remapped
