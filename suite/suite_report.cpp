@@ -259,6 +259,17 @@ std::string header(const SuiteReportInput& in, const std::vector<GroupAnalysis>&
   if (!in.manifest.empty()) facts += " &middot; manifest <code>" + esc(in.manifest) + "</code>";
   if (in.run_s) facts += " &middot; run time " + num(*in.run_s) + "&nbsp;s";
   for (const std::string& d : devices) facts += " &middot; " + esc(d);
+  // Which clock timed the raster passes: wall time closed by glFinish, or GL
+  // timer queries (records from before raster.pass_clock), which miss
+  // llvmpipe's rasterization.
+  std::set<std::string> clocks;
+  for (const SuiteRecord& r : in.records)
+    if (r.backend == "raster" && !r.pass_clock.empty()) clocks.insert(r.pass_clock);
+  for (const std::string& c : clocks)
+    facts += " &middot; raster passes timed by " +
+             std::string(c == "wall" ? "the wall clock closed by glFinish" : "GL timer queries (they miss llvmpipe's "
+                                                                            "rasterization)") +
+             " (raster.pass_clock=" + esc(c) + ")";
   std::string h = "<header><h1>Suite: " + esc(in.name) + "</h1>\n";
   if (!in.description.empty()) h += "<div class=\"sub\">" + esc(in.description) + "</div>\n";
   h += "<div class=\"sub\">" + facts + "</div>\n<nav>";

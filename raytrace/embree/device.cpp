@@ -189,4 +189,29 @@ bool Bvh::occluded(const Ray& ray) const {
   return query.tfar == -kInfinity;
 }
 
+void Bvh::occluded16(const Ray* rays, int count, bool* occluded) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) int valid[16];
+  alignas(64) RTCRay16 packet;
+  for (int i = 0; i < 16; ++i) {
+    const Ray& r = rays[i < count ? i : 0];
+    valid[i] = i < count ? -1 : 0;
+    packet.org_x[i] = r.origin.x;
+    packet.org_y[i] = r.origin.y;
+    packet.org_z[i] = r.origin.z;
+    packet.dir_x[i] = r.direction.x;
+    packet.dir_y[i] = r.direction.y;
+    packet.dir_z[i] = r.direction.z;
+    packet.tnear[i] = r.tnear;
+    packet.tfar[i] = r.tfar;
+    packet.time[i] = 0.0f;
+    packet.mask[i] = 0xFFFFFFFFu;
+    packet.id[i] = 0;
+    packet.flags[i] = 0;
+  }
+  rtcOccluded16(valid, scene_, &context, &packet);
+  for (int i = 0; i < count; ++i) occluded[i] = packet.tfar[i] == -kInfinity;
+}
+
 }  // namespace duo::raytrace::embree

@@ -11,6 +11,7 @@
 // Parameters:
 //   ao.radius  float, world units, default ∞: occluders farther than this are ignored
 //   spp        int, default 16: AO rays per camera sample (one camera sample per aa stratum)
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,9 +31,15 @@ double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rn
   const Frame frame(normal);
   const int strata = stratified2_grid(samples);
   int free = 0;
-  for (int k = 0; k < samples; ++k) {
-    const glm::vec3 dir = glm::normalize(frame.to_world(cosine_hemisphere(stratified2_in(k, strata, rng.uniform2()))));
-    free += !bvh.bvh.occluded(spawn(dir));
+  // Sixteen rays a packet: they share an origin, so they share the top of the hierarchy.
+  embree::Ray packet[16];
+  bool blocked[16];
+  for (int k0 = 0; k0 < samples; k0 += 16) {
+    const int count = std::min(16, samples - k0);
+    for (int i = 0; i < count; ++i)
+      packet[i] = spawn(glm::normalize(frame.to_world(cosine_hemisphere(stratified2_in(k0 + i, strata, rng.uniform2())))));
+    bvh.bvh.occluded16(packet, count, blocked);
+    for (int i = 0; i < count; ++i) free += !blocked[i];
   }
   if (rays) rays->shadow += std::uint64_t(samples);
   return double(free) / double(samples);

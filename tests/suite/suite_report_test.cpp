@@ -61,6 +61,7 @@ SuiteRecord rec(const std::string& study, const std::string& scene, const std::s
   r.id = study + "/" + scene + "/" + label;
   r.reference = study + "/" + scene + "/ref";
   r.device = "test GPU";
+  r.pass_clock = "wall";
   return r;
 }
 
@@ -158,6 +159,22 @@ TEST_F(SuiteReport, EverySectionPerStudyAndScene) {
   EXPECT_NE(html.find("<td>2.7&ndash;3.9</td>"), std::string::npos);  // the evil label's 3 ms spread
   EXPECT_NE(html.find("<th>beauty.flip</th><th>beauty.rmse</th></tr>"), std::string::npos);  // psnr is no key metric
   EXPECT_NE(html.find("1 without a finite error or cost"), std::string::npos);
+}
+
+TEST_F(SuiteReport, StatesTheClockThatTimedTheRasterPasses) {
+  SuiteReportInput in = input();
+  const std::string wall = "raster passes timed by the wall clock closed by glFinish (raster.pass_clock=wall)";
+  EXPECT_EQ(count(suite_report_html(in), wall), 1u);
+  // Records from before the setting were timed by GL timer queries: the page says so, and what they miss.
+  for (SuiteRecord& r : in.records)
+    if (r.backend == "raster") {
+      r.pass_clock = "gpu_query";
+      break;
+    }
+  const std::string html = suite_report_html(in);
+  EXPECT_EQ(count(html, wall), 1u);
+  EXPECT_NE(html.find("GL timer queries (they miss llvmpipe's rasterization) (raster.pass_clock=gpu_query)"),
+            std::string::npos);
 }
 
 TEST_F(SuiteReport, EscapesEveryUserString) {
