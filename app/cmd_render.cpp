@@ -50,8 +50,8 @@ std::string milliseconds(double ms) {
   return buf;
 }
 
-// The render's timing and configuration: every pass in ms (GL timer queries on
-// the rasterizer, wall clock on the ray tracer), the total, the device, and the
+// The render's timing and configuration: every pass in ms (the wall clock on
+// both backends, closed by glFinish on the rasterizer: raster.pass_clock), the total, the device, and the
 // image metadata (each technique's configuration string, ray counts).
 nlohmann::json timing_json(const RenderArgs& args, const RenderResult& r) {
   nlohmann::json passes = nlohmann::json::array();

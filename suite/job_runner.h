@@ -4,8 +4,8 @@
 //     writes the EXR (every channel, with the scene description the shadow
 //     metrics need) and a PNG; its record has family "reference" and no error.
 //   test: renders `repeats` times (each a complete frame: for the rasterizer,
-//     upload and every pass, after one untimed warm-up frame; GL timer queries
-//     time the passes), compares the
+//     upload and every pass, after one untimed warm-up frame; the passes are
+//     timed by raster.pass_clock, the wall clock by default), compares the
 //     last image with the reference (common/metrics/comparison.h) and records
 //     the median, min and max of each pass, of the cost (the passes the study
 //     counts) and of the wall clock, every compare.json number, and the

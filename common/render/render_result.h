@@ -9,7 +9,7 @@ namespace duo {
 
 struct PassTime {
   std::string name;  // e.g. "gbuffer", "shadow.sun", "lighting", "bvh_build", "trace"
-  double ms = 0.0;   // wall-clock (ray tracer) or GL timer query (rasterizer), milliseconds
+  double ms = 0.0;   // milliseconds: wall clock (the rasterizer's closed by glFinish unless raster.pass_clock=gpu_query)
 };
 
 struct RenderResult {

@@ -189,12 +189,16 @@ bool Bvh::occluded(const Ray& ray) const {
   return query.tfar == -kInfinity;
 }
 
-void Bvh::occluded16(const Ray* rays, int count, bool* occluded) const {
+namespace {
+
+// One packet of N ≤ 16 lanes, the first `count` valid.
+template <int N, class Packet, class Trace>
+void occluded_packet(RTCScene scene, const Ray* rays, int count, bool* occluded, Trace trace) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  alignas(64) int valid[16];
-  alignas(64) RTCRay16 packet;
-  for (int i = 0; i < 16; ++i) {
+  alignas(64) int valid[N];
+  alignas(64) Packet packet;
+  for (int i = 0; i < N; ++i) {
     const Ray& r = rays[i < count ? i : 0];
     valid[i] = i < count ? -1 : 0;
     packet.org_x[i] = r.origin.x;
@@ -210,8 +214,20 @@ void Bvh::occluded16(const Ray* rays, int count, bool* occluded) const {
     packet.id[i] = 0;
     packet.flags[i] = 0;
   }
-  rtcOccluded16(valid, scene_, &context, &packet);
+  trace(valid, scene, &context, &packet);
   for (int i = 0; i < count; ++i) occluded[i] = packet.tfar[i] == -kInfinity;
+}
+
+}  // namespace
+
+void Bvh::occluded(const Ray* rays, int count, bool* occluded) const {
+  // The narrowest packet that holds them: idle lanes cost as much as busy ones.
+  if (count <= 4)
+    occluded_packet<4, RTCRay4>(scene_, rays, count, occluded, rtcOccluded4);
+  else if (count <= 8)
+    occluded_packet<8, RTCRay8>(scene_, rays, count, occluded, rtcOccluded8);
+  else
+    occluded_packet<16, RTCRay16>(scene_, rays, count, occluded, rtcOccluded16);
 }
 
 }  // namespace duo::raytrace::embree

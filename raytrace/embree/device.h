@@ -125,9 +125,9 @@ class Bvh {
   // every call, as Embree requires (FACTS §2).
   Hit intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // any hit in [tnear, tfar]
-  // The first `count` (≤ 16) of `rays` as one rtcOccluded16 packet:
-  // occluded[i] is what occluded(rays[i]) returns.
-  void occluded16(const Ray* rays, int count, bool* occluded) const;
+  // The first `count` (≤ 16) of `rays` as one packet (rtcOccluded4, 8 or
+  // 16, the narrowest that holds them): occluded[i] is what occluded(rays[i]) returns.
+  void occluded(const Ray* rays, int count, bool* occluded) const;
   // The closest hits of the first `count` rays of a coherent batch (a tile's
   // camera rays), traced as one rtcIntersectNp stream with
   // RTC_INTERSECT_CONTEXT_FLAG_COHERENT. rays.hit(i) is what intersect(rays.ray(i)) returns.

@@ -38,7 +38,7 @@ double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rn
     const int count = std::min(16, samples - k0);
     for (int i = 0; i < count; ++i)
       packet[i] = spawn(glm::normalize(frame.to_world(cosine_hemisphere(stratified2_in(k0 + i, strata, rng.uniform2())))));
-    bvh.bvh.occluded16(packet, count, blocked);
+    bvh.bvh.occluded(packet, count, blocked);
     for (int i = 0; i < count; ++i) free += !blocked[i];
   }
   if (rays) rays->shadow += std::uint64_t(samples);

@@ -178,3 +178,44 @@ TEST(EmbreeBvh, CoherentStreamGivesTheSingleRayImageBitForBit) {
 
 }  // namespace
 }  // namespace duo::raytrace
+
+namespace duo::raytrace {
+namespace {
+
+TEST(EmbreeBvh, OcclusionPacketsAgreeWithSingleRaysForEveryCount) {
+  // From points inside the Cornell box, rays in every direction with finite
+  // and infinite tfar: each packet size (1-16 rays, so each of the 4-, 8- and
+  // 16-wide packets with idle lanes) gives occluded() of each ray.
+  const Scene scene = load_scene(std::string(DUO_SCENES_DIR) + "/cornell-box.json");
+  embree::Device device;
+  embree::Bvh bvh(device, {});
+  for (const TriangleMesh& mesh : scene.meshes) bvh.add_triangles(mesh.positions, mesh.triangles);
+  bvh.commit();
+  const Bounds3 b = scene.bounds();
+  std::vector<embree::Ray> rays;
+  for (int k = 0; k < 640; ++k) {
+    const float u = float((k * 7919) % 1000) / 1000.0f, v = float((k * 104729) % 1000) / 1000.0f;
+    const float phi = 6.2831853f * u, z = 2.0f * v - 1.0f, r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    const glm::vec3 origin = b.min + (b.max - b.min) * glm::vec3(0.2f + 0.6f * u, 0.1f + 0.8f * v, 0.5f);
+    rays.push_back({origin, {r * std::cos(phi), r * std::sin(phi), z}, 0.0f, k % 3 ? embree::kInfinity : 50.0f});
+  }
+  std::size_t blocked = 0, traced = 0;
+  for (int count = 1; count <= 16; ++count)
+    for (std::size_t first = 0; first + std::size_t(count) <= rays.size(); first += std::size_t(count)) {
+      bool packet[16];
+      bvh.occluded(&rays[first], count, packet);
+      for (int i = 0; i < count; ++i) {
+        const bool single = bvh.occluded(rays[first + std::size_t(i)]);
+        ASSERT_EQ(packet[i], single) << "ray " << first + std::size_t(i) << " in a packet of " << count;
+        blocked += single;
+        ++traced;
+      }
+    }
+  device.check("the test's queries");
+  // Both outcomes occur: the open front lets some rays out, the walls stop the rest.
+  EXPECT_GT(blocked, 0u);
+  EXPECT_LT(blocked, traced);
+}
+
+}  // namespace
+}  // namespace duo::raytrace
