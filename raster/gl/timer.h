@@ -8,7 +8,7 @@
 //     do not stall the pipeline between passes. On Mesa's llvmpipe they miss
 //     the rasterization itself (a 1024² MRT fill of 11.3 ms wall registers
 //     0.14 ms), so they are trusted only where `duorender bench` validates them
-//     (bench/raster_passes.h: the clock check).
+//     (bench/pass_clock_check.h).
 #include <chrono>
 #include <string>
 #include <vector>
