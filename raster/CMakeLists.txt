@@ -79,6 +79,7 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_forward_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_sky_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/materials.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_shared.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_depth_vs.glsl

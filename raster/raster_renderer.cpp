@@ -58,7 +58,7 @@ void validate(const Scene& scene) {
 }
 
 // The frame's memory, estimated before anything is allocated: the G-buffer
-// (six RGBA32F-sized targets per sample, four samples with msaa) with the
+// (four targets of at most 16 bytes a sample, four samples with msaa) with the
 // lighting and resolve targets, the shadow maps (six faces for a cube, a map
 // per cascade), vertex and index buffers, and the image read back.
 void require_frame_memory(const Scene& scene, const ShadowOptions& shadow, const SupersamplingOptions& supersampling) {
@@ -133,6 +133,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   errors.set_pass("shadow allocation");
   ShadowMaps shadows = allocate_shadow_maps(scene.lights, bounds, shadow_options, &scene.camera);
   LightingExtras extras;
+  extras.materials = gpu_scene.material_buffer();
   MomentMaps moment_maps;
   PlanarMasks planar_masks;
   if (shadow_options.technique == ShadowTechnique::Planar) {

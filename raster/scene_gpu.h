@@ -37,6 +37,9 @@ class GpuScene {
 
   // Draws every triangle with the current program; binds the material buffer.
   void draw() const;
+  // The material table (GpuMaterial[]), for passes that read a pixel's
+  // material by the G-buffer's material word.
+  GLuint material_buffer() const { return materials_.get(); }
   bool empty() const { return index_count_ == 0; }
   // Triangles of zero area (mesh_check.h's zero_area), counted while uploading:
   // drawn, they produce no fragment.

@@ -9,7 +9,8 @@
 namespace duo::raster {
 GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
-                                              shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
+                                              shader_stage(GL_FRAGMENT_SHADER, {{"materials.glsl", glsl::materials},
+                                                                                  {"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
                                                                                   {"gbuffer_fs.glsl", glsl::gbuffer_fs}})})),
       unpack_program_(gl::Program::build(
           "gbuffer unpack", {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
@@ -19,7 +20,7 @@ GBufferPass::GBufferPass()
 
 const std::array<GLenum, shared::DUO_GBUFFER_COUNT>& gbuffer_formats() {
   static constexpr std::array<GLenum, shared::DUO_GBUFFER_COUNT> formats = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
-                                                                           GL_RGBA32F, GL_R32UI,   GL_RGBA32F};
+                                                                           GL_RG32UI};
   return formats;
 }
 

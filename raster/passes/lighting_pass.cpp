@@ -111,6 +111,7 @@ const gl::Program& LightingPass::program(const ShadowOptions& options, bool reve
                      {"shadow_cascade.glsl", glsl::shadow_cascade},
                      {"reflection_shared.glsl", glsl::reflection_shared},
                      {"reflection_environment.glsl", glsl::reflection_environment},
+                     {"materials.glsl", glsl::materials},
                      {"lighting_fs.glsl", glsl::lighting_fs}},
                     WithShading::Yes)});
   return programs_.emplace(configuration, std::move(program)).first->second;
@@ -258,8 +259,9 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glSamplerParameteri(compare_sampler_.get(), GL_TEXTURE_COMPARE_FUNC, shadows.reversed_z ? GL_GEQUAL : GL_LEQUAL);
 
   gl::bind_fullscreen_target(out.framebuffer.get(), gbuffer.width, gbuffer.height);
-  for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_ALBEDO, DUO_GBUFFER_EMISSION, DUO_GBUFFER_SPECULAR})
+  for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_OBJECT_ID})
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(DUO_BINDING_MATERIALS), extras.materials);
   // Planar shadows: the masks take the depth maps' unit (the variant reads no map).
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), extras.planar_masks != 0 ? extras.planar_masks : shadows.maps_2d.get());
   const auto moment_unit = GLuint(moments::DUO_UNIT_MOMENT_MAPS);
@@ -292,6 +294,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
     glBindSampler(unit, 0);
   }
   if (cascaded) glBindBufferBase(GL_UNIFORM_BUFFER, GLuint(shadow_shared::DUO_BINDING_CASCADES), 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(DUO_BINDING_MATERIALS), 0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return out;
 }

@@ -58,6 +58,7 @@ struct Lighting {
 
 // What the lighting pass reads besides the G-buffer and the depth maps, by technique.
 struct LightingExtras {
+  GLuint materials = 0;  // the scene's material buffer (GpuScene::material_buffer), read by the material word
   const MomentMaps* moments = nullptr;     // vsm, evsm: every light's moment map (layer ShadowMaps::layers[i])
   std::vector<glm::mat4> moment_matrices;  // vsm, evsm: per light, moment_matrix() of its standard-depth view
   GLuint planar_masks = 0;                 // planar: GL_TEXTURE_2D_ARRAY at the G-buffer's size, layer i = light i

@@ -128,7 +128,9 @@ ReflectionPass::ReflectionPass() : no_vertices_(gl::create_vertex_array()) {
   forward_ = gl::Program::build(
       "reflection forward",
       {shader_stage(GL_VERTEX_SHADER, {{"reflection_forward_vs.glsl", glsl::reflection_forward_vs}}),
-       shader_stage(GL_FRAGMENT_SHADER, {environment, {"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
+       shader_stage(GL_FRAGMENT_SHADER,
+                    {environment, {"materials.glsl", glsl::materials},
+                     {"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
                     WithShading::Yes)});
   sky_ = gl::Program::build(
       "reflection sky",

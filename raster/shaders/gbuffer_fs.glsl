@@ -1,12 +1,6 @@
 // G-buffer pass, fragment stage: writes what the lighting pass and the image
 // channels need about the visible surface, one concept per attachment.
-struct GpuMaterial {
-  vec4 albedo_type;  // rgb: the albedo channel; a: DUO_MATERIAL_*
-  vec4 emission;     // rgb: emitted radiance; a: 1 = one-sided, emitting towards the vertex normals
-  vec4 specular;     // rgb: phong specular reflectance; a: phong exponent
-};
-layout(std430, binding = DUO_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial u_materials[]; };
-
+// The material buffer: materials.glsl, prepended.
 uniform vec3 u_camera_position;
 
 in vec3 v_position;
@@ -31,7 +25,6 @@ void main() {
   o_normal = vec4(n, 0.0);
   o_albedo = material.albedo_type;
   // The back of a one-sided emitter is dark, as the ray tracers' area_hit has it.
-  o_emission = vec4(material.emission.a > 0.5 && !front ? vec3(0.0) : material.emission.rgb, 0.0);
-  o_object_id = v_object_id;
-  o_specular = material.specular;
+  bool dark_back = material.emission.a > 0.5 && !front;
+  o_ids = uvec2(v_object_id, v_material | (dark_back ? uint(DUO_MATERIAL_DARK_BACK) : 0u));
 }

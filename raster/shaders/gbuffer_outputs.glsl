@@ -4,6 +4,4 @@
 layout(location = DUO_GBUFFER_POSITION) out vec4 o_position;
 layout(location = DUO_GBUFFER_NORMAL) out vec4 o_normal;
 layout(location = DUO_GBUFFER_ALBEDO) out vec4 o_albedo;
-layout(location = DUO_GBUFFER_EMISSION) out vec4 o_emission;
-layout(location = DUO_GBUFFER_OBJECT_ID) out uint o_object_id;
-layout(location = DUO_GBUFFER_SPECULAR) out vec4 o_specular;
+layout(location = DUO_GBUFFER_OBJECT_ID) out uvec2 o_ids;  // object id, material word

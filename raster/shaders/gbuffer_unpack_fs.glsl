@@ -7,9 +7,7 @@
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2DMS u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2DMS u_normal;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2DMS u_albedo;
-layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2DMS u_emission;
-layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_OBJECT_ID) uniform usampler2DMS u_object_id;
-layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2DMS u_specular;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_OBJECT_ID) uniform usampler2DMS u_ids;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_COUNT) uniform sampler2DMS u_depth;
 
 uniform int u_cell_sample[4];
@@ -23,8 +21,6 @@ void main() {
   o_position = texelFetch(u_position, pixel, s);
   o_normal = texelFetch(u_normal, pixel, s);
   o_albedo = texelFetch(u_albedo, pixel, s);
-  o_emission = texelFetch(u_emission, pixel, s);
-  o_object_id = texelFetch(u_object_id, pixel, s).r;
-  o_specular = texelFetch(u_specular, pixel, s);
+  o_ids = texelFetch(u_ids, pixel, s).rg;
   gl_FragDepth = texelFetch(u_depth, pixel, s).r;
 }

@@ -15,9 +15,8 @@
 //     projection covers the receiver, 1 everywhere else.
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
-layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
-layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_EMISSION) uniform sampler2D u_emission;
-layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_SPECULAR) uniform sampler2D u_specular;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_OBJECT_ID) uniform usampler2D u_ids;
+// The material of each pixel by its material word: materials.glsl, prepended.
 layout(binding = DUO_UNIT_AMBIENT_OCCLUSION) uniform sampler2D u_ambient_occlusion;
 uniform bool u_ambient_occlusion_on;   // ao.technique ≠ none: the ambient term is scaled by u_ambient_occlusion
 // The reflection passes' mirror radiance (raster/reflection/reflection_frame.h), prepended
@@ -145,10 +144,11 @@ void main() {
   }
   vec3 p = position.xyz;
   vec3 n = texelFetch(u_normal, pixel, 0).xyz;
-  vec4 albedo_type = texelFetch(u_albedo, pixel, 0);
-  vec3 albedo = albedo_type.rgb;
-  int material = int(albedo_type.a + 0.5);
-  vec4 specular = texelFetch(u_specular, pixel, 0);  // phong: rgb specular, a exponent
+  uint word = texelFetch(u_ids, pixel, 0).g;
+  GpuMaterial m = u_materials[word & ~uint(DUO_MATERIAL_DARK_BACK)];
+  vec3 albedo = m.albedo_type.rgb;
+  int material = int(m.albedo_type.a + 0.5);
+  vec4 specular = m.specular;  // phong: rgb specular, a exponent
   vec3 wo = normalize(u_camera_position - p);
 
   float visibility[DUO_MAX_LIGHTS] = float[](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -180,7 +180,7 @@ void main() {
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
                                : mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
   else
-    radiance = texelFetch(u_emission, pixel, 0).rgb;
+    radiance = (word & uint(DUO_MATERIAL_DARK_BACK)) != 0u ? vec3(0.0) : m.emission.rgb;
   // alpha: the occlusion, box-filtered with the beauty by the resolve pass and read back as `ao`.
   o_beauty = vec4(radiance, ao);
 }

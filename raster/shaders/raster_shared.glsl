@@ -13,18 +13,21 @@ const int DUO_ATTRIBUTE_MATERIAL = 3;   // uint, index into the material buffer
 const int DUO_BINDING_MATERIALS = 0;
 
 // G-buffer attachments, in draw-buffer order (raster/passes/gbuffer_pass.h).
+// What a material holds is not stored per pixel: the lighting pass reads it
+// from the material buffer by the index the ids attachment keeps.
 const int DUO_GBUFFER_POSITION = 0;   // RGBA32F: world position, distance to the camera (0: background)
 const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera
 const int DUO_GBUFFER_ALBEDO = 2;     // RGBA32F: albedo channel (diffuse albedo, mirror reflectance), DUO_MATERIAL_*
-const int DUO_GBUFFER_EMISSION = 3;   // RGBA32F: emitted radiance, W/(m²·sr)
-const int DUO_GBUFFER_OBJECT_ID = 4;  // R32UI: object id (0: background)
-const int DUO_GBUFFER_SPECULAR = 5;   // RGBA32F: phong specular reflectance, exponent (0 for other materials)
-const int DUO_GBUFFER_COUNT = 6;
+const int DUO_GBUFFER_OBJECT_ID = 3;  // RG32UI: r the object id (0: background), g the material word
+const int DUO_GBUFFER_COUNT = 4;
+// The material word: the index into the material buffer, plus this bit
+// where a one-sided emitter is seen from behind (it is dark there).
+const int DUO_MATERIAL_DARK_BACK = 1073741824;  // 2^30
 
 // Texture units the lighting pass reads: the G-buffer attachments on
 // DUO_UNIT_GBUFFER + attachment, then the two shadow-map arrays and the
 // environment map. Nine units, well inside GL 4.5's guaranteed 16 per stage.
-const int DUO_UNIT_GBUFFER = 0;
+const int DUO_UNIT_GBUFFER = 0;      // 0-3 (and 4: the msaa unpack's depth)
 const int DUO_UNIT_SHADOW_2D = 6;    // sampler2DArray: one layer per directional or spot light
 const int DUO_UNIT_SHADOW_CUBE = 7;  // samplerCubeArray: one cube per point or area light (and wide spot)
 const int DUO_UNIT_AMBIENT_OCCLUSION = 16;  // sampler2D: R32F at the G-buffer's size (raster/ao/ao_options.h)

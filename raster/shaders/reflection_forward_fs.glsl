@@ -9,12 +9,7 @@
 //   except the mirror this reflection is for (u_own_object), which is not drawn:
 //   the planar mirror's own plane, a probe's own sphere seen from inside.
 // The radiance is scaled by u_tint (the planar mirror's reflectance; 1 for cubes).
-struct GpuMaterial {
-  vec4 albedo_type;
-  vec4 emission;
-  vec4 specular;
-};
-layout(std430, binding = DUO_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial u_materials[]; };
+// The material buffer: materials.glsl, prepended.
 
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
