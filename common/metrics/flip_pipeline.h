@@ -14,7 +14,7 @@
 
 namespace duo::flip {
 
-using Plane = FloatBuffer;  // one float a pixel, huge pages (common/util/large_buffer.h)
+using Plane = ScratchFloats;  // one float a pixel, huge pages, each written in full before it is read
 
 // One image in YCxCz, the opponent space FLIP filters in (CIELAB's L*, a*, b* with
 // the cube root left out, D65 white): y = 116·Y/Yn − 16, cx = 500·(X/Xn − Y/Yn),

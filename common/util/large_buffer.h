@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -20,12 +21,28 @@ namespace duo {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
 
-template <class T>
+// Zeroed = false: elements made without a value are left uninitialised
+// (default-initialised), for scratch arrays every element of which is
+// written before it is read; a fresh page is zeroed by the kernel anyway, and
+// a second pass of zeros over it costs as much again.
+template <class T, bool Zeroed = true>
 struct HugePageAllocator {
   using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = HugePageAllocator<U, Zeroed>;
+  };
   HugePageAllocator() = default;
   template <class U>
-  explicit HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+  explicit HugePageAllocator(const HugePageAllocator<U, Zeroed>&) noexcept {}
+
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    if constexpr (!Zeroed && sizeof...(Args) == 0)
+      ::new (static_cast<void*>(p)) U;
+    else
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
 
   T* allocate(std::size_t n) {
     if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
@@ -45,12 +62,15 @@ struct HugePageAllocator {
   void deallocate(T* p, std::size_t) noexcept { std::free(p); }
 
   template <class U>
-  bool operator==(const HugePageAllocator<U>&) const noexcept {
+  bool operator==(const HugePageAllocator<U, Zeroed>&) const noexcept {
     return true;
   }
 };
 
-// A float array for image planes and interleaved pixels.
+// A float array for image planes and interleaved pixels, zero-initialised.
 using FloatBuffer = std::vector<float, HugePageAllocator<float>>;
+// The same for scratch planes that are written in full before they are read:
+// resize() leaves new elements uninitialised.
+using ScratchFloats = std::vector<float, HugePageAllocator<float, false>>;
 
 }  // namespace duo
