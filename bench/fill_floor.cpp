@@ -109,6 +109,7 @@ std::vector<FillFloor> fill_floors(const std::vector<PassShape>& shapes, int run
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);
   std::vector<FillFloor> out;
+  out.reserve(shapes.size());
   for (const PassShape& shape : shapes) out.push_back({shape.name, fill_ms(shape, runs)});
   return out;
 }

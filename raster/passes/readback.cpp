@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,7 +50,7 @@ void copy_into(Image& image, const std::vector<Source>& sources) {
         for (int x = 0; x < w; ++x) {
           float* const pixel = row + std::size_t(x) * std::size_t(stride);
           if (source.integer) {
-            pixel[source.channel[0]] = float(reinterpret_cast<const std::uint32_t*>(texels)[x]);
+            pixel[source.channel[0]] = float(std::bit_cast<std::uint32_t>(texels[x]));  // the strip holds its bits
             continue;
           }
           for (int c = 0; c < 4; ++c) {
