@@ -15,6 +15,8 @@ add_library(duo_bench STATIC
   scaling_plot.cpp
 )
 target_link_libraries(duo_bench PUBLIC common PRIVATE raster raytrace embree TBB::tbb)
+# The fill passes use the rasterizer's embedded full-screen vertex stage (raster_shaders.h).
+target_include_directories(duo_bench PRIVATE ${PROJECT_BINARY_DIR}/raster/generated)
 
 add_executable(micro_bench metrics_bench.cpp primary_pass_bench.cpp shading_bench.cpp)
 target_link_libraries(micro_bench PRIVATE common duo_bench raytrace benchmark::benchmark_main)

@@ -6,22 +6,15 @@
 #include "raster/gl/program.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/render_device.h"
+#include "raster/shaders/shader_sources.h"
 
 namespace duo::bench {
 namespace {
 
-constexpr const char* kVertex = R"GLSL(#version 450 core
-// One triangle over the whole target, at mid depth.
-void main() {
-  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(2.0 * p - 1.0, 0.5, 1.0);
-}
-)GLSL";
-
 // A constant to each of up to eight attachments: float, or integer where the
 // attachment is (the outputs' types must match, OpenGL 4.5 core §17.4.3).
 std::string fragment_source(const std::vector<GLenum>& colors) {
-  std::string s = "#version 450 core\n";
+  std::string s;
   for (std::size_t i = 0; i < colors.size(); ++i) {
     const bool integer = colors[i] == GL_R32UI || colors[i] == GL_RG32UI;
     s += "layout(location = " + std::to_string(i) + ") out " + (integer ? "uvec4" : "vec4") + " o" +
@@ -38,9 +31,8 @@ std::string fragment_source(const std::vector<GLenum>& colors) {
 RunStats fill_ms(const PassShape& shape, int runs) {
   using namespace raster;
   const gl::Program program = gl::Program::build(
-      "fill floor " + shape.name,
-      {{GL_VERTEX_SHADER, {{"fill_floor_vs", kVertex}}},
-       {GL_FRAGMENT_SHADER, {{"fill_floor_fs", fragment_source(shape.colors)}}}});
+      "fill floor " + shape.name, {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
+                                   shader_stage(GL_FRAGMENT_SHADER, {{"fill_floor_fs", fragment_source(shape.colors)}})});
   const gl::VertexArray no_vertices = gl::create_vertex_array();
   std::vector<double> ms;
   for (int r = 0; r <= runs; ++r) {

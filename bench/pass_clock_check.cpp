@@ -6,21 +6,14 @@
 #include "raster/gl/program.h"
 #include "raster/gl/timer.h"
 #include "raster/render_device.h"
+#include "raster/shaders/shader_sources.h"
 
 namespace duo::bench {
 namespace {
 
 constexpr int kSize = 1024;
 
-constexpr const char* kVertex = R"GLSL(#version 450 core
-// One triangle over the whole target.
-void main() {
-  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);
-}
-)GLSL";
-
-constexpr const char* kFragment = R"GLSL(#version 450 core
+constexpr const char* kFragment = R"GLSL(
 // A known amount of work per fragment, written to four targets like a G-buffer.
 layout(location = 0) out vec4 o0;
 layout(location = 1) out vec4 o1;
@@ -47,8 +40,8 @@ std::vector<PassClockCheck> check_pass_clocks(int runs) {
   RenderDevice& device = RenderDevice::get();
   const RenderDevice::Session session(device);
   const gl::Program program =
-      gl::Program::build("pass clock check", {{GL_VERTEX_SHADER, {{"fill_vs", kVertex}}},
-                                              {GL_FRAGMENT_SHADER, {{"fill_fs", kFragment}}}});
+      gl::Program::build("pass clock check", {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
+                                              shader_stage(GL_FRAGMENT_SHADER, {{"fill_fs", kFragment}})});
   std::vector<gl::Texture> targets;
   std::vector<GLuint> ids;
   for (int i = 0; i < 4; ++i) {
