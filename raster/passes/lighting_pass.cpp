@@ -63,8 +63,30 @@ float receiver_plane_epsilon(DepthFormat format) {
   return 2.0f * (format == DepthFormat::Unorm16 ? 0x1p-16f : 0x1p-24f);
 }
 
+// What a frame has that the lighting shader branches on: which map kinds its
+// lights' shadows use, which material types its meshes have. As constants of
+// the variant, the code for what the frame lacks is compiled out (llvmpipe
+// runs both sides of a branch on a uniform; measured on the Cornell box, a
+// cube map and diffuse and emissive materials only: lighting 58.5 → 49.5 ms).
+struct FrameContent {
+  bool maps_2d = true, maps_cube = true, phong = true, mirror = true;  // default: everything
+};
+
+FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
+  FrameContent c{false, false, false, false};
+  for (const LightView& view : shadows.views) {
+    c.maps_2d = c.maps_2d || view.kind == shared::DUO_SHADOW_2D;
+    c.maps_cube = c.maps_cube || view.kind == shared::DUO_SHADOW_CUBE;
+  }
+  for (const Material& m : scene.materials) {
+    c.phong = c.phong || m.type == MaterialType::Phong;
+    c.mirror = c.mirror || m.type == MaterialType::Mirror;
+  }
+  return c;
+}
+
 // The configuration constants of a program variant (see LightingPass).
-std::string shadow_configuration(const ShadowOptions& options, bool reversed_z) {
+std::string shadow_configuration(const ShadowOptions& options, bool reversed_z, const FrameContent& content = {}) {
   auto flag = [](bool on) { return on ? "true" : "false"; };
   return "// Shadow configuration of this program variant (raster/passes/lighting_pass.cpp).\n"
          "const int DUO_SHADOW_FILTER = " + std::to_string(shader_filter(options.filter)) + ";\n" +
@@ -75,7 +97,11 @@ std::string shadow_configuration(const ShadowOptions& options, bool reversed_z) 
          "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n" +
          "const bool DUO_VSM_MIPMAPS = " + flag(options.moments() && options.vsm.mipmaps) + ";\n" +
          "const bool DUO_SHADOW_PLANAR = " + flag(options.technique == ShadowTechnique::Planar) + ";\n" +
-         "const bool DUO_SHADOW_CASCADES = " + flag(options.cascades.count > 1) + ";\n";
+         "const bool DUO_SHADOW_CASCADES = " + flag(options.cascades.count > 1) + ";\n" +
+         "const bool DUO_SHADOW_MAPS_2D = " + flag(content.maps_2d) + ";\n" +
+         "const bool DUO_SHADOW_MAPS_CUBE = " + flag(content.maps_cube) + ";\n" +
+         "const bool DUO_FRAME_PHONG = " + flag(content.phong) + ";\n" +
+         "const bool DUO_FRAME_MIRROR = " + flag(content.mirror) + ";\n";
 }
 
 // One light's entry of lighting_fs.glsl's CascadeBlock, std140: every
@@ -90,8 +116,7 @@ static_assert(sizeof(CascadeBlockEntry) == 4 * 64 + 16 + 4 * 16 + 16, "std140 la
 
 }  // namespace
 
-const gl::Program& LightingPass::program(const ShadowOptions& options, bool reversed_z) const {
-  const std::string configuration = shadow_configuration(options, reversed_z);
+const gl::Program& LightingPass::program(const std::string& configuration, const ShadowOptions& options) const {
   auto found = programs_.find(configuration);
   if (found != programs_.end()) return found->second;
   gl::Program program = gl::Program::build(
@@ -118,7 +143,8 @@ const gl::Program& LightingPass::program(const ShadowOptions& options, bool reve
 }
 
 LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
-  program(ShadowOptions{}, false);  // the default variant now, so a shader that does not build fails at startup
+  // The default variant now, so a shader that does not build fails at startup.
+  program(shadow_configuration(ShadowOptions{}, false), ShadowOptions{});
   GLuint sampler = 0;
   glCreateSamplers(1, &sampler);
   compare_sampler_ = Sampler(sampler);
@@ -151,7 +177,8 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
 
 void LightingPass::prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                            const Scene& scene, const LightingExtras& extras) const {
-  if (!warmed_.emplace(shadow_configuration(options, shadows.reversed_z), scene.lights.size()).second) return;
+  const std::string configuration = shadow_configuration(options, shadows.reversed_z, frame_content(shadows, scene));
+  if (!warmed_.emplace(configuration, scene.lights.size()).second) return;
   draw(gbuffer, shadows, options, scene, extras, 1, 1);
 }
 
@@ -159,7 +186,8 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
                             const Scene& scene, const LightingExtras& extras, int target_width,
                             int target_height) const {
   using namespace shared;
-  const gl::Program& shader = program(options, shadows.reversed_z);
+  const gl::Program& shader =
+      program(shadow_configuration(options, shadows.reversed_z, frame_content(shadows, scene)), options);
   Lighting out;
   out.beauty = gl::create_target_2d(GL_RGBA32F, target_width, target_height);
   std::vector<GLuint> colors = {out.beauty.get()};

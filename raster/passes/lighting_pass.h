@@ -104,8 +104,9 @@ class LightingPass {
   // execute() with targets of target_width × target_height (the viewport stays the G-buffer's).
   Lighting draw(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options, const Scene& scene,
                 const LightingExtras& extras, int target_width, int target_height) const;
-  // The variant for `options` (reversed_z from the maps), built on first use.
-  const gl::Program& program(const ShadowOptions& options, bool reversed_z) const;
+  // The variant for `options` (reversed_z from the maps) and what the frame
+  // has (the shadow-map kinds, the material types), built on first use.
+  const gl::Program& program(const std::string& configuration, const ShadowOptions& options) const;
 
   mutable std::map<std::string, gl::Program> programs_;  // by their configuration text; the device lock serialises use
   mutable std::set<std::pair<std::string, std::size_t>> warmed_;  // (configuration, lights) prepare() has drawn

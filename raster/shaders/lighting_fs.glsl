@@ -6,6 +6,9 @@
 // lookups moments_shared.glsl and shadow_vsm.glsl). Also writes each light's
 // visibility, four lights per target.
 //
+// What the frame lacks is compiled out: DUO_FRAME_PHONG and DUO_FRAME_MIRROR
+// (its material types) and DUO_SHADOW_MAPS_2D, _CUBE (its map kinds, shadow_map.glsl).
+//
 // Techniques other than the depth-map filters (constants of the variant):
 //   DUO_SHADOW_FILTER_VSM / _EVSM: one lookup of the light's moment map
 //     (u_moment_maps, layer s.layer) through u_moment_matrices[i], no bias;
@@ -158,7 +161,8 @@ void main() {
     if (!light_reaches(n, s)) continue;  // visibility stays 0, no lookup
     visibility[i] = light_visibility(i, p, n, s.wi, position.w);
     if (material == DUO_MATERIAL_DIFFUSE) direct += lambert_direct(albedo, n, s, visibility[i]);
-    if (material == DUO_MATERIAL_PHONG) direct += phong_direct(albedo, specular.rgb, specular.a, n, wo, s, visibility[i]);
+    if (DUO_FRAME_PHONG && material == DUO_MATERIAL_PHONG)
+      direct += phong_direct(albedo, specular.rgb, specular.a, n, wo, s, visibility[i]);
   }
   o_visibility0 = vec4(visibility[0], visibility[1], visibility[2], visibility[3]);
   o_visibility1 = vec4(visibility[4], visibility[5], visibility[6], visibility[7]);
@@ -174,9 +178,9 @@ void main() {
   vec3 radiance;
   if (material == DUO_MATERIAL_DIFFUSE)
     radiance = direct + ao * lambert_ambient(albedo, u_ambient);
-  else if (material == DUO_MATERIAL_PHONG)
+  else if (DUO_FRAME_PHONG && material == DUO_MATERIAL_PHONG)
     radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
-  else if (material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
+  else if (DUO_FRAME_MIRROR && material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
                                : mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
   else

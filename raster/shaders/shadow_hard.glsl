@@ -7,12 +7,12 @@ float shadow_hard(ShadowCoord c) {
     // The texel the lookup lands in, chosen here (for a cube: on the
     // receiver's face, shadow_face_direction) so its centre is known.
     vec2 centre = floor(min(c.st, vec2(u_shadow_resolution - 0.5))) + 0.5;
-    float caster = c.kind == DUO_SHADOW_2D
+    float caster = shadow_kind_2d(c.kind)
                        ? texture(u_shadow_maps, vec3(centre / u_shadow_resolution, c.layer)).r
                        : texture(u_shadow_cubes, vec4(shadow_face_direction(c, centre), c.layer)).r;
     return shadow_lit(shadow_reference(c, centre - c.st), caster) ? 1.0 : 0.0;
   }
-  float caster = c.kind == DUO_SHADOW_2D ? texture(u_shadow_maps, vec3(c.uv, c.layer)).r
+  float caster = shadow_kind_2d(c.kind) ? texture(u_shadow_maps, vec3(c.uv, c.layer)).r
                                          : texture(u_shadow_cubes, vec4(c.dir, c.layer)).r;
   return shadow_lit(c.depth, caster) ? 1.0 : 0.0;
 }

@@ -16,6 +16,11 @@
 // 1 − the standard one, which the linearisation below uses. Points outside a
 // map count as lit: nothing there was rendered to cast.
 
+// Whether a map of `kind` (2D or cube) is 2D: a constant where the frame's
+// lights use one kind only (DUO_SHADOW_MAPS_2D, _CUBE), so the other kind's
+// code is compiled out.
+bool shadow_kind_2d(int kind) { return DUO_SHADOW_MAPS_2D && (!DUO_SHADOW_MAPS_CUBE || kind == DUO_SHADOW_2D); }
+
 layout(binding = DUO_UNIT_SHADOW_2D) uniform sampler2DArray u_shadow_maps;                    // nearest, raw depth
 layout(binding = DUO_UNIT_SHADOW_CUBE) uniform samplerCubeArray u_shadow_cubes;               // nearest, raw depth
 layout(binding = DUO_UNIT_SHADOW_2D_COMPARE) uniform sampler2DArrayShadow u_shadow_maps_cmp;  // bilinear compare
@@ -192,7 +197,7 @@ float shadow_tap_reference(ShadowCoord c, vec2 offset) {
 
 // Raw stored depth of the texel nearest to the receiver moved by `offset` texels.
 float shadow_tap_depth(ShadowCoord c, vec2 offset) {
-  if (c.kind == DUO_SHADOW_2D) return texture(u_shadow_maps, vec3(c.uv + offset / u_shadow_resolution, c.layer)).r;
+  if (shadow_kind_2d(c.kind)) return texture(u_shadow_maps, vec3(c.uv + offset / u_shadow_resolution, c.layer)).r;
   return texture(u_shadow_cubes, vec4(shadow_cube_tap(c, offset), c.layer)).r;
 }
 
@@ -232,11 +237,11 @@ float shadow_cube_plane_texel(ShadowCoord c, vec3 d) {
 // `reference` is not used).
 float shadow_tap_compare(ShadowCoord c, vec2 offset, float reference) {
   if (c.gradient == vec2(0.0)) {
-    if (c.kind == DUO_SHADOW_2D)
+    if (shadow_kind_2d(c.kind))
       return texture(u_shadow_maps_cmp, vec4(c.uv + offset / u_shadow_resolution, c.layer, reference));
     return texture(u_shadow_cubes_cmp, vec4(shadow_cube_tap(c, offset), c.layer), reference);
   }
-  if (c.kind == DUO_SHADOW_CUBE) {
+  if (!shadow_kind_2d(c.kind)) {
     vec3 axis, s_dir, t_dir;
     vec2 st, gradient;
     float depth;

@@ -44,7 +44,7 @@ uniform float u_shadow_rpdb_epsilon;   // depth-range units
 // World size of one map texel at p: fixed for an orthographic map, growing
 // with view depth for a perspective one (a cube face is a 90° perspective).
 float shadow_texel_world(ShadowParams s, vec3 p) {
-  if (s.kind == DUO_SHADOW_CUBE) {
+  if (!shadow_kind_2d(s.kind)) {
     vec3 d = abs(p - s.eye);
     return s.extent.x * max(max(d.x, d.y), d.z) / u_shadow_resolution;
   }
@@ -104,7 +104,7 @@ vec2 shadow_plane_gradient(ShadowParams s, vec3 q, vec3 n, float texel_world) {
   vec3 t1 = normalize(cross(n, helper)) * texel_world;
   vec3 t2 = cross(n, t1);
   vec3 a, b;
-  if (s.kind == DUO_SHADOW_2D) {
+  if (shadow_kind_2d(s.kind)) {
     a = shadow_map_derivative_2d(s, q, t1);
     b = shadow_map_derivative_2d(s, q, t2);
   } else {
@@ -136,7 +136,7 @@ bool shadow_coord(ShadowParams s, vec3 p, vec3 n, vec3 wi, out ShadowCoord c) {
   c.gradient = vec2(0.0);
   c.texel_world = shadow_texel_world(s, p);
   vec3 q = shadow_receiver_point(s, p, n, wi, c.texel_world);
-  if (s.kind == DUO_SHADOW_2D) {
+  if (shadow_kind_2d(s.kind)) {
     vec4 clip = s.view_projection * vec4(q, 1.0);
     if (clip.w <= 0.0) return false;  // behind a spot light
     vec3 ndc = clip.xyz / clip.w;
@@ -177,7 +177,7 @@ bool shadow_coord(ShadowParams s, vec3 p, vec3 n, vec3 wi, out ShadowCoord c) {
   if (DUO_SHADOW_BIAS_CONSTANT && u_shadow_constant_unit == DUO_SHADOW_LENGTH_DEPTH)
     c.depth = shadow_towards_light(c.depth, u_shadow_constant_bias);
   if (DUO_SHADOW_BIAS_PLANE) {
-    if (s.kind == DUO_SHADOW_2D) {
+    if (shadow_kind_2d(s.kind)) {
       c.st = c.uv * u_shadow_resolution;
     } else {
       vec3 axis, s_dir, t_dir;
