@@ -67,13 +67,21 @@ float receiver_plane_epsilon(DepthFormat format) {
 // lights' shadows use, which material types its meshes have. As constants of
 // the variant, the code for what the frame lacks is compiled out (llvmpipe
 // runs both sides of a branch on a uniform; measured on the Cornell box, a
-// cube map and diffuse and emissive materials only: lighting 58.5 → 49.5 ms).
+// cube map and diffuse and emissive materials only: lighting 58.5 → 49.5 ms),
+// and the environment's kind, so a constant environment runs no sky model.
 struct FrameContent {
   bool maps_2d = true, maps_cube = true, phong = true, mirror = true;  // default: everything
+  int environment = -1;  // DUO_ENVIRONMENT_*; -1: any
 };
 
+// The environment kind the shader evaluates (an equirect without its map is the constant 0).
+int environment_kind(const Environment& environment) {
+  if (environment.type == EnvironmentType::Equirect && environment.equirect) return shared::DUO_ENVIRONMENT_EQUIRECT;
+  return environment.type == EnvironmentType::Sky ? shared::DUO_ENVIRONMENT_SKY : shared::DUO_ENVIRONMENT_CONSTANT;
+}
+
 FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
-  FrameContent c{false, false, false, false};
+  FrameContent c{false, false, false, false, environment_kind(scene.environment)};
   for (const LightView& view : shadows.views) {
     c.maps_2d = c.maps_2d || view.kind == shared::DUO_SHADOW_2D;
     c.maps_cube = c.maps_cube || view.kind == shared::DUO_SHADOW_CUBE;
@@ -101,7 +109,8 @@ std::string shadow_configuration(const ShadowOptions& options, bool reversed_z, 
          "const bool DUO_SHADOW_MAPS_2D = " + flag(content.maps_2d) + ";\n" +
          "const bool DUO_SHADOW_MAPS_CUBE = " + flag(content.maps_cube) + ";\n" +
          "const bool DUO_FRAME_PHONG = " + flag(content.phong) + ";\n" +
-         "const bool DUO_FRAME_MIRROR = " + flag(content.mirror) + ";\n";
+         "const bool DUO_FRAME_MIRROR = " + flag(content.mirror) + ";\n" +
+         "const int DUO_FRAME_ENVIRONMENT = " + std::to_string(content.environment) + ";\n";
 }
 
 // One light's entry of lighting_fs.glsl's CascadeBlock, std140: every
@@ -210,10 +219,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   shader.set("u_light_count", int(scene.lights.size()));
   const Environment& environment = scene.environment;
   shader.set("u_ambient", environment_mean_radiance(environment));
-  const int environment_type = environment.type == EnvironmentType::Equirect && environment.equirect
-                                   ? DUO_ENVIRONMENT_EQUIRECT
-                               : environment.type == EnvironmentType::Sky ? DUO_ENVIRONMENT_SKY
-                                                                          : DUO_ENVIRONMENT_CONSTANT;
+  const int environment_type = environment_kind(environment);
   shader.set("u_environment_type", environment_type);
   shader.set("u_environment_constant", environment.type == EnvironmentType::Constant ? environment.radiance
                                                                                         : glm::vec3(0.0f));

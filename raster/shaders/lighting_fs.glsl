@@ -63,6 +63,15 @@ layout(location = 2) out vec4 o_visibility1;  // lights 4-7
 layout(location = 3) out vec4 o_cascade0;     // DUO_SHADOW_CASCADES: lights 0-3's cascade (+ blend weight), −1 none
 layout(location = 4) out vec4 o_cascade1;     // lights 4-7
 
+// The environment along unit d: where the variant knows the frame's kind
+// (DUO_FRAME_ENVIRONMENT ≥ 0) the other kinds' code, the sky model's among
+// them, is compiled out.
+vec3 frame_environment(vec3 d) {
+  if (DUO_FRAME_ENVIRONMENT == DUO_ENVIRONMENT_CONSTANT) return u_environment_constant;
+  if (DUO_FRAME_ENVIRONMENT == DUO_ENVIRONMENT_SKY) return sky_radiance(u_sun_direction, d);
+  return environment_radiance(d);
+}
+
 // The visibility of map `s` (light i's, or one of its cascades), by the configured filter.
 float map_visibility(int i, ShadowParams s, vec3 p, vec3 n, vec3 wi, float camera_distance) {
   if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_VSM || DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_EVSM) {
@@ -142,7 +151,7 @@ void main() {
   }
   if (position.w <= 0.0) {  // background: the environment along the pixel's ray, every other channel 0
     vec2 ndc = 2.0 * gl_FragCoord.xy / u_film_size - 1.0;  // GL rows run bottom-up, as the camera's up
-    o_beauty = vec4(environment_radiance(normalize(u_camera_forward + ndc.x * u_camera_right + ndc.y * u_camera_up)), 1.0);
+    o_beauty = vec4(frame_environment(normalize(u_camera_forward + ndc.x * u_camera_right + ndc.y * u_camera_up)), 1.0);
     return;
   }
   vec3 p = position.xyz;
@@ -182,7 +191,7 @@ void main() {
     radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
   else if (DUO_FRAME_MIRROR && material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
-                               : mirror_ambient(albedo, environment_radiance(reflect(-wo, n)));
+                               : mirror_ambient(albedo, frame_environment(reflect(-wo, n)));
   else
     radiance = (word & uint(DUO_MATERIAL_DARK_BACK)) != 0u ? vec3(0.0) : m.emission.rgb;
   // alpha: the occlusion, box-filtered with the beauty by the resolve pass and read back as `ao`.
