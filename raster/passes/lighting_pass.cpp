@@ -93,10 +93,11 @@ FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
   return c;
 }
 
-// The configuration constants of a program variant (see LightingPass).
-std::string shadow_configuration(const ShadowOptions& options, bool reversed_z, const FrameContent& content = {}) {
+// The constants of a program variant (see LightingPass): the shadow
+// configuration and what the frame has.
+std::string variant_configuration(const ShadowOptions& options, bool reversed_z, const FrameContent& content = {}) {
   auto flag = [](bool on) { return on ? "true" : "false"; };
-  return "// Shadow configuration of this program variant (raster/passes/lighting_pass.cpp).\n"
+  return "// Constants of this program variant (raster/passes/lighting_pass.cpp).\n"
          "const int DUO_SHADOW_FILTER = " + std::to_string(shader_filter(options.filter)) + ";\n" +
          "const bool DUO_SHADOW_REVERSED_Z = " + flag(reversed_z) + ";\n" +
          // With shadow.bias_side=caster the shadow pass has applied these two.
@@ -133,7 +134,7 @@ const gl::Program& LightingPass::program(const std::string& configuration, const
       {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
        shader_stage(GL_FRAGMENT_SHADER,
                     {{"shadow_shared.glsl", glsl::shadow_shared},
-                     {"shadow configuration", configuration},
+                     {"variant configuration", configuration},
                      {"shadow_map.glsl", glsl::shadow_map},
                      {"shadow_receiver.glsl", glsl::shadow_receiver},
                      {"shadow_hard.glsl", glsl::shadow_hard},
@@ -153,7 +154,7 @@ const gl::Program& LightingPass::program(const std::string& configuration, const
 
 LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
   // The default variant now, so a shader that does not build fails at startup.
-  program(shadow_configuration(ShadowOptions{}, false), ShadowOptions{});
+  program(variant_configuration(ShadowOptions{}, false), ShadowOptions{});
   GLuint sampler = 0;
   glCreateSamplers(1, &sampler);
   compare_sampler_ = Sampler(sampler);
@@ -186,7 +187,7 @@ Lighting LightingPass::execute(const GBuffer& gbuffer, const ShadowMaps& shadows
 
 void LightingPass::prepare(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                            const Scene& scene, const LightingExtras& extras) const {
-  const std::string configuration = shadow_configuration(options, shadows.reversed_z, frame_content(shadows, scene));
+  const std::string configuration = variant_configuration(options, shadows.reversed_z, frame_content(shadows, scene));
   if (!warmed_.emplace(configuration, scene.lights.size()).second) return;
   draw(gbuffer, shadows, options, scene, extras, 1, 1);
 }
@@ -196,7 +197,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
                             int target_height) const {
   using namespace shared;
   const gl::Program& shader =
-      program(shadow_configuration(options, shadows.reversed_z, frame_content(shadows, scene)), options);
+      program(variant_configuration(options, shadows.reversed_z, frame_content(shadows, scene)), options);
   Lighting out;
   out.beauty = gl::create_target_2d(GL_RGBA32F, target_width, target_height);
   std::vector<GLuint> colors = {out.beauty.get()};

@@ -16,7 +16,7 @@ namespace {
 // components becomes (-1: none), box-averaged over scale × scale texels.
 struct Source {
   GLuint texture = 0;
-  bool integer = false;  // R32UI: component 0 only, as a float
+  bool integer = false;  // R32UI or RG32UI: component 0 (red) only, as a float
   std::array<int, 4> channel = {-1, -1, -1, -1};
   int scale = 1;
 };

@@ -15,7 +15,7 @@
 namespace duo::raster {
 
 // The textures readback copies, all width × height: beauty, position (a: the
-// distance to the camera), normal and albedo RGBA32F, object ids R32UI, and
+// distance to the camera), normal and albedo RGBA32F, object ids (R32UI, or the G-buffer's RG32UI: its red is the id), and
 // the visibility targets, four lights each. Names only: the passes own them.
 struct ImageTargets {
   int width = 0, height = 0;
