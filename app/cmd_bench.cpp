@@ -83,6 +83,7 @@ int run_bench(const BenchArgs& args) {
   const int runs = args.quick ? 3 : 7, spp = args.quick ? 4 : 16;
   nlohmann::json out = nlohmann::json::object();
 
+  if (!args.json.empty()) prepare_output(args.json, std::vector<std::filesystem::path>{args.scene});
   const Scene scene = bench::bench_scene(args.scene);
   std::printf("Embree ceilings: %s + sphere, %zu triangles, %dx%d, %d runs\n", args.scene.c_str(),
               scene.triangle_count(), scene.camera.width, scene.camera.height, runs);

@@ -27,6 +27,9 @@ int run_compare(const CompareArgs& args) {
   const CompareOptions options{MaskSpec::parse(args.mask), args.ppd, MetricSelection::parse(args.metrics)};
   if (!args.heatmap.empty() && !options.metrics.wants("flip"))
     throw InputError("--heatmap " + args.heatmap + ": the heat map is LDR-FLIP's; add flip to --metrics " + args.metrics);
+  const std::filesystem::path inputs[] = {args.reference, args.test, args.mask};
+  for (const std::string& out : {args.json, args.heatmap, args.html})
+    if (!out.empty()) prepare_output(out, inputs);
   const Image reference = read_image(args.reference);
   const Image test = read_image(args.test);
   Comparison c;
@@ -41,6 +44,9 @@ int run_compare(const CompareArgs& args) {
   // Where the images are, so `duorender report` can rebuild the pictures.
   json["files"] = {{"reference", std::filesystem::absolute(args.reference).string()},
                    {"test", std::filesystem::absolute(args.test).string()}};
+  std::vector<std::string> failures;  // before any output: a misspelt key (exit 2) writes nothing
+  for (const Threshold& t : thresholds)
+    if (std::string failure = t.check(json); !failure.empty()) failures.push_back(std::move(failure));
   if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
   if (!args.heatmap.empty()) {
     const std::vector<std::uint8_t> png = flip_heatmap_png(c);
@@ -49,13 +55,8 @@ int run_compare(const CompareArgs& args) {
   if (!args.html.empty()) write_text_atomically(args.html, html_report(comparison_page(c, json, reference, test)));
   std::cout << comparison_summary(c, reference, test);
 
-  int status = 0;
-  for (const Threshold& t : thresholds)
-    if (const std::string failure = t.check(json); !failure.empty()) {
-      std::cout << failure << "\n";
-      status = 1;
-    }
-  return status;
+  for (const std::string& failure : failures) std::cout << failure << "\n";
+  return failures.empty() ? 0 : 1;
 }
 
 }  // namespace

@@ -84,6 +84,11 @@ int run_render(const RenderArgs& args) {
     const std::string ext = std::filesystem::path(out).extension().string();
     if (ext != ".exr" && ext != ".png") throw InputError(out + ": output must end in .exr or .png");
   }
+  // Before the render: a bad output path (the scene itself, a directory, a
+  // folder that cannot be made) costs nothing and names the path as given.
+  const std::filesystem::path inputs[] = {args.scene};
+  for (const std::string& out : args.outputs) prepare_output(out, inputs);
+  if (!args.json.empty() && args.json != "-") prepare_output(args.json, inputs);
   const Scene scene = load_scene(args.scene, overrides);
 
   // llvmpipe reads its thread count when the context is made.

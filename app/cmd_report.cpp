@@ -29,6 +29,7 @@ std::vector<std::pair<fs::path, nlohmann::json>> comparisons_in(const fs::path& 
 
 int run_report(const std::string& run_dir, const std::string& output) {
   if (!fs::is_directory(run_dir)) throw InputError(run_dir + ": not a directory");
+  if (!output.empty()) prepare_output(output);
   const auto comparisons = comparisons_in(run_dir);
   if (comparisons.empty()) throw InputError(run_dir + ": no compare.json (from duorender compare --json) below it");
 

@@ -5,6 +5,7 @@ add_library(common STATIC
   scene/scene_json.cpp
   scene/overrides.cpp
   scene/shapes.cpp
+  scene/side_file.cpp
   scene/mesh_check.cpp
   scene/translate.cpp
   scene/area_light.cpp

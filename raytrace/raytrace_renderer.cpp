@@ -164,7 +164,13 @@ RenderResult render(const Scene& world_scene, Settings& settings, const RenderOp
     const channels::StandardLayout layout = channels::standard_layout(scene);
     const int variance_channel = result.image.find_channel("variance");
     const int per_stratum = integrator->samples_per_stratum();
-    samples_per_pixel = aa * aa * per_stratum;
+    // In 64 bits: aa = 64 and spp = 2^20 would wrap an int to 0 samples (a black image).
+    const std::int64_t requested = std::int64_t(aa) * aa * per_stratum;
+    if (requested > kMaxSamplesPerPixel)
+      throw InputError("raytrace: aa² × spp = " + std::to_string(aa) + "² × " + std::to_string(per_stratum) + " = " +
+                       std::to_string(requested) + " samples per pixel, above the limit of " +
+                       std::to_string(kMaxSamplesPerPixel));
+    samples_per_pixel = int(requested);
     const bool single = samples_per_pixel == 1;  // no sums: the mean of one sample is that sample
     const PrimaryRays primary(scene.camera);  // in the frame: its origin is the moved camera
     std::vector<glm::vec2> stratum_centre;  // offset of each stratum's centre in its pixel
@@ -205,9 +211,9 @@ RenderResult render(const Scene& world_scene, Settings& settings, const RenderOp
       };
       std::array<SampleKey, kBatch> keys;
       int cx = tile.x0, cy = tile.y0, stratum = 0, j = 0, pixel = 0;
-      const int total = pixels * samples_per_pixel;
-      for (int first = 0; first < total; first += kBatch) {
-        const int queued = std::min(kBatch, total - first);
+      const std::int64_t total = std::int64_t(pixels) * samples_per_pixel;  // up to 2^30: 64 bits
+      for (std::int64_t first = 0; first < total; first += kBatch) {
+        const int queued = int(std::min<std::int64_t>(kBatch, total - first));
         const Clock::time_point visibility_start = Clock::now();
         for (int i = 0; i < queued; ++i) {
           keys[std::size_t(i)] = {cx, cy, stratum * per_stratum + j, pixel};

@@ -18,8 +18,8 @@ int tile_count(int width, int height);
 // Tile `index` of the frame in row-major order; edge tiles are clipped to the image.
 Tile frame_tile(int index, int width, int height);
 
-// Calls render_tile once for every tile, concurrently, and returns when all are
-// done. render_tile runs with flush-to-zero and denormals-are-zero set.
+// Calls render_tile once for every tile, concurrently, in a spread order (not
+// row by row: see render_loop.cpp), and returns when all are done. render_tile runs with flush-to-zero and denormals-are-zero set.
 void parallel_for_tiles(int width, int height, const std::function<void(const Tile&)>& render_tile);
 
 }  // namespace duo::raytrace

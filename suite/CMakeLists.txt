@@ -4,6 +4,7 @@ find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)  # Debian libxxhash-dev, used he
 
 add_library(suite STATIC
   content_hash.cpp
+  run_files.cpp
   scene_hash.cpp
   suite_file.cpp
   manifest.cpp

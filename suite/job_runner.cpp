@@ -16,6 +16,7 @@
 #include "raster/raster_renderer.h"
 #include "raytrace/raytrace_renderer.h"
 #include "suite/results_store.h"
+#include "suite/run_files.h"
 
 namespace duo::suite {
 namespace {
@@ -88,27 +89,48 @@ std::vector<std::string> segments(const std::string& key) {
   return out;
 }
 
+// Records `file` (under the run directory) with its size and hash, so a reader can tell it is whole.
+void record_output(SuiteRecord& r, const RunDirectory& dir, const fs::path& file) {
+  r.files[fs::relative(file, dir.root).generic_string()] = digest_file(file);
+}
+
+bool within(const fs::path& file, const fs::path& root) {
+  const fs::path relative = fs::relative(file, root);
+  return !relative.empty() && *relative.begin() != "..";
+}
+
 SuiteRecord run_reference(const Manifest& m, const Job& job, const RunDirectory& dir) {
   SuiteRecord r = base_record(m, job);
   r.repeats = 1;
   const fs::path exr = reference_image(dir, job.id);
   const fs::path png = dir.cache / (job.id + ".png");
-  // Relative to the run directory when the cache is inside it; a shared cache elsewhere keeps its absolute path.
-  const fs::path relative = fs::relative(png, dir.root);
-  r.image = (relative.empty() || *relative.begin() == "..") ? fs::absolute(png).string() : relative.string();
-  if (fs::exists(exr) && fs::exists(png)) {
+  if (fs::is_regular_file(exr) && fs::is_regular_file(png)) {
     r.device = "cached: " + exr.string();  // rendered before, by this or another run sharing the cache
-    return r;
+  } else {
+    const Scene scene = load_job_scene(job);
+    RenderResult result = render_once(job, scene);
+    describe_scene(scene, result.image);  // the shadow metrics read the lights from the reference
+    fs::create_directories(dir.cache);
+    write_image(result.image, exr);
+    write_image(result.image, png);
+    r.total_ms = r.cost_ms = {result.total_ms, result.total_ms, result.total_ms};
+    for (const PassTime& p : result.passes) r.passes.push_back({p.name, {p.ms, p.ms, p.ms}});
+    r.device = result.device;
   }
-  const Scene scene = load_job_scene(job);
-  RenderResult result = render_once(job, scene);
-  describe_scene(scene, result.image);  // the shadow metrics read the lights from the reference
-  fs::create_directories(dir.cache);
-  write_image(result.image, exr);
-  write_image(result.image, png);
-  r.total_ms = r.cost_ms = {result.total_ms, result.total_ms, result.total_ms};
-  for (const PassTime& p : result.passes) r.passes.push_back({p.name, {p.ms, p.ms, p.ms}});
-  r.device = result.device;
+  // Records name files inside their run directory only (run_files.h): a shared
+  // cache elsewhere lends the run a copy of the PNG, which the report shows.
+  fs::path shown = png;
+  if (within(exr, dir.root)) {
+    record_output(r, dir, exr);
+  } else {
+    shown = dir.root / "references" / png.filename();
+    fs::create_directories(shown.parent_path());
+    const std::optional<std::string> bytes = read_bounded(png, kMaxRunFileBytes, "the reference cache");
+    if (!bytes) throw RuntimeFailure(png.string() + ": the cached reference image vanished");
+    write_text_atomically(shown, *bytes);
+  }
+  record_output(r, dir, shown);
+  r.image = fs::relative(shown, dir.root).generic_string();
   return r;
 }
 
@@ -171,7 +193,9 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   // The FLIP heat map against the reference, which the report shows beside the image.
   const std::vector<std::uint8_t> heatmap = flip_heatmap_png(c);
   write_text_atomically(flip_heatmap_path(png), std::string_view(reinterpret_cast<const char*>(heatmap.data()), heatmap.size()));
-  r.image = fs::relative(png, dir.root).string();
+  record_output(r, dir, png);
+  record_output(r, dir, flip_heatmap_path(png));
+  r.image = fs::relative(png, dir.root).generic_string();
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
 #include "suite/content_hash.h"
+#include "suite/run_files.h"
 #include "suite/scene_hash.h"
 
 #ifndef DUO_VERSION
@@ -237,6 +238,10 @@ Manifest manifest_from_json(const Json& j, const std::string& where) {
       job.error_metric = e.at("error_metric").get<std::string>();
       job.cost_excludes = e.at("cost_excludes").get<std::vector<std::string>>();
       job.reference_id = e.at("reference_id").get<std::string>();
+      // Ids name files (images/<id>.png, references/<id>.exr): no path may hide in one.
+      const std::string at = where + ": /jobs/" + std::to_string(m.jobs.size());
+      check_job_id(job.id, at + "/id");
+      if (!job.reference_id.empty()) check_job_id(job.reference_id, at + "/reference_id");
       if (job.index != m.jobs.size()) throw InputError(where + ": job " + std::to_string(m.jobs.size()) + " has index " + std::to_string(job.index));
       m.jobs.push_back(std::move(job));
     }

@@ -15,6 +15,12 @@ Spread spread_from(const Json& j) {
   return {j.at("median").get<double>(), j.at("min").get<double>(), j.at("max").get<double>()};
 }
 
+Json files_json(const std::map<std::string, FileDigest>& files) {
+  Json out = Json::object();
+  for (const auto& [path, d] : files) out[path] = {{"bytes", d.bytes}, {"xxh3", d.xxh3}};
+  return out;
+}
+
 }  // namespace
 
 Json to_json(const SuiteRecord& r) {
@@ -42,6 +48,7 @@ Json to_json(const SuiteRecord& r) {
           {"error_metric", r.error_metric},
           {"error", r.error},
           {"image", r.image},
+          {"files", files_json(r.files)},
           {"reference", r.reference},
           {"device", r.device},
           {"pass_clock", r.pass_clock}};
@@ -71,6 +78,9 @@ SuiteRecord record_from_json(const Json& j, const std::string& where) {
     r.error_metric = j.at("error_metric").get<std::string>();
     r.error = j.at("error").is_null() ? std::nan("") : j.at("error").get<double>();  // NaN is written as null
     r.image = j.at("image").get<std::string>();
+    const Json files = j.value("files", Json::object());  // absent before digests were recorded
+    for (const auto& [path, d] : files.items())
+      r.files[path] = {d.at("bytes").get<std::uintmax_t>(), d.at("xxh3").get<std::string>()};
     r.reference = j.at("reference").get<std::string>();
     r.device = j.at("device").get<std::string>();
     r.pass_clock = j.value("pass_clock", std::string("gpu_query"));  // records from before the key timed by queries

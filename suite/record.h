@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "suite/run_files.h"
+
 namespace duo::suite {
 
 // A time over the job's repeated runs, milliseconds.
@@ -40,7 +42,13 @@ struct SuiteRecord {
   std::map<std::string, double> metrics;  // flattened compare.json numbers: "beauty.flip", "shadow.sun.acne_rate", …
   std::string error_metric;  // the study's error key ("shadow.*.visibility_rmse": the mean over lights)
   double error = 0.0;        // that key's value here; lower is better
-  std::string image;         // the image's tone-mapped PNG, relative to the run directory (absolute: a shared cache elsewhere)
+  std::string image;         // the image's tone-mapped PNG, relative to the run directory (run_files.h)
+  // Every output the job left in the run directory (its image, a test's FLIP
+  // heat map, a reference's EXR when the cache is the run's own), by path
+  // relative to it: size and hash, so --resume and the report can tell the
+  // files are whole. Empty in records from before this field ("files" absent):
+  // their image is then only checked to be a regular file.
+  std::map<std::string, FileDigest> files;
   std::string reference;     // the reference job's id
   std::string device;        // the renderer's device string
   // How the passes were timed: "wall" (the steady clock, closed by glFinish on

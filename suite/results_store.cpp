@@ -15,15 +15,21 @@
 
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
+#include "suite/run_files.h"
 
 namespace duo::suite {
 namespace {
 
 namespace fs = std::filesystem;
 
+// An RFC 4180 field (quoted when it holds a comma, a quote, CR or LF), made
+// safe for spreadsheets (OWASP "CSV Injection"): a text starting with = + - @,
+// a tab or CR is run as a formula by Excel, LibreOffice and Sheets, so it is
+// prefixed with ' (shown as text) and quoted.
 std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
+  const bool formula = !s.empty() && std::string_view("=+-@\t\r").find(s[0]) != std::string_view::npos;
+  if (!formula && s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string out = formula ? "\"'" : "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
@@ -35,8 +41,28 @@ std::string csv_number(double x) {
   return buf;
 }
 
-void read_file(const fs::path& path, const std::string& hash, std::map<std::size_t, SuiteRecord>& out,
-               LoadedRecords& loaded) {
+// The outputs `r` lists under `run_dir` that are missing or not what it
+// recorded, each with why; for a record from before digests, its image unless
+// it is a regular file.
+std::vector<std::pair<fs::path, std::string>> damaged_outputs(const fs::path& run_dir, const SuiteRecord& r,
+                                                              const std::string& where) {
+  std::vector<std::pair<fs::path, std::string>> bad;
+  for (const auto& [file, digest] : r.files) {
+    const fs::path p = inside(run_dir, file, where + ": files");
+    if (std::string why = digest_mismatch(p, digest); !why.empty()) bad.emplace_back(p, std::move(why));
+  }
+  if (r.files.empty() && !r.image.empty()) {
+    const fs::path p = inside(run_dir, r.image, where + ": image");
+    if (!fs::is_regular_file(p)) bad.emplace_back(p, "missing or not a regular file");
+  }
+  return bad;
+}
+
+// A job's first damaged record: what is wrong, and its damaged outputs.
+using Damage = std::map<std::size_t, std::pair<std::string, std::vector<fs::path>>>;
+
+void read_file(const fs::path& run_dir, const fs::path& path, const std::string& hash,
+               std::map<std::size_t, SuiteRecord>& out, Damage& damage, LoadedRecords& loaded) {
   std::ifstream in(path);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
@@ -46,15 +72,27 @@ void read_file(const fs::path& path, const std::string& hash, std::map<std::size
       ++loaded.torn_lines;
       continue;
     }
+    const std::string where = path.string() + ":" + std::to_string(n);
     SuiteRecord r;
     try {
-      r = record_from_json(j, path.string() + ":" + std::to_string(n));
+      r = record_from_json(j, where);
     } catch (const InputError&) {
       ++loaded.torn_lines;
       continue;
     }
     if (r.manifest != hash) {
       ++loaded.other_manifest;
+      continue;
+    }
+    if (out.count(r.job)) continue;  // the first valid record of a job wins
+    // A path that leaves the run directory is refused (InputError), not skipped: no run writes one.
+    check_job_id(r.id, where + ": id");
+    if (!r.image.empty()) relative_run_path(r.image, where + ": image");
+    for (const auto& [file, digest] : r.files) relative_run_path(file, where + ": files");
+    if (const auto bad = damaged_outputs(run_dir, r, where); !bad.empty()) {
+      auto& [why, files] = damage[r.job];
+      if (why.empty()) why = where + ": " + bad.front().first.string() + ": " + bad.front().second;
+      for (const auto& [file, reason] : bad) files.push_back(file);
       continue;
     }
     out.emplace(r.job, std::move(r));
@@ -92,7 +130,14 @@ LoadedRecords load_records(const fs::path& run_dir, const std::string& manifest_
   }
   LoadedRecords loaded;
   std::map<std::size_t, SuiteRecord> by_job;
-  for (const fs::path& f : files) read_file(f, manifest_hash, by_job, loaded);
+  Damage damage;
+  for (const fs::path& f : files) read_file(run_dir, f, manifest_hash, by_job, damage, loaded);
+  // A damaged record that a later valid one replaced (the job run again) is no damage: its files are the new ones.
+  for (auto& [job, d] : damage) {
+    if (by_job.count(job)) continue;
+    loaded.damage.emplace(job, std::move(d.first));
+    loaded.damaged_files.insert(loaded.damaged_files.end(), d.second.begin(), d.second.end());
+  }
   for (auto& [job, r] : by_job) loaded.records.push_back(std::move(r));
   return loaded;
 }
@@ -104,9 +149,12 @@ std::set<std::size_t> recorded_jobs(const fs::path& run_dir, const std::string& 
 }
 
 UnrecordedJobs unrecorded_jobs(const Manifest& m, const fs::path& run_dir) {
-  const std::set<std::size_t> have = recorded_jobs(run_dir, m.hash);
+  LoadedRecords loaded = load_records(run_dir, m.hash);
+  std::set<std::size_t> have;
+  for (const SuiteRecord& r : loaded.records) have.insert(r.job);
   UnrecordedJobs out;
   out.recorded = have.size();
+  out.damaged = std::move(loaded.damaged_files);
   for (const Job& j : m.jobs)
     if (!have.count(j.index)) (j.reference ? out.references : out.tests).push_back(j.index);
   return out;
@@ -137,9 +185,9 @@ void write_results(const fs::path& run_dir, const std::vector<SuiteRecord>& reco
   for (const std::string& m : metric_names) csv += "," + csv_field(m);
   csv += "\n";
   for (const SuiteRecord& r : records) {
-    csv += std::to_string(r.job) + "," + r.id + "," + csv_field(r.study) + "," + r.effect + "," + csv_field(r.scene) +
-           "," + csv_field(r.family) + "," + csv_field(r.label) + "," + csv_field(r.image) + "," + (r.curve ? "1" : "0") +
-           "," + r.backend + "," +
+    csv += std::to_string(r.job) + "," + csv_field(r.id) + "," + csv_field(r.study) + "," + csv_field(r.effect) + "," +
+           csv_field(r.scene) + "," + csv_field(r.family) + "," + csv_field(r.label) + "," + csv_field(r.image) + "," +
+           (r.curve ? "1" : "0") + "," + csv_field(r.backend) + "," +
            std::to_string(r.width) + "," + std::to_string(r.height) + "," + std::to_string(r.repeats) + "," +
            csv_number(r.cost_ms.median) + "," + csv_number(r.cost_ms.min) + "," + csv_number(r.cost_ms.max) + "," +
            csv_number(r.total_ms.median) + "," + csv_field(r.error_metric) + "," + csv_number(r.error);

@@ -11,6 +11,7 @@
 // leaves at most one torn last line, which readers skip (and --resume redoes;
 // the next append starts a new line after it).
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -26,10 +27,17 @@ struct LoadedRecords {
   std::vector<SuiteRecord> records;  // by job index, one per job (the first valid one found)
   int torn_lines = 0;                // lines that were not a record (an interrupted write)
   int other_manifest = 0;            // records of another manifest, left out
+  // Jobs whose records were all left out because an output they list is missing
+  // or not what they recorded (suite/run_files.h): job → "file:line: path:
+  // why", and those outputs.
+  std::map<std::size_t, std::string> damage;
+  std::vector<std::filesystem::path> damaged_files;
 };
 
-// Every record under `run_dir` (results.jsonl and results/*.jsonl) whose
-// manifest hash is `manifest_hash`.
+// Every valid record under `run_dir` (results.jsonl and results/*.jsonl) whose
+// manifest hash is `manifest_hash`: its outputs re-verified (size, then hash).
+// InputError naming the file, line and field for a record whose id or paths
+// are not safe (suite/run_files.h).
 LoadedRecords load_records(const std::filesystem::path& run_dir, const std::string& manifest_hash);
 // The job indices of those records: what --resume keeps.
 std::set<std::size_t> recorded_jobs(const std::filesystem::path& run_dir, const std::string& manifest_hash);
@@ -38,6 +46,7 @@ std::set<std::size_t> recorded_jobs(const std::filesystem::path& run_dir, const 
 struct UnrecordedJobs {
   std::vector<std::size_t> references, tests;
   std::size_t recorded = 0;  // the jobs that have one
+  std::vector<std::filesystem::path> damaged;  // the damaged outputs of the others (to remove before they run again)
 };
 UnrecordedJobs unrecorded_jobs(const Manifest& manifest, const std::filesystem::path& run_dir);
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <iterator>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -14,7 +14,9 @@
 #include "common/report/html_escape.h"
 #include "common/report/json_tables.h"
 #include "common/report/svg_plot.h"
+#include "common/util/error.h"
 #include "suite/job_runner.h"
+#include "suite/run_files.h"
 
 namespace duo::suite {
 namespace {
@@ -50,13 +52,25 @@ std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t at) {
   return std::uint32_t(b[at]) << 24 | std::uint32_t(b[at + 1]) << 16 | std::uint32_t(b[at + 2]) << 8 | b[at + 3];
 }
 
-// A PNG of the run (relative to it) as an <img> (its size from the IHDR chunk)
-// that opens the file itself at full size, or a note saying why there is none.
-std::string png_html(const std::string& file, const std::string& alt, const fs::path& run_dir) {
+// The largest PNG embedded in the page, bytes (a thumbnail is a few kB).
+constexpr std::uintmax_t kMaxEmbeddedBytes = std::uintmax_t(64) << 20;
+
+// A PNG of r's run (relative to it) as an <img> (its size from the IHDR chunk)
+// that opens the file itself at full size, or a note saying why there is none:
+// the path is checked, and the file must be a regular one of bounded size that
+// is, when r recorded it, what r recorded (run_files.h).
+std::string png_html(const SuiteRecord& r, const std::string& file, const std::string& alt, const fs::path& run_dir) {
   if (file.empty()) return note("no image recorded");
-  std::ifstream in(run_dir / file, std::ios::binary);
-  if (!in) return note("image not found: " + esc(file));
-  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), {}};
+  std::optional<std::string> read;
+  try {
+    read = read_bounded(inside(run_dir, relative_run_path(file, "image"), "image"), kMaxEmbeddedBytes, "image");
+  } catch (const InputError& e) {
+    return note("image not shown: " + esc(e.what()));
+  }
+  if (!read) return note("image not found: " + esc(file));
+  if (const auto want = r.files.find(file); want != r.files.end() && digest_bytes(*read) != want->second)
+    return note("image not as its job recorded it: " + esc(file));
+  const std::vector<std::uint8_t> bytes(read->begin(), read->end());
   constexpr std::uint8_t kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() < 24 || !std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin()))
     return note("not a PNG: " + esc(file));
@@ -66,7 +80,7 @@ std::string png_html(const std::string& file, const std::string& alt, const fs::
          "\"></a>";
 }
 
-std::string image_html(const SuiteRecord& r, const fs::path& run_dir) { return png_html(r.image, r.label, run_dir); }
+std::string image_html(const SuiteRecord& r, const fs::path& run_dir) { return png_html(r, r.image, r.label, run_dir); }
 
 std::string name(const AnalysisPoint& p) { return "<b>" + esc(p.label) + "</b> (" + esc(p.family) + ")"; }
 
@@ -86,7 +100,7 @@ std::string pictures(const GroupAnalysis& a, const SuiteReportInput& in) {
     if (!r.image.empty()) {
       const auto flip = r.metrics.find("beauty.flip");
       s += "<figure class=\"heatmap\">" +
-           png_html(flip_heatmap_path(r.image).generic_string(), "FLIP of " + r.label, in.run_dir) +
+           png_html(r, flip_heatmap_path(r.image).generic_string(), "FLIP of " + r.label, in.run_dir) +
            "<figcaption>its LDR-FLIP against the reference (0 black … 1 white, magma)" +
            (flip == r.metrics.end() ? std::string() : ": mean " + num(flip->second)) + "</figcaption></figure>\n";
     }

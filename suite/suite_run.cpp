@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -15,6 +16,7 @@
 #include "common/util/interrupt_cleanup.h"
 #include "common/util/subprocess.h"
 #include "suite/results_store.h"
+#include "suite/run_files.h"
 #include "suite/suite_report.h"
 
 namespace duo::suite {
@@ -58,6 +60,25 @@ std::size_t count_lines(const fs::path& file) {
   return n;
 }
 
+// Copies the outputs of `r` from run directory `from` into `to`, so the merged
+// report shows them; every path checked (run_files.h). What `to` holds as
+// recorded already stays.
+void copy_outputs(const SuiteRecord& r, const fs::path& from, const fs::path& to) {
+  const std::string where = from.string() + ": the record of job " + std::to_string(r.job);
+  std::vector<std::pair<std::string, std::optional<FileDigest>>> files(r.files.begin(), r.files.end());
+  if (r.files.empty() && !r.image.empty())  // a record from before digests: its image and heat map, unverified
+    for (const fs::path& f : {fs::path(r.image), flip_heatmap_path(r.image)})
+      files.emplace_back(f.generic_string(), std::nullopt);
+  for (const auto& [file, digest] : files) {
+    const fs::path source = inside(from, file, where), target = inside(to, file, where);
+    if (source == target || (digest ? digest_mismatch(target, *digest).empty() : fs::exists(target))) continue;
+    const std::optional<std::string> bytes = read_bounded(source, kMaxRunFileBytes, where);
+    if (!bytes) continue;  // an old record's heat map that was never written (a reference's)
+    fs::create_directories(target.parent_path());
+    write_text_atomically(target, *bytes);
+  }
+}
+
 // One phase on `workers` processes: job k goes to worker k mod workers.
 void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const RunOptions& o, const fs::path& manifest_path,
                ProgressLine& progress, std::size_t done_before) {
@@ -79,7 +100,8 @@ void run_phase(const Manifest& m, const std::vector<std::size_t>& jobs, const Ru
     for (std::size_t k = std::size_t(w); k < jobs.size(); k += std::size_t(o.workers)) mine.push_back(jobs[k]);
     const DeferredInterrupts deferred;  // a signal between the start and the registration waits for both
     const pid_t pid = start_process({o.executable.string(), "suite", "--manifest", manifest_path.string(), "--run-jobs",
-                                     format_job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()});
+                                     format_job_list(mine), "-o", o.out.string(), "--cache", dir.cache.string()},
+                                    {}, ParentDeath::terminate);  // a SIGKILLed suite takes its workers with it
     running.try_emplace(pid, pid);
   }
   int failed = 0;
@@ -112,6 +134,7 @@ RunSummary run_suite(const Manifest& m, const RunOptions& o) {
   fs::create_directories(o.out);
   const fs::path manifest_path = o.out / "manifest.json";
   holds_run_of(m, o.out);
+  remove_stale_temporaries(o.out);  // of killed runs (SIGKILL cleans up nothing); a live writer's stay
   write_manifest(m, manifest_path);
   const RunDirectory dir = run_directory(o);
   if (!o.resume) {  // a fresh run of the same manifest: new records, the cached references kept
@@ -119,6 +142,9 @@ RunSummary run_suite(const Manifest& m, const RunOptions& o) {
     fs::remove_all(o.out / "results");
   }
   const UnrecordedJobs todo = unrecorded_jobs(m, o.out);
+  std::error_code ignored;
+  // Damaged outputs go before their jobs run again: a reference would take a truncated EXR for cached.
+  for (const fs::path& file : todo.damaged) fs::remove(file, ignored);
 
   RunSummary summary;
   summary.jobs = m.jobs.size();
@@ -141,27 +167,26 @@ std::size_t merge_runs(const std::vector<fs::path>& dirs, const fs::path& out, d
   std::vector<SuiteRecord> records;
   std::set<std::size_t> have;
   int torn = 0;
+  std::map<std::size_t, std::string> damage;  // job left out → why (unless another directory has it whole)
   for (const fs::path& d : dirs) {
     if (d != dirs.front() && read_manifest(d / "manifest.json").hash != m.hash)
       throw InputError(d.string() + ": a run of another manifest than " + dirs.front().string() +
                        "'s (results of different suite versions never mix)");
     LoadedRecords loaded = load_records(d, m.hash);
     torn += loaded.torn_lines;
+    damage.insert(loaded.damage.begin(), loaded.damage.end());
     for (SuiteRecord& r : loaded.records) {
       if (!have.insert(r.job).second) continue;
-      // The images (and their FLIP heat maps) travel with their records, so the merged report shows them.
-      for (const fs::path& file : {fs::path(r.image), flip_heatmap_path(r.image)}) {
-        const fs::path from = d / file, to = out / file;
-        if (!r.image.empty() && file.is_relative() && fs::exists(from) && !fs::exists(to)) {
-          fs::create_directories(to.parent_path());
-          fs::copy_file(from, to);
-        }
-      }
+      copy_outputs(r, d, out);  // the images (and heat maps) travel with their records
       records.push_back(std::move(r));
     }
   }
   std::sort(records.begin(), records.end(), [](const SuiteRecord& a, const SuiteRecord& b) { return a.job < b.job; });
   if (torn) std::fprintf(stderr, "suite: %d unreadable result line(s) skipped (an interrupted write; --resume redoes the job)\n", torn);
+  std::erase_if(damage, [&](const auto& d) { return have.count(d.first) > 0; });
+  if (!damage.empty())
+    std::fprintf(stderr, "suite: %zu job(s) left out, an output missing or not as recorded (--resume runs them again), "
+                 "first %s\n", damage.size(), damage.begin()->second.c_str());
   fs::create_directories(out);
   if (!fs::exists(out / "manifest.json")) write_manifest(m, out / "manifest.json");
   write_results(out, records);

@@ -3,7 +3,11 @@
 // phase on `workers` processes (this executable again, `duorender suite
 // --manifest M --run-jobs LIST`, jobs dealt round-robin) or in this process
 // when workers = 1; then the merge. --resume keeps the valid records of the
-// run directory and runs only the jobs that have none.
+// run directory (their outputs whole, as recorded: results_store.h) and runs
+// only the jobs that have none, removing a damaged output first. Every run
+// starts by removing the temporaries of killed runs (run_files.h). The
+// workers are tied to this process: SIGTERM forwarded, and sent to them when
+// it dies, even by SIGKILL.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,7 +39,9 @@ RunSummary run_suite(const Manifest& manifest, const RunOptions& options);
 void run_jobs(const Manifest& manifest, const std::vector<std::size_t>& jobs, const RunDirectory& dir);
 
 // The run directories' records (every directory's manifest must have the same
-// hash), written to `out` as results.jsonl, results.csv and report.html.
+// hash), written to `out` as results.jsonl, results.csv and report.html, with
+// the outputs they list copied along; a job whose outputs are damaged is left
+// out (said on stderr). InputError for a record naming a path outside its run.
 // Returns the number of records; the report's run time is `seconds` (< 0:
 // unknown). Throws InputError for a missing or different manifest.
 std::size_t merge_runs(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out,

@@ -6,6 +6,7 @@ namespace duo::channels {
 
 std::vector<std::string> standard(const Scene& scene) {
   std::vector<std::string> names = beauty;
+  names.push_back(alpha);
   names.push_back(depth);
   names.insert(names.end(), normal.begin(), normal.end());
   names.insert(names.end(), albedo.begin(), albedo.end());
@@ -23,6 +24,7 @@ StandardLayout standard_layout(const Scene& scene) {
     layout.normal[k] = index(normal[k]);
     layout.albedo[k] = index(albedo[k]);
   }
+  layout.alpha = index(alpha);
   layout.depth = index(depth);
   layout.objectid = index(objectid);
   for (const Light& light : scene.lights) layout.visibility.push_back(index(visibility(light.name)));

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <system_error>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "common/image/rgb8_image.h"
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
-#include "common/util/interrupt_cleanup.h"
 #include "common/util/resource_limits.h"
 
 namespace duo {
@@ -41,6 +41,32 @@ void use_strict_readers() {
   (void)done;
 }
 
+// EXR layers as Blender's compositor, Nuke and tev group them: the text before
+// a channel's last dot is its layer, the text after it the channel, which they
+// show only for the usual component names. A single-channel AOV therefore gets
+// a component of its own in the file (OpenEXR's "Interpreting Deep Pixels"/
+// naming conventions): depth → depth.Z (Nuke's depth layer), objectid →
+// objectid.V, visibility.key → visibility.key.V, ao → ao.V. A file written so
+// carries kLayerAttribute; reading it maps the names back, and a file without
+// it (written before) is read by its names as they are.
+constexpr const char* kLayerAttribute = "duorender:exr_layers";
+
+bool is_component(const std::string& name) {
+  static const char* const kComponents[] = {"R", "G", "B", "A", "X", "Y", "Z"};
+  const std::string last = name.substr(name.rfind('.') + 1);
+  return std::find(std::begin(kComponents), std::end(kComponents), last) != std::end(kComponents);
+}
+
+std::string exr_channel_name(const std::string& name) {
+  if (name == "depth") return "depth.Z";
+  return is_component(name) ? name : name + ".V";
+}
+
+std::string channel_name_from_exr(const std::string& name) {
+  if (name == "depth.Z") return "depth";
+  return name.size() > 2 && name.compare(name.size() - 2, 2, ".V") == 0 ? name.substr(0, name.size() - 2) : name;
+}
+
 }  // namespace
 
 Image read_image(const fs::path& path) {
@@ -58,7 +84,10 @@ Image read_image(const fs::path& path) {
   require_memory(path.string() + ": a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image of " +
                      std::to_string(spec.nchannels) + " channels",
                  std::uint64_t(spec.width) * std::uint64_t(spec.height) * std::uint64_t(spec.nchannels) * 8);
-  Image image(spec.width, spec.height, spec.channelnames);
+  std::vector<std::string> names = spec.channelnames;
+  if (spec.get_int_attribute(kLayerAttribute) == 1)
+    for (std::string& name : names) name = channel_name_from_exr(name);
+  Image image(spec.width, spec.height, names);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data().data()))
     throw InputError(path.string() + ": cannot read image: " + in->geterror());
   if (OIIO::Strutil::iequals(spec.get_string_attribute("oiio:ColorSpace"), "sRGB"))
@@ -68,32 +97,27 @@ Image read_image(const fs::path& path) {
           for (int x = 0; x < image.width(); ++x) image.at(x, y, c) = srgb_to_linear(image.at(x, y, c));
   for (const OIIO::ParamValue& p : spec.extra_attribs) {
     const std::string name = p.name().string();
-    if (name.rfind("duorender:", 0) == 0) image.metadata[name.substr(10)] = p.get_string();
+    if (name.rfind("duorender:", 0) == 0 && name != kLayerAttribute) image.metadata[name.substr(10)] = p.get_string();
   }
   return image;
 }
 
 namespace {
 
-// Writes with `out` under a temporary name beside `path`, then renames it into place.
+// Encodes into memory (OpenImageIO's IOVecOutput), then writes the bytes with
+// every write checked (atomic_file.h): OpenImageIO's PNG writer reports success
+// after a failed fwrite, which renamed a 0-byte file over a good one on a full disk.
 void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const void* pixels,
                       const OIIO::TypeDesc& type) {
   auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
-  const fs::path tmp = temporary_path_for(path);
-  const PendingOutput pending(tmp);
-  if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close()) {
-    std::string why = out->geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw RuntimeFailure(path.string() + ": cannot write image: " + why);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw RuntimeFailure(path.string() + ": cannot rename the written image into place: " + ec.message());
-  }
+  if (!out || !out->supports("ioproxy"))
+    throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  if (!out->set_ioproxy(&memory) || !out->open(path.string(), spec) || !out->write_image(type, pixels) ||
+      !out->close())
+    throw RuntimeFailure(path.string() + ": cannot encode the image: " + out->geterror());
+  write_text_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 }  // namespace
@@ -122,7 +146,10 @@ void write_image(const Image& input, const fs::path& path) {
   const Image& image = nonfinite ? cleaned : input;
   if (ext == ".exr") {
     OIIO::ImageSpec spec(image.width(), image.height(), image.channel_count(), OIIO::TypeDesc::FLOAT);
-    spec.channelnames = image.channels();
+    spec.channelnames.clear();
+    for (const std::string& name : image.channels()) spec.channelnames.push_back(exr_channel_name(name));
+    if (const int a = image.find_channel("A"); a >= 0) spec.alpha_channel = a;
+    spec.attribute(kLayerAttribute, 1);
     spec.attribute("compression", kExrCompression);
     for (const auto& [key, value] : image.metadata) spec.attribute("duorender:" + key, value);
     write_atomically(path, spec, image.data().data(), OIIO::TypeDesc::FLOAT);

@@ -12,7 +12,9 @@ namespace duo {
 // InputError naming the file when it is missing or unreadable.
 Image read_image(const std::filesystem::path& path);
 
-// Writes by extension: .exr keeps every channel as 32-bit float; .png writes the
+// Writes by extension: .exr keeps every channel as 32-bit float, each named as
+// a layer other tools show (depth.Z, objectid.V, visibility.<light>.V; read_image
+// maps them back); .png writes the
 // beauty (R, G, B) tone-mapped by tonemap_srgb. The file is written under a
 // temporary name in the same directory and renamed, so a failed or interrupted
 // write leaves nothing half-written. NaN and ±inf are written as 0, their

@@ -10,7 +10,10 @@ namespace {
 
 using Json = nlohmann::json;
 
-Json number(double v) { return std::isfinite(v) ? Json(v) : Json(); }
+// ±inf stays a number in memory (PSNR of identical images is +inf, and passes a
+// --fail psnr<30 as it should); nlohmann writes it to the file as null, as JSON
+// has no infinity. NaN is no measurement: null.
+Json number(double v) { return std::isnan(v) ? Json() : Json(v); }
 Json number(const std::optional<double>& v) { return v ? number(*v) : Json(); }
 
 // Render metadata, without the scene description (it is for machines, and long).

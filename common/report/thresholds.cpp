@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "common/util/error.h"
+#include "common/util/nearest_name.h"
 
 namespace duo {
 
@@ -24,11 +26,36 @@ Threshold Threshold::parse(const std::string& text) {
   return t;
 }
 
+namespace {
+
+// Every dotted path to a number in `node`: the keys a threshold may name.
+void number_keys(const nlohmann::json& node, const std::string& prefix, std::vector<std::string>& out) {
+  if (node.is_object()) {
+    for (const auto& [k, v] : node.items()) number_keys(v, prefix.empty() ? k : prefix + "." + k, out);
+  } else if (node.is_number() || node.is_null()) {
+    out.push_back(prefix);
+  }
+}
+
+}  // namespace
+
+std::string Threshold::format_value() const {
+  std::ostringstream v;
+  v << value;
+  return v.str();
+}
+
 std::string Threshold::check(const nlohmann::json& comparison) const {
   const nlohmann::json* node = &comparison;
   std::istringstream parts(key);
   for (std::string part; std::getline(parts, part, '.');) {
-    if (!node->is_object() || !node->contains(part)) return "FAIL: " + key + " is not in the comparison";
+    if (!node->is_object() || !node->contains(part)) {
+      // A misspelt key is a usage error (exit 2), not a failed threshold (exit 1).
+      std::vector<std::string> keys;
+      number_keys(comparison, "", keys);
+      throw InputError("--fail " + key + std::string(1, op) + format_value() + ": " + key +
+                       " is not in this comparison" + did_you_mean(key, keys));
+    }
     node = &(*node)[part];
   }
   if (!node->is_number()) return "FAIL: " + key + " is not a number here";

@@ -1,7 +1,9 @@
 #pragma once
 // --fail thresholds: "KEY>VALUE" or "KEY<VALUE", KEY a dotted path into
 // compare.json (beauty.flip, shadow.sun.acne_rate). A threshold fails when its
-// condition holds, or when the key does not name a number in the JSON.
+// condition holds (+inf is a number: PSNR of identical images passes psnr<30),
+// or when its key holds no number (null: not measurable). A key that is not
+// in the comparison at all is a usage error (InputError, with the nearest key).
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,8 +16,11 @@ struct Threshold {
   double value = 0.0;
 
   static Threshold parse(const std::string& text);  // InputError when malformed
-  // A message when it fails, "" when it passes.
+  // A message when it fails, "" when it passes; InputError for an unknown key.
   std::string check(const nlohmann::json& comparison) const;
+
+ private:
+  std::string format_value() const;
 };
 
 }  // namespace duo

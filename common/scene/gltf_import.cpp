@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -12,7 +13,9 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
+#include "common/scene/side_file.h"
 #include "common/util/error.h"
+#include "common/util/resource_limits.h"
 
 namespace duo {
 namespace {
@@ -38,6 +41,15 @@ class Reader {
         fail(where, "element " + std::to_string(i) + " is not finite");
     }
     return out;
+  }
+
+  // Elements of accessor `index`, 0 when there is none (read by vec3s or indices, it fails there).
+  std::uint64_t count(int index) const {
+    return index >= 0 && std::size_t(index) < model_.accessors.size() ? model_.accessors[std::size_t(index)].count : 0;
+  }
+
+  void require_triangles(const std::string& where, std::uint64_t triangles) const {
+    duo::require_triangles(file_.string() + ": " + where, triangles);
   }
 
   std::vector<std::uint32_t> indices(int index, const std::string& where) const {
@@ -142,6 +154,10 @@ class Importer {
       if (prim.mode != TINYGLTF_MODE_TRIANGLES) continue;  // points and lines are not surfaces
       const auto position = prim.attributes.find("POSITION");
       if (position == prim.attributes.end()) read_.fail(where, "no POSITION attribute");
+      // DUO_MAX_TRIANGLES from the accessor counts, before the primitive is
+      // read: the triangles of every primitive so far, instances included.
+      triangles_ += read_.count(prim.indices >= 0 ? prim.indices : position->second) / 3;
+      read_.require_triangles(where, triangles_);
       std::vector<glm::vec3> positions = read_.vec3s(position->second, where + "/attributes/POSITION");
       std::vector<glm::vec3> normals;
       if (const auto normal = prim.attributes.find("NORMAL"); normal != prim.attributes.end())
@@ -237,21 +253,80 @@ class Importer {
   Reader read_;
   std::map<int, std::uint32_t> materials_;
   std::set<int> visited_;  // nodes walked so far
+  std::uint64_t triangles_ = 0;  // in the primitives met so far
 };
+
+// tinygltf reads the files a glTF names (buffers, images) through these
+// callbacks instead of its own, which opened a FIFO and blocked, and read a
+// file of any size. Each is read by read_side_file (side_file.h), all of them
+// counted together against the memory cap.
+struct SideFiles {
+  std::uint64_t held = 0;  // bytes read so far, the glTF file included
+  std::string refusal;     // the first InputError: tinygltf makes a failed image read a warning
+};
+
+bool file_exists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);  // a stat: what is no regular file is found, then refused by the read
+}
+
+std::string expand_file_path(const std::string& path, void*) { return path; }  // no wordexp (~, $VAR)
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* files) {
+  auto& side = *static_cast<SideFiles*>(files);
+  try {
+    *out = read_side_file(path, side.held);
+    side.held += out->size();
+    return true;
+  } catch (const InputError& e) {
+    if (side.refusal.empty()) side.refusal = e.what();
+    *err = e.what();
+    return false;
+  }
+}
+
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  *err = "import_gltf writes nothing";
+  return false;
+}
+
+// Textures are not read (gltf_import.h), so no image is decoded: an 8192²
+// texture costs the read of its file, not 256 MiB of pixels and the decode.
+bool keep_image_undecoded(tinygltf::Image* image, int, std::string*, std::string*, int, int, const unsigned char*,
+                          int, void*) {
+  image->as_is = true;  // its `image` bytes stay empty
+  return true;
+}
 
 }  // namespace
 
 GltfImport import_gltf(const std::filesystem::path& file) {
+  // tinygltf takes the size as 32 bits. It checks a .glb header's declared
+  // lengths against that size (the total within the file, each chunk within
+  // the total), so only a file past 4 GiB, the most a .glb can declare, is
+  // refused here, before it is read.
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw InputError(file.string() + ": a directory, not a glTF file");
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": no such file");
+  if (const std::uintmax_t size = std::filesystem::file_size(file, ec);
+      !ec && size > std::numeric_limits<std::uint32_t>::max())
+    throw InputError(file.string() + ": larger than 4 GiB, the most a glTF file can be");
+  SideFiles side;
+  std::vector<unsigned char> bytes = read_side_file(file);
+  side.held = bytes.size();
+  if (bytes.empty()) throw InputError(file.string() + ": an empty file");
   tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &write_whole_file, &side});
+  loader.SetImageLoader(&keep_image_undecoded, nullptr);
   tinygltf::Model model;
   std::string error, warning;
-  const std::string ext = file.extension().string();
-  const bool ok = ext == ".glb" || ext == ".GLB" ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
-                                                : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
+  const std::string ext = file.extension().string(), base_dir = file.parent_path().string();
+  const auto size = unsigned(bytes.size());
+  const bool ok = ext == ".glb" || ext == ".GLB"
+                      ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(), size, base_dir)
+                      : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
+                                                   size, base_dir);
+  if (!side.refusal.empty()) throw InputError(file.string() + ": " + side.refusal);
   if (!ok) throw InputError(file.string() + ": not a readable glTF 2.0 file: " + (error.empty() ? warning : error));
+  bytes = {};  // the buffers hold what is needed now
   Importer importer(model, file);
   const glm::mat4 identity(1.0f);
   if (model.defaultScene >= 0 && std::size_t(model.defaultScene) < model.scenes.size()) {

@@ -23,9 +23,11 @@ std::vector<std::string> split_dots(const std::string& key) {
 nlohmann::json& array_element(nlohmann::json& array, const std::string& part, const std::string& key) {
   const bool is_index = !part.empty() && std::all_of(part.begin(), part.end(), ::isdigit);
   if (is_index) {
-    const std::size_t i = std::stoul(part);
-    if (i >= array.size()) throw InputError("--set " + key + ": index " + part + " is out of range");
-    return array[i];
+    // Compared as text first: an index of any length is refused, never parsed past its type.
+    if (part.size() > 9 || std::stoul(part) >= array.size())
+      throw InputError("--set " + key + ": index " + part + " is out of range (the array has " +
+                       std::to_string(array.size()) + " elements)");
+    return array[std::stoul(part)];
   }
   for (nlohmann::json& element : array)
     if (element.is_object() && element.value("name", "") == part) return element;

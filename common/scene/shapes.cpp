@@ -1,18 +1,21 @@
 #include "common/scene/shapes.h"
 
-#include <cmath>
-#include <string>
-#include <cstdlib>
-#include <sstream>
-#include <fstream>
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <istream>
 #include <map>
+#include <span>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <tiny_obj_loader.h>
 
+#include "common/scene/side_file.h"
 #include "common/util/error.h"
+#include "common/util/resource_limits.h"
 
 namespace duo {
 
@@ -113,44 +116,134 @@ TriangleMesh make_sphere(float radius, int subdivisions) {
 
 namespace {
 
-// tinyobjloader reads the words "nan" and "inf" as 0, so a non-finite vertex
-// or normal is found in the text itself: each `v` and `vn` line's numbers as
-// strtof reads them. Names the line.
-void require_finite_obj_numbers(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::istringstream words(line);
-    std::string tag, word;
-    words >> tag;
-    if (tag != "v" && tag != "vn") continue;
-    for (int k = 0; k < 3 && words >> word; ++k)
-      if (!std::isfinite(std::strtof(word.c_str(), nullptr)))
-        throw InputError(path.string() + ":" + std::to_string(number) + ": OBJ " +
-                         (tag == "v" ? "vertex" : "normal") + " '" + word + "' is non-finite");
+// Memory an OBJ takes while it is parsed and turned into a mesh, bytes, on
+// top of its text: per vertex record (`v`, `vn`, `vt`: three floats) and per
+// triangle (tinyobjloader's face with its own index vector, then its shape's
+// three index_t, then our three unshared positions and normals and the index
+// triple: about 80 + 45 + 84).
+constexpr std::uint64_t kObjBytesPerRecord = 12, kObjBytesPerTriangle = 200;
+
+struct ObjCounts {
+  std::uint64_t records = 0, triangles = 0;
+};
+
+// The whitespace-separated words of `line`, as istream >> reads them, into
+// `words` (reused from line to line: a file has millions).
+void split_words(std::string_view line, std::vector<std::string_view>& words) {
+  words.clear();
+  for (std::size_t i = 0; i < line.size();) {
+    const std::size_t begin = line.find_first_not_of(" \t\r\v\f", i);
+    if (begin == std::string_view::npos) break;
+    const std::size_t end = std::min(line.find_first_of(" \t\r\v\f", begin), line.size());
+    words.push_back(line.substr(begin, end - begin));
+    i = end;
   }
 }
+
+// One pass over the text, fed as it is read, before tinyobjloader parses it.
+// It refuses a non-finite vertex or normal, naming the line: tinyobjloader
+// reads the words "nan" and "inf" as 0, so each `v` and `vn` line's numbers
+// are read here as strtof reads them. And it counts the triangles the faces
+// become (n − 2 for an n-gon, the most triangulation makes), refusing at the
+// face that passes DUO_MAX_TRIANGLES: the cap was checked once the whole
+// file had been parsed (55 s and 3.4 GB for 20 M faces under a cap of 1000).
+class ObjScan {
+ public:
+  explicit ObjScan(const std::filesystem::path& path) : path_(path), cap_(max_triangles()) {}
+
+  // Scans the lines of `text` (the file so far) not scanned yet; the last
+  // one, unfinished, only when the text is `whole`.
+  void feed(std::string_view text, bool whole) {
+    while (at_ < text.size()) {
+      std::size_t end = text.find('\n', at_);
+      if (end == std::string_view::npos && !whole) return;
+      end = std::min(end, text.size());
+      line(text.substr(at_, end - at_));
+      at_ = end + 1;
+      ++line_;
+    }
+  }
+
+  ObjCounts counts;
+
+ private:
+  void line(std::string_view text) {
+    split_words(text, words_);
+    if (words_.empty()) return;
+    const std::string_view tag = words_[0];
+    if (tag == "f" && words_.size() >= 4) {
+      counts.triangles += words_.size() - 3;
+      if (counts.triangles > cap_) require_triangles(where() + ": OBJ faces so far", counts.triangles);
+    }
+    if (tag == "v" || tag == "vn" || tag == "vt") ++counts.records;
+    if (tag != "v" && tag != "vn") return;
+    for (std::size_t k = 1; k < words_.size() && k <= 3; ++k) {
+      number_.assign(words_[k]);
+      if (!std::isfinite(std::strtof(number_.c_str(), nullptr)))
+        throw InputError(where() + ": OBJ " + (tag == "v" ? "vertex" : "normal") + " '" + number_ + "' is non-finite");
+    }
+  }
+
+  std::string where() const { return path_.string() + ":" + std::to_string(line_); }
+
+  const std::filesystem::path& path_;
+  const std::uint64_t cap_;
+  std::size_t at_ = 0, line_ = 1;  // the next line's first byte and number
+  std::vector<std::string_view> words_;
+  std::string number_;
+};
+
+std::string_view as_text(std::span<const unsigned char> bytes) {
+  return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
+
+// The file's bytes as the istream tinyobjloader reads, without a copy.
+struct TextBuffer : std::streambuf {
+  explicit TextBuffer(std::vector<unsigned char>& text) {
+    char* begin = reinterpret_cast<char*>(text.data());
+    setg(begin, begin, begin + text.size());
+  }
+};
 
 }  // namespace
 
 TriangleMesh load_obj(const std::filesystem::path& path) {
-  tinyobj::ObjReader reader;
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  config.vertex_color = false;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": OBJ: no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": OBJ: a directory, not a file");
-  if (!std::filesystem::is_regular_file(path, ec) || !reader.ParseFromFile(path.string(), config)) {
-    std::string why = reader.Error().empty() ? "cannot be read" : reader.Error();
-    while (!why.empty() && why.back() == '\n') why.pop_back();
-    throw InputError(path.string() + ": OBJ " + why);
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::uint64_t triangles = 0;  // at most, as scanned
+  {
+    // A regular file within the memory cap (side_file.h), scanned as it is
+    // read, then parsed.
+    ObjScan scan(path);
+    std::vector<unsigned char> text =
+        read_side_file(path, 0, [&](std::span<const unsigned char> so_far) { scan.feed(as_text(so_far), false); });
+    scan.feed(as_text(text), true);
+    const ObjCounts& counts = scan.counts;
+    triangles = counts.triangles;
+    require_memory(path.string() + ": an OBJ of " + std::to_string(counts.triangles) + " triangles",
+                   text.size() + counts.records * kObjBytesPerRecord + counts.triangles * kObjBytesPerTriangle);
+    TextBuffer buffer(text);
+    std::istream in(&buffer);
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, error;
+    // No MaterialReader: `mtllib` is not followed. Materials come from the
+    // scene file, and a mtllib naming a FIFO blocked the load for ever.
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr, /*triangulate=*/true,
+                          /*default_vcols_fallback=*/false)) {
+      std::string why = error.empty() ? "cannot be read" : error;
+      while (!why.empty() && why.back() == '\n') why.pop_back();
+      throw InputError(path.string() + ": OBJ " + why);
+    }
   }
-  require_finite_obj_numbers(path);
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
   TriangleMesh mesh;
+  mesh.positions.reserve(3 * triangles);
+  mesh.normals.reserve(3 * triangles);
+  mesh.triangles.reserve(triangles);
   bool all_normals = true;
-  for (const tinyobj::shape_t& shape : reader.GetShapes())
+  for (const tinyobj::shape_t& shape : shapes)
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
       // Index arithmetic in size_t: 3·index in int overflows for face indices past 2^31/3.
       if (idx.vertex_index < 0 || 3 * std::size_t(idx.vertex_index) + 2 >= attrib.vertices.size())

@@ -30,8 +30,11 @@ TriangleMesh make_sphere(float radius, int subdivisions);
 TriangleMesh make_sphere_grid(long long triangles, float radius, float spacing);
 
 // Triangles of a Wavefront OBJ file (via tinyobjloader); vertex normals from the
-// file when every face has them, else each face's flat normal. Throws
-// InputError naming the file when it cannot be read or has no triangles.
+// file when every face has them, else each face's flat normal. `mtllib` is not
+// followed (materials come from the scene). Throws InputError naming the file
+// when it is not a regular file, is larger than DUO_MAX_MEMORY_MIB, has more
+// triangles than DUO_MAX_TRIANGLES (at the face that passes it), cannot be
+// read or has no triangles.
 TriangleMesh load_obj(const std::filesystem::path& path);
 
 // Applies an affine transform to positions, and its inverse transpose to normals.

@@ -1,17 +1,78 @@
 #include "common/util/atomic_file.h"
 
-#include <fstream>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <string>
 #include <system_error>
-
-#include <unistd.h>
 
 #include "common/util/error.h"
 #include "common/util/interrupt_cleanup.h"
 
 namespace duo {
+namespace fs = std::filesystem;
+namespace {
 
-std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
+std::string reason(int error) { return std::strerror(error); }
+
+// Every byte, through short writes and signals; false with errno set on failure.
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    bytes.remove_prefix(std::size_t(n));
+  }
+  return true;
+}
+
+// A file descriptor closed on every path out; close()'s own error is checked by finish().
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int get() const { return fd_; }
+  bool finish() {
+    const int fd = fd_;
+    fd_ = -1;
+    return ::close(fd) == 0;
+  }
+
+ private:
+  int fd_;
+};
+
+// Temporaries of `path` whose writer was killed (SIGKILL runs no cleanup): ours by
+// name, and their process no longer exists.
+void remove_stale_temporaries(const fs::path& path) {
+  const std::string prefix = temporary_path_for(path).filename().string();
+  const std::string stem = prefix.substr(0, prefix.size() - std::to_string(::getpid()).size());
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(path.parent_path().empty() ? "." : path.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= stem.size() || name.compare(0, stem.size(), stem) != 0) continue;
+    const std::string pid = name.substr(stem.size());
+    if (pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH && e.is_regular_file(ec)) fs::remove(e.path(), ec);
+  }
+}
+
+void fail(const fs::path& path, const std::string& what, int error) {
+  throw RuntimeFailure(path.string() + ": " + what + ": " + reason(error));
+}
+
+}  // namespace
+
+fs::path temporary_path_for(const fs::path& path) {
   std::string name = path.filename().string();
   name.insert(name.begin(), '.');
   name += ".tmp";
@@ -19,24 +80,51 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   return path.parent_path() / name;
 }
 
-void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
-  const auto tmp = temporary_path_for(path);
-  const PendingOutput pending(tmp);
+void prepare_output(const fs::path& path, std::span<const fs::path> inputs) {
   std::error_code ec;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), std::streamsize(text.size()));
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp, ec);
-      throw RuntimeFailure(path.string() + ": cannot write");
-    }
+  if (path.empty()) throw InputError("an output path is empty");
+  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a directory, not an output file");
+  for (const fs::path& input : inputs)
+    if (fs::exists(path, ec) && fs::equivalent(path, input, ec))
+      throw InputError(path.string() + ": is also an input of this command (" + input.string() +
+                       "); writing it would destroy what is being read");
+  const fs::path parent = path.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    fs::create_directories(parent, ec);
+    if (ec) throw InputError(path.string() + ": cannot create its folder " + parent.string() + ": " + ec.message());
   }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw RuntimeFailure(path.string() + ": cannot rename into place: " + ec.message());
+}
+
+void write_text_atomically(const fs::path& path, std::string_view bytes) {
+  struct stat target {};
+  if (::stat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode)) {
+    if (S_ISDIR(target.st_mode)) throw RuntimeFailure(path.string() + ": is a directory, not an output file");
+    Fd out(::open(path.c_str(), O_WRONLY | O_CLOEXEC));  // a FIFO or device: written in place
+    if (out.get() < 0) fail(path, "cannot open", errno);
+    if (!write_all(out.get(), bytes)) fail(path, "cannot write", errno);
+    if (!out.finish()) fail(path, "cannot write", errno);
+    return;
   }
+  remove_stale_temporaries(path);
+  const fs::path tmp = temporary_path_for(path);
+  const PendingOutput pending(tmp);
+  Fd out(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
+  if (out.get() < 0) fail(path, "cannot create " + tmp.filename().string() + " beside it", errno);
+  std::error_code ignored;
+  // fsync before the rename: otherwise a crash can leave the new name on an empty file.
+  if (!write_all(out.get(), bytes) || ::fsync(out.get()) != 0 || !out.finish()) {
+    const int error = errno;
+    fs::remove(tmp, ignored);
+    fail(path, "cannot write", error);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    fs::remove(tmp, ignored);
+    fail(path, "cannot rename the written file into place", error);
+  }
+  // The rename itself is durable once the folder is synced (POSIX fsync on a directory).
+  Fd dir(::open(path.parent_path().empty() ? "." : path.parent_path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (dir.get() >= 0) ::fsync(dir.get());
 }
 
 }  // namespace duo

@@ -46,7 +46,13 @@ void install_interrupt_cleanup() {
     if (g_deferring.load() == 0) remove_pending_and_reraise(signal);
   };
   sigemptyset(&action.sa_mask);
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(s, &action, nullptr);
+  // A signal the parent set to be ignored stays ignored (nohup, a shell's `&`
+  // without job control): POSIX keeps SIG_IGN across exec for this purpose.
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction inherited {};
+    if (::sigaction(s, nullptr, &inherited) == 0 && inherited.sa_handler == SIG_IGN) continue;
+    ::sigaction(s, &action, nullptr);
+  }
 }
 
 PendingOutput::PendingOutput(const std::filesystem::path& temporary) {

@@ -11,11 +11,21 @@ struct rusage;
 
 namespace duo {
 
+// What happens to a started process when this one dies.
+enum class ParentDeath {
+  ignore,     // it runs on
+  // It is sent SIGTERM (Linux PR_SET_PDEATHSIG), even when this process is
+  // SIGKILLed. Linux ties it to the *thread* that started it: start it from
+  // one that lives as long as the process (the main thread).
+  terminate,
+};
+
 // Starts argv[0] (a path, not looked up on PATH) with `argv`, the
 // environment inherited; its stdout and stderr go to `output` when given
 // (created or truncated), else where this process's go. Throws RuntimeFailure
 // when the program cannot be started.
-pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& output = {});
+pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& output = {},
+                    ParentDeath on_parent_death = ParentDeath::ignore);
 
 // The executable `program` in the directories of PATH, or empty when none is.
 std::filesystem::path find_program(const std::string& program);

@@ -16,9 +16,10 @@ namespace {
 // components becomes (-1: none), box-averaged over scale × scale texels.
 struct Source {
   GLuint texture = 0;
-  bool integer = false;  // R32UI or RG32UI: component 0 (red) only, as a float
+  bool integer = false;  // RG32UI: red, and green times green_scale, as floats
   std::array<int, 4> channel = {-1, -1, -1, -1};
   int scale = 1;
+  float green_scale = 1.0f;
 };
 
 // Copies each source into `image`, a strip of rows at a time through one
@@ -31,7 +32,7 @@ void copy_into(Image& image, const std::vector<Source>& sources) {
   std::vector<float> strip;
   float* const out = image.data().data();
   for (const Source& source : sources) {
-    const int k = source.scale, texel_floats = source.integer ? 1 : 4;
+    const int k = source.scale, texel_floats = source.integer ? 2 : 4;
     const std::size_t row_floats = std::size_t(k * w) * std::size_t(texel_floats);
     const int rows = std::max(1, int(kStripBytes / (row_floats * sizeof(float) * std::size_t(k))));
     strip.resize(row_floats * std::size_t(k) * std::size_t(rows));
@@ -40,7 +41,7 @@ void copy_into(Image& image, const std::vector<Source>& sources) {
       const int n = std::min(rows, h - g0);
       const auto bytes = GLsizei(row_floats * std::size_t(k * n) * sizeof(float));
       if (source.integer)
-        glGetTextureSubImage(source.texture, 0, 0, k * g0, 0, k * w, k * n, 1, GL_RED_INTEGER, GL_UNSIGNED_INT,
+        glGetTextureSubImage(source.texture, 0, 0, k * g0, 0, k * w, k * n, 1, GL_RG_INTEGER, GL_UNSIGNED_INT,
                              bytes, strip.data());
       else
         glGetTextureSubImage(source.texture, 0, 0, k * g0, 0, k * w, k * n, 1, GL_RGBA, GL_FLOAT, bytes, strip.data());
@@ -49,8 +50,11 @@ void copy_into(Image& image, const std::vector<Source>& sources) {
         const float* const texels = strip.data() + std::size_t(k * (gy - g0)) * row_floats;
         for (int x = 0; x < w; ++x) {
           float* const pixel = row + std::size_t(x) * std::size_t(stride);
-          if (source.integer) {
-            pixel[source.channel[0]] = float(std::bit_cast<std::uint32_t>(texels[x]));  // the strip holds its bits
+          if (source.integer) {  // the strip holds their bits
+            const float* texel = texels + 2 * std::size_t(x);
+            pixel[source.channel[0]] = float(std::bit_cast<std::uint32_t>(texel[0]));
+            if (source.channel[1] >= 0)
+              pixel[source.channel[1]] = float(std::bit_cast<std::uint32_t>(texel[1])) * source.green_scale;
             continue;
           }
           for (int c = 0; c < 4; ++c) {
@@ -106,7 +110,8 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
       {targets.position, false, {-1, -1, -1, layout.depth}, 1},  // a: the distance to the camera
       {targets.normal, false, {layout.normal[0], layout.normal[1], layout.normal[2], -1}, 1},
       {targets.albedo, false, {layout.albedo[0], layout.albedo[1], layout.albedo[2], -1}, 1},
-      {targets.object_id, true, {layout.objectid, -1, -1, -1}, 1}};
+      {targets.object_id, true, {layout.objectid, targets.coverage_samples ? layout.alpha : -1, -1, -1}, 1,
+       targets.coverage_samples ? 1.0f / float(targets.coverage_samples) : 1.0f}};
   // ao.technique ≠ none: the beauty's alpha (the lighting pass's occlusion) is the `ao` channel.
   if (targets.ambient_occlusion) {
     sources[0].channel[3] = int(names.size());
@@ -142,6 +147,12 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
   }
   Image image(targets.width, targets.height, names);
   copy_into(image, sources);
+  if (!targets.coverage_samples)  // one sample per pixel: covered when it sees a shape
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const std::span<float> p = image.pixel(x, y);
+        p[std::size_t(layout.alpha)] = p[std::size_t(layout.objectid)] != 0.0f ? 1.0f : 0.0f;
+      }
   return image;
 }
 

@@ -15,7 +15,7 @@
 namespace duo::raster {
 
 // The textures readback copies, all width × height: beauty, position (a: the
-// distance to the camera), normal and albedo RGBA32F, object ids (R32UI, or the G-buffer's RG32UI: its red is the id), and
+// distance to the camera), normal and albedo RGBA32F, object ids (RG32UI: red the id; green as coverage_samples says), and
 // the visibility targets, four lights each. Names only: the passes own them.
 struct ImageTargets {
   int width = 0, height = 0;
@@ -34,6 +34,10 @@ struct ImageTargets {
   // readback into reflection.R/G/B (the last channels), as the ray tracer's.
   GLuint reflection = 0;
   int reflection_scale = 1;
+  // 0: the ids target is the G-buffer's (one sample per pixel; its green is the
+  // material word): a pixel is covered when its id is not 0. n: the resolve's,
+  // whose green counts the covered of n samples. Either gives the A channel.
+  int coverage_samples = 0;
 };
 
 // The G-buffer's and lighting pass's own targets: the image's when aa = 1.

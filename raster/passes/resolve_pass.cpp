@@ -10,6 +10,7 @@ ImageTargets image_targets(const Resolved& r) {
                        r.normal.get(), r.albedo.get(), r.object_id.get(), {},
                        {},             1};
   for (const gl::Texture& t : r.visibility) targets.visibility.push_back(t.get());
+  targets.coverage_samples = r.samples;
   return targets;
 }
 
@@ -28,7 +29,8 @@ Resolved ResolvePass::execute(const GBuffer& gbuffer, const Lighting& lighting, 
   out.position = gl::create_target_2d(GL_RGBA32F, out.width, out.height);
   out.normal = gl::create_target_2d(GL_RGBA32F, out.width, out.height);
   out.albedo = gl::create_target_2d(GL_RGBA32F, out.width, out.height);
-  out.object_id = gl::create_target_2d(GL_R32UI, out.width, out.height);
+  out.object_id = gl::create_target_2d(GL_RG32UI, out.width, out.height);
+  out.samples = aa * aa;
   std::vector<GLuint> colors(std::size_t(DUO_RESOLVED_VISIBILITY), 0);
   colors[DUO_RESOLVED_BEAUTY] = out.beauty.get();
   colors[DUO_RESOLVED_POSITION] = out.position.get();

@@ -19,6 +19,7 @@ namespace duo::raster {
 
 struct Resolved {
   int width = 0, height = 0;
+  int samples = 1;  // per pixel, aa²: the ids target's green counts the covered ones
   gl::Texture beauty, position, normal, albedo, object_id;
   std::vector<gl::Texture> visibility;  // as Lighting::visibility
   gl::Framebuffer framebuffer;

@@ -46,7 +46,7 @@ const int DUO_RESOLVED_BEAUTY = 0;      // RGBA32F
 const int DUO_RESOLVED_POSITION = 1;    // RGBA32F: as DUO_GBUFFER_POSITION (a: distance to the camera)
 const int DUO_RESOLVED_NORMAL = 2;      // RGBA32F
 const int DUO_RESOLVED_ALBEDO = 3;      // RGBA32F
-const int DUO_RESOLVED_OBJECT_ID = 4;   // R32UI
+const int DUO_RESOLVED_OBJECT_ID = 4;   // RG32UI: the id, and how many of the block's samples see geometry
 const int DUO_RESOLVED_VISIBILITY = 5;  // RGBA32F: 5 and 6, as the lighting pass's visibility targets
 
 // Environment kinds the lighting pass evaluates (common/scene/environment.h).

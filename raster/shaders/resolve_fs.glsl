@@ -1,7 +1,7 @@
 // Resolve pass (aa > 1), one fragment per image pixel: box-filters the pixel's
 // aa × aa block of supersampled samples (the stratum centres) as the ray
 // tracer filters its one sample per stratum. Every channel is the block's
-// mean; the object id is the one most samples see, ties going to the one
+// mean; the coverage is the count of samples that see geometry; the object id is the one most samples see, ties going to the one
 // seen first, over the first 8 distinct ids (common/render/supersampling.h's
 // ObjectIdVote, as the ray tracer votes). Samples are summed in the ray
 // tracer's stratum order (rows from the top, each left to right), so the same
@@ -21,7 +21,7 @@ layout(location = DUO_RESOLVED_BEAUTY) out vec4 o_beauty;
 layout(location = DUO_RESOLVED_POSITION) out vec4 o_position;
 layout(location = DUO_RESOLVED_NORMAL) out vec4 o_normal;
 layout(location = DUO_RESOLVED_ALBEDO) out vec4 o_albedo;
-layout(location = DUO_RESOLVED_OBJECT_ID) out uint o_object_id;
+layout(location = DUO_RESOLVED_OBJECT_ID) out uvec2 o_object_id;  // the winning id, covered samples
 layout(location = DUO_RESOLVED_VISIBILITY) out vec4 o_visibility0;
 layout(location = DUO_RESOLVED_VISIBILITY + 1) out vec4 o_visibility1;
 
@@ -37,6 +37,7 @@ void main() {
   uint ids[kMaxIds];
   int counts[kMaxIds];
   int distinct = 0;
+  uint covered = 0u;  // samples that see geometry (id ≠ 0): the pixel's coverage, its alpha
   for (int sy = 0; sy < u_aa; ++sy)
     for (int sx = 0; sx < u_aa; ++sx) {
       ivec2 t = block + ivec2(sx, u_aa - 1 - sy);
@@ -47,6 +48,7 @@ void main() {
       if (u_visibility_targets > 0) visibility0 += texelFetch(u_visibility0, t, 0);
       if (u_visibility_targets > 1) visibility1 += texelFetch(u_visibility1, t, 0);
       uint id = texelFetch(u_object_id, t, 0).r;
+      if (id != 0u) ++covered;
       int slot = 0;
       while (slot < distinct && ids[slot] != id) ++slot;
       if (slot < distinct) {
@@ -66,5 +68,5 @@ void main() {
   int best = 0;
   for (int i = 1; i < distinct; ++i)
     if (counts[i] > counts[best]) best = i;
-  o_object_id = ids[best];
+  o_object_id = uvec2(ids[best], covered);
 }

@@ -51,9 +51,8 @@ class AoIntegrator final : public Integrator {
       : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), layout_(channels::standard_layout(in.scene)),
         ao_channel_(int(channels::standard(in.scene).size())) {
     radius_ = settings.get<float>("ao.radius", std::numeric_limits<float>::infinity());
-    spp_ = settings.get<int>("spp", 16);
+    spp_ = settings.get_in_range<int>("spp", 16, 1, kMaxSamplesPerPixel);
     if (!(radius_ > 0.0f)) throw InputError("--set ao.radius: must be > 0 (world units)");
-    if (spp_ < 1) throw InputError("--spp: must be >= 1");
   }
 
   std::vector<std::string> extra_channels() const override { return {"ao"}; }

@@ -25,6 +25,11 @@
 
 namespace duo::raytrace {
 
+// The most camera samples one pixel may take, aa² · spp (setting spp, CLI --spp): a
+// million is days of path tracing per megapixel, and keeps every per-tile count
+// (1024 pixels × this) well inside 64 bits and the pixel's sample count inside an int.
+inline constexpr int kMaxSamplesPerPixel = 1 << 20;
+
 struct RayCount {
   std::uint64_t primary = 0;    // camera rays
   std::uint64_t shadow = 0;     // any-hit rays to lights (and AO rays)
@@ -69,9 +74,11 @@ inline glm::vec3 albedo_channel(const Material& m) {
   return m.type == MaterialType::Mirror ? m.reflectance : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
 }
 
-// The visible point's depth, normal, albedo and objectid channels.
+// The visible point's coverage (1: the renderer's mean over samples makes it
+// the covered fraction), depth, normal, albedo and objectid channels.
 inline void write_visible_point(std::span<float> out, const channels::StandardLayout& layout, float depth,
                                 const SurfacePoint& s, glm::vec3 albedo, const TriangleMesh& mesh) {
+  out[layout.alpha] = 1.0f;
   out[layout.depth] = depth;
   write3(out, layout.normal, s.n);
   write3(out, layout.albedo, albedo);

@@ -66,12 +66,11 @@ class PathIntegrator final : public Integrator {
       : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene),
         environment_(in.scene.environment, settings.get<bool>("pathtrace.env_sampling", true)),
         layout_(channels::standard_layout(in.scene)) {
-    spp_ = settings.get<int>("spp", 16);
+    spp_ = settings.get_in_range<int>("spp", 16, 1, kMaxSamplesPerPixel);
     max_depth_ = settings.get<int>("pathtrace.max_depth", 16);
     rr_depth_ = settings.get<int>("pathtrace.rr_depth", 3);
     clamp_ = settings.get<float>("pathtrace.clamp", 0.0f);
     env_sampling_ = environment_.active();
-    if (spp_ < 1) throw InputError("--spp: must be >= 1");
     if (max_depth_ < 0) throw InputError("--set pathtrace.max_depth: must be >= 0");
     if (rr_depth_ < 0) throw InputError("--set pathtrace.rr_depth: must be >= 0");
     if (!(clamp_ >= 0.0f)) throw InputError("--set pathtrace.clamp: must be >= 0 (0 = off)");

@@ -66,10 +66,9 @@ class WhittedIntegrator final : public Integrator {
     reflection_ = {first, first + 1, first + 2};
     max_depth_ = settings.get<int>("raytrace.max_depth", 8);
     light_samples_ = settings.get<int>("raytrace.light_samples", 16);
-    spp_ = settings.get<int>("spp", 1);
+    spp_ = settings.get_in_range<int>("spp", 1, 1, kMaxSamplesPerPixel);
     if (max_depth_ < 0) throw InputError("--set raytrace.max_depth: must be >= 0");
     if (light_samples_ < 1) throw InputError("--set raytrace.light_samples: must be >= 1");
-    if (spp_ < 1) throw InputError("--spp: must be >= 1");
   }
 
   std::vector<std::string> extra_channels() const override { return {"reflection.R", "reflection.G", "reflection.B"}; }

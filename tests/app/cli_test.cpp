@@ -105,7 +105,10 @@ TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL: beauty.rmse = "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("FAIL: beauty.ssim"), std::string::npos) << r.output;  // that one holds
-  EXPECT_EQ(run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail 'beauty.nonsense>1'").status, 1);
+  // A key that is not in the comparison is a usage error (exit 2), named with the nearest key.
+  r = run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail 'beauty.flp>0.05'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("did you mean 'beauty.flip'"), std::string::npos) << r.output;
   EXPECT_EQ(run("compare " + at("ref.exr") + " " + at("dim.exr") + " --fail beauty.rmse=1").status, 2);
 }
 

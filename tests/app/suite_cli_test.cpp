@@ -64,6 +64,8 @@ TEST_F(SuiteCli, KilledRunResumesToTheSameResults) {
     EXPECT_NE(resumed.output.find(std::to_string(recorded) + " kept from before"), std::string::npos) << resumed.output;
     EXPECT_EQ(results_set(run), expected);
     EXPECT_TRUE(fs::exists(run / "report.html"));
+    for (const auto& e : fs::recursive_directory_iterator(run))  // a resume removes the temporaries SIGKILL left
+      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left after --resume: " << e.path();
   }
 }
 
@@ -80,12 +82,10 @@ std::vector<pid_t> processes_naming(const std::string& text) {
   return out;
 }
 
-// A SIGTERM to a run with worker processes ends the workers too (each
-// removing its own temporaries), not only the process it was sent to. The
-// suite's two references are path traced at 16384 spp (each ~15 s here), so
-// the workers are still rendering when the signal comes; left to themselves
-// they would outlive the 5 s allowed.
-TEST_F(SuiteCli, SignalledRunEndsItsWorkers) {
+// Starts a run with two worker processes that are still rendering seconds
+// later: the suite's two references are path traced at 16384 spp (each ~15 s
+// here). Returns the suite's pid once it and both workers are up.
+pid_t start_slow_run_with_workers(const fs::path& dir, const fs::path& run) {
   const std::string scenes = std::string(DUO_SCENES_DIR) + "/";
   const Json slow = {
       {"format", "duorender-suite"}, {"version", 1}, {"name", "slow"}, {"repeats", 1},
@@ -94,23 +94,50 @@ TEST_F(SuiteCli, SignalledRunEndsItsWorkers) {
       {"studies", Json::array({{{"name", "beauty"}, {"effect", "beauty"}, {"scenes", {"a", "b"}}, {"error", "rmse"},
                                 {"reference", {{"backend", "pathtrace"}, {"set", {{"spp", 16384}}}}},
                                 {"families", Json::array({{{"name", "hard"}}})}}})}};
-  const fs::path suite = dir / "slow.json", run = dir / "workers";
+  const fs::path suite = dir / "slow.json";
   std::ofstream(suite) << slow.dump(2);
   const pid_t pid = start_process({DUORENDER, "suite", suite.string(), "-o", run.string(), "--workers", "2"});
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (processes_naming("-o " + run.string()).size() < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return pid;
+}
+
+// Whether every process naming `run` is gone within `seconds`.
+bool all_gone_within(const fs::path& run, int seconds) {
+  const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  while (!processes_naming("-o " + run.string()).empty() && std::chrono::steady_clock::now() < bound)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return processes_naming("-o " + run.string()).empty();
+}
+
+// A SIGTERM to a run with worker processes ends the workers too (each
+// removing its own temporaries), not only the process it was sent to; left to
+// themselves they would outlive the 5 s allowed.
+TEST_F(SuiteCli, SignalledRunEndsItsWorkers) {
+  const fs::path run = dir / "workers";
+  const pid_t pid = start_slow_run_with_workers(dir, run);
   ASSERT_EQ(processes_naming("-o " + run.string()).size(), 3u) << "the suite and its two workers";
   ::kill(pid, SIGTERM);
   const int status = wait_for_process(pid);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
-  const auto bound = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (!processes_naming("-o " + run.string()).empty() && std::chrono::steady_clock::now() < bound)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_TRUE(processes_naming("-o " + run.string()).empty()) << "a worker outlived its suite";
+  EXPECT_TRUE(all_gone_within(run, 5)) << "a worker outlived its suite";
   EXPECT_TRUE(records(run / "results.jsonl").empty()) << "the references could not have finished";
   for (const auto& e : fs::recursive_directory_iterator(run))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "SIGTERM left " << e.path();
+}
+
+// SIGKILL cannot be passed on, but the workers are tied to their suite
+// (PR_SET_PDEATHSIG): they get SIGTERM when it dies. Whatever outlives the
+// 5 s allowed is killed here, so the test leaves no process behind.
+TEST_F(SuiteCli, SigkilledRunTakesItsWorkersWithIt) {
+  const fs::path run = dir / "workers";
+  const pid_t pid = start_slow_run_with_workers(dir, run);
+  ASSERT_EQ(processes_naming("-o " + run.string()).size(), 3u) << "the suite and its two workers";
+  ::kill(pid, SIGKILL);
+  wait_for_process(pid);
+  EXPECT_TRUE(all_gone_within(run, 5)) << "a worker outlived its SIGKILLed suite";
+  for (const pid_t left : processes_naming("-o " + run.string())) ::kill(left, SIGKILL);
 }
 
 // Two worker processes give the same results as one (jobs share nothing but

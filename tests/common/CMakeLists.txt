@@ -5,6 +5,7 @@ add_executable(common_tests
   scene_parameters_test.cpp
   environment_test.cpp
   shapes_test.cpp
+  side_files_test.cpp
   shading_test.cpp
   image_io_test.cpp
   output_safety_test.cpp

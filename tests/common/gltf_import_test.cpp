@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include "common/scene/gltf_import.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
+#include "tests/common/scoped_env.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo {
@@ -162,6 +164,22 @@ TEST_F(GltfImport, BadFilesNameTheSceneThePlaceAndTheFile) {
   model.accessors[model.meshes[0].primitives[0].indices].count = 600;  // past the end of its buffer
   write_model(model, dir / "short.gltf", false);
   EXPECT_THROW(load_scene(write_scene(dir, "short.gltf")), InputError);
+}
+
+// DUO_MAX_TRIANGLES is checked by import_gltf itself, from each primitive's
+// index (or POSITION) count, before that primitive is read; it was checked
+// only by the scene loader, after every mesh had been built.
+TEST_F(GltfImport, TriangleCapIsCheckedFromAccessorCountsBeforeBuilding) {
+  write_model(quad_model(true), dir / "quad.gltf", false);
+  const test::ScopedEnv cap("DUO_MAX_TRIANGLES", "1");
+  try {
+    import_gltf(dir / "quad.gltf");
+    FAIL() << "2 triangles imported under a cap of 1";
+  } catch (const duo::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("quad.gltf"), std::string::npos) << what;
+    EXPECT_NE(what.find("2 triangles, above the limit of 1 "), std::string::npos) << what;
+  }
 }
 
 }  // namespace

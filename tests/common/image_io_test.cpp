@@ -6,6 +6,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <map>
+#include <set>
+
+#include <OpenImageIO/imageio.h>
+
 #include "common/image/image_io.h"
 #include "common/util/error.h"
 #include "tests/support/temp_dir.h"
@@ -46,6 +51,48 @@ TEST_F(ImageFiles, ExrRoundTripKeepsChannelsValuesAndMetadata) {
   }
   EXPECT_EQ(back.metadata.at("backend"), "raytrace");
   EXPECT_EQ(files_in_dir(), 1u);  // no temporary left behind
+}
+
+// Layers as Blender's compositor, Nuke and tev group an EXR's channels: the
+// text before the last dot is the layer, the rest its channel, shown only for
+// component names. Read through OpenImageIO's own channel list, every AOV is a
+// layer of such channels, the beauty is R, G, B, A, and A is the alpha channel.
+TEST_F(ImageFiles, ExrChannelsAreLayersOtherToolsShow) {
+  Image img(3, 2, {"R", "G", "B", "A", "depth", "normal.X", "normal.Y", "normal.Z", "objectid", "variance",
+                   "visibility.key", "visibility.V"});
+  write_image(img, dir / "a.exr");
+  auto in = OIIO::ImageInput::open((dir / "a.exr").string());
+  ASSERT_TRUE(in);
+  std::map<std::string, std::set<std::string>> layers;
+  for (const std::string& name : in->spec().channelnames) {
+    const auto dot = name.rfind('.');
+    layers[dot == std::string::npos ? "" : name.substr(0, dot)].insert(dot == std::string::npos ? name : name.substr(dot + 1));
+  }
+  const std::set<std::string> components = {"R", "G", "B", "A", "X", "Y", "Z", "V"};
+  for (const auto& [layer, channels] : layers)
+    for (const std::string& c : channels) EXPECT_TRUE(components.count(c)) << layer << "." << c;
+  EXPECT_EQ(layers[""], (std::set<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(layers["depth"], std::set<std::string>{"Z"});
+  for (const char* single : {"objectid", "variance", "visibility.key", "visibility.V"})
+    EXPECT_EQ(layers[single], std::set<std::string>{"V"}) << single;
+  EXPECT_EQ(in->spec().channelnames[std::size_t(in->spec().alpha_channel)], "A");
+  // duorender reads its own names back.
+  const Image back = read_image(dir / "a.exr");
+  for (const std::string& name : img.channels()) EXPECT_GE(back.find_channel(name), 0) << name;
+  EXPECT_EQ(back.channel_count(), img.channel_count());
+  EXPECT_EQ(back.metadata.count("exr_layers"), 0u);
+}
+
+// Files written before the layer names (no duorender:exr_layers) read by their names as they are.
+TEST_F(ImageFiles, ExrWithTheOldNamesReadsAsBefore) {
+  OIIO::ImageSpec spec(2, 2, 5, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"R", "G", "B", "objectid", "visibility.sun"};
+  const std::vector<float> pixels(20, 0.5f);
+  auto out = OIIO::ImageOutput::create("exr");
+  ASSERT_TRUE(out->open((dir / "old.exr").string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+  out->close();
+  const Image back = read_image(dir / "old.exr");
+  for (const char* name : {"R", "objectid", "visibility.sun"}) EXPECT_GE(back.find_channel(name), 0) << name;
 }
 
 TEST_F(ImageFiles, PngIsTheToneMappedBeautyAndReadsBackLinear) {

@@ -12,6 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "common/image/image_io.h"
+#include "common/util/atomic_file.h"
+#include "common/util/settings.h"
+#include "common/util/text_file.h"
 #include "common/util/interrupt_cleanup.h"
 #include "tests/support/temp_dir.h"
 
@@ -63,6 +66,50 @@ TEST_F(OutputSafety, InterruptRemovesPendingTemporariesAndStillEndsTheProcess) {
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
   EXPECT_FALSE(fs::exists(pending));
   EXPECT_TRUE(fs::exists(bystander));
+}
+
+// SIGKILL runs no cleanup: the next write of the same name removes the
+// temporaries whose process is gone, and nothing else.
+TEST_F(OutputSafety, StaleTemporariesOfKilledRunsAreRemoved) {
+  const fs::path target = dir / "a.json";
+  const fs::path dead = dir / ".a.json.tmp999999999", live = dir / (".a.json.tmp" + std::to_string(::getppid()));
+  const fs::path other = dir / ".b.json.tmp999999999", unrelated = dir / ".a.json.tmpx";
+  for (const fs::path& p : {dead, live, other, unrelated}) std::ofstream(p) << "partial";
+  write_text_atomically(target, "{}\n");
+  EXPECT_EQ(read_text(target), "{}\n");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));       // its writer may still be running
+  EXPECT_TRUE(fs::exists(other));      // another output's: cleaned when that one is written
+  EXPECT_TRUE(fs::exists(unrelated));  // not our pattern
+}
+
+// Integer settings take whole numbers only (nlohmann turned 1.5 into 1), within
+// their type; a range read names its bounds; an unknown key gets the nearest
+// name that a technique asked for.
+TEST(SettingsReads, IntegersAreWholeAndInRangeAndTyposGetTheNearestName) {
+  Settings s;
+  s.set("spp", 1.5);
+  EXPECT_THROW(s.get<int>("spp", 1), InputError);
+  s.set("spp", 4.0);
+  EXPECT_EQ(s.get<int>("spp", 1), 4);
+  s.set("spp", 1e30);
+  EXPECT_THROW(s.get<int>("spp", 1), InputError);
+  s.set("spp", 0);
+  try {
+    s.get_in_range<int>("spp", 16, 1, 1 << 20);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--set spp=0: must be from 1 to 1048576");
+  }
+  Settings t;
+  t.set("shadow.filtr", "pcf");
+  t.get<std::string>("shadow.filter", "hard");
+  try {
+    t.require_all_used();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--set: unknown setting(s): shadow.filtr (did you mean 'shadow.filter'?)");
+  }
 }
 
 }  // namespace

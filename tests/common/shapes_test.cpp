@@ -1,9 +1,14 @@
 // Tessellation: closed, outward-facing, the sizes asked for.
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "common/scene/shapes.h"
+#include "common/util/error.h"
+#include "tests/common/scoped_env.h"
+#include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
@@ -57,6 +62,29 @@ TEST(Shapes, TransformMovesPointsAndKeepsNormalsPerpendicular) {
   EXPECT_NEAR(glm::dot(t.normals[0], e2), 0.0f, 1e-5f);
   EXPECT_NEAR(glm::length(t.normals[0]), 1.0f, 1e-6f);
   EXPECT_NEAR(glm::length(e1), 3.0f, 1e-5f);
+}
+
+class ObjLimits : public test::TempDirTest {};
+
+// DUO_MAX_TRIANGLES was checked only once the whole OBJ was parsed (55 s and
+// 3.4 GB for 20 M faces under a cap of 1000): the refusal now comes at the
+// face that passes the cap, before tinyobjloader parses anything.
+TEST_F(ObjLimits, TriangleCapRefusesAtTheFaceThatPassesIt) {
+  const std::filesystem::path obj = dir / "many.obj";
+  {
+    std::ofstream out(obj);
+    out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+    for (int i = 0; i < 100'000; ++i) out << "f 1 2 3\nf 2 4 3\n";  // 200k faces
+  }
+  const test::ScopedEnv cap("DUO_MAX_TRIANGLES", "1000");
+  try {
+    load_obj(obj);
+    FAIL() << "200k triangles loaded under a cap of 1000";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(obj.string() + ":1005:"), std::string::npos) << "names the line of face 1001: " << what;
+    EXPECT_NE(what.find("1001 triangles, above the limit of 1000"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

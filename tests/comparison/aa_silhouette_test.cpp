@@ -170,5 +170,33 @@ TEST_F(AaSilhouette, MsaaFourHalvesTheSilhouetteErrorOfOneSample) {
   EXPECT_GT(msaa_.mean, supersampled_.mean);
 }
 
+// The beauty's alpha (A) is coverage: the fraction of the pixel's samples that
+// see geometry, k/16 at aa = 4 in both backends, 1 inside shapes and 0 on the
+// sky. Same strata, so the backends give the same fraction except where one
+// sample lies within rounding of an edge (as the beauty above). Bound: equal on
+// all but 1 % of the silhouette pixels, and fractional (0 < A < 1) on some of
+// them (edges against the sky). Measured: see the printed line.
+TEST_F(AaSilhouette, AlphaIsTheCoveredFractionInBothBackends) {
+  const Image& ref = reference_->image;
+  const Image& test = raster_->image;
+  const int a = ref.channel("A"), id = ref.channel("objectid");
+  ASSERT_EQ(test.channel("A"), a);
+  const std::vector<char> silhouettes = silhouette_pixels(ref);
+  int judged = 0, differing = 0, fractional = 0;
+  for (int y = 0; y < ref.height(); ++y)
+    for (int x = 0; x < ref.width(); ++x) {
+      const float r = ref.at(x, y, a), t = test.at(x, y, a);
+      ASSERT_EQ(r * 16.0f, std::round(r * 16.0f)) << "(" << x << ", " << y << ")";  // a count of sixteenths
+      if (r == 0.0f) EXPECT_EQ(ref.at(x, y, id), 0.0f) << "(" << x << ", " << y << ")";  // no sample: the sky
+      if (!silhouettes[std::size_t(y) * std::size_t(ref.width()) + std::size_t(x)]) continue;
+      ++judged;
+      differing += r != t;
+      fractional += r > 0.0f && r < 1.0f;
+    }
+  std::printf("aa silhouettes, alpha: %d pixels, differs on %d, fractional on %d\n", judged, differing, fractional);
+  EXPECT_LT(differing, judged / 100);
+  EXPECT_GT(fractional, 20);
+}
+
 }  // namespace
 }  // namespace duo

@@ -52,5 +52,22 @@ TEST(RenderLoop, RunsEveryTileOnceWithFlushToZeroSet) {
 #endif
 }
 
+// Tiles start in a spread order, so the tiles done at any moment are a fair
+// sample of the frame and the progress ETA does not read low after a cheap sky
+// (row order finished the top half first). On one thread the start order is
+// the order seen: of the first tenth of tiles, the top half of the frame must
+// hold about half (row order: all), and every tile still runs once.
+TEST(RenderLoop, TilesStartSpreadOverTheFrame) {
+  const int w = 512, h = 512, n = tile_count(w, h);
+  std::vector<Tile> order;
+  tbb::task_arena arena(1);
+  arena.execute([&] { parallel_for_tiles(w, h, [&](const Tile& t) { order.push_back(t); }); });
+  ASSERT_EQ(int(order.size()), n);
+  int top = 0;
+  for (int i = 0; i < n / 10; ++i) top += order[std::size_t(i)].y0 < h / 2;
+  EXPECT_GT(top, n / 10 * 4 / 10);
+  EXPECT_LT(top, n / 10 * 6 / 10);
+}
+
 }  // namespace
 }  // namespace duo::raytrace
