@@ -5,7 +5,6 @@ add_library(common STATIC
   scene/scene_json.cpp
   scene/overrides.cpp
   scene/shapes.cpp
-  scene/side_file.cpp
   scene/mesh_check.cpp
   scene/translate.cpp
   scene/area_light.cpp
@@ -48,6 +47,7 @@ add_library(common STATIC
   report/comparison_page.cpp
   util/atomic_file.cpp
   util/interrupt_cleanup.cpp
+  util/regular_file.cpp
   util/resource_limits.cpp
   util/subprocess.cpp
 )

@@ -13,8 +13,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
-#include "common/scene/side_file.h"
 #include "common/util/error.h"
+#include "common/util/regular_file.h"
 #include "common/util/resource_limits.h"
 
 namespace duo {
@@ -258,8 +258,8 @@ class Importer {
 
 // tinygltf reads the files a glTF names (buffers, images) through these
 // callbacks instead of its own, which opened a FIFO and blocked, and read a
-// file of any size. Each is read by read_side_file (side_file.h), all of them
-// counted together against the memory cap.
+// file of any size. Each is read as a regular file (regular_file.h), all of
+// them counted together against the memory cap.
 struct SideFiles {
   std::uint64_t held = 0;  // bytes read so far, the glTF file included
   std::string refusal;     // the first InputError: tinygltf makes a failed image read a warning
@@ -275,7 +275,9 @@ std::string expand_file_path(const std::string& path, void*) { return path; }  /
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* files) {
   auto& side = *static_cast<SideFiles*>(files);
   try {
-    *out = read_side_file(path, side.held);
+    *out = read_regular_file(path, [&](std::uint64_t size) {
+      require_memory(path + (side.held ? " (with the files read before it)" : ""), side.held + size);
+    });
     side.held += out->size();
     return true;
   } catch (const InputError& e) {
@@ -310,7 +312,8 @@ GltfImport import_gltf(const std::filesystem::path& file) {
       !ec && size > std::numeric_limits<std::uint32_t>::max())
     throw InputError(file.string() + ": larger than 4 GiB, the most a glTF file can be");
   SideFiles side;
-  std::vector<unsigned char> bytes = read_side_file(file);
+  std::vector<unsigned char> bytes =
+      read_regular_file(file, [&](std::uint64_t size) { require_memory(file.string(), size); });
   side.held = bytes.size();
   if (bytes.empty()) throw InputError(file.string() + ": an empty file");
   tinygltf::TinyGLTF loader;

@@ -15,7 +15,7 @@
 // Textures, metallic-roughness, cameras, skins, morph targets and animation
 // are not read: images are not decoded. The files the glTF names (buffers,
 // images) are read only when regular, within DUO_MAX_MEMORY_MIB all together
-// (side_file.h), and DUO_MAX_TRIANGLES is checked from the accessor counts
+// (regular_file.h), and DUO_MAX_TRIANGLES is checked from the accessor counts
 // before a primitive is read. Errors are InputError naming the file.
 #include <filesystem>
 #include <vector>

@@ -13,8 +13,8 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <tiny_obj_loader.h>
 
-#include "common/scene/side_file.h"
 #include "common/util/error.h"
+#include "common/util/regular_file.h"
 #include "common/util/resource_limits.h"
 
 namespace duo {
@@ -215,11 +215,12 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
   std::vector<tinyobj::shape_t> shapes;
   std::uint64_t triangles = 0;  // at most, as scanned
   {
-    // A regular file within the memory cap (side_file.h), scanned as it is
-    // read, then parsed.
+    // A regular file within the memory cap (regular_file.h), scanned as it
+    // is read, then parsed.
     ObjScan scan(path);
-    std::vector<unsigned char> text =
-        read_side_file(path, 0, [&](std::span<const unsigned char> so_far) { scan.feed(as_text(so_far), false); });
+    std::vector<unsigned char> text = read_regular_file(
+        path, [&](std::uint64_t size) { require_memory(path.string(), size); },
+        [&](std::span<const unsigned char> so_far) { scan.feed(as_text(so_far), false); });
     scan.feed(as_text(text), true);
     const ObjCounts& counts = scan.counts;
     triangles = counts.triangles;

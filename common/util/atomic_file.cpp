@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "common/util/error.h"
@@ -51,19 +52,27 @@ class Fd {
   int fd_;
 };
 
-// Temporaries of `path` whose writer was killed (SIGKILL runs no cleanup): ours by
-// name, and their process no longer exists.
+// The output a temporary's name stands for and its writer's pid, or pid -1
+// for any other name: .<name>.tmp<pid>, <name> not empty, <pid> 1 to 9 digits.
+struct TemporaryName {
+  std::string_view output;
+  pid_t pid = -1;
+};
+
+TemporaryName parse_temporary(std::string_view name) {
+  const std::size_t tmp = name.rfind(".tmp");
+  if (name.empty() || name[0] != '.' || tmp == std::string_view::npos || tmp < 2) return {};
+  const std::string_view pid = name.substr(tmp + 4);
+  if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string_view::npos) return {};
+  return {name.substr(1, tmp - 1), pid_t(std::stol(std::string(pid)))};
+}
+
+// This output's temporaries left by killed writers.
 void remove_stale_temporaries(const fs::path& path) {
-  const std::string prefix = temporary_path_for(path).filename().string();
-  const std::string stem = prefix.substr(0, prefix.size() - std::to_string(::getpid()).size());
+  const std::string output = path.filename().string();
   std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(path.parent_path().empty() ? "." : path.parent_path(), ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() <= stem.size() || name.compare(0, stem.size(), stem) != 0) continue;
-    const std::string pid = name.substr(stem.size());
-    if (pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (::kill(pid_t(std::stol(pid)), 0) != 0 && errno == ESRCH && e.is_regular_file(ec)) fs::remove(e.path(), ec);
-  }
+  for (const fs::directory_entry& e : fs::directory_iterator(path.parent_path().empty() ? "." : path.parent_path(), ec))
+    if (is_stale_temporary(e, output)) fs::remove(e.path(), ec);
 }
 
 void fail(const fs::path& path, const std::string& what, int error) {
@@ -78,6 +87,16 @@ fs::path temporary_path_for(const fs::path& path) {
   name += ".tmp";
   name += std::to_string(::getpid());
   return path.parent_path() / name;
+}
+
+bool is_stale_temporary(const fs::directory_entry& entry, std::string_view of) {
+  const std::string name = entry.path().filename().string();
+  const TemporaryName temporary = parse_temporary(name);
+  if (temporary.pid <= 0 || (!of.empty() && temporary.output != of)) return false;
+  std::error_code ec;
+  if (entry.symlink_status(ec).type() != fs::file_type::regular) return false;
+  // kill(pid, 0) fails with ESRCH only when no such process exists; EPERM means it lives.
+  return ::kill(temporary.pid, 0) != 0 && errno == ESRCH;
 }
 
 void prepare_output(const fs::path& path, std::span<const fs::path> inputs) {

@@ -16,6 +16,12 @@ namespace duo {
 // rename: .<name>.tmp<pid>, in the same directory so the rename is atomic.
 std::filesystem::path temporary_path_for(const std::filesystem::path& path);
 
+// Whether `entry` is such a temporary left by a writer that no longer exists
+// (a killed run's: SIGKILL runs no cleanup): a regular file, not a link, named
+// exactly .<name>.tmp<pid>, with no process `pid` here. When `of` is given, it
+// must also be a temporary of the output named `of` (a file name).
+bool is_stale_temporary(const std::filesystem::directory_entry& entry, std::string_view of = {});
+
 // Checks an output path before the work that fills it, so a bad path costs
 // nothing: refuses (InputError) a directory, a path that names one of the
 // command's `inputs` (the same file by device and inode, or by path), and

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 
 #include <nlohmann/json.hpp>
 
@@ -96,11 +97,15 @@ TEST_F(HostileCli, OutputsThatAreNotRegularFilesAreWrittenInPlace) {
   EXPECT_TRUE(S_ISFIFO(s.st_mode));
   for (int i = 0; i < 50 && !fs::file_size(at("fifo.out")); ++i) ::usleep(20000);  // cat may still be draining
   EXPECT_EQ(nlohmann::json::parse(read_text(at("fifo.out")))["backend"], "raytrace");
-  // A character device stays one: /dev/full takes the write and reports ENOSPC.
-  const Outcome full = run("compare " + at("a.exr") + " " + at("a.exr") + " --json /dev/full");
+  // A character device stays one: the kernel's "full" device (1:7) takes the
+  // write and reports ENOSPC. A node of our own, so that a regression that
+  // renames over its target cannot replace the machine's /dev/full.
+  const std::string device = at("full");
+  if (::mknod(device.c_str(), S_IFCHR | 0600, makedev(1, 7)) != 0) GTEST_SKIP() << "mknod needs root";
+  const Outcome full = run("compare " + at("a.exr") + " " + at("a.exr") + " --json " + device);
   EXPECT_EQ(full.status, 3) << full.output;
-  EXPECT_TRUE(mentions(full, "/dev/full: cannot write: No space left on device")) << full.output;
-  ASSERT_EQ(::stat("/dev/full", &s), 0);
+  EXPECT_TRUE(mentions(full, device + ": cannot write: No space left on device")) << full.output;
+  ASSERT_EQ(::stat(device.c_str(), &s), 0);
   EXPECT_TRUE(S_ISCHR(s.st_mode));
 }
 
