@@ -23,17 +23,16 @@ namespace {
 // required"), which hide the typo that caused them.
 std::optional<std::string> unknown_argument(const CLI::App& app, int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return std::nullopt;  // --help and the like: CLI11's
-  std::vector<std::string> names;
-  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   const std::string command = argv[1];
   const CLI::App* sub = nullptr;
-  for (const CLI::App* candidate : app.get_subcommands({}))
-    if (candidate->get_name() == command) sub = candidate;
-  if (!sub) return "unknown command '" + command + "'" + duo::did_you_mean(command, names) + "; commands: " + [&] {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    return list;
-  }();
+  std::vector<std::string> names;
+  std::string list;
+  for (const CLI::App* candidate : app.get_subcommands({})) {
+    names.push_back(candidate->get_name());
+    list += (list.empty() ? "" : ", ") + names.back();
+    if (names.back() == command) sub = candidate;
+  }
+  if (!sub) return "unknown command '" + command + "'" + duo::did_you_mean(command, names) + "; commands: " + list;
   std::vector<std::string> flags;
   for (const CLI::Option* o : sub->get_options()) {
     for (const std::string& l : o->get_lnames()) flags.push_back("--" + l);

@@ -66,7 +66,7 @@ fs::path relative_run_path(const std::string& text, const std::string& where) {
 fs::path inside(const fs::path& root, const fs::path& relative, const std::string& where) {
   std::error_code ec;
   const fs::path base = fs::weakly_canonical(root, ec);
-  const fs::path full = ec ? fs::path() : fs::weakly_canonical(base / relative, ec);
+  fs::path full = ec ? fs::path() : fs::weakly_canonical(base / relative, ec);
   if (ec) throw InputError(where + ": " + relative.string() + ": " + ec.message());
   if (std::mismatch(base.begin(), base.end(), full.begin(), full.end()).first != base.end())
     throw InputError(where + ": " + relative.string() + " leads outside " + root.string() + " (through a link)");

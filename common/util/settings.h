@@ -47,7 +47,8 @@ class Settings {
       const double d = v.is_number() ? v.get<double>() : NAN;
       if (!v.is_number() || d != std::floor(d))
         throw InputError("--set " + std::string(key) + "=" + v.dump() + ": expected a whole number");
-      if (d < double(std::numeric_limits<T>::lowest()) || d > double(std::numeric_limits<T>::max()))
+      // max() + 1 as a double is exact (a power of two), so d below it converts safely.
+      if (!(d >= double(std::numeric_limits<T>::lowest()) && d < double(std::numeric_limits<T>::max()) + 1.0))
         throw InputError("--set " + std::string(key) + "=" + v.dump() + ": out of range");
       return v.is_number_float() ? T(d) : v.get<T>();
     }
