@@ -104,20 +104,40 @@ Image read_image(const fs::path& path) {
 
 namespace {
 
-// Encodes into memory (OpenImageIO's IOVecOutput), then writes the bytes with
-// every write checked (atomic_file.h): OpenImageIO's PNG writer reports success
-// after a failed fwrite, which renamed a 0-byte file over a good one on a full disk.
+// OpenImageIO's encoders write through this into a CheckedFile
+// (atomic_file.h), which keeps the first failed write: OpenImageIO's PNG
+// writer reported success after failed writes, which renamed a 0-byte file
+// over a good one on a full disk.
+class CheckedProxy final : public OIIO::Filesystem::IOProxy {
+ public:
+  CheckedProxy(const fs::path& path, CheckedFile& file) : IOProxy(path.string(), Write), file_(file) {}
+  const char* proxytype() const override { return "duo::CheckedFile"; }
+  size_t write(const void* buf, size_t size) override {
+    const size_t n = pwrite(buf, size, m_pos);
+    m_pos += int64_t(n);
+    return n;
+  }
+  size_t pwrite(const void* buf, size_t size, int64_t offset) override {
+    return file_.pwrite(buf, size, std::uint64_t(offset)) ? size : 0;
+  }
+  size_t size() const override { return size_t(file_.size()); }
+
+ private:
+  CheckedFile& file_;
+};
+
 void write_atomically(const fs::path& path, const OIIO::ImageSpec& spec, const void* pixels,
                       const OIIO::TypeDesc& type) {
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out || !out->supports("ioproxy"))
     throw RuntimeFailure(path.string() + ": cannot write this format: " + OIIO::geterror());
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  if (!out->set_ioproxy(&memory) || !out->open(path.string(), spec) || !out->write_image(type, pixels) ||
-      !out->close())
-    throw RuntimeFailure(path.string() + ": cannot encode the image: " + out->geterror());
-  write_text_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  write_file_atomically(path, [&](CheckedFile& file) {
+    CheckedProxy proxy(path, file);
+    const bool encoded = out->set_ioproxy(&proxy) && out->open(path.string(), spec) &&
+                         out->write_image(type, pixels) && out->close();
+    if (!encoded && !file.failed())  // a failed write is reported with its reason by write_file_atomically
+      throw RuntimeFailure(path.string() + ": cannot encode the image: " + out->geterror());
+  });
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -114,13 +115,35 @@ void prepare_output(const fs::path& path, std::span<const fs::path> inputs) {
   }
 }
 
-void write_text_atomically(const fs::path& path, std::string_view bytes) {
+bool CheckedFile::pwrite(const void* data, std::size_t size, std::uint64_t offset) {
+  if (error_) return false;
+  if (fd_ < 0) {
+    if (memory_.size() < offset + size) memory_.resize(offset + size);
+    std::memcpy(memory_.data() + offset, data, size);
+  } else {
+    for (std::size_t done = 0; done < size;) {
+      const ssize_t n = ::pwrite(fd_, static_cast<const char*>(data) + done, size - done, off_t(offset + done));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        error_ = n == 0 ? EIO : errno;
+        return false;
+      }
+      done += std::size_t(n);
+    }
+  }
+  size_ = std::max(size_, offset + size);
+  return true;
+}
+
+void write_file_atomically(const fs::path& path, const std::function<void(CheckedFile&)>& writer) {
+  CheckedFile file;
   struct stat target {};
   if (::stat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode)) {
     if (S_ISDIR(target.st_mode)) throw RuntimeFailure(path.string() + ": is a directory, not an output file");
+    writer(file);  // into memory: a FIFO cannot seek back
     Fd out(::open(path.c_str(), O_WRONLY | O_CLOEXEC));  // a FIFO or device: written in place
     if (out.get() < 0) fail(path, "cannot open", errno);
-    if (!write_all(out.get(), bytes)) fail(path, "cannot write", errno);
+    if (!write_all(out.get(), {file.memory_.data(), file.memory_.size()})) fail(path, "cannot write", errno);
     if (!out.finish()) fail(path, "cannot write", errno);
     return;
   }
@@ -130,9 +153,16 @@ void write_text_atomically(const fs::path& path, std::string_view bytes) {
   Fd out(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666));
   if (out.get() < 0) fail(path, "cannot create " + tmp.filename().string() + " beside it", errno);
   std::error_code ignored;
+  file.fd_ = out.get();
+  try {
+    writer(file);
+  } catch (...) {
+    fs::remove(tmp, ignored);
+    throw;
+  }
   // fsync before the rename: otherwise a crash can leave the new name on an empty file.
-  if (!write_all(out.get(), bytes) || ::fsync(out.get()) != 0 || !out.finish()) {
-    const int error = errno;
+  if (file.error_ || ::fsync(out.get()) != 0 || !out.finish()) {
+    const int error = file.error_ ? file.error_ : errno;
     fs::remove(tmp, ignored);
     fail(path, "cannot write", error);
   }
@@ -144,6 +174,10 @@ void write_text_atomically(const fs::path& path, std::string_view bytes) {
   // The rename itself is durable once the folder is synced (POSIX fsync on a directory).
   Fd dir(::open(path.parent_path().empty() ? "." : path.parent_path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (dir.get() >= 0) ::fsync(dir.get());
+}
+
+void write_text_atomically(const fs::path& path, std::string_view bytes) {
+  write_file_atomically(path, [&](CheckedFile& file) { file.pwrite(bytes.data(), bytes.size(), 0); });
 }
 
 }  // namespace duo

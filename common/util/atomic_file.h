@@ -6,9 +6,12 @@
 // A target that exists and is not a regular file (a FIFO, /dev/stdout, a
 // character device) is written directly and never renamed over: it is the
 // user's, not ours to replace.
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace duo {
 
@@ -28,10 +31,33 @@ bool is_stale_temporary(const std::filesystem::directory_entry& entry, std::stri
 // creates missing parent folders (InputError naming the path when it cannot).
 void prepare_output(const std::filesystem::path& path, std::span<const std::filesystem::path> inputs = {});
 
-// Writes `bytes` to `path` as above. Throws RuntimeFailure naming the path and
-// the system's reason when any write, flush, close or rename fails; nothing
+// Where write_file_atomically's writer puts its bytes, at any offset (encoders
+// seek back to fill in tables): the temporary of a regular target, or memory
+// for a FIFO or device, written out in order once the writer is done. The
+// first failure is kept, so no short write can pass unnoticed, whatever the
+// writer does with the result.
+class CheckedFile {
+ public:
+  // False (and the failure kept) when the bytes could not all be written.
+  bool pwrite(const void* data, std::size_t size, std::uint64_t offset);
+  std::uint64_t size() const { return size_; }
+  bool failed() const { return error_ != 0; }  // reported, with errno's reason, after the writer
+
+ private:
+  friend void write_file_atomically(const std::filesystem::path&, const std::function<void(CheckedFile&)>&);
+  int fd_ = -1;                 // the temporary; -1: into memory_
+  std::vector<char> memory_;    // a FIFO's or device's bytes, in order
+  std::uint64_t size_ = 0;      // the end of what was written
+  int error_ = 0;               // errno of the first failure, 0 if none
+};
+
+// Writes `path` as above with `writer`. Throws RuntimeFailure naming the path
+// and the system's reason when any write, sync, close or rename fails; nothing
 // is left behind. Also removes this name's temporaries left by killed runs
 // (their process is gone).
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(CheckedFile&)>& writer);
+
+// write_file_atomically of `bytes`.
 void write_text_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace duo
