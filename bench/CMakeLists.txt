@@ -18,6 +18,6 @@ target_link_libraries(duo_bench PUBLIC common PRIVATE raster raytrace embree TBB
 # The fill passes use the rasterizer's embedded full-screen vertex stage (raster_shaders.h).
 target_include_directories(duo_bench PRIVATE ${PROJECT_BINARY_DIR}/raster/generated)
 
-add_executable(micro_bench metrics_bench.cpp primary_pass_bench.cpp shading_bench.cpp)
+add_executable(micro_bench environment_bench.cpp metrics_bench.cpp primary_pass_bench.cpp shading_bench.cpp)
 target_link_libraries(micro_bench PRIVATE common duo_bench raytrace benchmark::benchmark_main)
 target_compile_definitions(micro_bench PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

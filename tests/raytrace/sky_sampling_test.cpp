@@ -5,7 +5,6 @@
 // saves a path-traced floor under the sky. Runs in about a second on two cores
 // (Release), most of it building tables (~25 ms each) and quadratures.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -86,29 +85,14 @@ glm::vec3 cell_centre(int i, int j) {
   return direction(M_PI * (j + 0.5) / kSkyHeight, 2 * M_PI * ((i + 0.5) / kSkyWidth - 0.5));
 }
 
-TEST(SkySampling, IsActiveAndBuiltQuickly) {
-  // The sky is sampled, the constant is not. Build time, the best of 3 builds
-  // of 1024 × 512 cells × 4 points: measured here 26–43 ms (Release, with
-  // other jobs loading both cores). Bound 200 ms, Release only: a generous
-  // multiple, which a table evaluated far more often than the header says
-  // (e.g. 4 × 4 points: ~100 ms alone) would approach.
+// The sky is sampled at its table's full resolution, the constant is not. (The
+// table's build time is measured by micro_bench's BM_SkySamplingTableBuild,
+// not here: speed is not a unit test's to judge.)
+TEST(SkySampling, IsActiveForTheSkyAtItsTableResolution) {
   EXPECT_FALSE(raytrace::EnvironmentLight(Environment{}).active());
-  const Environment e = sky(kSunHigh);
-  double best_ms = 1e9;
-  for (int k = 0; k < 3; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const raytrace::EnvironmentLight light(e);
-    const auto t1 = std::chrono::steady_clock::now();
-    EXPECT_TRUE(light.active());
-    EXPECT_NE(light.to_string().find("sky 1024x512"), std::string::npos) << light.to_string();
-    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(t1 - t0).count());
-  }
-  RecordProperty("sky_table_build_ms", std::to_string(best_ms));
-  // Not under AddressSanitizer (scripts/sanitize-test), which makes the build
-  // about 8 times slower (320 ms measured): a timing bound would only test ASan.
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  EXPECT_LT(best_ms, 200.0);
-#endif
+  const raytrace::EnvironmentLight light(sky(kSunHigh));
+  EXPECT_TRUE(light.active());
+  EXPECT_NE(light.to_string().find("sky 1024x512"), std::string::npos) << light.to_string();
 }
 
 TEST(SkySampling, PdfIntegratesToOneOverTheSphere) {
