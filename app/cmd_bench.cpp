@@ -181,13 +181,13 @@ int run_bench(const BenchArgs& args) {
                 r.ms.max);
     out["raster"]["passes"].push_back({{"pass", r.pass}, {"configuration", r.configuration}, {"ms", stats_json(r.ms)}});
   }
-  std::printf("issue 9 target frame (cornell-box 1024^2, shadow.resolution=2048; every pass but *_setup and "
+  std::printf("raster frame, point light (cornell-box 1024^2, shadow.resolution=2048; every pass but *_setup and "
               "readback): %.2f ms (min %.2f, max %.2f) %s %.0f ms: %s; whole render call (wall clock) %.2f ms "
               "(min %.2f, max %.2f)\n",
               raster.frame_ms.median, raster.frame_ms.min, raster.frame_ms.max, raster.meets_target() ? "<" : ">=",
               bench::RasterPassBench::kTargetMs, raster.meets_target() ? "meets the target" : "misses the target",
               raster.total_ms.median, raster.total_ms.min, raster.total_ms.max);
-  std::printf("issue 20 frame (cornell-box as shipped, area light, 1024^2, shadow.resolution=2048): %.2f ms (min "
+  std::printf("raster frame, area light (cornell-box as shipped, 1024^2, shadow.resolution=2048): %.2f ms (min "
               "%.2f, max %.2f) against a fill floor of %.2f ms (",
               raster.area_frame_ms.median, raster.area_frame_ms.min, raster.area_frame_ms.max, raster.floor_ms());
   for (std::size_t i = 0; i < raster.floors.size(); ++i)

@@ -1,8 +1,9 @@
 #pragma once
-// Every bench figure is the median of repeated runs, with their min and max:
-// these machines are noisy, so one run says little.
-#include <algorithm>
+// Every bench figure is the median of repeated runs, with their min and max
+// (common/util/spread.h, the suite's summary too).
 #include <vector>
+
+#include "common/util/spread.h"
 
 namespace duo::bench {
 
@@ -10,14 +11,8 @@ namespace duo::bench {
 // its median is not one noisy sample.
 inline constexpr int kShortRuns = 15;
 
-struct RunStats {
-  double median = 0.0, min = 0.0, max = 0.0;
-};
+using RunStats = Spread;
 
-inline RunStats run_stats(std::vector<double> runs) {
-  if (runs.empty()) return {};
-  std::sort(runs.begin(), runs.end());
-  return {runs[runs.size() / 2], runs.front(), runs.back()};
-}
+inline RunStats run_stats(std::vector<double> runs) { return spread_of(std::move(runs)); }
 
 }  // namespace duo::bench

@@ -41,14 +41,6 @@ RenderResult render_once(const Job& job, const Scene& scene) {
   return raytrace::render(scene, settings, {.integrator = job.backend, .progress = false});
 }
 
-Spread spread(std::vector<double> v) {
-  if (v.empty()) return {};
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  return {median, v.front(), v.back()};
-}
-
 fs::path reference_image(const RunDirectory& dir, const std::string& id) { return dir.cache / (id + ".exr"); }
 
 SuiteRecord base_record(const Manifest& m, const Job& job) {
@@ -172,9 +164,9 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
     image = std::move(result.image);
   }
   r.repeats = job.repeats;
-  r.cost_ms = spread(costs);
-  r.total_ms = spread(totals);
-  for (const std::string& name : pass_order) r.passes.push_back({name, spread(pass_times[name])});
+  r.cost_ms = spread_of(costs);
+  r.total_ms = spread_of(totals);
+  for (const std::string& name : pass_order) r.passes.push_back({name, spread_of(pass_times[name])});
 
   const Image reference = read_image(ref_path);
   const Comparison c = compare_images(reference, image);

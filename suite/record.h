@@ -8,14 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/util/spread.h"
 #include "suite/run_files.h"
 
 namespace duo::suite {
 
-// A time over the job's repeated runs, milliseconds.
-struct Spread {
-  double median = 0.0, min = 0.0, max = 0.0;
-};
+// A time over the job's repeated runs (common/util/spread.h), milliseconds.
+using duo::Spread;
 
 struct PassSpread {
   std::string name;  // the renderer's pass name ("gbuffer", "shadow.sun", "trace", …)
