@@ -13,7 +13,7 @@
 namespace duo::bench {
 
 // The scene file plus an 81,920-triangle sphere in the middle of its bounds, so
-// the BVH has depth to traverse (FACTS.md §2's ceilings are for 0.26–4 M triangles).
+// the BVH has depth to traverse (the raw ceilings this machine gives hold from 0.26 to 4 M triangles).
 Scene bench_scene(const std::string& path);
 
 struct IntegratorThroughput {

@@ -3,7 +3,7 @@
 // renderer's default pass clock (raster::render's RenderResult::passes: wall
 // time closed by glFinish, raster/gl/timer.h): the shadow map per light type
 // and map size, the G-buffer, lighting and the aa = 2 resolve, AO (the bake per direction,
-// SSAO, GTAO), the reflection cube's capture, and issue 9's target frame, a
+// SSAO, GTAO), the reflection cube's capture, and the point-light frame target, a
 // 1024² Cornell box with a 2048² shadow map, under 50 ms on llvmpipe.
 #include <string>
 #include <string_view>

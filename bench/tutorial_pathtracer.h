@@ -1,7 +1,7 @@
 #pragma once
 // Embree's own tutorial path tracer (Debian embree-tools, `pathtracer`) on the
 // same scene, resolution, spp and maximum path length as the project's path
-// tracer, timed as a whole process: the yardstick FACTS.md §2 describes (NEE
+// tracer, timed as a whole process (Embree's tutorials/pathtracer: NEE
 // without MIS, no Russian roulette).
 #include <filesystem>
 #include <optional>

@@ -1,6 +1,7 @@
 #pragma once
 // Flush-to-zero and denormals-are-zero for the scope of a tracing task. Embree
-// asks for both on every thread that traces (FACTS §2): denormal arithmetic in
+// asks for both on every thread that traces (Embree 3 manual, "Performance
+// Recommendations": the MXCSR's FTZ and DAZ modes): denormal arithmetic in
 // traversal is slow. Every tile runs in this mode, whichever thread takes it
 // (the calling thread too), so the mode cannot make the image depend on the
 // schedule. The previous mode is restored because TBB's worker threads are

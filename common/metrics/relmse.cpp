@@ -1,4 +1,5 @@
-// Relative mean squared error, in tev's form (FACTS.md §5 lists the variants):
+// Relative mean squared error, in tev's form (tools differ: pbrt-v4 divides by
+// (r + 0.01)², Falcor by a² + 1e-3):
 //   relMSE = Σ (t − r)² / (r² + ε) / (N·3),  ε = 0.01
 // ε keeps black reference pixels from dominating; unlike pbrt-v4's
 // (t − r)²/(r + 0.01)² it needs no sign assumption on r.

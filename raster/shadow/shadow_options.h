@@ -117,7 +117,7 @@ struct ShadowOptions {
   // negated so it still pushes away from the light). With float32 this is
   // the precise combination for perspective maps (Reed, "Depth Precision
   // Visualized", 2015); for orthographic maps and unorm formats it changes
-  // little (FACTS.md §4). The reversed projections are built directly
+  // little (UNORM24 and FP32 in [0.5, 1) share one spacing). The reversed projections are built directly
   // (raster/shadow/light_view.h), not remapped from the standard ones.
   bool reversed_z = false;
 

@@ -1,8 +1,8 @@
 // Engine presets. Each function starts from duorender's defaults and sets
-// what FACTS.md §4 lists for the engine, converted to duorender's units (see
+// what the engine's sources give as its default, converted to duorender's units (see
 // raster/shadow/shadow_options.h: texel = world size of a map texel at the
 // receiver, depth = fraction of the map's depth range, depth step r). What
-// §4 does not list keeps duorender's default, and the note says so. Where an engine moves
+// those defaults do not give keeps duorender's default, and the note says so. Where an engine moves
 // the caster's vertices in the shadow pass rather than the receiver (Unity
 // URP), the preset does too (shadow.bias_side=caster): a caster moved inwards
 // along its normal shrinks its silhouette, which a receiver offset would not.
@@ -151,7 +151,7 @@ ShadowOptions falcor() {
   // depthBias 0.005 is subtracted from the light-space depth in [0, 1]:
   // depth-range units.
   o.constant_bias = {0.005f, Unit::DepthRange};
-  // Falcor's CSM filters with EVSM, exponents (5.54, 3.0) (FACTS.md §4):
+  // Falcor's CSM filters with EVSM, exponents (5.54, 3.0) (its CSM pass's defaults):
   // VsmOptions' defaults are those exponents, in rgba32f (5.54 is also the
   // half-float limit, so nothing is clamped). Moment maps take no depth bias,
   // so the depthBias above shows only with --set shadow.filter=pcf, as does
@@ -165,18 +165,18 @@ ShadowOptions falcor() {
 const std::array<ShadowPreset, 6> kPresets = {{
     {"filament",
      "Filament defaults: 1024², PCF_LOW as 3x3 compared taps, constant 0.001 world, polygon offset 2/0.5, normal "
-     "bias 1 texel x sin; one map (cascades 1); depth format, reversed-Z and culling not in FACTS, duorender's "
+     "bias 1 texel x sin; one map (cascades 1); depth format, reversed-Z and culling not taken: duorender's "
      "defaults kept",
      filament},
     {"unity-urp",
      "Unity URP defaults with soft shadows: depth and normal bias 1 texel each x 2.5 (the 5x5 kernel), normal "
      "x (1 - N.L), both on the caster as URP applies them; 5x5 tent "
-     "as 5x5 compared taps; URP's cascade count is not in FACTS: one map (cascades 1)",
+     "as 5x5 compared taps; URP's cascade count is not taken: one map (cascades 1)",
      unity_urp},
     {"unity-hdrp",
      "Unity HDRP defaults: slope bias 0.5 as polygon offset factor (units: duorender's 4), normal bias 0.75 "
-     "texel without angle term, 5x5 PCF tent as 5x5 compared taps; HDRP's cascade count is not in FACTS: one map "
-     "(cascades 1)",
+     "texel without angle term, 5x5 PCF tent as 5x5 compared taps; HDRP's cascade count is not "
+     "taken: one map (cascades 1)",
      unity_hdrp},
     {"godot",
      "Godot 4 defaults: bias 0.1/100 of the depth range, normal bias 2 texels x (1 - N.L), blur 1 as 8 Poisson "
@@ -186,7 +186,7 @@ const std::array<ShadowPreset, 6> kPresets = {{
     {"unreal",
      "Unreal CSM defaults: depth bias 10 x 0.5 = 5 texels, slope 3 x 5 x 0.5 = polygon offset factor 7.5 "
      "clamped at tan 45 degrees (7.5 texels), receiver bias 0.9 not modelled, wide PCF as 5x5 compared taps; the "
-     "default cascade count is not in FACTS: one map (cascades 1; try --set shadow.cascades=4)",
+     "cascade count is not taken: one map (cascades 1; try --set shadow.cascades=4)",
      unreal},
     {"falcor",
      "Falcor CSM defaults: 2048², EVSM with exponents 5.54, 3.0 (rgba32f, 5-texel blur, no depth bias; "

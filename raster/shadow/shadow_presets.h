@@ -1,6 +1,8 @@
 #pragma once
 // Engine presets for shadow.preset: each engine's default shadow settings
-// (FACTS.md §4, from the engines' sources) converted to duorender's settings
+// (from the engines' sources: Filament's ShadowOptions, Unity URP's and HDRP's
+// light defaults, Godot 4's Light3D, Unreal's r.Shadow.CSM* CVars, Falcor's
+// CSM pass) converted to duorender's settings
 // and units, so one scene shows how each engine's defaults fare. A preset
 // only sets defaults: ShadowOptions::read lets settings given explicitly win.
 // Every conversion is written beside its value in shadow_presets.cpp; what an

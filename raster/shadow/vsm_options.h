@@ -66,7 +66,7 @@ struct VsmOptions {
   float bleed_reduction = 0.15f;
 
   // [shadow.evsm_exponents] EVSM only: [c₊, c₋], each > 0, Falcor's defaults
-  // (FACTS.md §4). Values above the format's limit (kEvsmMaxExponent*) are
+  // (its CSM pass's EVSM exponents). Values above the format's limit (kEvsmMaxExponent*) are
   // clamped to it; `exponents` holds what is used.
   glm::vec2 exponents{5.54f, 3.0f};
   bool exponents_clamped = false;  // the setting asked for more than the format holds

@@ -122,7 +122,8 @@ class Bvh {
   void commit();
 
   // Thread-safe after commit(). They set mask, flags, tnear, tfar and geomID on
-  // every call, as Embree requires (FACTS §2).
+  // every call, as Embree requires (Embree 3 API manual, RTCRay/RTCHit: masks
+  // are compiled on, geomID must start invalid).
   Hit intersect(const Ray& ray) const;
   bool occluded(const Ray& ray) const;  // any hit in [tnear, tfar]
   // The first `count` (≤ 16) of `rays` as one packet (rtcOccluded4, 8 or

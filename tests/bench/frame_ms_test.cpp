@@ -1,4 +1,4 @@
-// frame_ms: the raster frame issue 9's target is judged by sums the per-frame
+// frame_ms: the raster frame the point-light target is judged by sums the per-frame
 // passes and leaves out the CPU setup steps and the readback.
 #include "bench/raster_passes.h"
 

@@ -1,4 +1,5 @@
-// The three integrators against analytic answers (FACTS §6): path-tracer furnace
+// The three integrators against analytic answers (furnace identities: an
+// enclosure of emission Le and albedo ρ is Le/(1 − ρ)): path-tracer furnace
 // and closed-sphere tests, Monte Carlo convergence, ambient occlusion of a plane and
 // of a wall's foot, mirror reflection of an emitter, determinism, the registry
 // and the sample loop's bookkeeping. Images are small and spp low so the whole
@@ -114,7 +115,7 @@ TEST(PathTracer, ClosedSphereSumsTheBouncesUpToMaxDepth) {
 }
 
 TEST(PathTracer, MseFallsAsOneOverSpp) {
-  // Unbiased with independent samples: MSE ∝ spp^-1 (FACTS §5). MSE is measured
+  // Unbiased with independent samples: MSE ∝ spp^-1 (a mean of n independent samples has variance σ²/n). MSE is measured
   // against a 1024-spp reference of another seed, minus the reference's own
   // variance (from its variance channel), since E[(X − R)²] = Var X + Var R.
   // Bound: least-squares slope of log MSE vs log spp over 2…128 in [−1.1, −0.9];
@@ -170,7 +171,7 @@ std::pair<double, double> mean_and_error(const Image& image, float id) {
 }
 
 TEST(PathTracer, SphereLightGivesTheAnalyticIrradiance) {
-  // FACTS §6: a sphere light of radiance L, radius r, at distance D above a
+  // A sphere light (a disk of solid angle π(r/D)² seen from the point) of radiance L, radius r, at distance D above a
   // surface, wholly above its horizon, gives E = πL(r/D)²·cos α. With L = I/(πr²)
   // that is I·cos α/D², the point light's irradiance. A small camera looking
   // straight down at a floor of albedo ρ right below the light (cos α ≈ 1 over the
