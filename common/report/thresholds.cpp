@@ -14,6 +14,7 @@ Threshold Threshold::parse(const std::string& text) {
   Threshold t;
   if (at == std::string::npos || at == 0 || at + 1 == text.size())
     throw InputError("--fail " + text + ": expected METRIC>VALUE or METRIC<VALUE (e.g. beauty.flip>0.05)");
+  t.text = text;
   t.key = text.substr(0, at);
   t.op = text[at];
   try {
@@ -39,12 +40,6 @@ void number_keys(const nlohmann::json& node, const std::string& prefix, std::vec
 
 }  // namespace
 
-std::string Threshold::format_value() const {
-  std::ostringstream v;
-  v << value;
-  return v.str();
-}
-
 std::string Threshold::check(const nlohmann::json& comparison) const {
   const nlohmann::json* node = &comparison;
   std::istringstream parts(key);
@@ -53,7 +48,7 @@ std::string Threshold::check(const nlohmann::json& comparison) const {
       // A misspelt key is a usage error (exit 2), not a failed threshold (exit 1).
       std::vector<std::string> keys;
       number_keys(comparison, "", keys);
-      throw InputError("--fail " + key + std::string(1, op) + format_value() + ": " + key +
+      throw InputError("--fail " + text + ": " + key +
                        " is not in this comparison" + did_you_mean(key, keys));
     }
     node = &(*node)[part];

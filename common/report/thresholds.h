@@ -14,13 +14,11 @@ struct Threshold {
   std::string key;
   char op = '>';  // '>' or '<'
   double value = 0.0;
+  std::string text;  // as given, for messages
 
   static Threshold parse(const std::string& text);  // InputError when malformed
   // A message when it fails, "" when it passes; InputError for an unknown key.
   std::string check(const nlohmann::json& comparison) const;
-
- private:
-  std::string format_value() const;
 };
 
 }  // namespace duo

@@ -16,10 +16,12 @@ namespace {
 // components becomes (-1: none), box-averaged over scale × scale texels.
 struct Source {
   GLuint texture = 0;
-  bool integer = false;  // RG32UI: red, and green times green_scale, as floats
+  bool integer = false;  // RG32UI: red, as a float, into channel[0]
   std::array<int, 4> channel = {-1, -1, -1, -1};
   int scale = 1;
-  float green_scale = 1.0f;
+  // Integer sources, channel[1]: covered / coverage_samples from the green, or
+  // with coverage_samples = 0, 1 where the id (red) is not 0 (readback.h).
+  int coverage_samples = 0;
 };
 
 // Copies each source into `image`, a strip of rows at a time through one
@@ -52,9 +54,12 @@ void copy_into(Image& image, const std::vector<Source>& sources) {
           float* const pixel = row + std::size_t(x) * std::size_t(stride);
           if (source.integer) {  // the strip holds their bits
             const float* texel = texels + 2 * std::size_t(x);
-            pixel[source.channel[0]] = float(std::bit_cast<std::uint32_t>(texel[0]));
+            const auto id = std::bit_cast<std::uint32_t>(texel[0]);
+            pixel[source.channel[0]] = float(id);
             if (source.channel[1] >= 0)
-              pixel[source.channel[1]] = float(std::bit_cast<std::uint32_t>(texel[1])) * source.green_scale;
+              pixel[source.channel[1]] = source.coverage_samples
+                                             ? float(std::bit_cast<std::uint32_t>(texel[1])) / float(source.coverage_samples)
+                                             : float(id != 0);
             continue;
           }
           for (int c = 0; c < 4; ++c) {
@@ -110,8 +115,7 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
       {targets.position, false, {-1, -1, -1, layout.depth}, 1},  // a: the distance to the camera
       {targets.normal, false, {layout.normal[0], layout.normal[1], layout.normal[2], -1}, 1},
       {targets.albedo, false, {layout.albedo[0], layout.albedo[1], layout.albedo[2], -1}, 1},
-      {targets.object_id, true, {layout.objectid, targets.coverage_samples ? layout.alpha : -1, -1, -1}, 1,
-       targets.coverage_samples ? 1.0f / float(targets.coverage_samples) : 1.0f}};
+      {targets.object_id, true, {layout.objectid, layout.alpha, -1, -1}, 1, targets.coverage_samples}};
   // ao.technique ≠ none: the beauty's alpha (the lighting pass's occlusion) is the `ao` channel.
   if (targets.ambient_occlusion) {
     sources[0].channel[3] = int(names.size());
@@ -147,12 +151,6 @@ Image read_back(const Scene& scene, const ImageTargets& targets) {
   }
   Image image(targets.width, targets.height, names);
   copy_into(image, sources);
-  if (!targets.coverage_samples)  // one sample per pixel: covered when it sees a shape
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) {
-        const std::span<float> p = image.pixel(x, y);
-        p[std::size_t(layout.alpha)] = p[std::size_t(layout.objectid)] != 0.0f ? 1.0f : 0.0f;
-      }
   return image;
 }
 

@@ -25,10 +25,8 @@ namespace fs = std::filesystem;
 using test::Outcome;
 using test::run;
 
-class Cli : public test::TempDirTest {
+class Cli : public test::CliTest {
  protected:
-  std::string cornell = std::string(DUO_SCENES_DIR) + "/cornell-box.json";
-  std::string at(const std::string& name) const { return (dir / name).string(); }
   std::vector<std::string> files() const {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());

@@ -12,7 +12,6 @@
 
 #include "common/util/text_file.h"
 #include "tests/app/run_cli.h"
-#include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
@@ -21,11 +20,9 @@ namespace fs = std::filesystem;
 using test::Outcome;
 using test::run;
 
-class HostileCli : public test::TempDirTest {
+class HostileCli : public test::CliTest {
  protected:
-  std::string cornell = std::string(DUO_SCENES_DIR) + "/cornell-box.json";
   std::string tiny = " --width 16 --height 16 ";
-  std::string at(const std::string& name) const { return (dir / name).string(); }
   bool mentions(const Outcome& r, const std::string& text) const { return r.output.find(text) != std::string::npos; }
 };
 
@@ -138,8 +135,9 @@ TEST_F(HostileCli, AnIgnoredHangupStaysIgnored) {
   // nohup sets SIGHUP to SIG_IGN; the render must survive a hangup and finish (exit 129 before).
   // The hangup comes 1 s in: after start-up (0.3 s), well before the end (about 2.5 s).
   const Outcome r = run("render " + cornell + " --backend pathtrace --width 128 --height 128 --spp 512 -o " + at("a.exr") +
-                            " & pid=$!; sleep 1; kill -HUP $pid; wait $pid; echo exit=$?",
+                            " & pid=$!; sleep 1; kill -HUP $pid && echo sent; wait $pid; echo exit=$?",
                         "trap '' HUP;");
+  EXPECT_TRUE(mentions(r, "sent")) << "the render ended before the hangup: " << r.output;
   EXPECT_TRUE(mentions(r, "exit=0")) << r.output;
   EXPECT_TRUE(fs::exists(at("a.exr")));
 }

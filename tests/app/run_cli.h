@@ -7,6 +7,8 @@
 
 #include <sys/wait.h>
 
+#include "tests/support/temp_dir.h"
+
 namespace duo::test {
 
 struct Outcome {
@@ -24,5 +26,12 @@ inline Outcome run(const std::string& args, const std::string& environment = "")
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
+
+// A CLI test's own folder, the bundled Cornell box, and paths in the folder.
+class CliTest : public TempDirTest {
+ protected:
+  std::string cornell = std::string(DUO_SCENES_DIR) + "/cornell-box.json";
+  std::string at(const std::string& name) const { return (dir / name).string(); }
+};
 
 }  // namespace duo::test
