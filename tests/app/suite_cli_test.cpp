@@ -97,8 +97,11 @@ pid_t start_slow_run_with_workers(const fs::path& dir, const fs::path& run) {
   const fs::path suite = dir / "slow.json";
   std::ofstream(suite) << slow.dump(2);
   const pid_t pid = start_process({DUORENDER, "suite", suite.string(), "-o", run.string(), "--workers", "2"});
+  // Waits for the workers' own command lines: a worker still between fork and
+  // exec shows the suite's, and one inside exec may briefly show none.
+  const std::string worker = "-o " + run.string() + " --cache";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (processes_naming("-o " + run.string()).size() < 3 && std::chrono::steady_clock::now() < deadline)
+  while (processes_naming(worker).size() < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   return pid;
 }
