@@ -1,4 +1,4 @@
-// duorender render SCENE --backend raster|raytrace|ao|pathtrace [--spp N] -o OUT.exr [-o OUT.png] [--json T.json] ...
+// duorender render SCENE --backend raster|INTEGRATOR [--spp N] -o OUT.exr [-o OUT.png] [--json T.json] ...
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -13,8 +13,7 @@
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
 #include "common/util/settings.h"
-#include "raster/raster_renderer.h"
-#include "raytrace/raytrace_renderer.h"
+#include "suite/backend.h"
 
 namespace duo::app {
 namespace {
@@ -93,11 +92,7 @@ int run_render(const RenderArgs& args) {
 
   // llvmpipe reads its thread count when the context is made.
   if (args.backend == "raster" && args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
-  auto render_frame = [&](Settings s) {
-    if (args.backend == "raster") return raster::render(scene, s);
-    // raytrace, ao, pathtrace: integrators of the ray tracer (raytrace/integrators/registry.cpp)
-    return raytrace::render(scene, s, {.threads = args.threads, .integrator = args.backend});
-  };
+  auto render_frame = [&](Settings s) { return suite::render_with(args.backend, scene, s, {.threads = args.threads}); };
   if (args.warmup) render_frame(settings);  // first-use costs (shader JIT at first draw, thread pools) not timed
   RenderResult result = render_frame(settings);
   Image& image = result.image;
@@ -125,10 +120,10 @@ Subcommand add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene with one backend");
   cmd->add_option("scene", args->scene, "Scene file (duorender-scene JSON)")->required();
   cmd->add_option("--backend,-b", args->backend,
-                  "raster (OpenGL), or an Embree integrator: raytrace (Whitted), ao (ambient occlusion), "
-                  "pathtrace (path tracing)")
+                  "raster (OpenGL), or an Embree integrator: " + suite::ray_traced_backends() +
+                      " (duorender settings --backend NAME: what each is and reads)")
       ->required()
-      ->check(CLI::IsMember({"raster", "raytrace", "ao", "pathtrace"}));
+      ->check(CLI::IsMember(suite::backend_names()));
   cmd->add_option("--spp", args->spp, "Samples per pixel stratum for ao and pathtrace (the setting spp)")
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("-o,--output", args->outputs,

@@ -19,5 +19,6 @@ Subcommand add_bench_command(CLI::App& app);
 Subcommand add_scenes_command(CLI::App& app);
 Subcommand add_suite_command(CLI::App& app);
 Subcommand add_info_command(CLI::App& app);
+Subcommand add_settings_command(CLI::App& app);
 
 }  // namespace duo::app

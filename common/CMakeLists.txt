@@ -1,4 +1,25 @@
-add_library(common STATIC
+# common, in layers: each a library that links only the layers below it, so
+# an upper layer's symbol used from below fails to link, and
+# tests/common/layers_test.sh fails on an #include that points up:
+#   util < image < scene (with shading) < render < metrics < report.
+# `common` is all of them, for the backends and the app.
+add_library(common_util STATIC
+  util/atomic_file.cpp
+  util/interrupt_cleanup.cpp
+  util/regular_file.cpp
+  util/resource_limits.cpp
+  util/setting_spec.cpp
+  util/subprocess.cpp
+)
+target_include_directories(common_util PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(common_image STATIC
+  image/image.cpp
+  image/image_io.cpp
+  image/rgb8_image.cpp
+)
+target_include_directories(common_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(common_image PUBLIC common_util)
+add_library(common_scene STATIC
   scene/camera.cpp
   scene/json_reader.cpp
   scene/gltf_import.cpp
@@ -10,10 +31,17 @@ add_library(common STATIC
   scene/area_light.cpp
   scene/environment.cpp
   shading/shading.cpp
-  image/image.cpp
-  image/image_io.cpp
-  image/channels.cpp
-  image/rgb8_image.cpp
+)
+target_include_directories(common_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(common_scene PUBLIC common_image)
+add_library(common_render STATIC
+  render/channels.cpp
+  render/scene_description.cpp
+  render/supersampling.cpp
+)
+target_include_directories(common_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(common_render PUBLIC common_scene)
+add_library(common_metrics STATIC
   metrics/pixel_mask.cpp
   metrics/mae.cpp
   metrics/mse.cpp
@@ -31,8 +59,10 @@ add_library(common STATIC
   metrics/shadow_artefacts.cpp
   metrics/ao_artefacts.cpp
   metrics/comparison.cpp
-  render/scene_description.cpp
-  render/supersampling.cpp
+)
+target_include_directories(common_metrics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(common_metrics PUBLIC common_render)
+add_library(common_report STATIC
   report/comparison_report.cpp
   report/base64.cpp
   report/colormap.cpp
@@ -45,12 +75,15 @@ add_library(common STATIC
   report/svg_plot.cpp
   report/thresholds.cpp
   report/comparison_page.cpp
-  util/atomic_file.cpp
-  util/interrupt_cleanup.cpp
-  util/regular_file.cpp
-  util/resource_limits.cpp
-  util/subprocess.cpp
+  report/folder_report.cpp
 )
-target_include_directories(common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(common PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF TBB::tbb)
+target_include_directories(common_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(common_report PUBLIC common_metrics)
+target_link_libraries(common_util PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(common_image PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(common_scene PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF TBB::tbb)
+target_link_libraries(common_metrics PRIVATE TBB::tbb)
+target_link_libraries(common_report PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
+add_library(common INTERFACE)
+target_link_libraries(common INTERFACE common_report)
+

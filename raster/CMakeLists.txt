@@ -1,6 +1,10 @@
 # The rasterizer backend: headless OpenGL 4.5 core through EGL (libglvnd, no
 # GLX/X11, no loader), deferred shading, one shadow map per light with the
 # configurable biases, formats and filters of raster/shadow/shadow_options.h.
+# Shadow filters: one .cpp and one .glsl each in shadow/filters/, registered in
+# shadow/filters/shadow_filters.cpp; found here, so a new one needs no line in this file.
+file(GLOB DUO_SHADOW_FILTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shadow/filters/*.cpp)
+file(GLOB DUO_SHADOW_FILTER_GLSL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shadow/filters/*.glsl)
 add_library(raster STATIC
   gl/debug.cpp
   gl/egl_context.cpp
@@ -20,6 +24,7 @@ add_library(raster STATIC
   shadow/shadow_options.cpp
   shadow/shadow_presets.cpp
   shadow/vsm_options.cpp
+  ${DUO_SHADOW_FILTER_SOURCES}
   camera_depth.cpp
   frustum_fit.cpp
   render_device.cpp
@@ -39,6 +44,7 @@ add_library(raster STATIC
   ao/screen_space_ao.cpp
   ao/screen_space_ao_pass.cpp
   raster_renderer.cpp
+  raster_settings.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(raster PUBLIC common PRIVATE OpenGL::OpenGL OpenGL::EGL)
@@ -60,16 +66,14 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_shared.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_map.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_receiver.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_hard.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_pcf.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_poisson.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_pcss.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_disk.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_cascade.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_shared.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moments_blur_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow_vsm.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/moment_lookup.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/planar_vs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/planar_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_shared.glsl
@@ -96,4 +100,5 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ssao_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/gtao_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_blur_fs.glsl
+  ${DUO_SHADOW_FILTER_GLSL}
 )

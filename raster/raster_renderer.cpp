@@ -151,7 +151,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
     // VSM/EVSM: moment maps instead of depth maps, for the 2D views only.
     // The views are standard depth (ShadowOptions::read turns reversed_z
     // off for moment filters), as moment_matrix expects.
-    require_moment_views(scene.lights, shadows.views, shadow_options.vsm.kind);
+    require_moment_views(scene.lights, shadows.views, *shadow_options.filter);
     int layers = 0;
     for (const LightView& view : shadows.views) layers += view.kind == shared::DUO_SHADOW_2D ? 1 : 0;
     moment_maps = allocate_moment_maps(shadow_options.vsm, shadow_options.resolution, layers);

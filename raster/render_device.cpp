@@ -3,6 +3,7 @@
 #include "raster/gl/framebuffer.h"
 #include "raster/gl/target_cache.h"
 #include "raster/gl/timer.h"
+#include "raster/shaders/raster_shared.h"
 
 namespace duo::raster {
 namespace {
@@ -22,6 +23,17 @@ void absorb_first_timer_query() {
   timer.results();
 }
 
+// Every pass binds its samplers by the one unit table (raster_shared.glsl);
+// a binding at or past GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS is an error
+// (GL 4.5 §7.10), so a driver with fewer units fails here, not mid-frame.
+void require_texture_units() {
+  GLint units = 0;
+  glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &units);
+  if (units < shared::DUO_UNIT_COUNT)
+    throw RuntimeFailure("the rasterizer binds texture units 0 to " + std::to_string(shared::DUO_UNIT_COUNT - 1) +
+                         " but GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS is " + std::to_string(units));
+}
+
 }  // namespace
 
 RenderDevice& RenderDevice::get() {
@@ -31,6 +43,7 @@ RenderDevice& RenderDevice::get() {
 
 RenderDevice::RenderDevice() : context_(gl::EglContext::create()), errors_(std::make_unique<gl::ErrorLog>()) {
   errors_->install();
+  require_texture_units();
   errors_->set_pass("program build");
   passes_ = std::make_unique<Passes>();
   errors_->check();

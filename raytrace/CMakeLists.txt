@@ -12,6 +12,7 @@ add_library(raytrace STATIC
   sampling/distribution.cpp
   surface.cpp
   render_loop.cpp
+  tile_render.cpp
   raytrace_renderer.cpp
 )
 target_include_directories(raytrace PUBLIC ${PROJECT_SOURCE_DIR})

@@ -35,7 +35,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/render/supersampling.h"
 #include "common/scene/translate.h"
 #include "common/util/error.h"
@@ -44,9 +44,24 @@
 #include "raytrace/embree/scene_build.h"
 #include "raytrace/integrators/integrator.h"
 #include "raytrace/render_loop.h"
+#include "raytrace/tile_render.h"
 
 namespace duo::raytrace {
 namespace {
+
+using Type = SettingSpec::Type;
+const SettingSpec kSeed{.key = "seed", .type = Type::Integer, .fallback = 0, .lo = 0, .hi = 4294967295.0,
+                        .doc = "the random streams are seeded from (pixel, sample index, seed)"};
+const SettingSpec kRobust{.key = "raytrace.robust", .type = Type::Flag, .fallback = true,
+                          .doc = "Embree's RTC_SCENE_FLAG_ROBUST: watertight traversal"};
+// true: trace in the camera-relative frame (common/scene/translate.h), where
+// hit points and ray origins keep the precision of the scene's size however
+// far it is from the world origin; false: in world coordinates, for
+// comparison. Nothing written is a position (depth is a distance), so the
+// image is the same either way up to that precision.
+const SettingSpec kCameraRelative{.key = "raytrace.camera_relative", .type = Type::Flag, .fallback = true,
+                                  .doc = "trace in the camera-relative frame, which keeps precision far from the "
+                                         "origin; false: world coordinates"};
 
 using Clock = std::chrono::steady_clock;
 
@@ -98,6 +113,17 @@ class Progress {
 
 }  // namespace
 
+std::vector<SettingSpec> renderer_settings() {
+  return {supersampling_setting(), kSeed, OffsetRule::setting(), kRobust, kCameraRelative};
+}
+
+std::vector<SettingGroup> setting_groups(const std::string& integrator) {
+  std::vector<SettingGroup> groups = {{"raytrace", "every integrator", renderer_settings()}};
+  for (const IntegratorEntry& e : integrators())
+    if (integrator.empty() || integrator == e.name) groups.push_back({e.name, e.summary, e.settings()});
+  return groups;
+}
+
 RenderResult render(const Scene& world_scene, Settings& settings, const RenderOptions& options) {
   const Clock::time_point start = Clock::now();
   const Camera& camera = world_scene.camera;
@@ -106,16 +132,10 @@ RenderResult render(const Scene& world_scene, Settings& settings, const RenderOp
                      " is not positive");
   if (options.threads < 0) throw InputError("raytrace: threads must be >= 0, got " + std::to_string(options.threads));
   const int aa = read_supersampling(settings);
-  const auto seed = std::uint32_t(settings.get<std::int64_t>("seed", 0));
-  const bool robust = settings.get<bool>("raytrace.robust", true);
+  const auto seed = read_setting(settings, kSeed).get<std::uint32_t>();
+  const bool robust = read_setting(settings, kRobust).get<bool>();
   const OffsetRule offset = OffsetRule::from_settings(settings);
-  // [raytrace.camera_relative] true: trace in the camera-relative frame
-  // (common/scene/translate.h), where hit points and ray origins keep the
-  // precision of the scene's size however far it is from the world origin;
-  // false: in world coordinates, for comparison. Nothing written is a
-  // position (depth is a distance), so the image is the same either way up
-  // to that precision.
-  const bool camera_relative = settings.get<bool>("raytrace.camera_relative", true);
+  const bool camera_relative = read_setting(settings, kCameraRelative).get<bool>();
   // The estimate, before any allocation: the image (its standard channels and
   // a few more), per-triangle hit records (~120 bytes) and Embree's BVH with
   // its triangle copies (~100 bytes per triangle).
@@ -161,8 +181,6 @@ RenderResult render(const Scene& world_scene, Settings& settings, const RenderOp
     std::vector<std::string> names = channels::standard(scene);
     for (const std::string& extra : integrator->extra_channels()) names.push_back(extra);
     result.image = Image(camera.width, camera.height, names);
-    const channels::StandardLayout layout = channels::standard_layout(scene);
-    const int variance_channel = result.image.find_channel("variance");
     const int per_stratum = integrator->samples_per_stratum();
     // In 64 bits: aa = 64 and spp = 2^20 would wrap an int to 0 samples (a black image).
     const std::int64_t requested = std::int64_t(aa) * aa * per_stratum;
@@ -171,119 +189,29 @@ RenderResult render(const Scene& world_scene, Settings& settings, const RenderOp
                        std::to_string(requested) + " samples per pixel, above the limit of " +
                        std::to_string(kMaxSamplesPerPixel));
     samples_per_pixel = int(requested);
-    const bool single = samples_per_pixel == 1;  // no sums: the mean of one sample is that sample
     const PrimaryRays primary(scene.camera);  // in the frame: its origin is the moved camera
-    std::vector<glm::vec2> stratum_centre;  // offset of each stratum's centre in its pixel
-    stratum_centre.reserve(std::size_t(aa) * std::size_t(aa));
-    for (int row = 0; row < aa; ++row)
-      for (int column = 0; column < aa; ++column)
-        stratum_centre.emplace_back((float(column) + 0.5f) / float(aa), (float(row) + 0.5f) / float(aa));
+    const FrameSampling sampling{.scene = scene,
+                                 .bvh = bvh,
+                                 .integrator = *integrator,
+                                 .primary = primary,
+                                 .layout = channels::standard_layout(scene),
+                                 .aa = aa,
+                                 .per_stratum = per_stratum,
+                                 .samples_per_pixel = samples_per_pixel,
+                                 .seed = seed,
+                                 .variance_channel = result.image.find_channel("variance"),
+                                 .stratum_centre = stratum_centres(aa)};
 
     pass = Clock::now();
     Progress progress(options.progress, tile_count(camera.width, camera.height), options.integrator);
     parallel_for_tiles(camera.width, camera.height, [&](const Tile& tile) {
-      RayCount rays;
-      std::uint64_t bad = 0;
-      long long visibility_ns = 0;
-      const std::size_t channel_count = names.size();
-      const int tile_width = tile.x1 - tile.x0;
-      const int pixels = tile_width * (tile.y1 - tile.y0);
-      // The tile's per-pixel sums. Samples are added to their pixel in the
-      // order of the single-pixel loop (stratum, then j), so the sums are the
-      // same floats whichever batch a sample was traced in.
-      struct PixelSum {
-        double s1 = 0.0, s2 = 0.0;
-        int kept = 0;
-        ObjectIdVote objectid;
-      };
-      std::array<PixelSum, kTileSize * kTileSize> acc{};
-      std::vector<float> sums(single ? 0 : std::size_t(pixels) * channel_count, 0.0f), sample(channel_count);
-      // Camera rays are generated and traced kBatch at a time as one coherent
-      // stream (the primary-visibility stage, timed), then each sample is shaded
-      // from its hit.
-      constexpr int kBatch = kTileSize * kTileSize;
-      static_assert(kBatch <= embree::CoherentRays::kCapacity);
-      embree::CoherentRays batch(scene.camera.position);
-      // Where each queued sample belongs; a cursor walks the tile's samples in
-      // order (pixel, stratum, j) by increments, without integer divisions.
-      struct SampleKey {
-        int x, y, index, pixel;  // index: stratum·per_stratum + j
-      };
-      std::array<SampleKey, kBatch> keys;
-      int cx = tile.x0, cy = tile.y0, stratum = 0, j = 0, pixel = 0;
-      const std::int64_t total = std::int64_t(pixels) * samples_per_pixel;  // up to 2^30: 64 bits
-      for (std::int64_t first = 0; first < total; first += kBatch) {
-        const int queued = int(std::min<std::int64_t>(kBatch, total - first));
-        const Clock::time_point visibility_start = Clock::now();
-        for (int i = 0; i < queued; ++i) {
-          keys[std::size_t(i)] = {cx, cy, stratum * per_stratum + j, pixel};
-          const glm::vec2 film = glm::vec2(float(cx), float(cy)) + stratum_centre[std::size_t(stratum)];
-          batch.set_direction(i, primary.direction(film.x, film.y));
-          if (++j < per_stratum) continue;
-          j = 0;
-          if (++stratum < aa * aa) continue;
-          stratum = 0;
-          ++pixel;
-          if (++cx == tile.x1) cx = tile.x0, ++cy;
-        }
-        bvh.bvh.intersect(batch, queued);
-        visibility_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - visibility_start).count();
-        rays.primary += std::uint64_t(queued);
-        // Every hit's triangle record is fetched before any is shaded, so the
-        // cache misses overlap instead of stalling one sample each.
-        std::array<embree::Hit, kBatch> hits;
-        for (int i = 0; i < queued; ++i)
-          if ((hits[std::size_t(i)] = batch.hit(i)).found()) {
-            const char* record = reinterpret_cast<const char*>(
-                &bvh.triangle(hits[std::size_t(i)].geometry, hits[std::size_t(i)].primitive));
-            __builtin_prefetch(record);
-            __builtin_prefetch(record + sizeof(HitTriangle) - 1);
-          }
-        for (int i = 0; i < queued; ++i) {
-          const auto [x, y, index, p] = keys[std::size_t(i)];
-          Rng rng(std::uint32_t(x), std::uint32_t(y), std::uint32_t(index), seed);
-          // One sample per pixel: the integrator writes the image pixel itself.
-          const std::span<float> target = single ? result.image.pixel(x, y) : std::span<float>(sample);
-          std::fill(target.begin(), target.end(), 0.0f);
-          integrator->sample(batch.ray(i), hits[std::size_t(i)], rng, target, rays);
-          // Any NaN or infinity: an all-ones exponent. Integer ORs, so the loop vectorizes.
-          std::uint32_t nonfinite_channels = 0;
-          for (const float v : target) nonfinite_channels |= std::uint32_t((~std::bit_cast<std::uint32_t>(v) & 0x7F800000u) == 0u);
-          if (nonfinite_channels) {
-            ++bad;
-            if (single) std::fill(target.begin(), target.end(), 0.0f);  // no sample kept: the pixel is 0
-            continue;
-          }
-          if (single) continue;
-          PixelSum& a = acc[std::size_t(p)];
-          float* sum = sums.data() + std::size_t(p) * channel_count;
-          ++a.kept;
-          a.objectid.add(sample[layout.objectid]);
-          for (std::size_t c = 0; c < channel_count; ++c) sum[c] += sample[c];
-          const double grey = (double(sample[layout.beauty[0]]) + sample[layout.beauty[1]] + sample[layout.beauty[2]]) / 3.0;
-          a.s1 += grey;
-          a.s2 += grey * grey;
-        }
-      }
-      for (int p = 0; p < pixels && !single; ++p) {
-        const PixelSum& a = acc[std::size_t(p)];
-        const float* sum = sums.data() + std::size_t(p) * channel_count;
-        std::span<float> out = result.image.pixel(tile.x0 + p % tile_width, tile.y0 + p / tile_width);
-        if (a.kept == 1)  // x / 1 is x exactly: the mean of one sample is that sample
-          std::copy(sum, sum + channel_count, out.begin());
-        else
-          for (std::size_t c = 0; c < channel_count; ++c) out[c] = a.kept ? sum[c] / float(a.kept) : 0.0f;
-        out[layout.objectid] = a.objectid.winner();
-        if (variance_channel >= 0)
-          out[variance_channel] =
-              a.kept > 1 ? float(std::max(0.0, (a.s2 / a.kept - (a.s1 / a.kept) * (a.s1 / a.kept)) / (a.kept - 1)))
-                         : 0.0f;
-      }
-      primary_rays.fetch_add(rays.primary, std::memory_order_relaxed);
-      shadow_rays.fetch_add(rays.shadow, std::memory_order_relaxed);
-      secondary_rays.fetch_add(rays.secondary, std::memory_order_relaxed);
-      nonfinite.fetch_add(bad, std::memory_order_relaxed);
-      primary_visibility_ns.fetch_add(visibility_ns, std::memory_order_relaxed);
+      TileCounts counts;
+      render_tile(sampling, tile, result.image, counts);
+      primary_rays.fetch_add(counts.rays.primary, std::memory_order_relaxed);
+      shadow_rays.fetch_add(counts.rays.shadow, std::memory_order_relaxed);
+      secondary_rays.fetch_add(counts.rays.secondary, std::memory_order_relaxed);
+      nonfinite.fetch_add(counts.nonfinite, std::memory_order_relaxed);
+      primary_visibility_ns.fetch_add(counts.visibility_ns, std::memory_order_relaxed);
       progress.tick();
     });
     result.passes.push_back({"trace", ms_since(pass)});

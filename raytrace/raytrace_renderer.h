@@ -4,6 +4,7 @@
 
 #include "common/render/render_result.h"
 #include "common/scene/scene.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::raytrace {
@@ -21,12 +22,9 @@ struct RenderOptions {
 // channels::standard(scene), then the integrator's own channels (each
 // integrator's file documents them).
 //
-// Settings read here (each integrator reads its own, see its file):
-//   aa               int, default 1: aa×aa subpixel strata sampled at their centres (the
-//                    rasterizer's supersampling grid), box filter; 1 = the pixel centre exactly
-//   seed             int, default 0: the random streams are seeded from (pixel, sample index, seed)
-//   raytrace.offset  "robust" (default) or "naive:EPS" (raytrace/surface.h)
-//   raytrace.robust  bool, default true: RTC_SCENE_FLAG_ROBUST (watertight traversal)
+// Settings read here, declared by renderer_settings() (each integrator reads
+// its own, see its file and integrators()): aa, seed, raytrace.offset,
+// raytrace.robust, raytrace.camera_relative.
 //
 // What comes back (raytrace/raytrace_renderer.cpp): passes "bvh_build" then
 // "trace" (wall-clock ms); device "Embree <version>, <n> threads"; and image
@@ -39,5 +37,10 @@ struct RenderOptions {
 // normal count, material index), an unknown integrator or a bad or unused
 // setting, RuntimeFailure for an Embree error.
 RenderResult render(const Scene& scene, Settings& settings, const RenderOptions& options = {});
+
+// The settings render() reads for every integrator.
+std::vector<SettingSpec> renderer_settings();
+// For listings: renderer_settings(), then each integrator's (only `integrator`'s when one is named).
+std::vector<SettingGroup> setting_groups(const std::string& integrator = "");
 
 }  // namespace duo::raytrace

@@ -6,8 +6,13 @@
 
 namespace duo::raytrace {
 
+SettingSpec OffsetRule::setting() {
+  return {.key = "raytrace.offset", .type = SettingSpec::Type::Text, .fallback = "robust",
+          .doc = "secondary ray origins: robust (interpolation error + Embree's plane error) or naive:EPS (world units)"};
+}
+
 OffsetRule OffsetRule::from_settings(Settings& settings) {
-  const std::string value = settings.get<std::string>("raytrace.offset", "robust");
+  const std::string value = read_setting(settings, setting()).get<std::string>();
   if (value == "robust") return {};
   if (value.rfind("naive:", 0) == 0) {
     try {

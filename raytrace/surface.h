@@ -7,6 +7,7 @@
 
 #include "common/scene/environment.h"
 #include "common/scene/scene.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 #include "raytrace/embree/device.h"
 #include "raytrace/embree/scene_build.h"
@@ -24,7 +25,8 @@ struct OffsetRule {
   bool naive = false;
   float epsilon = 0.0f;  // naive: world units along n
 
-  static OffsetRule from_settings(Settings& settings);
+  static OffsetRule from_settings(Settings& settings);  // [raytrace.offset]
+  static SettingSpec setting();
   // The origin of a ray leaving p; `n` is the unit geometric normal flipped to the
   // side the ray leaves through, `lift` the robust distance along it (world units).
   // Inline: every secondary and shadow ray of every integrator starts here.

@@ -3,6 +3,7 @@
 find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)  # Debian libxxhash-dev, used header-only (XXH_INLINE_ALL)
 
 add_library(suite STATIC
+  backend.cpp
   content_hash.cpp
   run_files.cpp
   scene_hash.cpp

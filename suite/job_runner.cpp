@@ -13,8 +13,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "common/util/settings.h"
-#include "raster/raster_renderer.h"
-#include "raytrace/raytrace_renderer.h"
+#include "suite/backend.h"
 #include "suite/results_store.h"
 #include "suite/run_files.h"
 
@@ -37,8 +36,7 @@ RenderResult render_once(const Job& job, const Scene& scene) {
   Settings settings;
   for (const auto& [k, v] : job.settings.items())
     if (!is_scene_key(k)) settings.set(k, v);
-  if (job.backend == "raster") return raster::render(scene, settings);
-  return raytrace::render(scene, settings, {.integrator = job.backend, .progress = false});
+  return render_with(job.backend, scene, settings, {.progress = false});
 }
 
 fs::path reference_image(const RunDirectory& dir, const std::string& id) { return dir.cache / (id + ".exr"); }

@@ -7,6 +7,7 @@
 
 #include "common/scene/json_reader.h"
 #include "common/util/error.h"
+#include "suite/backend.h"
 
 namespace duo::suite {
 namespace {
@@ -14,7 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-const std::set<std::string> kBackends = {"raster", "raytrace", "ao", "pathtrace"};
 const std::set<std::string> kEffects = {"shadow", "ao", "reflection", "beauty"};
 
 std::string name_of(JsonObject& o, const std::string& key) {
@@ -36,7 +36,7 @@ Json settings_of(JsonObject& o, const std::string& key) {
 RenderSpec render_spec(JsonObject& o, const std::string& default_backend) {
   RenderSpec r;
   r.backend = o.has("backend") ? o.string("backend") : default_backend;
-  if (!kBackends.count(r.backend)) o.fail("backend", "must be raster, raytrace, ao or pathtrace");
+  if (!is_backend(r.backend)) o.fail("backend", "must be raster, " + ray_traced_backends());
   r.set = settings_of(o, "set");
   return r;
 }
@@ -50,7 +50,7 @@ int repeats_of(JsonObject& o, int fallback) {
 RenderSpec reference_spec(JsonObject& parent, const std::string& key) {
   JsonObject o = parent.object(key);
   RenderSpec r = render_spec(o, "raytrace");
-  if (r.backend == "raster") o.fail("backend", "a reference is ray traced: raytrace, ao or pathtrace");
+  if (r.backend == "raster") o.fail("backend", "a reference is ray traced: " + ray_traced_backends());
   o.reject_unknown_keys();
   return r;
 }
@@ -124,7 +124,7 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
     s.curve.name = name_of(c, "name");
     s.curve.render = render_spec(c, "pathtrace");
     if (c.has("repeats")) s.curve.render.repeats = repeats_of(c, 1);
-    if (s.curve.render.backend == "raster") c.fail("backend", "the curve is ray traced: raytrace, ao or pathtrace");
+    if (s.curve.render.backend == "raster") c.fail("backend", "the curve is ray traced: " + ray_traced_backends());
     // Every integrator traces a light's visibility exactly (a hard light's is
     // the reference's own 0 or 1), so a shadow study would score the curve 0
     // and advise it as free and perfect: judge it on the beauty instead.

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <optional>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/metrics/beauty_metrics.h"
 #include "common/util/error.h"
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/image/image_io.h"
 #include "common/util/error.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/metrics/distance_transform.h"
 #include "common/shading/shading.h"
 

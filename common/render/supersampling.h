@@ -6,6 +6,7 @@
 // not averaged but voted for (ObjectIdVote).
 #include <array>
 
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo {
@@ -13,6 +14,7 @@ namespace duo {
 // Reads [aa] (default 1). Read as a number so 2.5 is rejected rather than
 // truncated; throws InputError unless it is an integer from 1 to 64.
 int read_supersampling(Settings& settings);
+SettingSpec supersampling_setting();  // [aa]
 
 // The object id a pixel's samples vote for: the id the most samples see, ties
 // going to the id seen first (samples are added in stratum order: rows from

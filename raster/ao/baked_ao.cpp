@@ -268,7 +268,7 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
       glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_map_matrix"), GLsizei(count), GL_FALSE, &matrices[0][0][0]);
       glProgramUniform3fv(p, glGetUniformLocation(p, "u_map_direction"), GLsizei(count), &batch_directions[0][0]);
       accumulate.set("u_map_count", int(count));
-      glBindTextureUnit(GLuint(DUO_UNIT_AO_BAKE_MAPS), maps.get());
+      glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_MAPS), maps.get());
       glUseProgram(p);
       lightmap ? mesh.draw_triangles() : mesh.draw_points();
     }
@@ -288,7 +288,7 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
       const gl::Framebuffer target = gl::create_framebuffer("ao_bake_dilate", {lightmap_ao.get()}, 0);
       gl::bind_fullscreen_target(target.get(), sums_size.x, sums_size.y);
       dilate_.set("u_radius", kLightmapPadding);
-      glBindTextureUnit(GLuint(DUO_UNIT_AO_BAKE_SUMS), sums.get());
+      glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_SUMS), sums.get());
       glUseProgram(dilate_.get());
       glBindVertexArray(no_vertices_.get());
       glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -342,8 +342,8 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
     apply_.set("u_view_projection", gbuffer.view_projection);
     apply_.set("u_lightmap", int(lightmap));
     apply_.set("u_atlas_size", glm::vec2(sums_size));
-    glBindTextureUnit(GLuint(DUO_UNIT_AO_BAKE_SUMS), sums.get());
-    if (lightmap) glBindTextureUnit(GLuint(DUO_UNIT_AO_BAKE_LIGHTMAP), lightmap_ao.get());
+    glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_SUMS), sums.get());
+    if (lightmap) glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_LIGHTMAP), lightmap_ao.get());
     glUseProgram(apply_.get());
     mesh.draw_triangles();
     glUseProgram(0);

@@ -1,6 +1,5 @@
 #include "raster/ao/baked_ao_options.h"
 
-#include <cmath>
 #include <sstream>
 
 #include "common/util/error.h"
@@ -11,7 +10,29 @@ namespace {
 const char* storage_name(AoStorage s) { return s == AoStorage::Vertex ? "vertex" : "lightmap"; }
 const char* direction_set_name(AoDirectionSet d) { return d == AoDirectionSet::Fibonacci ? "fibonacci" : "stratified"; }
 
+using Type = SettingSpec::Type;
+const SettingSpec kStorage{.key = "ao.storage", .type = Type::Name, .fallback = "vertex", .names = {"vertex", "lightmap"},
+                           .doc = "where the bake is kept: per vertex, or in a lightmap atlas"};
+const SettingSpec kDirections{.key = "ao.directions", .type = Type::Integer, .fallback = 128, .lo = 1, .hi = 4096,
+                              .unit = "depth maps", .doc = "directions over the sphere, one orthographic depth map each"};
+const SettingSpec kDirectionSet{.key = "ao.direction_set", .type = Type::Name, .fallback = "fibonacci",
+                                .names = {"fibonacci", "stratified"}, .doc = "how the directions are spread"};
+// The upper limit is the GL's, checked where the maps are made (a context is needed).
+const SettingSpec kMapResolution{.key = "ao.map_resolution", .type = Type::Integer, .fallback = 512, .lo = 16,
+                                 .unit = "texels", .doc = "texels per side of each direction's depth map"};
+const SettingSpec kBias{.key = "ao.bias", .type = Type::Real, .fallback = 1.0, .lo = 0, .hi = 64,
+                        .unit = "depth-map texels", .doc = "how far a bake point moves towards each direction"};
+const SettingSpec kLightmapDensity{.key = "ao.lightmap_texels_per_unit", .type = Type::Real, .fallback = "auto",
+                                   .lo = 0, .hi = 1e30, .lo_open = true, .unit = "texels per world unit",
+                                   .doc = "lightmap storage: the atlas's density; auto: scaled to the scene"};
+const SettingSpec kExport{.key = "ao.export", .type = Type::Text, .fallback = "",
+                          .doc = "FILE.json: the baked points and their AO, for point-for-point checks"};
+
 }  // namespace
+
+std::vector<SettingSpec> BakedAoOptions::settings() {
+  return {kStorage, kDirections, kDirectionSet, kMapResolution, kBias, kLightmapDensity, kExport};
+}
 
 BakedAoOptions BakedAoOptions::read(Settings& settings) {
   BakedAoOptions o;
@@ -23,38 +44,16 @@ BakedAoOptions BakedAoOptions::read(Settings& settings) {
         "from outside, so occluders within a radius cannot be told apart); leave ao.radius unset and compare with "
         "the ray tracer's default ao.radius=inf");
 
-  const std::string storage = settings.get<std::string>("ao.storage", "vertex");
-  if (storage == "vertex") o.storage = AoStorage::Vertex;
-  else if (storage == "lightmap") o.storage = AoStorage::Lightmap;
-  else throw InputError("--set ao.storage=" + storage + ": must be vertex or lightmap");
-
-  o.directions = settings.get<int>("ao.directions", 128);
-  if (o.directions < 1 || o.directions > 4096)
-    throw InputError("--set ao.directions=" + std::to_string(o.directions) + ": must be 1 … 4096 (depth maps)");
-
-  const std::string set = settings.get<std::string>("ao.direction_set", "fibonacci");
-  if (set == "fibonacci") o.direction_set = AoDirectionSet::Fibonacci;
-  else if (set == "stratified") o.direction_set = AoDirectionSet::Stratified;
-  else throw InputError("--set ao.direction_set=" + set + ": must be fibonacci or stratified");
-
-  // The upper limit is the GL's, checked where the maps are made (a context is needed).
-  o.map_resolution = settings.get<int>("ao.map_resolution", 512);
-  if (o.map_resolution < 16)
-    throw InputError("--set ao.map_resolution=" + std::to_string(o.map_resolution) + ": must be >= 16 (texels)");
-
-  o.bias = settings.get<float>("ao.bias", 1.0f);
-  if (!(o.bias >= 0.0f && o.bias <= 64.0f))
-    throw InputError("--set ao.bias=" + std::to_string(o.bias) + ": must be 0 … 64 (depth-map texels)");
-
-  if (o.storage == AoStorage::Lightmap) {
-    if (settings.contains("ao.lightmap_texels_per_unit")) {  // else 0: scaled to the scene
-      o.lightmap_texels_per_unit = settings.get<float>("ao.lightmap_texels_per_unit", 0.0f);
-      if (!(o.lightmap_texels_per_unit > 0.0f) || !std::isfinite(o.lightmap_texels_per_unit))
-        throw InputError("--set ao.lightmap_texels_per_unit: must be > 0 (texels per world unit)");
-    }
-  }  // with vertex storage the key stays unread, so require_all_used names it
-
-  o.export_path = settings.get<std::string>("ao.export", "");
+  o.storage = read_setting(settings, kStorage).get<std::string>() == "vertex" ? AoStorage::Vertex : AoStorage::Lightmap;
+  o.directions = read_setting(settings, kDirections).get<int>();
+  o.direction_set = read_setting(settings, kDirectionSet).get<std::string>() == "fibonacci" ? AoDirectionSet::Fibonacci
+                                                                                             : AoDirectionSet::Stratified;
+  o.map_resolution = read_setting(settings, kMapResolution).get<int>();
+  o.bias = read_setting(settings, kBias).get<float>();
+  // Else 0: scaled to the scene. With vertex storage the key stays unread, so require_all_used names it.
+  if (o.storage == AoStorage::Lightmap && settings.contains(kLightmapDensity.key))
+    o.lightmap_texels_per_unit = read_setting(settings, kLightmapDensity).get<float>();
+  o.export_path = read_setting(settings, kExport).get<std::string>();
   return o;
 }
 

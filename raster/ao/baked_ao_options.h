@@ -24,7 +24,9 @@
 // that covers no texel centre keeps no sample and reads 1 (raise
 // ao.lightmap_texels_per_unit).
 #include <string>
+#include <vector>
 
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::raster {
@@ -67,6 +69,7 @@ struct BakedAoOptions {
   // Reads the settings above (only ever with ao.technique=baked); throws
   // InputError naming the key for a bad value, and for ao.radius (see above).
   static BakedAoOptions read(Settings& settings);
+  static std::vector<SettingSpec> settings();  // the declarations read() checks values against
   std::string to_string() const;
 };
 

@@ -8,39 +8,44 @@
 namespace duo::raster {
 namespace {
 
-constexpr int kMaxSamples = 1024;    // taps per pixel: SSAO at 1024² takes 0.5 s with 16 on llvmpipe, ~30 s with 1024
-constexpr int kMaxSlices = 32;
-constexpr int kMaxBlurRadius = 16;   // pixels: the blur's loops run 2·radius + 1 taps per axis
+using Type = SettingSpec::Type;
+const SettingSpec kRadius{.key = "ao.radius", .type = Type::Real, .fallback = 1.0, .lo = 0, .hi = 1e30, .lo_open = true,
+                          .hi_open = true, .unit = "world units", .doc = "occluders farther than this do not occlude"};
+// At most 1024 taps: SSAO at 1024² takes 0.5 s with 16 on llvmpipe, ~30 s with 1024.
+const SettingSpec kSamples{.key = "ao.samples", .type = Type::Integer, .fallback = 16, .lo = 1, .hi = 1024,
+                           .unit = "G-buffer taps per pixel", .doc = "gtao: a multiple of 2 × ao.slices"};
+// The blur's loops run 2·radius + 1 taps per axis.
+const SettingSpec kBlurRadius{.key = "ao.blur_radius", .type = Type::Integer, .fallback = 2, .lo = 0, .hi = 16,
+                              .unit = "pixels", .doc = "the depth-aware blur's radius; 0: no blur"};
+const SettingSpec kSlices{.key = "ao.slices", .type = Type::Integer, .fallback = 2, .lo = 1, .hi = 32,
+                          .doc = "gtao: directions in the image plane per pixel"};
+const SettingSpec kThickness{.key = "ao.thickness", .type = Type::Real, .fallback = 0.0, .lo = 0, .hi = 1,
+                             .hi_open = true, .doc = "gtao: the horizon's blend toward a lower sample"};
+const SettingSpec kMultibounce{.key = "ao.multibounce", .type = Type::Flag, .fallback = false,
+                               .doc = "gtao: Jimenez et al.'s multi-bounce fit by albedo"};
 
 }  // namespace
+
+std::vector<SettingSpec> ScreenSpaceAoOptions::settings(AoTechnique technique) {
+  if (technique == AoTechnique::Gtao) return {kRadius, kSamples, kBlurRadius, kSlices, kThickness, kMultibounce};
+  return {kRadius, kSamples, kBlurRadius};
+}
 
 ScreenSpaceAoOptions ScreenSpaceAoOptions::read(Settings& settings, AoTechnique technique) {
   ScreenSpaceAoOptions o;
   o.gtao = technique == AoTechnique::Gtao;
   const std::string name = o.gtao ? "gtao" : "ssao";
-  o.radius = settings.get<float>("ao.radius", 1.0f);
-  if (!(o.radius > 0.0f) || !(o.radius < 1e30f))
-    throw InputError("--set ao.radius: must be a finite number > 0 (world units) for ao.technique=" + name);
-  o.samples = settings.get<int>("ao.samples", 16);
-  if (o.samples < 1 || o.samples > kMaxSamples)
-    throw InputError("--set ao.samples=" + std::to_string(o.samples) + ": must be 1 … " +
-                     std::to_string(kMaxSamples) + " (G-buffer taps per pixel)");
-  o.blur_radius = settings.get<int>("ao.blur_radius", 2);
-  if (o.blur_radius < 0 || o.blur_radius > kMaxBlurRadius)
-    throw InputError("--set ao.blur_radius=" + std::to_string(o.blur_radius) + ": must be 0 … " +
-                     std::to_string(kMaxBlurRadius) + " (pixels; 0 = no blur)");
+  o.radius = read_setting(settings, kRadius).get<float>();
+  o.samples = read_setting(settings, kSamples).get<int>();
+  o.blur_radius = read_setting(settings, kBlurRadius).get<int>();
   if (!o.gtao) return o;  // the keys below are GTAO's: with ssao they stay unused, an error
 
-  o.slices = settings.get<int>("ao.slices", 2);
-  if (o.slices < 1 || o.slices > kMaxSlices)
-    throw InputError("--set ao.slices=" + std::to_string(o.slices) + ": must be 1 … " + std::to_string(kMaxSlices));
+  o.slices = read_setting(settings, kSlices).get<int>();
   if (o.samples % (2 * o.slices) != 0)
     throw InputError("--set ao.samples=" + std::to_string(o.samples) + ": GTAO needs a multiple of 2 × ao.slices = " +
                      std::to_string(2 * o.slices) + " (steps on both sides of every slice)");
-  o.thickness = settings.get<float>("ao.thickness", 0.0f);
-  if (!(o.thickness >= 0.0f && o.thickness < 1.0f))
-    throw InputError("--set ao.thickness: must be in [0, 1) (the horizon's blend toward a lower sample)");
-  o.multibounce = settings.get<bool>("ao.multibounce", false);
+  o.thickness = read_setting(settings, kThickness).get<float>();
+  o.multibounce = read_setting(settings, kMultibounce).get<bool>();
   return o;
 }
 

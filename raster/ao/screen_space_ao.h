@@ -12,7 +12,9 @@
 // both. SSAO takes that many kernel points; GTAO takes ao.slices slices of
 // 2 × (samples / slices / 2) horizon steps (one run of steps on each side).
 #include <string>
+#include <vector>
 
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::raster {
@@ -52,6 +54,7 @@ struct ScreenSpaceAoOptions {
   // is left unused and settings.require_all_used() names it. Throws InputError
   // naming the key for a value out of range.
   static ScreenSpaceAoOptions read(Settings& settings, AoTechnique technique);
+  static std::vector<SettingSpec> settings(AoTechnique technique);  // what read() checks values against
   std::string to_string() const;
 };
 

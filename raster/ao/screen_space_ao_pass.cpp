@@ -34,7 +34,7 @@ void unbind_all() {
   using namespace shared;
   for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_ALBEDO})
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), 0);
-  glBindTextureUnit(GLuint(ao_shared::DUO_UNIT_AO_SOURCE), 0);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_SOURCE), 0);
   glBindVertexArray(0);
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -57,15 +57,7 @@ ScreenSpaceAoPass::ScreenSpaceAoPass()
     : ssao_(build("ssao", {"ssao_fs.glsl", glsl::ssao_fs}, true)),
       gtao_(build("gtao", {"gtao_fs.glsl", glsl::gtao_fs}, true)),
       blur_(build("ao_blur", {"ao_blur_fs.glsl", glsl::ao_blur_fs}, false)),
-      no_vertices_(gl::create_vertex_array()) {
-  // The passes bind units up to DUO_AO_MAX_UNIT; GL 4.5 promises 16 per
-  // stage, but the limit is the driver's to state.
-  GLint units = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-  if (units <= ao_shared::DUO_AO_MAX_UNIT)
-    throw RuntimeFailure("screen-space AO binds texture unit " + std::to_string(ao_shared::DUO_AO_MAX_UNIT) +
-                         " but GL_MAX_TEXTURE_IMAGE_UNITS is " + std::to_string(units));
-}
+      no_vertices_(gl::create_vertex_array()) {}
 
 gl::Texture ScreenSpaceAoPass::estimate(const GBuffer& g, const Camera& camera,
                                         const ScreenSpaceAoOptions& o, int size) const {
@@ -106,11 +98,11 @@ gl::Texture ScreenSpaceAoPass::blur(const GBuffer& g, const Camera& camera, cons
   blur_.set("u_pixel_angle", pixel_angle(camera, g.height));
   bind_gbuffer(g);
   // Horizontal into `half`, vertical into `out`: no draw samples its own target.
-  glBindTextureUnit(GLuint(ao_shared::DUO_UNIT_AO_SOURCE), raw.get());
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_SOURCE), raw.get());
   glProgramUniform2i(blur_.get(), glGetUniformLocation(blur_.get(), "u_axis"), 1, 0);
   blur_.set("u_clamp", 0);
   draw_into("ao_blur", half, width, height, blur_, no_vertices_);
-  glBindTextureUnit(GLuint(ao_shared::DUO_UNIT_AO_SOURCE), half.get());
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_SOURCE), half.get());
   glProgramUniform2i(blur_.get(), glGetUniformLocation(blur_.get(), "u_axis"), 0, 1);
   blur_.set("u_clamp", 1);
   draw_into("ao_blur", out, width, height, blur_, no_vertices_);

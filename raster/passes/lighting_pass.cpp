@@ -33,19 +33,6 @@ gl::Texture upload_equirect(const Image& map) {
 
 namespace {
 
-int shader_filter(ShadowFilter filter) {
-  using namespace shadow_shared;
-  switch (filter) {
-    case ShadowFilter::Pcf: return DUO_SHADOW_FILTER_PCF;
-    case ShadowFilter::Poisson: return DUO_SHADOW_FILTER_POISSON;
-    case ShadowFilter::Pcss: return DUO_SHADOW_FILTER_PCSS;
-    case ShadowFilter::Vsm: return DUO_SHADOW_FILTER_VSM;
-    case ShadowFilter::Evsm: return DUO_SHADOW_FILTER_EVSM;
-    case ShadowFilter::Hard: break;
-  }
-  return DUO_SHADOW_FILTER_HARD;
-}
-
 int shader_unit(BiasLength::Unit unit) {
   using namespace shadow_shared;
   switch (unit) {
@@ -97,8 +84,11 @@ FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
 // configuration and what the frame has.
 std::string variant_configuration(const ShadowOptions& options, bool reversed_z, const FrameContent& content = {}) {
   auto flag = [](bool on) { return on ? "true" : "false"; };
-  return "// Constants of this program variant (raster/passes/lighting_pass.cpp).\n"
-         "const int DUO_SHADOW_FILTER = " + std::to_string(shader_filter(options.filter)) + ";\n" +
+  // The filter's parts follow (LightingPass::program); its map kind picks
+  // the lookup lighting_fs.glsl's map_visibility makes.
+  return "// Constants of this program variant (raster/passes/lighting_pass.cpp), shadow filter " +
+         options.filter->name + ".\n#define DUO_LIGHTING_PASS\n#define DUO_SHADOW_MOMENTS " +
+         (options.moments() ? "1" : "0") + "\n" +
          "const bool DUO_SHADOW_REVERSED_Z = " + flag(reversed_z) + ";\n" +
          // With shadow.bias_side=caster the shadow pass has applied these two.
          "const bool DUO_SHADOW_BIAS_CONSTANT = " + flag(options.bias.constant && options.receiver_moves()) + ";\n" +
@@ -129,26 +119,25 @@ static_assert(sizeof(CascadeBlockEntry) == 4 * 64 + 16 + 4 * 16 + 16, "std140 la
 const gl::Program& LightingPass::program(const std::string& configuration, const ShadowOptions& options) const {
   auto found = programs_.find(configuration);
   if (found != programs_.end()) return found->second;
+  gl::Stage fragment = shader_stage(GL_FRAGMENT_SHADER,
+                                    {{"shadow_shared.glsl", glsl::shadow_shared},
+                                     {"variant configuration", configuration},
+                                     {"shadow_map.glsl", glsl::shadow_map},
+                                     {"shadow_receiver.glsl", glsl::shadow_receiver},
+                                     {"moments_shared.glsl", glsl::moments_shared},
+                                     {"shadow_vsm.glsl", glsl::shadow_vsm},
+                                     {"moment_lookup.glsl", glsl::moment_lookup}},
+                                    WithShading::Yes);
+  for (std::string_view part : options.filter->glsl) fragment.parts.push_back({options.filter->name, part});
+  for (auto [name, source] : {std::pair{"shadow_cascade.glsl", glsl::shadow_cascade},
+                              {"reflection_shared.glsl", glsl::reflection_shared},
+                              {"reflection_environment.glsl", glsl::reflection_environment},
+                              {"materials.glsl", glsl::materials},
+                              {"lighting_fs.glsl", glsl::lighting_fs}})
+    fragment.parts.push_back({name, source});
   gl::Program program = gl::Program::build(
       "lighting (" + options.to_string() + ")",
-      {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
-       shader_stage(GL_FRAGMENT_SHADER,
-                    {{"shadow_shared.glsl", glsl::shadow_shared},
-                     {"variant configuration", configuration},
-                     {"shadow_map.glsl", glsl::shadow_map},
-                     {"shadow_receiver.glsl", glsl::shadow_receiver},
-                     {"shadow_hard.glsl", glsl::shadow_hard},
-                     {"shadow_pcf.glsl", glsl::shadow_pcf},
-                     {"shadow_poisson.glsl", glsl::shadow_poisson},
-                     {"shadow_pcss.glsl", glsl::shadow_pcss},
-                     {"moments_shared.glsl", glsl::moments_shared},
-                     {"shadow_vsm.glsl", glsl::shadow_vsm},
-                     {"shadow_cascade.glsl", glsl::shadow_cascade},
-                     {"reflection_shared.glsl", glsl::reflection_shared},
-                     {"reflection_environment.glsl", glsl::reflection_environment},
-                     {"materials.glsl", glsl::materials},
-                     {"lighting_fs.glsl", glsl::lighting_fs}},
-                    WithShading::Yes)});
+      {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}), std::move(fragment)});
   return programs_.emplace(configuration, std::move(program)).first->second;
 }
 
@@ -263,10 +252,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   shader.set("u_shadow_normal_bias", options.normal_bias);
   shader.set("u_shadow_normal_angle", shader_code(options.normal_bias_angle));
   shader.set("u_shadow_rpdb_epsilon", receiver_plane_epsilon(shadows.format));
-  shader.set("u_shadow_pcf_size", options.pcf_size);
-  shader.set("u_shadow_poisson_samples", options.poisson_samples);
-  shader.set("u_shadow_filter_radius", options.filter_radius);
-  shader.set("u_shadow_pcss_max_radius", options.pcss_max_radius);
+  options.filter->set_uniforms(shader, options.filter_values);
   shader.set("u_vsm_min_variance", options.vsm.min_variance);
   shader.set("u_vsm_bleed_reduction", options.vsm.bleed_reduction);
   shader.set("u_evsm_exponents", options.vsm.exponents);
@@ -299,13 +285,13 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(DUO_BINDING_MATERIALS), extras.materials);
   // Planar shadows: the masks take the depth maps' unit (the variant reads no map).
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), extras.planar_masks != 0 ? extras.planar_masks : shadows.maps_2d.get());
-  const auto moment_unit = GLuint(moments::DUO_UNIT_MOMENT_MAPS);
+  const auto moment_unit = GLuint(shared::DUO_UNIT_MOMENT_MAPS);
   glBindTextureUnit(moment_unit, extras.moments != nullptr ? extras.moments->moments.get() : 0);
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_CUBE), shadows.cubes.get());
   // Filtered cube taps cross face edges (shadow_map.glsl): bilinear footprints there take the neighbour face's texels.
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-  const auto compare_2d = GLuint(shadow_shared::DUO_UNIT_SHADOW_2D_COMPARE);
-  const auto compare_cube = GLuint(shadow_shared::DUO_UNIT_SHADOW_CUBE_COMPARE);
+  const auto compare_2d = GLuint(shared::DUO_UNIT_SHADOW_2D_COMPARE);
+  const auto compare_cube = GLuint(shared::DUO_UNIT_SHADOW_CUBE_COMPARE);
   glBindTextureUnit(compare_2d, shadows.maps_2d.get());
   glBindTextureUnit(compare_cube, shadows.cubes.get());
   glBindSampler(compare_2d, compare_sampler_.get());
@@ -313,7 +299,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glBindTextureUnit(GLuint(DUO_UNIT_ENVIRONMENT), equirect.get());
   glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), extras.ambient_occlusion);
   shader.set("u_ambient_occlusion_on", extras.ambient_occlusion != 0);
-  glBindTextureUnit(GLuint(reflection_shared::DUO_UNIT_REFLECTION), extras.reflection);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION), extras.reflection);
   shader.set("u_reflection_on", extras.reflection != 0);
   glUseProgram(shader.get());
   glBindVertexArray(no_vertices_.get());
@@ -323,7 +309,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   for (int unit = 0; unit <= DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
   glBindTextureUnit(moment_unit, 0);
   glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), 0);
-  glBindTextureUnit(GLuint(reflection_shared::DUO_UNIT_REFLECTION), 0);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION), 0);
   for (GLuint unit : {compare_2d, compare_cube}) {
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);

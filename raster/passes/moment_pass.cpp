@@ -81,10 +81,11 @@ std::vector<float> moment_blur_weights(float width) {
   return weights;
 }
 
-void require_moment_views(const std::vector<Light>& lights, const std::vector<LightView>& views, MomentKind kind) {
+void require_moment_views(const std::vector<Light>& lights, const std::vector<LightView>& views,
+                          const ShadowFilterType& filter) {
   for (std::size_t i = 0; i < views.size() && i < lights.size(); ++i)
     if (views[i].kind == shared::DUO_SHADOW_CUBE)
-      throw InputError(std::string("shadow.filter=") + (kind == MomentKind::Vsm ? "vsm" : "evsm") +
+      throw InputError("shadow.filter=" + filter.name +
                        ": point lights are not supported (cube moment maps are not implemented): light '" +
                        lights[i].name + "' needs a cube map (point and area lights, spots wider than " +
                        std::to_string(int(kMaxSpotHalfAngleDeg)) + "°)");
@@ -98,7 +99,7 @@ MomentMaps allocate_moment_maps(const VsmOptions& options, int resolution, int l
     throw InputError(std::to_string(layers) + " moment maps exceed the GL limit of " + std::to_string(max_layers) +
                      " array layers");
   MomentMaps maps;
-  maps.kind = options.kind;
+  maps.filter = options.filter;
   maps.resolution = resolution;
   maps.layers = std::max(layers, 1);
   maps.levels = options.mipmaps ? int(std::log2(double(resolution))) + 1 : 1;
@@ -116,12 +117,23 @@ MomentMaps allocate_moment_maps(const VsmOptions& options, int resolution, int l
   return maps;
 }
 
-MomentPass::MomentPass()
-    : render_program_(gl::Program::build(
-          "moments", {shader_stage(GL_VERTEX_SHADER, {{"moments_vs.glsl", glsl::moments_vs}}),
-                      shader_stage(GL_FRAGMENT_SHADER, {{"moments_shared.glsl", glsl::moments_shared},
-                                                        {"moments_fs.glsl", glsl::moments_fs}})})),
-      no_vertices_(gl::create_vertex_array()) {}
+MomentPass::MomentPass() : no_vertices_(gl::create_vertex_array()) {
+  for (const ShadowFilterType& f : shadow_filters())  // every moment filter's program now, so a bad shader fails at startup
+    if (f.moments()) render_program(f);
+}
+
+const gl::Program& MomentPass::render_program(const ShadowFilterType& filter) const {
+  auto it = render_programs_.find(filter.name);
+  if (it != render_programs_.end()) return it->second;
+  gl::Stage fragment = shader_stage(GL_FRAGMENT_SHADER, {{"moments_shared.glsl", glsl::moments_shared},
+                                                         {"moment pass", "#define DUO_MOMENT_PASS\n"}});
+  for (std::string_view part : filter.glsl) fragment.parts.push_back({filter.name, part});
+  fragment.parts.push_back({"moments_fs.glsl", glsl::moments_fs});
+  gl::Program program = gl::Program::build(
+      "moments (" + filter.name + ")",
+      {shader_stage(GL_VERTEX_SHADER, {{"moments_vs.glsl", glsl::moments_vs}}), std::move(fragment)});
+  return render_programs_.emplace(filter.name, std::move(program)).first->second;
+}
 
 void MomentPass::render(const GpuScene& scene, const LightView& view, const VsmOptions& options, MomentMaps& maps,
                         int layer) const {
@@ -138,18 +150,16 @@ void MomentPass::render(const GpuScene& scene, const LightView& view, const VsmO
 
   // Texels no caster covers hold the moments of the far plane, d = 1: every
   // receiver is in front of them.
-  const bool evsm = options.kind == MomentKind::Evsm;
-  const glm::vec4 far = evsm ? moments::evsm_moments(1.0f, options.exponents)
-                             : glm::vec4(moments::vsm_moments(1.0f, 0.0f, 0.0f), 0.0f, 0.0f);
+  const glm::vec4 far = options.filter->far_moments(options);
   glClearNamedFramebufferfv(fbo.get(), GL_COLOR, 0, &far.x);
   const float far_depth = 1.0f;
   glClearNamedFramebufferfv(fbo.get(), GL_DEPTH, 0, &far_depth);
 
-  render_program_.set("u_light_view_projection", view.view_projection);
-  render_program_.set("u_moment_matrix", moment_matrix(view));
-  render_program_.set("u_moments_kind", evsm ? moments::DUO_MOMENTS_EVSM : moments::DUO_MOMENTS_VSM);
-  render_program_.set("u_exponents", options.exponents);
-  glUseProgram(render_program_.get());
+  const gl::Program& program = render_program(*options.filter);
+  program.set("u_light_view_projection", view.view_projection);
+  program.set("u_moment_matrix", moment_matrix(view));
+  program.set("u_evsm_exponents", options.exponents);
+  glUseProgram(program.get());
   scene.draw();
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -194,14 +204,14 @@ void MomentPass::blur(const VsmOptions& options, MomentMaps& maps, int layer) co
   auto pass = [&](GLuint source, int source_layer, GLuint target, int target_layer, int horizontal) {
     const gl::Framebuffer fbo = layer_framebuffer(target, target_layer, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-    glBindTextureUnit(GLuint(moments::DUO_UNIT_MOMENT_BLUR), source);
+    glBindTextureUnit(GLuint(shared::DUO_UNIT_MOMENT_BLUR), source);
     program.set("u_layer", source_layer);
     program.set("u_horizontal", horizontal);
     glDrawArrays(GL_TRIANGLES, 0, 3);
   };
   pass(maps.moments.get(), layer, maps.scratch.get(), 0, 1);
   pass(maps.scratch.get(), 0, maps.moments.get(), layer, 0);
-  glBindTextureUnit(GLuint(moments::DUO_UNIT_MOMENT_BLUR), 0);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_MOMENT_BLUR), 0);
   glBindVertexArray(0);
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

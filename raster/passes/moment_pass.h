@@ -1,7 +1,8 @@
 #pragma once
-// Moment pass: renders one light's moment shadow map for VSM or EVSM
-// (raster/shadow/vsm_options.h) — the moments of the nearest caster's linear
-// depth, (d, d²) or the four EVSM warps — then filters it with a separable
+// Moment pass: renders one light's moment shadow map for a moment filter
+// (raster/shadow/filters/: vsm, evsm, msm; raster/shadow/vsm_options.h) — the
+// moments of the nearest caster's linear depth, as the filter defines them —
+// then filters it with a separable
 // Gaussian (two full-screen passes through a scratch layer), so the lighting
 // pass's bilinear lookups (raster/shaders/shadow_vsm.glsl) see filtered
 // moments; optional mipmaps once every layer is done. No depth bias: the
@@ -31,7 +32,7 @@
 namespace duo::raster {
 
 struct MomentMaps {
-  MomentKind kind = MomentKind::Vsm;
+  const ShadowFilterType* filter = nullptr;  // the moment filter they were allocated for
   int resolution = 0;  // texels per side
   int layers = 0;
   int levels = 1;       // mip levels (1 without mipmaps)
@@ -58,7 +59,8 @@ std::vector<float> moment_blur_weights(float width);
 // Throws InputError "shadow.filter=vsm: point lights are not supported (cube
 // moment maps are not implemented): light '…' …" for the first light whose
 // view is a cube. `views` as ShadowMaps::views.
-void require_moment_views(const std::vector<Light>& lights, const std::vector<LightView>& views, MomentKind kind);
+void require_moment_views(const std::vector<Light>& lights, const std::vector<LightView>& views,
+                          const ShadowFilterType& filter);
 
 // Storage for `layers` maps of resolution² in the options' format; throws
 // InputError when it exceeds the GL limits (queried, not assumed).
@@ -91,7 +93,10 @@ class MomentPass {
   // constants of its shader), compiled on first use.
   const gl::Program& blur_program(const std::vector<float>& weights) const;
 
-  gl::Program render_program_;
+  // The render program of a moment filter (its shadow_filter_moments), by name.
+  const gl::Program& render_program(const ShadowFilterType& filter) const;
+
+  mutable std::map<std::string, gl::Program> render_programs_;
   mutable std::map<std::string, gl::Program> blur_programs_;  // by their weights' source; used inside a Session only
   gl::VertexArray no_vertices_;  // the blur's full-screen triangle needs a vertex array, even an empty one
 };

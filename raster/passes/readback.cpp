@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 
 namespace duo::raster {
 namespace {

@@ -53,7 +53,7 @@ void bind_gbuffer(const GBuffer& gbuffer) {
 
 void unbind_units() {
   for (int unit = 0; unit <= shared::DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
-  glBindTextureUnit(GLuint(DUO_UNIT_REFLECTION_CUBE), 0);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION_CUBE), 0);
 }
 
 void check_complete(GLuint fbo, const char* what) {
@@ -112,11 +112,6 @@ gl::Texture upload_cube(const CubeImage& cube) {
 }
 
 ReflectionPass::ReflectionPass() : no_vertices_(gl::create_vertex_array()) {
-  GLint units = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-  if (units <= DUO_UNIT_REFLECTION_CUBE)
-    throw RuntimeFailure("reflections need texture unit " + std::to_string(DUO_UNIT_REFLECTION_CUBE) +
-                         "; GL_MAX_TEXTURE_IMAGE_UNITS is " + std::to_string(units));
   const gl::SourcePart shared_part{"reflection_shared.glsl", glsl::reflection_shared};
   const gl::SourcePart environment{"reflection_environment.glsl", glsl::reflection_environment};
   const gl::Stage fullscreen = shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}});
@@ -182,7 +177,7 @@ void ReflectionPass::apply_cube(const GBuffer& gbuffer, const Scene& scene, cons
                                 std::uint32_t object_id) const {
   gl::bind_fullscreen_target(out.framebuffer.get(), out.width, out.height);
   bind_gbuffer(gbuffer);
-  glBindTextureUnit(GLuint(DUO_UNIT_REFLECTION_CUBE), cube.cube);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION_CUBE), cube.cube);
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // bilinear taps at face edges blend across the seam
   apply_.set("u_mode", DUO_REFLECTION_CUBE);
   apply_.set("u_object", unsigned(object_id));

@@ -4,9 +4,6 @@
 
 const int DUO_AO_BAKE_BATCH = 16;               // depth maps per accumulation draw (layers of one array)
 const int DUO_AO_BAKE_ATTRIBUTE_LIGHTMAP = 4;   // vec2: the corner's atlas position, texels
-const int DUO_UNIT_AO_BAKE_MAPS = 0;            // sampler2DArray: the batch's depth maps
-const int DUO_UNIT_AO_BAKE_SUMS = 1;            // sampler2D RGBA32F: (Σ V·cos, Σ cos, batches, 0) per bake point
-const int DUO_UNIT_AO_BAKE_LIGHTMAP = 2;        // sampler2D R32F: the dilated lightmap, bilinear
 
 #ifdef GL_core_profile
 uniform mat4 u_map_matrix[DUO_AO_BAKE_BATCH];  // world → map clip space (orthographic: w = 1, z in [0, 1])

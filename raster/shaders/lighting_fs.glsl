@@ -1,17 +1,18 @@
 // Lighting pass: resolves the G-buffer with the shared shading contract
 // (common/shading/shading.glsl, prepended) and the shadow lookups (prepended:
-// the program variant's shadow configuration, DUO_SHADOW_FILTER and the
-// DUO_SHADOW_* switches written by raster/passes/lighting_pass.cpp, then
-// shadow_map.glsl, shadow_receiver.glsl, one file per filter, and the moment
-// lookups moments_shared.glsl and shadow_vsm.glsl). Also writes each light's
-// visibility, four lights per target.
+// the program variant's shadow configuration, written by
+// raster/passes/lighting_pass.cpp, then shadow_map.glsl, shadow_receiver.glsl,
+// the moment lookups moments_shared.glsl, shadow_vsm.glsl and
+// moment_lookup.glsl, and the chosen filter's parts, raster/shadow/filters/,
+// which define shadow_filter). Also writes each light's visibility, four
+// lights per target.
 //
 // What the frame lacks is compiled out: DUO_FRAME_PHONG and DUO_FRAME_MIRROR
 // (its material types) and DUO_SHADOW_MAPS_2D, _CUBE (its map kinds, shadow_map.glsl).
 //
 // Techniques other than the depth-map filters (constants of the variant):
-//   DUO_SHADOW_FILTER_VSM / _EVSM: one lookup of the light's moment map
-//     (u_moment_maps, layer s.layer) through u_moment_matrices[i], no bias;
+//   DUO_SHADOW_MOMENTS: the filter reads the light's moment map
+//     (moment_lookup.glsl), no bias;
 //   DUO_SHADOW_PLANAR: planar projected shadows (raster/passes/planar_pass.h):
 //     the light's visibility mask, at this pixel, is bound in place of the
 //     depth maps on DUO_UNIT_SHADOW_2D (layer i): 0 where a caster's
@@ -36,14 +37,6 @@ uniform vec3 u_camera_forward;         // unit
 uniform vec3 u_camera_right;           // unit right × tan(vfov/2)·aspect
 uniform vec3 u_camera_up;              // unit up × tan(vfov/2)
 uniform vec2 u_film_size;              // pixels of the frame drawn: the G-buffer's (aa × the image's)
-
-// Moment maps (vsm, evsm): raster/shadow/vsm_options.h.
-layout(binding = DUO_UNIT_MOMENT_MAPS) uniform sampler2DArray u_moment_maps;
-uniform mat4 u_moment_matrices[DUO_MAX_LIGHTS];  // moment_matrix() of each light's standard-depth view
-uniform float u_vsm_min_variance;                // d² units
-uniform float u_vsm_bleed_reduction;             // [0, 1)
-uniform vec2 u_evsm_exponents;                   // [c₊, c₋], clamped to the format
-uniform float u_pixel_angle;                     // 2·tan(vfov/2)/film height: a pixel's footprint per unit distance
 
 // Cascaded shadow maps (DUO_SHADOW_CASCADES variants; raster/shadow/cascades.h,
 // shadow_cascade.glsl): per light, std140, mirrored by CascadeBlockEntry in
@@ -74,26 +67,14 @@ vec3 frame_environment(vec3 d) {
 
 // The visibility of map `s` (light i's, or one of its cascades), by the configured filter.
 float map_visibility(int i, ShadowParams s, vec3 p, vec3 n, vec3 wi, float camera_distance) {
-  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_VSM || DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_EVSM) {
-    if (s.kind != DUO_SHADOW_2D) return 1.0;  // cube lights are rejected before rendering
-    float lod = 0.0;
-    if (DUO_VSM_MIPMAPS) {  // the level whose texel is the pixel's footprint on the receiver
-      float texel = s.extent.x / u_shadow_resolution;
-      if (s.perspective != 0) texel *= max(dot(p - s.eye, s.forward), 0.0);
-      lod = max(log2(max(camera_distance * u_pixel_angle, 1e-30) / max(texel, 1e-30)), 0.0);
-    }
-    if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_VSM)
-      return shadow_vsm_2d_lod(u_moment_maps, s.layer, u_moment_matrices[i], p, lod, u_vsm_min_variance,
-                               u_vsm_bleed_reduction);
-    return shadow_evsm_2d_lod(u_moment_maps, s.layer, u_moment_matrices[i], p, lod, u_evsm_exponents,
-                              u_vsm_min_variance, u_vsm_bleed_reduction);
-  }
+#if DUO_SHADOW_MOMENTS
+  if (s.kind != DUO_SHADOW_2D) return 1.0;  // cube lights are rejected before rendering
+  return shadow_filter(i, s, p, moment_lod(s, p, camera_distance));
+#else
   ShadowCoord c;
   if (!shadow_coord(s, p, n, wi, c)) return 1.0;
-  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCF) return shadow_pcf(s, c);
-  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_POISSON) return shadow_poisson(s, c);
-  if (DUO_SHADOW_FILTER == DUO_SHADOW_FILTER_PCSS) return shadow_pcss(s, c);
-  return shadow_hard(c);
+  return shadow_filter(s, c);
+#endif
 }
 
 // Light i's cascade count (DUO_SHADOW_CASCADES variants; 1 otherwise).

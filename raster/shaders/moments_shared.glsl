@@ -6,16 +6,6 @@
 //
 // d is the light's linear depth in [0, 1] (moment_matrix's z row).
 
-const int DUO_MOMENTS_VSM = 0;   // (d, d²), RG
-const int DUO_MOMENTS_EVSM = 1;  // (e^{c₊d'}, e^{2c₊d'}, −e^{−c₋d'}, e^{−2c₋d'}), RGBA, d' = 2d − 1
-
-// Texture units: the lighting pass's moment maps (sampler2DArray, bilinear),
-// and the blur's source inside the moment pass. Past the units of
-// raster_shared.glsl (0-11) and shadow_shared.glsl (12, 13), so a unit has
-// one meaning in every pass; 15 is the last of GL 4.5's guaranteed 16.
-const int DUO_UNIT_MOMENT_MAPS = 14;
-const int DUO_UNIT_MOMENT_BLUR = 15;
-
 // Widest blur: radius 31 texels (63 taps), the size of the weights uniform.
 const int DUO_MOMENTS_MAX_BLUR_RADIUS = 31;
 

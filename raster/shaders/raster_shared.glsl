@@ -24,20 +24,30 @@ const int DUO_GBUFFER_COUNT = 4;
 // where a one-sided emitter is seen from behind (it is dark there).
 const int DUO_MATERIAL_DARK_BACK = 1073741824;  // 2^30
 
-// Texture units the lighting pass reads: the G-buffer attachments on
-// DUO_UNIT_GBUFFER + attachment, then the two shadow-map arrays and the
-// environment map. Nine units, well inside GL 4.5's guaranteed 16 per stage.
-const int DUO_UNIT_GBUFFER = 0;      // 0-3 (and 4: the msaa unpack's depth)
-const int DUO_UNIT_SHADOW_2D = 6;    // sampler2DArray: one layer per directional or spot light
-const int DUO_UNIT_SHADOW_CUBE = 7;  // samplerCubeArray: one cube per point or area light (and wide spot)
-const int DUO_UNIT_AMBIENT_OCCLUSION = 16;  // sampler2D: R32F at the G-buffer's size (raster/ao/ao_options.h)
-const int DUO_UNIT_ENVIRONMENT = 8;  // sampler2D: the equirect map (RGB32F, bilinear, repeat in u, clamp in v)
-
-// Texture units the resolve pass (aa > 1) reads besides the G-buffer's: the
-// lighting pass's beauty and visibility targets. Apart from the lighting
-// pass's units, so a unit has one meaning in every pass.
-const int DUO_UNIT_RESOLVE_BEAUTY = 9;       // sampler2D
-const int DUO_UNIT_RESOLVE_VISIBILITY = 10;  // sampler2D: 10 and 11, lights 0-3 and 4-7
+// Texture units: the one table of every pass's units, each with one meaning
+// in every pass. A sampler's binding must be below
+// GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (GL 4.5 §7.10; at least 80), which
+// RenderDevice checks against DUO_UNIT_COUNT at start-up; how many one stage
+// reads at once (at most GL_MAX_TEXTURE_IMAGE_UNITS, at least 16; the lighting
+// pass reads 11) the linker checks.
+const int DUO_UNIT_GBUFFER = 0;              // 0-3, + DUO_GBUFFER_*; 4: the msaa unpack's depth
+const int DUO_UNIT_SHADOW_2D = 6;            // sampler2DArray: one layer per directional or spot light
+const int DUO_UNIT_SHADOW_CUBE = 7;          // samplerCubeArray: one cube per point or area light (and wide spot)
+const int DUO_UNIT_ENVIRONMENT = 8;          // sampler2D: the equirect map (RGB32F, bilinear, repeat in u, clamp in v)
+const int DUO_UNIT_RESOLVE_BEAUTY = 9;       // resolve pass (aa > 1): the lighting pass's beauty
+const int DUO_UNIT_RESOLVE_VISIBILITY = 10;  // resolve pass: 10 and 11, lights 0-3 and 4-7
+const int DUO_UNIT_SHADOW_2D_COMPARE = 12;   // sampler2DArrayShadow: the 2D maps through the comparison sampler
+const int DUO_UNIT_SHADOW_CUBE_COMPARE = 13; // samplerCubeArrayShadow
+const int DUO_UNIT_MOMENT_MAPS = 14;         // sampler2DArray: the moment filters' maps, bilinear
+const int DUO_UNIT_MOMENT_BLUR = 15;         // the moment pass's blur source
+const int DUO_UNIT_AMBIENT_OCCLUSION = 16;   // sampler2D: R32F at the G-buffer's size (raster/ao/ao_options.h)
+const int DUO_UNIT_REFLECTION = 17;          // sampler2D: RGBA32F mirror radiance at the G-buffer's size
+const int DUO_UNIT_REFLECTION_CUBE = 18;     // samplerCube: the environment's or a probe's cube (reflection_apply_fs)
+const int DUO_UNIT_AO_SOURCE = 19;           // screen-space AO blur: the raw or half-blurred estimate, R32F
+const int DUO_UNIT_AO_BAKE_MAPS = 20;        // AO bake: sampler2DArray, the batch's depth maps
+const int DUO_UNIT_AO_BAKE_SUMS = 21;        // AO bake: sampler2D RGBA32F, (Σ V·cos, Σ cos, batches, 0) per bake point
+const int DUO_UNIT_AO_BAKE_LIGHTMAP = 22;    // AO bake: sampler2D R32F, the dilated lightmap, bilinear
+const int DUO_UNIT_COUNT = 23;               // one past the highest unit
 
 // Outputs of the resolve pass, in draw-buffer order: the image-size targets
 // readback copies (raster/passes/readback.h), each the block mean of its

@@ -204,7 +204,7 @@ float shadow_tap_depth(ShadowCoord c, vec2 offset) {
 // The lookup direction of position st (texels) on the receiver's cube face.
 // A texel centre's direction has its face's axis as the strict major
 // component, so GL samples that face: the hard filter's receiver-plane tap
-// (shadow_hard.glsl) picks its texel on the face its depth gradient belongs
+// (raster/shadow/filters/hard.glsl) picks its texel on the face its depth gradient belongs
 // to, also where the receiver's own direction lies on an edge between faces.
 vec3 shadow_face_direction(ShadowCoord c, vec2 st) { return c.face_origin + st.x * c.s_step + st.y * c.t_step; }
 

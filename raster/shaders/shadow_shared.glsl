@@ -3,15 +3,6 @@
 // and included into C++ by raster/shaders/shadow_shared.h (the trick of
 // raster_shared.glsl). Keep to plain `const int` declarations.
 
-// Shadow filters, the lighting pass's u_shadow.filter (ShadowFilter in
-// raster/shadow/shadow_options.h).
-const int DUO_SHADOW_FILTER_HARD = 0;
-const int DUO_SHADOW_FILTER_PCF = 1;
-const int DUO_SHADOW_FILTER_POISSON = 2;
-const int DUO_SHADOW_FILTER_PCSS = 3;
-const int DUO_SHADOW_FILTER_VSM = 4;   // moment maps (raster/passes/moment_pass.h, shadow_vsm.glsl)
-const int DUO_SHADOW_FILTER_EVSM = 5;
-
 // Units of the receiver-side constant bias (BiasLength::Unit).
 const int DUO_SHADOW_LENGTH_WORLD = 0;   // world units along the direction to the light
 const int DUO_SHADOW_LENGTH_TEXELS = 1;  // texel world sizes at the receiver
@@ -28,17 +19,9 @@ const int DUO_SHADOW_DEPTH_UNORM16 = 0;
 const int DUO_SHADOW_DEPTH_UNORM24 = 1;
 const int DUO_SHADOW_DEPTH_FLOAT32 = 2;
 
-// Texture units of the same shadow-map textures through comparison samplers
-// (GL_COMPARE_REF_TO_TEXTURE, bilinear): the PCF-family taps. The raw units
-// DUO_UNIT_SHADOW_2D/CUBE (raster_shared.glsl) keep nearest, uncompared reads
-// for the hard filter and the PCSS blocker search. Apart from every other
-// pass's units, so a unit has one meaning everywhere.
-const int DUO_UNIT_SHADOW_2D_COMPARE = 12;    // sampler2DArrayShadow
-const int DUO_UNIT_SHADOW_CUBE_COMPARE = 13;  // samplerCubeArrayShadow
-
 // Limits of the filters' settings, checked by ShadowOptions::read.
 const int DUO_PCF_MAX_SIZE = 9;          // taps per side
-const int DUO_POISSON_MAX_SAMPLES = 64;  // entries of the disk table (shadow_poisson.glsl)
+const int DUO_POISSON_MAX_SAMPLES = 64;  // entries of the disk table (shadow_disk.glsl)
 
 // Cascaded shadow maps: the uniform-block binding of the per-light cascade
 // parameters (lighting_fs.glsl's CascadeBlock, std140).

@@ -10,7 +10,7 @@
 //                reaches 90°, and both sides when two-sided).
 // Lights with a size (radius, angular_radius_deg, an area light's quad) are
 // shadowed from their centre; the PCSS filter widens the penumbra by
-// LightView::light_size (raster/shaders/shadow_pcss.glsl), the other filters
+// LightView::light_size (raster/shadow/filters/pcss.glsl), the other filters
 // do not see the size.
 // A spot wider than kMaxSpotHalfAngleDeg uses the cube too: one perspective
 // map of 2·80° already spends its texels at the rim (tan 80° ≈ 5.7 times the

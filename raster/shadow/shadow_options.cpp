@@ -39,20 +39,17 @@ float in_range(Settings& settings, std::string_view key, float fallback, float l
   return value;
 }
 
-// Read as a number so 3.5 is rejected rather than truncated.
-int integer(Settings& settings, std::string_view key, int fallback, int lo, int hi, const char* what) {
-  const double value = settings.get<double>(key, double(fallback));
-  if (!(value >= lo && value <= hi) || value != std::floor(value))
-    bad(key, number(value), "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + " (" +
-                                what + ")");
-  return int(value);
-}
-
 // A setting that belongs to a method or filter not in use is a contradiction,
 // not a silent no-op (it is still marked read, so the message is this one).
 void require_in_use(const Settings& settings, std::string_view key, bool in_use, const std::string& needs) {
   if (settings.contains(key) && !in_use)
     throw InputError("--set " + std::string(key) + ": only applies with " + needs);
+}
+
+void refuse_with_planar(const Settings& settings, const std::string& key) {
+  if (settings.contains(key))
+    throw InputError("--set " + key +
+                     " contradicts --set shadow.technique=planar: planar projected shadows render no shadow map");
 }
 
 BiasMethods parse_bias(Settings& settings, const BiasMethods& fallback) {
@@ -137,11 +134,45 @@ BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fal
   return length;
 }
 
+// The registered filter shadow.filter names ("must be one of …" otherwise).
+const ShadowFilterType* read_filter(Settings& settings, const ShadowFilterType* fallback) {
+  const std::string name = settings.get<std::string>("shadow.filter", fallback->name);
+  if (const ShadowFilterType* f = find_shadow_filter(name)) return f;
+  std::string names;
+  for (const ShadowFilterType& f : shadow_filters()) names += (names.empty() ? "" : ", ") + f.name;
+  bad("shadow.filter", name, "must be one of " + names);
+}
+
+bool reads_setting(const ShadowFilterType& filter, std::string_view key) {
+  for (const FilterSetting& s : filter.settings)
+    if (s.spec.key == key) return true;
+  return false;
+}
+
+// "vsm or evsm or msm": the filters that render moment maps.
+std::string moment_filter_names() {
+  std::string names;
+  for (const ShadowFilterType& f : shadow_filters())
+    if (f.moments()) names += (names.empty() ? "" : " or ") + f.name;
+  return names;
+}
+
+// The chosen filter's own settings, each defaulting to the preset's value
+// where it has one; another filter's, given explicitly, is a contradiction.
+FilterValues read_filter_values(Settings& settings, const ShadowFilterType& filter, const FilterValues& preset) {
+  for (const ShadowFilterType& other : shadow_filters())
+    for (const FilterSetting& s : other.settings)
+      require_in_use(settings, s.spec.key, reads_setting(filter, s.spec.key),
+                     "shadow.filter=" + filters_reading(s.spec.key));
+  FilterValues values;
+  for (const FilterSetting& s : filter.settings)
+    values.set(s.spec.key, read_setting(settings, s.spec, preset.has(s.spec.key) ? preset.at(s.spec.key)
+                                                                                  : nlohmann::json()));
+  return values;
+}
+
 constexpr std::pair<std::string_view, ShadowTechnique> kTechniques[] = {
     {"shadow_map", ShadowTechnique::ShadowMap}, {"planar", ShadowTechnique::Planar}};
-constexpr std::pair<std::string_view, ShadowFilter> kFilters[] = {
-    {"hard", ShadowFilter::Hard}, {"pcf", ShadowFilter::Pcf}, {"poisson", ShadowFilter::Poisson},
-    {"pcss", ShadowFilter::Pcss}, {"vsm", ShadowFilter::Vsm}, {"evsm", ShadowFilter::Evsm}};
 constexpr std::pair<std::string_view, CullMode> kCulls[] = {
     {"none", CullMode::None}, {"back", CullMode::Back}, {"front", CullMode::Front}};
 constexpr std::pair<std::string_view, BiasSide> kSides[] = {{"receiver", BiasSide::Receiver},
@@ -151,7 +182,6 @@ constexpr std::pair<std::string_view, NormalBiasAngle> kAngles[] = {
 
 }  // namespace
 
-std::string to_string(ShadowFilter filter) { return setting_name(filter, kFilters); }
 std::string to_string(ShadowTechnique technique) { return setting_name(technique, kTechniques); }
 std::string to_string(DepthFormat format) { return setting_name(format, kDepthFormats); }
 std::string to_string(CullMode cull) { return setting_name(cull, kCulls); }
@@ -206,15 +236,13 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     for (const char* key : {"shadow.resolution", "shadow.depth_format", "shadow.reversed_z", "shadow.cull",
                             "shadow.bias", "shadow.polygon_offset_factor", "shadow.polygon_offset_units",
                             "shadow.slope_bias_clamp", "shadow.slope_bias_in_shader", "shadow.constant_bias",
-                            "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.bias_side", "shadow.filter", "shadow.pcf_size",
-                            "shadow.poisson_samples", "shadow.filter_radius", "shadow.pcss_max_radius",
-                            "shadow.moments_format", "shadow.vsm_blur", "shadow.vsm_mipmaps",
-                            "shadow.vsm_min_variance", "shadow.vsm_bleed_reduction", "shadow.evsm_exponents",
+                            "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.bias_side", "shadow.filter",
                             "shadow.cascades", "shadow.cascade_lambda", "shadow.cascade_fit", "shadow.cascade_snap",
                             "shadow.cascade_blend"})
-      if (settings.contains(key))
-        throw InputError("--set " + std::string(key) +
-                         " contradicts --set shadow.technique=planar: planar projected shadows render no shadow map");
+      refuse_with_planar(settings, key);
+    for (const ShadowFilterType& f : shadow_filters())
+      for (const FilterSetting& s : f.settings) refuse_with_planar(settings, s.spec.key);
+    for (const SettingSpec& s : moment_map_settings()) refuse_with_planar(settings, s.key);
     ShadowOptions planar;  // the plain defaults, so reports and program variants show no map settings
     planar.preset = o.preset;
     planar.technique = ShadowTechnique::Planar;
@@ -229,7 +257,7 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   if (!(resolution >= 128.0 && resolution <= 8192.0) || !power_of_two)
     bad("shadow.resolution", number(resolution), "must be a power of two from 128 to 8192 (texels)");
   o.resolution = int(resolution);
-  o.filter = named_setting(settings, "shadow.filter", d.filter, kFilters);
+  o.filter = read_filter(settings, d.filter);
   // Moment maps store filtered depth moments: no depth format, no depth
   // bias (the variance floor replaces it), no culling, no reversed depth.
   // Given explicitly these contradict the filter; from a preset they are
@@ -242,14 +270,12 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
                             "shadow.normal_bias_angle", "shadow.bias_side"})
       if (settings.contains(key))
         throw InputError("--set " + std::string(key) + " contradicts --set shadow.filter=" +
-                         raster::to_string(o.filter) +
-                         ": moment shadow maps have no depth format, depth bias, culling or reversed depth "
+                         o.filter->name + ": moment shadow maps have no depth format, depth bias, culling or reversed depth "
                          "(shadow.vsm_min_variance plays the bias's part)");
-    o.vsm = VsmOptions::read(settings, o.filter == ShadowFilter::Vsm ? MomentKind::Vsm : MomentKind::Evsm);
+    o.vsm = VsmOptions::read(settings, *o.filter);
   } else {
-    for (const char* key : {"shadow.moments_format", "shadow.vsm_blur", "shadow.vsm_mipmaps", "shadow.vsm_min_variance",
-                            "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
-      require_in_use(settings, key, false, "shadow.filter=vsm or evsm");
+    for (const SettingSpec& s : moment_map_settings())
+      require_in_use(settings, s.key, false, "shadow.filter=" + moment_filter_names());
   }
   o.depth_format = named_setting(settings, "shadow.depth_format", d.depth_format, kDepthFormats);
   o.reversed_z = settings.get<bool>("shadow.reversed_z", d.reversed_z);
@@ -291,21 +317,11 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     o.bias = BiasMethods{};
     o.bias_side = BiasSide::Receiver;
   }
-  const bool disk = o.filter == ShadowFilter::Poisson || o.filter == ShadowFilter::Pcss;
-  require_in_use(settings, "shadow.pcf_size", o.filter == ShadowFilter::Pcf, "shadow.filter=pcf");
-  require_in_use(settings, "shadow.poisson_samples", disk, "shadow.filter=poisson or pcss");
-  require_in_use(settings, "shadow.filter_radius", o.filter == ShadowFilter::Poisson, "shadow.filter=poisson");
-  require_in_use(settings, "shadow.pcss_max_radius", o.filter == ShadowFilter::Pcss, "shadow.filter=pcss");
-  o.pcf_size = integer(settings, "shadow.pcf_size", d.pcf_size, 1, shadow_shared::DUO_PCF_MAX_SIZE, "taps per side");
-  if (o.pcf_size % 2 == 0) bad("shadow.pcf_size", std::to_string(o.pcf_size), "must be odd (taps centred on the receiver)");
-  o.poisson_samples = integer(settings, "shadow.poisson_samples", d.poisson_samples, 1,
-                              shadow_shared::DUO_POISSON_MAX_SAMPLES, "taps");
-  o.filter_radius = in_range(settings, "shadow.filter_radius", d.filter_radius, 0.0f, 64.0f, true, "texels");
-  o.pcss_max_radius = in_range(settings, "shadow.pcss_max_radius", d.pcss_max_radius, 0.0f, 128.0f, true, "texels");
+  o.filter_values = read_filter_values(settings, *o.filter, d.filter_values);
   o.cascades = CascadeOptions::read(settings, moments ? CascadeOptions{} : d.cascades);
   if (moments && o.cascades.count > 1)
     throw InputError("--set shadow.cascades=" + std::to_string(o.cascades.count) + " contradicts --set shadow.filter=" +
-                     raster::to_string(o.filter) + ": cascaded moment maps are not implemented (use a depth-map filter)");
+                     o.filter->name + ": cascaded moment maps are not implemented (use a depth-map filter)");
   return o;
 }
 
@@ -316,10 +332,8 @@ std::string ShadowOptions::to_string() const {
     s << "technique planar, receiver " << (planar_receiver.empty() ? "the largest planar mesh" : planar_receiver);
     return s.str();
   }
-  s << "filter " << raster::to_string(filter);
-  if (filter == ShadowFilter::Pcf) s << " " << pcf_size << "x" << pcf_size;
-  if (filter == ShadowFilter::Poisson) s << " " << poisson_samples << " taps radius " << filter_radius << " texels";
-  if (filter == ShadowFilter::Pcss) s << " " << poisson_samples << " taps max radius " << pcss_max_radius << " texels";
+  s << "filter " << filter->name;
+  if (filter->describe) s << " " << filter->describe(filter_values);
   if (moments()) {
     s << " (" << vsm.to_string() << "), resolution " << resolution;
     return s.str();

@@ -31,18 +31,10 @@
 #include "common/util/settings.h"
 #include "raster/depth_format.h"
 #include "raster/shadow/cascades.h"
+#include "raster/shadow/filters/shadow_filter.h"
 #include "raster/shadow/vsm_options.h"
 
 namespace duo::raster {
-
-enum class ShadowFilter {
-  Hard,     // one tap, nearest texel (Williams 1978)
-  Pcf,      // N×N hardware-compared bilinear taps
-  Poisson,  // Poisson-disk PCF with per-pixel rotation
-  Pcss,     // percentage-closer soft shadows (Fernando 2005)
-  Vsm,      // variance shadow maps (Donnelly & Lauritzen 2006), raster/passes/moment_pass.h
-  Evsm,     // exponential variance shadow maps (Lauritzen & McCool 2008)
-};
 
 // How shadows are made at all: shadow maps (every setting below), or planar
 // projected shadows (raster/passes/planar_pass.h), which read none of them.
@@ -208,20 +200,27 @@ struct ShadowOptions {
   BiasSide bias_side = BiasSide::Receiver;
   bool receiver_moves() const { return bias_side == BiasSide::Receiver; }
 
-  // [shadow.filter] hard | pcf | poisson | pcss | vsm | evsm. Every filter
-  // writes visibility.<light> in [0, 1]. vsm and evsm render moment maps
-  // (raster/passes/moment_pass.h) instead of depth maps: their settings are
-  // `vsm` below, and the depth map's settings (shadow.depth_format,
+  // [shadow.filter] a registered filter (raster/shadow/filters/; `duorender
+  // settings` lists them with their settings). Every filter writes
+  // visibility.<light> in [0, 1]. Moment filters (vsm, evsm, msm) render
+  // moment maps (raster/passes/moment_pass.h) instead of depth maps: their
+  // settings are `vsm` below, and the depth map's settings (shadow.depth_format,
   // reversed_z, cull, bias and the bias parameters) do not apply to them:
-  // given explicitly with vsm/evsm they are an InputError; from a preset they
-  // are ignored. Point and area lights (cube maps) are rejected with vsm/evsm.
-  ShadowFilter filter = ShadowFilter::Hard;
-  bool moments() const { return filter == ShadowFilter::Vsm || filter == ShadowFilter::Evsm; }
+  // given explicitly with a moment filter they are an InputError; from a
+  // preset they are ignored. Point and area lights (cube maps) are rejected
+  // with moment filters.
+  const ShadowFilterType* filter = &shadow_filter("hard");
+  bool moments() const { return filter->moments(); }
+
+  // The values of the filter's own settings (ShadowFilterType::settings):
+  // shadow.pcf_size, shadow.poisson_samples, … as read. A preset's may name
+  // other filters' settings too; read() keeps the chosen filter's only.
+  FilterValues filter_values;
 
   // [shadow.moments_format, shadow.vsm_blur, shadow.vsm_mipmaps,
   // shadow.vsm_min_variance, shadow.vsm_bleed_reduction, shadow.evsm_exponents]
-  // vsm, evsm: raster/shadow/vsm_options.h. Read only with those filters
-  // (given with another filter: InputError).
+  // moment filters: raster/shadow/vsm_options.h. Read only with those
+  // filters (given with another filter: InputError).
   VsmOptions vsm;
 
   // [shadow.cascades, shadow.cascade_lambda, shadow.cascade_fit,
@@ -233,27 +232,6 @@ struct ShadowOptions {
   // vsm/evsm (InputError) nor the planar technique.
   CascadeOptions cascades;
 
-  // [shadow.pcf_size] pcf: N taps per side, N odd from 1 to 9, one texel
-  // apart, each a hardware-compared bilinear tap (so N = 1 already blends
-  // 2×2 texels and the footprint is (N+1)² texels).
-  int pcf_size = 3;
-
-  // [shadow.poisson_samples] poisson, pcss: taps, 1 to 64, the first n points
-  // of a best-candidate Poisson-disk sequence (each prefix is itself well
-  // spread), rotated per pixel. PCSS uses them for the blocker search and
-  // for the filter.
-  int poisson_samples = 16;
-
-  // [shadow.filter_radius] poisson: radius of the disk, texels. > 0 and ≤ 64.
-  float filter_radius = 1.5f;
-
-  // [shadow.pcss_max_radius] pcss: the largest blocker-search and penumbra
-  // radius, texels (the search region of a point light reaches the whole map
-  // otherwise). > 0 and ≤ 128. PCSS's light size is the scene light's:
-  // radius (spot, point; an area light's √(A/π)) or tan(angular_radius_deg)
-  // (directional), see raster/shaders/shadow_pcss.glsl.
-  float pcss_max_radius = 32.0f;
-
   // Reads the settings above (shadow.preset first); throws InputError naming
   // the setting for a value out of range, an unknown name, a parameter of a
   // method or filter not in use, or a filter not available yet.
@@ -264,7 +242,6 @@ struct ShadowOptions {
   std::string to_string() const;
 };
 
-std::string to_string(ShadowFilter filter);
 std::string to_string(ShadowTechnique technique);
 std::string to_string(DepthFormat format);
 std::string to_string(CullMode cull);

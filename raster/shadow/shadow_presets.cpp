@@ -35,8 +35,8 @@ ShadowOptions filament() {
   o.normal_bias_angle = NormalBiasAngle::Sin;
   // ShadowType::PCF with SHADOW_SAMPLING_PCF_LOW: 3×3 taps of hardware
   // comparison (a 4×4-texel footprint), as shadow.pcf_size=3 does.
-  o.filter = ShadowFilter::Pcf;
-  o.pcf_size = 3;
+  o.filter = &shadow_filter("pcf");
+  o.filter_values.set("shadow.pcf_size", 3);
   return o;
 }
 
@@ -58,8 +58,8 @@ ShadowOptions unity_urp() {
   o.bias_side = BiasSide::Caster;
   // URP soft shadows on desktop: a 5×5 tent of bilinear comparisons,
   // approximated by 5×5 hardware-compared taps.
-  o.filter = ShadowFilter::Pcf;
-  o.pcf_size = 5;
+  o.filter = &shadow_filter("pcf");
+  o.filter_values.set("shadow.pcf_size", 5);
   return o;
 }
 
@@ -77,8 +77,8 @@ ShadowOptions unity_hdrp() {
   o.normal_bias_angle = NormalBiasAngle::One;
   // HDRP's default filtering quality (Medium) filters with a 5×5 PCF tent,
   // approximated by 5×5 hardware-compared taps.
-  o.filter = ShadowFilter::Pcf;
-  o.pcf_size = 5;
+  o.filter = &shadow_filter("pcf");
+  o.filter_values.set("shadow.pcf_size", 5);
   return o;
 }
 
@@ -99,9 +99,9 @@ ShadowOptions godot() {
   // Godot's default soft-shadow quality (Soft Low) takes a rotated disk of
   // taps, its radius the blur times the quality's radius: approximated by 8
   // Poisson taps over 1.5 texels times the blur.
-  o.filter = ShadowFilter::Poisson;
-  o.poisson_samples = 8;
-  o.filter_radius = 1.5f * kBlur;
+  o.filter = &shadow_filter("poisson");
+  o.filter_values.set("shadow.poisson_samples", 8);
+  o.filter_values.set("shadow.filter_radius", 1.5f * kBlur);
   // Directional shadow mode PARALLEL_4_SPLITS with splits 0.1/0.2/0.5 of the
   // shadow distance: 4 cascades. duorender has no explicit split fractions,
   // so the splits are the practical scheme's with λ = 0.6, which, when the
@@ -138,8 +138,8 @@ ShadowOptions unreal() {
   // r.Shadow.CSMReceiverBias 0.9 sets the soft transition of Unreal's depth
   // comparison, which duorender does not model. ShadowQuality 5 filters with
   // a wide PCF kernel: approximated by 5×5 hardware-compared taps.
-  o.filter = ShadowFilter::Pcf;
-  o.pcf_size = 5;
+  o.filter = &shadow_filter("pcf");
+  o.filter_values.set("shadow.pcf_size", 5);
   return o;
 }
 
@@ -157,8 +157,8 @@ ShadowOptions falcor() {
   // so the depthBias above shows only with --set shadow.filter=pcf, as does
   // its PCF kernel 5. Point and area lights then fail (no cube moment maps):
   // Falcor's CSM pass shadows directional lights only.
-  o.filter = ShadowFilter::Evsm;
-  o.pcf_size = 5;
+  o.filter = &shadow_filter("evsm");
+  o.filter_values.set("shadow.pcf_size", 5);
   return o;
 }
 

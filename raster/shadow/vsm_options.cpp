@@ -1,24 +1,12 @@
 #include "raster/shadow/vsm_options.h"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
-#include <vector>
 
 namespace duo::raster {
 namespace {
 
-float ranged_setting(Settings& settings, const char* key, float fallback, float lo, float hi, bool hi_open,
-                     const char* unit) {
-  const float value = settings.get<float>(key, fallback);
-  if (!(std::isfinite(value) && value >= lo && (hi_open ? value < hi : value <= hi))) {
-    std::ostringstream message;
-    message << "--set " << key << "=" << value << ": must be in [" << lo << ", " << hi << (hi_open ? ")" : "]") << " ("
-            << unit << ")";
-    throw InputError(message.str());
-  }
-  return value;
-}
+using Type = SettingSpec::Type;
 
 const char* format_name(MomentFormat format) {
   switch (format) {
@@ -29,52 +17,69 @@ const char* format_name(MomentFormat format) {
   return "?";
 }
 
-MomentFormat read_format(Settings& settings, MomentKind kind) {
-  const std::string fallback = kind == MomentKind::Vsm ? "rg32f" : "rgba32f";
-  const std::string name = settings.get<std::string>("shadow.moments_format", fallback);
-  if (kind == MomentKind::Vsm) {
-    if (name == "rg32f") return MomentFormat::Rg32f;
-    throw InputError("--set shadow.moments_format=" + name +
-                     ": shadow.filter=vsm stores (d, d²) in rg32f only (half floats lose d² to rounding)");
-  }
-  if (name == "rgba32f") return MomentFormat::Rgba32f;
-  if (name == "rgba16f") return MomentFormat::Rgba16f;
-  throw InputError("--set shadow.moments_format=" + name +
-                   ": shadow.filter=evsm stores four moments in rgba32f or rgba16f");
+MomentFormat format_named(const std::string& name) {
+  return name == "rg32f" ? MomentFormat::Rg32f : name == "rgba16f" ? MomentFormat::Rgba16f : MomentFormat::Rgba32f;
+}
+
+bool reads(const ShadowFilterType& filter, std::string_view key) {
+  return std::find(filter.moment_settings.begin(), filter.moment_settings.end(), key) != filter.moment_settings.end();
+}
+
+const SettingSpec& spec(std::string_view key) {
+  for (const SettingSpec& s : moment_map_settings())
+    if (s.key == key) return s;
+  throw std::logic_error("no moment-map setting " + std::string(key));
 }
 
 }  // namespace
 
-VsmOptions VsmOptions::read(Settings& settings, MomentKind kind) {
+const std::vector<SettingSpec>& moment_map_settings() {
+  static const std::vector<SettingSpec> specs = {
+      {.key = "shadow.moments_format", .type = Type::Name, .fallback = "rg32f",
+       .names = {"rg32f", "rgba32f", "rgba16f"},
+       .doc = "the moment map's format, as the filter allows: vsm rg32f; evsm rgba32f or rgba16f; msm rgba32f"},
+      {.key = "shadow.vsm_blur", .type = Type::Real, .fallback = 5.0, .lo = 0, .hi = 63, .unit = "texels",
+       .doc = "width of the separable Gaussian over the moments (σ = width/6); 0 or 1: none"},
+      {.key = "shadow.vsm_mipmaps", .type = Type::Flag, .fallback = false,
+       .doc = "build mipmaps after the blur and sample them trilinearly"},
+      {.key = "shadow.vsm_min_variance", .type = Type::Real, .fallback = 1e-6, .lo = 0, .hi = 1,
+       .unit = "squared fraction of the light's depth range", .doc = "vsm, evsm: floor of the variance, a depth bias"},
+      {.key = "shadow.vsm_bleed_reduction", .type = Type::Real, .fallback = 0.15, .lo = 0, .hi = 1, .hi_open = true,
+       .unit = "fraction of visibility cut off", .doc = "visibility p becomes linstep(a, 1, p)"},
+      {.key = "shadow.evsm_exponents", .type = Type::Reals, .fallback = {5.54, 3.0}, .lo = 0, .lo_open = true,
+       .count = 2, .doc = "evsm: [c+, c-], clamped to what the format holds"}};
+  return specs;
+}
+
+VsmOptions VsmOptions::read(Settings& settings, const ShadowFilterType& filter) {
   VsmOptions options;  // its member initialisers are the defaults
-  options.kind = kind;
-  options.format = read_format(settings, kind);
-  options.blur = ranged_setting(settings, "shadow.vsm_blur", options.blur, 0.0f, 63.0f, false, "texels");
-  options.mipmaps = settings.get<bool>("shadow.vsm_mipmaps", options.mipmaps);
-  options.min_variance = ranged_setting(settings, "shadow.vsm_min_variance", options.min_variance, 0.0f, 1.0f, false,
-                                        "squared fraction of the light's depth range");
-  options.bleed_reduction = ranged_setting(settings, "shadow.vsm_bleed_reduction", options.bleed_reduction, 0.0f, 1.0f,
-                                           true, "fraction of visibility cut off");
-  if (kind == MomentKind::Vsm) {
-    if (settings.contains("shadow.evsm_exponents"))
-      throw InputError("--set shadow.evsm_exponents: applies to shadow.filter=evsm only");
-    return options;
-  }
-  const std::vector<float> fallback = {options.exponents.x, options.exponents.y};
-  const std::vector<float> e = settings.get<std::vector<float>>("shadow.evsm_exponents", fallback);
-  if (e.size() != 2 || !(std::isfinite(e[0]) && e[0] > 0.0f) || !(std::isfinite(e[1]) && e[1] > 0.0f))
-    throw InputError("--set shadow.evsm_exponents: must be [c+, c-], two numbers > 0");
+  options.filter = &filter;
+  SettingSpec format = spec("shadow.moments_format");
+  format.names = filter.moment_formats;
+  options.format = format_named(read_setting(settings, format, filter.moment_formats.front()).get<std::string>());
+  options.blur = read_setting(settings, spec("shadow.vsm_blur")).get<float>();
+  options.mipmaps = read_setting(settings, spec("shadow.vsm_mipmaps")).get<bool>();
+  for (const char* key : {"shadow.vsm_min_variance", "shadow.vsm_bleed_reduction", "shadow.evsm_exponents"})
+    if (settings.contains(key) && !reads(filter, key))
+      throw InputError("--set " + std::string(key) + ": applies to shadow.filter=" + filters_reading(key) + " only");
+  if (reads(filter, "shadow.vsm_min_variance"))
+    options.min_variance = read_setting(settings, spec("shadow.vsm_min_variance")).get<float>();
+  if (reads(filter, "shadow.vsm_bleed_reduction"))
+    options.bleed_reduction = read_setting(settings, spec("shadow.vsm_bleed_reduction")).get<float>();
+  if (!reads(filter, "shadow.evsm_exponents")) return options;
+  const std::vector<float> asked = read_setting(settings, spec("shadow.evsm_exponents")).get<std::vector<float>>();
   const float limit = options.format == MomentFormat::Rgba16f ? kEvsmMaxExponent16f : kEvsmMaxExponent32f;
-  options.exponents = glm::min(glm::vec2(e[0], e[1]), glm::vec2(limit));
-  options.exponents_clamped = e[0] > limit || e[1] > limit;
+  options.exponents = glm::min(glm::vec2(asked[0], asked[1]), glm::vec2(limit));
+  options.exponents_clamped = asked[0] > limit || asked[1] > limit;
   return options;
 }
 
 std::string VsmOptions::to_string() const {
   std::ostringstream s;
-  s << (kind == MomentKind::Vsm ? "vsm " : "evsm ") << format_name(format) << ", blur " << blur
-    << (mipmaps ? ", mipmapped" : "") << ", min variance " << min_variance << ", bleed reduction " << bleed_reduction;
-  if (kind == MomentKind::Evsm)
+  s << filter->name << " " << format_name(format) << ", blur " << blur << (mipmaps ? ", mipmapped" : "");
+  if (reads(*filter, "shadow.vsm_min_variance")) s << ", min variance " << min_variance;
+  if (reads(*filter, "shadow.vsm_bleed_reduction")) s << ", bleed reduction " << bleed_reduction;
+  if (reads(*filter, "shadow.evsm_exponents"))
     s << ", exponents " << exponents.x << ", " << exponents.y << (exponents_clamped ? " (clamped to the format)" : "");
   return s.str();
 }

@@ -1,9 +1,11 @@
 #pragma once
 // How the rasterizer renders, filters and tests moment shadow maps
-// (raster/passes/moment_pass.h, raster/shaders/shadow_vsm.glsl). Every field
-// is read from duo::Settings under its key (in brackets); the defaults here
-// are the defaults of those settings. Which of the two techniques runs is
-// shadow.filter's business (vsm or evsm); the caller passes it to read().
+// (raster/passes/moment_pass.h, raster/shaders/shadow_vsm.glsl): the settings
+// every moment filter shares. Every field is read from duo::Settings under its
+// key (in brackets), declared once in moment_map_settings(); the defaults here
+// are the defaults of those settings. Which filter runs (vsm, evsm, msm:
+// raster/shadow/filters/) is shadow.filter's business; the caller passes it
+// to read(), and it says which formats and which of these settings apply.
 //
 // Depth d is the light's linear depth in [0, 1] over its map's depth range
 // (orthographic: the window depth; perspective: (axial distance − near) /
@@ -16,14 +18,16 @@
 //        visibility is the smaller of the two warps' Chebyshev bounds, which
 //        bleeds far less light.
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
+#include "raster/shadow/filters/shadow_filter.h"
 
 namespace duo::raster {
 
-enum class MomentKind { Vsm, Evsm };
 enum class MomentFormat { Rg32f, Rgba32f, Rgba16f };
 
 // Largest exponent whose e^{2c} (the second moment at d' = 1) a format holds:
@@ -33,10 +37,11 @@ inline constexpr float kEvsmMaxExponent16f = 5.54f;
 inline constexpr float kEvsmMaxExponent32f = 42.0f;
 
 struct VsmOptions {
-  MomentKind kind = MomentKind::Vsm;
+  const ShadowFilterType* filter = &shadow_filter("vsm");  // a moment filter
 
-  // [shadow.moments_format] rg32f (VSM, the only one: half floats cannot hold
-  // d² to the precision Chebyshev needs), rgba32f (EVSM default) or rgba16f
+  // [shadow.moments_format] the filter's formats (ShadowFilterType::
+  // moment_formats): rg32f (VSM, the only one: half floats cannot hold d² to
+  // the precision Chebyshev needs), rgba32f (EVSM default, MSM) or rgba16f
   // (EVSM, exponents clamped to 5.54 so no moment overflows).
   MomentFormat format = MomentFormat::Rg32f;
 
@@ -71,13 +76,16 @@ struct VsmOptions {
   glm::vec2 exponents{5.54f, 3.0f};
   bool exponents_clamped = false;  // the setting asked for more than the format holds
 
-  // Reads the settings of `kind`; throws InputError naming the setting for a
-  // value out of range, and for a setting of the other kind
+  // Reads the settings `filter` uses; throws InputError naming the setting
+  // for a value out of range, and for a setting the filter does not read
   // (shadow.evsm_exponents with vsm).
-  static VsmOptions read(Settings& settings, MomentKind kind);
+  static VsmOptions read(Settings& settings, const ShadowFilterType& filter);
 
   // "vsm rg32f, blur 5, min variance 1e-06, bleed reduction 0.15", for reports.
   std::string to_string() const;
 };
+
+// The declarations of the settings above, in the order read() reads them.
+const std::vector<SettingSpec>& moment_map_settings();
 
 }  // namespace duo::raster

@@ -45,14 +45,20 @@ double occlusion_estimate(const SceneBvh& bvh, glm::vec3 normal, int samples, Rn
   return double(free) / double(samples);
 }
 
+using Type = SettingSpec::Type;
+const SettingSpec kSpp{.key = "spp", .type = Type::Integer, .fallback = 16, .lo = 1, .hi = double(kMaxSamplesPerPixel),
+                       .unit = "samples per pixel stratum", .doc = "cosine-distributed occlusion rays per stratum"};
+const SettingSpec kRadius{.key = "ao.radius", .type = Type::Real,
+                          .fallback = std::numeric_limits<double>::infinity(), .lo = 0, .lo_open = true,
+                          .unit = "world units", .doc = "occluders farther than this do not occlude; ∞: any"};
+
 class AoIntegrator final : public Integrator {
  public:
   AoIntegrator(const IntegratorInputs& in, Settings& settings)
       : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), layout_(channels::standard_layout(in.scene)),
         ao_channel_(int(channels::standard(in.scene).size())) {
-    radius_ = settings.get<float>("ao.radius", std::numeric_limits<float>::infinity());
-    spp_ = settings.get_in_range<int>("spp", 16, 1, kMaxSamplesPerPixel);
-    if (!(radius_ > 0.0f)) throw InputError("--set ao.radius: must be > 0 (world units)");
+    radius_ = read_setting(settings, kRadius).get<float>();
+    spp_ = read_setting(settings, kSpp).get<int>();
   }
 
   std::vector<std::string> extra_channels() const override { return {"ao"}; }
@@ -102,6 +108,8 @@ double ambient_occlusion(const SceneBvh& bvh, glm::vec3 point, glm::vec3 normal,
   return occlusion_estimate(bvh, n, samples, rng, [&](glm::vec3 d) { return embree::Ray{origin, d, 0.0f, radius}; },
                             nullptr);
 }
+
+std::vector<SettingSpec> ao_settings() { return {kSpp, kRadius}; }
 
 std::unique_ptr<Integrator> make_ao_integrator(const IntegratorInputs& in, Settings& settings) {
   return std::make_unique<AoIntegrator>(in, settings);

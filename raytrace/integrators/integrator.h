@@ -15,8 +15,9 @@
 
 #include <glm/glm.hpp>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/scene/scene.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 #include "raytrace/embree/device.h"
 #include "raytrace/embree/scene_build.h"
@@ -69,7 +70,7 @@ inline void write3(std::span<float> out, std::span<const int, 3> index, glm::vec
   for (int k = 0; k < 3; ++k) out[index[k]] = value[k];
 }
 
-// A material's albedo channel (common/image/channels.h): mirror: reflectance; emitter: 0.
+// A material's albedo channel (common/render/channels.h): mirror: reflectance; emitter: 0.
 inline glm::vec3 albedo_channel(const Material& m) {
   return m.type == MaterialType::Mirror ? m.reflectance : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
 }
@@ -87,15 +88,28 @@ inline void write_visible_point(std::span<float> out, const channels::StandardLa
 
 using IntegratorFactory = std::unique_ptr<Integrator> (*)(const IntegratorInputs&, Settings&);
 
+// One registered integrator: a backend name, what it computes, its settings
+// (declared in its file, read by its constructor) and its factory.
+struct IntegratorEntry {
+  const char* name;
+  const char* summary;
+  IntegratorFactory make;
+  std::vector<SettingSpec> (*settings)();
+};
+const std::vector<IntegratorEntry>& integrators();  // in table order
+
 // The registered names ("raytrace", "ao", "pathtrace"), in table order.
 std::vector<std::string> integrator_names();
 // Builds integrator `name`; throws InputError for an unknown name.
 std::unique_ptr<Integrator> make_integrator(const std::string& name, const IntegratorInputs& inputs,
                                             Settings& settings);
 
-// Factories, one per integrator file.
+// Factories and settings, one pair per integrator file.
 std::unique_ptr<Integrator> make_whitted_integrator(const IntegratorInputs&, Settings&);
 std::unique_ptr<Integrator> make_ao_integrator(const IntegratorInputs&, Settings&);
 std::unique_ptr<Integrator> make_path_integrator(const IntegratorInputs&, Settings&);
+std::vector<SettingSpec> whitted_settings();
+std::vector<SettingSpec> ao_settings();
+std::vector<SettingSpec> path_settings();
 
 }  // namespace duo::raytrace

@@ -60,20 +60,29 @@
 namespace duo::raytrace {
 namespace {
 
+using Type = SettingSpec::Type;
+const SettingSpec kSpp{.key = "spp", .type = Type::Integer, .fallback = 16, .lo = 1, .hi = double(kMaxSamplesPerPixel),
+                       .unit = "samples per pixel stratum", .doc = "paths per stratum (aa² strata per pixel)"};
+const SettingSpec kMaxDepth{.key = "pathtrace.max_depth", .type = Type::Integer, .fallback = 16, .lo = 0, .hi = 1000,
+                            .unit = "bounces", .doc = "the longest path; 1: direct light only"};
+const SettingSpec kRrDepth{.key = "pathtrace.rr_depth", .type = Type::Integer, .fallback = 3, .lo = 0, .hi = 1000,
+                           .unit = "bounces", .doc = "bounces before Russian roulette may end a path"};
+const SettingSpec kClamp{.key = "pathtrace.clamp", .type = Type::Real, .fallback = 0.0, .lo = 0,
+                         .unit = "W/(m²·sr)", .doc = "the largest contribution of one path after the first bounce; 0: off"};
+const SettingSpec kEnvSampling{.key = "pathtrace.env_sampling", .type = Type::Flag, .fallback = true,
+                               .doc = "sample the environment by its radiance (MIS with the BSDF), else the BSDF only"};
+
 class PathIntegrator final : public Integrator {
  public:
   PathIntegrator(const IntegratorInputs& in, Settings& settings)
       : scene_(in.scene), bvh_(in.bvh), offset_(in.offset), lights_(in.scene),
-        environment_(in.scene.environment, settings.get<bool>("pathtrace.env_sampling", true)),
+        environment_(in.scene.environment, read_setting(settings, kEnvSampling).get<bool>()),
         layout_(channels::standard_layout(in.scene)) {
-    spp_ = settings.get_in_range<int>("spp", 16, 1, kMaxSamplesPerPixel);
-    max_depth_ = settings.get<int>("pathtrace.max_depth", 16);
-    rr_depth_ = settings.get<int>("pathtrace.rr_depth", 3);
-    clamp_ = settings.get<float>("pathtrace.clamp", 0.0f);
+    spp_ = read_setting(settings, kSpp).get<int>();
+    max_depth_ = read_setting(settings, kMaxDepth).get<int>();
+    rr_depth_ = read_setting(settings, kRrDepth).get<int>();
+    clamp_ = read_setting(settings, kClamp).get<float>();
     env_sampling_ = environment_.active();
-    if (max_depth_ < 0) throw InputError("--set pathtrace.max_depth: must be >= 0");
-    if (rr_depth_ < 0) throw InputError("--set pathtrace.rr_depth: must be >= 0");
-    if (!(clamp_ >= 0.0f)) throw InputError("--set pathtrace.clamp: must be >= 0 (0 = off)");
   }
 
   std::vector<std::string> extra_channels() const override { return {"variance"}; }
@@ -185,6 +194,8 @@ class PathIntegrator final : public Integrator {
 };
 
 }  // namespace
+
+std::vector<SettingSpec> path_settings() { return {kSpp, kMaxDepth, kRrDepth, kClamp, kEnvSampling}; }
 
 std::unique_ptr<Integrator> make_path_integrator(const IntegratorInputs& in, Settings& settings) {
   return std::make_unique<PathIntegrator>(in, settings);

@@ -57,6 +57,15 @@
 namespace duo::raytrace {
 namespace {
 
+using Type = SettingSpec::Type;
+const SettingSpec kSpp{.key = "spp", .type = Type::Integer, .fallback = 1, .lo = 1, .hi = double(kMaxSamplesPerPixel),
+                       .unit = "samples per pixel stratum", .doc = "light-sample sets per stratum (aa² strata per pixel)"};
+const SettingSpec kMaxDepth{.key = "raytrace.max_depth", .type = Type::Integer, .fallback = 8, .lo = 0, .hi = 1000,
+                            .unit = "bounces", .doc = "mirror reflections followed; 0: direct light only"};
+const SettingSpec kLightSamples{.key = "raytrace.light_samples", .type = Type::Integer, .fallback = 16, .lo = 1,
+                                .hi = 65536, .unit = "shadow rays",
+                                .doc = "shadow rays per area or soft light at each shaded point"};
+
 class WhittedIntegrator final : public Integrator {
  public:
   WhittedIntegrator(const IntegratorInputs& in, Settings& settings)
@@ -64,11 +73,9 @@ class WhittedIntegrator final : public Integrator {
         layout_(channels::standard_layout(in.scene)), ambient_(ambient_radiance(in.scene)) {
     const int first = int(channels::standard(in.scene).size());  // reflection.R, after the standard channels
     reflection_ = {first, first + 1, first + 2};
-    max_depth_ = settings.get<int>("raytrace.max_depth", 8);
-    light_samples_ = settings.get<int>("raytrace.light_samples", 16);
-    spp_ = settings.get_in_range<int>("spp", 1, 1, kMaxSamplesPerPixel);
-    if (max_depth_ < 0) throw InputError("--set raytrace.max_depth: must be >= 0");
-    if (light_samples_ < 1) throw InputError("--set raytrace.light_samples: must be >= 1");
+    max_depth_ = read_setting(settings, kMaxDepth).get<int>();
+    light_samples_ = read_setting(settings, kLightSamples).get<int>();
+    spp_ = read_setting(settings, kSpp).get<int>();
   }
 
   std::vector<std::string> extra_channels() const override { return {"reflection.R", "reflection.G", "reflection.B"}; }
@@ -204,6 +211,8 @@ class WhittedIntegrator final : public Integrator {
 };
 
 }  // namespace
+
+std::vector<SettingSpec> whitted_settings() { return {kSpp, kMaxDepth, kLightSamples}; }
 
 std::unique_ptr<Integrator> make_whitted_integrator(const IntegratorInputs& in, Settings& settings) {
   return std::make_unique<WhittedIntegrator>(in, settings);

@@ -1,7 +1,7 @@
 add_executable(common_tests
   gltf_import_test.cpp
   scene_loader_test.cpp
-  scene_additions_test.cpp
+  scene_kinds_test.cpp
   scene_parameters_test.cpp
   environment_test.cpp
   shapes_test.cpp
@@ -15,8 +15,12 @@ add_executable(common_tests
   html_report_test.cpp
   flip_test.cpp
   fuzz_regression_test.cpp
+  setting_spec_test.cpp
 )
 target_link_libraries(common_tests PRIVATE common test_support OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb TinyGLTF::TinyGLTF)
 target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                            DUO_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 gtest_discover_tests(common_tests)
+# The layers (util < image < scene < render < metrics < report < the backends
+# < suite, bench < app), checked on every #include of the tree.
+add_test(NAME Layers.EveryIncludePointsDown COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/metrics/comparison.h"
 #include "common/metrics/distance_transform.h"
 #include "common/render/scene_description.h"

@@ -187,7 +187,9 @@ TEST_F(AaSilhouette, AlphaIsTheCoveredFractionInBothBackends) {
     for (int x = 0; x < ref.width(); ++x) {
       const float r = ref.at(x, y, a), t = test.at(x, y, a);
       ASSERT_EQ(r * 16.0f, std::round(r * 16.0f)) << "(" << x << ", " << y << ")";  // a count of sixteenths
-      if (r == 0.0f) EXPECT_EQ(ref.at(x, y, id), 0.0f) << "(" << x << ", " << y << ")";  // no sample: the sky
+      if (r == 0.0f) {  // no sample: the sky
+        EXPECT_EQ(ref.at(x, y, id), 0.0f) << "(" << x << ", " << y << ")";
+      }
       if (!silhouettes[std::size_t(y) * std::size_t(ref.width()) + std::size_t(x)]) continue;
       ++judged;
       differing += r != t;

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/image/image_io.h"
 #include "common/metrics/comparison.h"
 #include "common/metrics/pixel_mask.h"

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/metrics/comparison.h"
 #include "common/metrics/pixel_mask.h"
 #include "render_both.h"

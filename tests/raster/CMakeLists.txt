@@ -16,13 +16,15 @@ add_executable(raster_tests
   render_test.cpp
   settings_test.cpp
   shadow_bias_side_test.cpp
+  shadow_filter_registry_test.cpp
+  moment_shadow_map_test.cpp
   shadow_allocation_cube_test.cpp
   shadow_options_test.cpp
   shadow_techniques_test.cpp
   shadow_test.cpp
   supersampling_test.cpp
   target_cache_test.cpp
-  scene_additions_test.cpp
+  phong_area_light_environment_test.cpp
   test_scenes.cpp
 )
 target_link_libraries(raster_tests PRIVATE raster test_support GTest::gtest_main)

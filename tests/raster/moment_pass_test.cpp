@@ -53,7 +53,7 @@ VsmOptions vsm(float blur, float bleed_reduction = 0.0f) {
 
 VsmOptions evsm(float blur, MomentFormat format = MomentFormat::Rgba32f) {
   VsmOptions o = vsm(blur);
-  o.kind = MomentKind::Evsm;
+  o.filter = &shadow_filter("evsm");
   o.format = format;
   return o;
 }
@@ -126,10 +126,10 @@ class Probe {
     glNamedBufferStorage(results.get(), GLsizeiptr(in.size() * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, points_buffer.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, results.get());
-    glBindTextureUnit(GLuint(moments::DUO_UNIT_MOMENT_MAPS), maps.moments.get());
+    glBindTextureUnit(GLuint(shared::DUO_UNIT_MOMENT_MAPS), maps.moments.get());
     program_.set("u_layer", layer);
     program_.set("u_moment_matrix", moment);
-    program_.set("u_evsm", options.kind == MomentKind::Evsm ? 1 : 0);
+    program_.set("u_evsm", options.filter->name == "evsm" ? 1 : 0);
     program_.set("u_exponents", options.exponents);
     program_.set("u_min_variance", options.min_variance);
     program_.set("u_bleed_reduction", options.bleed_reduction);
@@ -139,7 +139,7 @@ class Probe {
     glUseProgram(0);
     std::vector<float> out(in.size());
     glGetNamedBufferSubData(results.get(), 0, GLsizeiptr(out.size() * sizeof(float)), out.data());
-    glBindTextureUnit(GLuint(moments::DUO_UNIT_MOMENT_MAPS), 0);
+    glBindTextureUnit(GLuint(shared::DUO_UNIT_MOMENT_MAPS), 0);
     RenderDevice::get().errors().check();
     return out;
   }
@@ -497,7 +497,7 @@ TEST(RasterMoments, EvsmMomentsStayFiniteAtTheFarPlane) {
   settings.set("shadow.moments_format", "rgba16f");
   settings.set("shadow.evsm_exponents", nlohmann::json::array({10.0, 10.0}));
   settings.set("shadow.vsm_blur", 0);
-  const VsmOptions half = VsmOptions::read(settings, MomentKind::Evsm);
+  const VsmOptions half = VsmOptions::read(settings, shadow_filter("evsm"));
   EXPECT_EQ(half.exponents, glm::vec2(kEvsmMaxExponent16f));
   EXPECT_TRUE(half.exponents_clamped);
   VsmOptions half_blurred = half;
@@ -514,9 +514,9 @@ TEST(RasterMoments, CubeViewsAreRejectedNamingTheLight) {
   const std::vector<Light> lights = {kSun, test::point("bulb", {0, 4, 0}, glm::vec3(1.0f))};
   const std::vector<LightView> views = {fit_light_view(lights[0], scene.bounds()),
                                         fit_light_view(lights[1], scene.bounds())};
-  EXPECT_NO_THROW(require_moment_views({lights[0]}, {views[0]}, MomentKind::Vsm));
+  EXPECT_NO_THROW(require_moment_views({lights[0]}, {views[0]}, shadow_filter("vsm")));
   try {
-    require_moment_views(lights, views, MomentKind::Vsm);
+    require_moment_views(lights, views, shadow_filter("vsm"));
     FAIL() << "a point light should be rejected";
   } catch (const InputError& e) {
     const std::string message = e.what();
@@ -529,9 +529,9 @@ TEST(RasterMoments, CubeViewsAreRejectedNamingTheLight) {
 
 TEST(RasterMoments, OptionsReadTheirSettings) {
   Settings defaults;
-  EXPECT_EQ(VsmOptions::read(defaults, MomentKind::Vsm).to_string(),
+  EXPECT_EQ(VsmOptions::read(defaults, shadow_filter("vsm")).to_string(),
             "vsm rg32f, blur 5, min variance 1e-06, bleed reduction 0.15");
-  EXPECT_EQ(VsmOptions::read(defaults, MomentKind::Evsm).to_string(),
+  EXPECT_EQ(VsmOptions::read(defaults, shadow_filter("evsm")).to_string(),
             "evsm rgba32f, blur 5, min variance 1e-06, bleed reduction 0.15, exponents 5.54, 3");
   Settings settings;
   settings.set("shadow.vsm_blur", 9);
@@ -540,7 +540,7 @@ TEST(RasterMoments, OptionsReadTheirSettings) {
   settings.set("shadow.vsm_bleed_reduction", 0.3);
   settings.set("shadow.moments_format", "rgba32f");
   settings.set("shadow.evsm_exponents", nlohmann::json::array({40.0, 50.0}));
-  const VsmOptions o = VsmOptions::read(settings, MomentKind::Evsm);
+  const VsmOptions o = VsmOptions::read(settings, shadow_filter("evsm"));
   EXPECT_NO_THROW(settings.require_all_used());
   EXPECT_EQ(o.to_string(),
             "evsm rgba32f, blur 9, mipmapped, min variance 1e-05, bleed reduction 0.3, exponents 40, 42 "
@@ -549,20 +549,20 @@ TEST(RasterMoments, OptionsReadTheirSettings) {
 
 TEST(RasterMoments, BadSettingsNameTheSetting) {
   struct Bad {
-    MomentKind kind;
+    const ShadowFilterType& kind;
     const char* key;
     nlohmann::json value;
   };
-  const Bad bad[] = {{MomentKind::Vsm, "shadow.vsm_blur", -1},
-                     {MomentKind::Vsm, "shadow.vsm_blur", 64},
-                     {MomentKind::Vsm, "shadow.vsm_min_variance", -1e-6},
-                     {MomentKind::Vsm, "shadow.vsm_bleed_reduction", 1.0},
-                     {MomentKind::Vsm, "shadow.moments_format", "rgba16f"},
-                     {MomentKind::Vsm, "shadow.evsm_exponents", nlohmann::json::array({5.54, 3.0})},
-                     {MomentKind::Evsm, "shadow.moments_format", "rg32f"},
-                     {MomentKind::Evsm, "shadow.evsm_exponents", nlohmann::json::array({5.54})},
-                     {MomentKind::Evsm, "shadow.evsm_exponents", nlohmann::json::array({0.0, 3.0})},
-                     {MomentKind::Evsm, "shadow.vsm_mipmaps", "yes"}};
+  const Bad bad[] = {{shadow_filter("vsm"), "shadow.vsm_blur", -1},
+                     {shadow_filter("vsm"), "shadow.vsm_blur", 64},
+                     {shadow_filter("vsm"), "shadow.vsm_min_variance", -1e-6},
+                     {shadow_filter("vsm"), "shadow.vsm_bleed_reduction", 1.0},
+                     {shadow_filter("vsm"), "shadow.moments_format", "rgba16f"},
+                     {shadow_filter("vsm"), "shadow.evsm_exponents", nlohmann::json::array({5.54, 3.0})},
+                     {shadow_filter("evsm"), "shadow.moments_format", "rg32f"},
+                     {shadow_filter("evsm"), "shadow.evsm_exponents", nlohmann::json::array({5.54})},
+                     {shadow_filter("evsm"), "shadow.evsm_exponents", nlohmann::json::array({0.0, 3.0})},
+                     {shadow_filter("evsm"), "shadow.vsm_mipmaps", "yes"}};
   for (const Bad& b : bad) {
     Settings settings;
     settings.set(b.key, b.value);

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "common/scene/camera.h"
 #include "common/scene/shapes.h"
 #include "common/shading/shading.h"

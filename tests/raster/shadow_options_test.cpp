@@ -60,11 +60,11 @@ TEST(ShadowOptions, DefaultsAreTheRendererBeforeTheTechniques) {
   EXPECT_EQ(o.constant_bias.to_string(), "1 texel");
   EXPECT_EQ(o.normal_bias, 1.0f);
   EXPECT_EQ(o.normal_bias_angle, NormalBiasAngle::Sin);
-  EXPECT_EQ(o.filter, ShadowFilter::Hard);
-  EXPECT_EQ(o.pcf_size, 3);
-  EXPECT_EQ(o.poisson_samples, 16);
-  EXPECT_EQ(o.filter_radius, 1.5f);
-  EXPECT_EQ(o.pcss_max_radius, 32.0f);
+  EXPECT_EQ(o.filter->name, "hard");
+  EXPECT_EQ(read({{"shadow.filter", "pcf"}}).filter_values.integer("shadow.pcf_size"), 3);
+  EXPECT_EQ(read({{"shadow.filter", "poisson"}}).filter_values.integer("shadow.poisson_samples"), 16);
+  EXPECT_EQ(float(read({{"shadow.filter", "poisson"}}).filter_values.number("shadow.filter_radius")), 1.5f);
+  EXPECT_EQ(float(read({{"shadow.filter", "pcss"}}).filter_values.number("shadow.pcss_max_radius")), 32.0f);
 }
 
 TEST(ShadowOptions, BiasMethodsAsPlusJoinedStringOrList) {
@@ -148,7 +148,7 @@ TEST(ShadowOptions, MomentFiltersReadTheirOptions) {
   settings.set("shadow.evsm_exponents", nlohmann::json::array({40, 3}));
   const ShadowOptions o = ShadowOptions::read(settings);
   EXPECT_TRUE(o.moments());
-  EXPECT_EQ(o.vsm.kind, MomentKind::Evsm);
+  EXPECT_EQ(o.vsm.filter->name, "evsm");
   EXPECT_EQ(o.vsm.blur, 7.0f);
   EXPECT_EQ(o.vsm.exponents.x, kEvsmMaxExponent16f);  // clamped to what half floats hold
   EXPECT_FALSE(o.bias.any());                         // no depth bias is reported for moment maps
@@ -167,7 +167,7 @@ TEST(ShadowOptions, ParametersOfTechniquesNotInUseAreErrors) {
   expect_error({{"shadow.filter", "poisson"}, {"shadow.pcss_max_radius", 8}}, "shadow.pcss_max_radius", "pcss");
   expect_error({{"shadow.poisson_samples", 8}}, "shadow.poisson_samples");
   // ... and in use they read.
-  EXPECT_EQ(read({{"shadow.filter", "pcss"}, {"shadow.poisson_samples", 8}}).poisson_samples, 8);
+  EXPECT_EQ(read({{"shadow.filter", "pcss"}, {"shadow.poisson_samples", 8}}).filter_values.integer("shadow.poisson_samples"), 8);
   EXPECT_EQ(read({{"shadow.bias", "slope+normal_offset"}, {"shadow.normal_bias", 2}}).normal_bias, 2.0f);
 }
 
@@ -200,16 +200,16 @@ TEST(ShadowPresets, SetTheDocumentedValues) {
   EXPECT_EQ(filament.polygon_offset_units, 0.5f);
   EXPECT_EQ(filament.normal_bias, 1.0f);
   EXPECT_EQ(filament.normal_bias_angle, NormalBiasAngle::Sin);
-  EXPECT_EQ(filament.filter, ShadowFilter::Pcf);
-  EXPECT_EQ(filament.pcf_size, 3);
+  EXPECT_EQ(filament.filter->name, "pcf");
+  EXPECT_EQ(filament.filter_values.integer("shadow.pcf_size"), 3);
 
   const ShadowOptions urp = read({{"shadow.preset", "unity-urp"}});
   EXPECT_EQ(urp.bias.to_string(), "constant+normal_offset");
   EXPECT_EQ(urp.constant_bias.to_string(), "2.5 texels");  // depth bias 1 texel × the soft kernel's 2.5
   EXPECT_EQ(urp.normal_bias, 2.5f);
   EXPECT_EQ(urp.normal_bias_angle, NormalBiasAngle::OneMinusCos);
-  EXPECT_EQ(urp.filter, ShadowFilter::Pcf);
-  EXPECT_EQ(urp.pcf_size, 5);
+  EXPECT_EQ(urp.filter->name, "pcf");
+  EXPECT_EQ(urp.filter_values.integer("shadow.pcf_size"), 5);
   EXPECT_EQ(urp.bias_side, BiasSide::Caster);  // ApplyShadowBias moves the caster's vertices
 
   const ShadowOptions hdrp = read({{"shadow.preset", "unity-hdrp"}});
@@ -224,7 +224,7 @@ TEST(ShadowPresets, SetTheDocumentedValues) {
   EXPECT_FLOAT_EQ(godot.constant_bias.value, 0.001f);  // 0.1 / 100 × blur 1
   EXPECT_EQ(godot.normal_bias, 2.0f);
   EXPECT_EQ(godot.normal_bias_angle, NormalBiasAngle::OneMinusCos);
-  EXPECT_EQ(godot.filter, ShadowFilter::Poisson);
+  EXPECT_EQ(godot.filter->name, "poisson");
 
   const ShadowOptions unreal = read({{"shadow.preset", "unreal"}});
   EXPECT_EQ(unreal.resolution, 2048);
@@ -237,10 +237,10 @@ TEST(ShadowPresets, SetTheDocumentedValues) {
   const ShadowOptions falcor = read({{"shadow.preset", "falcor"}});
   EXPECT_EQ(falcor.resolution, 2048);
   EXPECT_EQ(falcor.bias.to_string(), "none");  // moment maps take no depth bias
-  EXPECT_EQ(falcor.filter, ShadowFilter::Evsm);  // Falcor's CSM filter, exponents (5.54, 3.0)
+  EXPECT_EQ(falcor.filter->name, "evsm");  // Falcor's CSM filter, exponents (5.54, 3.0)
   EXPECT_EQ(falcor.vsm.exponents, glm::vec2(5.54f, 3.0f));
   const ShadowOptions falcor_pcf = read({{"shadow.preset", "falcor"}, {"shadow.filter", "pcf"}});
-  EXPECT_EQ(falcor_pcf.pcf_size, 5);
+  EXPECT_EQ(falcor_pcf.filter_values.integer("shadow.pcf_size"), 5);
   EXPECT_EQ(falcor_pcf.bias.to_string(), "constant");
   EXPECT_EQ(falcor_pcf.constant_bias.to_string(), "0.005 depth");
 }
@@ -252,11 +252,11 @@ TEST(ShadowPresets, ExplicitSettingsWin) {
                                 {"shadow.pcf_size", 5}});
   EXPECT_EQ(o.resolution, 512);
   EXPECT_EQ(o.polygon_offset_units, 3.0f);
-  EXPECT_EQ(o.pcf_size, 5);
+  EXPECT_EQ(o.filter_values.integer("shadow.pcf_size"), 5);
   // ... and what was not given stays the preset's.
   EXPECT_EQ(o.polygon_offset_factor, 2.0f);
   EXPECT_EQ(o.constant_bias.to_string(), "0.001 world");
-  EXPECT_EQ(o.filter, ShadowFilter::Pcf);
+  EXPECT_EQ(o.filter->name, "pcf");
   EXPECT_EQ(o.to_string().rfind("preset filament: ", 0), 0u) << o.to_string();
 
   // Overriding the preset's bias list drops its methods' parameters with it;

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 #include "tests/support/scene_builders.h"
 #include "tests/support/test_output.h"
 #include "test_scene.h"

@@ -1,6 +1,6 @@
 // Percentage-closer soft shadows (Fernando, "Percentage-Closer Soft
 // Shadows", SIGGRAPH 2005 sketch): a blocker search, then Poisson-disk PCF
-// (shadow_poisson.glsl) whose radius is the penumbra the light's size gives
+// (shadow_disk.glsl) whose radius is the penumbra the light's size gives
 // for the blockers found. Light size (LightView::light_size): R, the
 // emitter's radius for spot and point lights (world units; an area light's
 // disk of equal area), or tan α for a directional light of angular radius α,
@@ -31,7 +31,7 @@ float shadow_pcss_radius(ShadowParams s, ShadowCoord c, float d_r, float d_b) {
   return w / max(c.texel_world, 1e-30);
 }
 
-float shadow_pcss(ShadowParams s, ShadowCoord c) {
+float shadow_filter(ShadowParams s, ShadowCoord c) {
   c = shadow_prepare_taps(s, c);  // cube taps cross face edges (shadow_map.glsl)
   mat2 rotation = shadow_disk_rotation();
   float d_r = shadow_linear_depth(s, c.depth);

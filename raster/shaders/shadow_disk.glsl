@@ -1,5 +1,6 @@
-// Poisson-disk PCF: n hardware-compared taps spread over a disk of a given
-// radius (texels) around the receiver, the disk rotated per pixel so the
+// Disk taps, shared by the poisson and pcss filters (raster/shadow/filters/):
+// n hardware-compared taps spread over a disk of a given radius (texels)
+// around the receiver, the disk rotated per pixel so the
 // pattern's banding becomes noise (the "rotated Poisson disk" of Isidoro,
 // GDC 2006). The disk is DUO_POISSON_DISK's first n points: Mitchell's best-
 // candidate sequence ("Spectrally optimal sampling for distribution ray
@@ -7,10 +8,8 @@
 // uniform candidates (Python random.Random(1991), rejection from the square),
 // the one farthest from the points before it; so every prefix is itself a
 // well-spread Poisson-disk set and shadow.poisson_samples may be any n.
-// Shared by the PCSS filter (shadow_pcss.glsl).
 
 uniform int u_shadow_poisson_samples;  // n, 1 … DUO_POISSON_MAX_SAMPLES
-uniform float u_shadow_filter_radius;  // poisson: disk radius, texels
 
 const vec2 DUO_POISSON_DISK[DUO_POISSON_MAX_SAMPLES] = vec2[](
   vec2(0.140698, -0.275254), vec2(0.152770, 0.978236), vec2(-0.798232, 0.552660), vec2(-0.887956, -0.365190),
@@ -51,8 +50,4 @@ float shadow_disk_pcf(ShadowCoord c, float radius, mat2 rotation) {
     sum += shadow_tap_compare(c, offset, shadow_reference(c, offset));
   }
   return sum / float(u_shadow_poisson_samples);
-}
-
-float shadow_poisson(ShadowParams s, ShadowCoord c) {
-  return shadow_disk_pcf(shadow_prepare_taps(s, c), u_shadow_filter_radius, shadow_disk_rotation());
 }

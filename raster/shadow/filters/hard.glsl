@@ -2,7 +2,7 @@
 // curved shadows on curved surfaces", SIGGRAPH 1978). Visibility is 0 or 1.
 // With the receiver-plane bias the compared depth is the receiver plane's at
 // the texel's centre, where the caster's depth was rasterised.
-float shadow_hard(ShadowCoord c) {
+float shadow_filter(ShadowParams s, ShadowCoord c) {
   if (DUO_SHADOW_BIAS_PLANE) {
     // The texel the lookup lands in, chosen here (for a cube: on the
     // receiver's face, shadow_face_direction) so its centre is known.

@@ -1,4 +1,4 @@
-#include "common/image/channels.h"
+#include "common/render/channels.h"
 
 #include <algorithm>
 

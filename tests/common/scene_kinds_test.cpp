@@ -1,6 +1,7 @@
-// The scene format's additions (area lights, sized lights, phong materials,
-// equirect and sky environments): they load, area lights become emissive
-// geometry after the shapes, and bad input names the file and JSON path.
+// The scene format's light, material and environment kinds (area lights,
+// sized lights, phong materials, equirect and sky environments): they load,
+// area lights become emissive geometry after the shapes, and bad input names
+// the file and JSON path.
 #include <fstream>
 
 #include <unistd.h>
@@ -37,7 +38,7 @@ const char* kBase = R"({
      "inner_deg": 10, "outer_deg": 20, "radius": 0.05}],
   "environment": {"type": "sky", "sun_direction": [0,1,1]} })";
 
-class SceneAdditions : public test::TempDirTest {
+class SceneKinds : public test::TempDirTest {
  protected:
 
   fs::path write(const Json& doc) {
@@ -60,7 +61,7 @@ class SceneAdditions : public test::TempDirTest {
   }
 };
 
-TEST_F(SceneAdditions, EveryNewKindLoads) {
+TEST_F(SceneKinds, EveryKindLoads) {
   const Scene s = load_scene(write(Json::parse(kBase)));
   ASSERT_EQ(s.lights.size(), 4u);
   const Light& panel = s.lights[0];
@@ -86,7 +87,7 @@ TEST_F(SceneAdditions, EveryNewKindLoads) {
   EXPECT_NEAR(glm::length(s.environment.sun_direction), 1.0f, 1e-6f);
 }
 
-TEST_F(SceneAdditions, AreaLightsBecomeEmissiveMeshesAfterTheShapes) {
+TEST_F(SceneKinds, AreaLightsBecomeEmissiveMeshesAfterTheShapes) {
   Json doc = Json::parse(kBase);
   doc["lights"].push_back(
       {{"type", "area"}, {"name", "back"}, {"corners", {{-1, 0, -4}, {1, 0, -4}, {1, 2, -4}, {-1, 2, -4}}},
@@ -110,7 +111,7 @@ TEST_F(SceneAdditions, AreaLightsBecomeEmissiveMeshesAfterTheShapes) {
 
 // Every emitter is a light: an emissive shape becomes a two-sided area light
 // named after it, summarised from its mesh, after the scene file's lights.
-TEST_F(SceneAdditions, EmissiveShapesBecomeAreaLights) {
+TEST_F(SceneKinds, EmissiveShapesBecomeAreaLights) {
   Json doc = Json::parse(kBase);
   doc["materials"]["glow"] = {{"type", "emissive"}, {"radiance", {2, 3, 4}}};
   doc["shapes"].push_back({{"type", "box"}, {"name", "lamp"}, {"material", "glow"}, {"size", {2, 1, 1}},
@@ -141,7 +142,7 @@ TEST_F(SceneAdditions, EmissiveShapesBecomeAreaLights) {
 
 // What compare reads back of a render's lights: an area light's summary, so
 // the shadow metrics judge facing pixels from the same stand-in.
-TEST_F(SceneAdditions, AnAreaLightsSummaryRoundTripsThroughTheImageMetadata) {
+TEST_F(SceneKinds, AnAreaLightsSummaryRoundTripsThroughTheImageMetadata) {
   const Scene s = load_scene(write(Json::parse(kBase)));
   Image image(1, 1, {"R", "G", "B"});
   describe_scene(s, image);
@@ -158,7 +159,7 @@ TEST_F(SceneAdditions, AnAreaLightsSummaryRoundTripsThroughTheImageMetadata) {
   EXPECT_EQ(panel.two_sided, s.lights[0].two_sided);
 }
 
-TEST_F(SceneAdditions, BadInputNamesFileAndJsonPath) {
+TEST_F(SceneKinds, BadInputNamesFileAndJsonPath) {
   const Json base = Json::parse(kBase);
   auto with = [&](const std::string& pointer, const Json& value) {
     Json doc = base;
@@ -189,7 +190,7 @@ TEST_F(SceneAdditions, BadInputNamesFileAndJsonPath) {
                ".exr or .hdr");
 }
 
-TEST_F(SceneAdditions, EquirectMapLoadsRelativeToTheScene) {
+TEST_F(SceneKinds, EquirectMapLoadsRelativeToTheScene) {
   Image map(8, 4, {"R", "G", "B"});
   for (float& v : map.data()) v = 0.5f;
   fs::create_directories(dir / "maps");

@@ -11,7 +11,7 @@
 
 uniform int u_shadow_pcf_size;  // N, odd, 1 … DUO_PCF_MAX_SIZE
 
-float shadow_pcf(ShadowParams s, ShadowCoord c) {
+float shadow_filter(ShadowParams s, ShadowCoord c) {
   c = shadow_prepare_taps(s, c);
   int half_size = u_shadow_pcf_size / 2;
   float sum = 0.0;

@@ -1,6 +1,7 @@
-// The rasterizer on the scene additions: phong surfaces by the shared
-// phong_direct, area lights as a cosine lobe at their centre with a cube
-// shadow map, and the environments (background, ambient, mirrors).
+// The rasterizer on phong materials, area lights and environments: phong
+// surfaces by the shared phong_direct, area lights as a cosine lobe at their
+// centre with a cube shadow map, and the environments (background, ambient,
+// mirrors).
 #include <cmath>
 #include <memory>
 

@@ -1,0 +1,67 @@
+// duorender settings [--backend B] [--json]: every registered setting with
+// its type and range, default, unit and one line of documentation, printed
+// from the declarations the readers check values against (SettingSpec), so
+// the listing is what --set accepts.
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "common/util/error.h"
+#include "raster/raster_settings.h"
+#include "raytrace/integrators/integrator.h"
+#include "raytrace/raytrace_renderer.h"
+
+namespace duo::app {
+namespace {
+
+struct SettingsArgs {
+  std::string backend;
+  bool json = false;
+};
+
+int run_settings(const SettingsArgs& a) {
+  std::vector<std::pair<std::string, std::vector<SettingGroup>>> backends;
+  if (a.backend.empty() || a.backend == "raster") backends.emplace_back("raster", raster::setting_groups());
+  for (const std::string& name : raytrace::integrator_names())
+    if (a.backend.empty() || a.backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
+  if (a.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& [backend, groups] : backends)
+      for (const SettingGroup& g : groups)
+        for (const SettingSpec& s : g.settings)
+          out.push_back({{"backend", backend}, {"group", g.title}, {"key", s.key}, {"accepts", accepted_values(s)},
+                         {"default", s.fallback}, {"unit", s.unit}, {"doc", s.doc}});
+    std::puts(out.dump(1).c_str());
+    return 0;
+  }
+  for (const auto& [backend, groups] : backends) {
+    std::printf("== backend %s ==\n", backend.c_str());
+    for (const SettingGroup& g : groups) {
+      std::printf("%s: %s\n", g.title.c_str(), g.summary.c_str());
+      for (const SettingSpec& s : g.settings) std::printf("  %s", describe(s).c_str());
+    }
+    if (backend == "raster")
+      std::puts("(not yet declared here: shadow.* other than the filters', ao.technique, reflection.*, msaa and "
+                "raster.*; raster/shadow/shadow_options.h, raster/ao/ao_options.h, raster/reflection/reflection_options.h, "
+                "raster/supersampling_options.h and raster/camera_depth.h document them)");
+    std::puts("");
+  }
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_settings_command(CLI::App& app) {
+  auto a = std::make_shared<SettingsArgs>();
+  CLI::App* cmd = app.add_subcommand("settings", "List the registered --set settings: type, range, default, unit, "
+                                                 "what each does");
+  std::vector<std::string> names = {"raster"};
+  for (const std::string& n : raytrace::integrator_names()) names.push_back(n);
+  cmd->add_option("-b,--backend", a->backend, "Only this backend's settings")->check(CLI::IsMember(names));
+  cmd->add_flag("--json", a->json, "As a JSON array of {backend, group, key, accepts, default, unit, doc}");
+  return {cmd, [a] { return run_settings(*a); }};
+}
+
+}  // namespace duo::app

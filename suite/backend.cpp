@@ -1,0 +1,38 @@
+#include "suite/backend.h"
+
+#include "common/util/error.h"
+#include "raster/raster_renderer.h"
+#include "raytrace/integrators/integrator.h"
+#include "raytrace/raytrace_renderer.h"
+
+namespace duo::suite {
+
+std::vector<std::string> backend_names() {
+  std::vector<std::string> names = {"raster"};
+  for (const std::string& n : raytrace::integrator_names()) names.push_back(n);
+  return names;
+}
+
+bool is_backend(const std::string& name) {
+  for (const std::string& n : backend_names())
+    if (n == name) return true;
+  return false;
+}
+
+std::string ray_traced_backends() {
+  const std::vector<std::string> names = raytrace::integrator_names();
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return s;
+}
+
+RenderResult render_with(const std::string& backend, const Scene& scene, Settings& settings,
+                         const BackendOptions& options) {
+  if (backend == "raster") return raster::render(scene, settings);
+  if (!is_backend(backend)) throw InputError("unknown backend '" + backend + "' (raster or " + ray_traced_backends() + ")");
+  return raytrace::render(scene, settings,
+                          {.threads = options.threads, .integrator = backend, .progress = options.progress});
+}
+
+}  // namespace duo::suite
