@@ -43,6 +43,8 @@ add_library(raster STATIC
   reflection/reflection_pass.cpp
   ao/screen_space_ao.cpp
   ao/screen_space_ao_pass.cpp
+  frame_graph.cpp
+  frame_passes.cpp
   raster_renderer.cpp
   raster_settings.cpp
 )

@@ -3,6 +3,10 @@
 #include "raster/gl/framebuffer.h"
 #include "raster/gl/target_cache.h"
 #include "raster/gl/timer.h"
+#include "raster/passes/gbuffer_pass.h"
+#include "raster/passes/lighting_pass.h"
+#include "raster/passes/resolve_pass.h"
+#include "raster/passes/shadow_pass.h"
 #include "raster/shaders/raster_shared.h"
 
 namespace duo::raster {
@@ -45,7 +49,10 @@ RenderDevice::RenderDevice() : context_(gl::EglContext::create()), errors_(std::
   errors_->install();
   require_texture_units();
   errors_->set_pass("program build");
-  passes_ = std::make_unique<Passes>();
+  pass<GBufferPass>();
+  pass<ShadowPass>();
+  pass<LightingPass>();
+  pass<ResolvePass>();
   errors_->check();
   errors_->set_pass("timer warm-up");
   absorb_first_timer_query();
@@ -53,37 +60,12 @@ RenderDevice::RenderDevice() : context_(gl::EglContext::create()), errors_(std::
   context_.release();  // sessions make it current where they run
 }
 
-const MomentPass& RenderDevice::moment_pass() {
-  if (!passes_->moment) passes_->moment = std::make_unique<MomentPass>();
-  return *passes_->moment;
-}
-
-const PlanarPass& RenderDevice::planar_pass() {
-  if (!passes_->planar) passes_->planar = std::make_unique<PlanarPass>();
-  return *passes_->planar;
-}
-
-const ScreenSpaceAoPass& RenderDevice::screen_space_ao_pass() {
-  if (!passes_->screen_space_ao) passes_->screen_space_ao = std::make_unique<ScreenSpaceAoPass>();
-  return *passes_->screen_space_ao;
-}
-
-const ReflectionPass& RenderDevice::reflection_pass() {
-  if (!passes_->reflection) passes_->reflection = std::make_unique<ReflectionPass>();
-  return *passes_->reflection;
-}
-
-const BakedAoPass& RenderDevice::baked_ao_pass() {
-  if (!passes_->baked_ao) passes_->baked_ao = std::make_unique<BakedAoPass>();
-  return *passes_->baked_ao;
-}
-
 RenderDevice::~RenderDevice() {
   // The programs and vertex arrays are deleted with the context current; the
   // context itself goes last, with context_.
   try {
     context_.make_current();
-    passes_.reset();
+    passes_.clear();
     gl::target_cache::clear();
   } catch (...) {
     // At exit nothing can be done about a context that will not bind; the

@@ -3,20 +3,13 @@
 // the error log its debug callback fills, and the passes with their compiled
 // programs. Making a context and compiling shaders costs far more than
 // rendering a small scene on llvmpipe, so they are made once, on first use.
+#include <map>
 #include <memory>
 #include <mutex>
+#include <typeindex>
 
 #include "raster/gl/debug.h"
-#include "raster/ao/baked_ao.h"
-#include "raster/ao/screen_space_ao_pass.h"
 #include "raster/gl/egl_context.h"
-#include "raster/passes/gbuffer_pass.h"
-#include "raster/passes/lighting_pass.h"
-#include "raster/passes/moment_pass.h"
-#include "raster/passes/planar_pass.h"
-#include "raster/passes/resolve_pass.h"
-#include "raster/passes/shadow_pass.h"
-#include "raster/reflection/reflection_pass.h"
 
 namespace duo::raster {
 
@@ -45,36 +38,25 @@ class RenderDevice {
 
   const gl::EglContext& context() const { return context_; }
   gl::ErrorLog& errors() { return *errors_; }
-  const GBufferPass& gbuffer_pass() const { return passes_->gbuffer; }
-  const ShadowPass& shadow_pass() const { return passes_->shadow; }
-  const LightingPass& lighting_pass() const { return passes_->lighting; }
-  const ResolvePass& resolve_pass() const { return passes_->resolve; }
-  // Built on first use: a frame that uses neither technique compiles neither.
-  const MomentPass& moment_pass();
-  const PlanarPass& planar_pass();
-  const ReflectionPass& reflection_pass();  // the scene has a mirror
-  const ScreenSpaceAoPass& screen_space_ao_pass();
-  const BakedAoPass& baked_ao_pass();
+  // The pass of type P (a class whose constructor compiles its programs on
+  // the current context), built on its first use: a frame that uses no P
+  // compiles none. The G-buffer, shadow, lighting and resolve passes are built
+  // with the device, so a shader of theirs that does not build fails at start-up.
+  template <class P>
+  const P& pass() {
+    std::shared_ptr<void>& slot = passes_[std::type_index(typeid(P))];
+    if (!slot) slot = std::make_shared<P>();
+    return *static_cast<const P*>(slot.get());
+  }
 
   ~RenderDevice();
 
  private:
   RenderDevice();
-  struct Passes {
-    GBufferPass gbuffer;
-    ShadowPass shadow;
-    LightingPass lighting;
-    ResolvePass resolve;
-    std::unique_ptr<MomentPass> moment;  // vsm, evsm
-    std::unique_ptr<PlanarPass> planar;  // shadow.technique=planar
-    std::unique_ptr<ReflectionPass> reflection;
-    std::unique_ptr<ScreenSpaceAoPass> screen_space_ao;  // ao.technique=ssao | gtao
-    std::unique_ptr<BakedAoPass> baked_ao;  // ao.technique=baked
-  };
   std::mutex mutex_;
   gl::EglContext context_;
   std::unique_ptr<gl::ErrorLog> errors_;  // stable address for the debug callback
-  std::unique_ptr<Passes> passes_;        // built after the context and the callback
+  std::map<std::type_index, std::shared_ptr<void>> passes_;  // built after the context and the callback
 };
 
 }  // namespace duo::raster

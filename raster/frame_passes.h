@@ -1,0 +1,69 @@
+#pragma once
+// The rasterizer's frame as graph passes (raster/frame_graph.h): what each
+// technique adds, the resources it reads and writes by name, and the state
+// those names stand for. Each pass times its own steps (one entry per light,
+// cascade or technique stage) and attributes its GL errors to them.
+//   gbuffer            reads scene                              writes gbuffer
+//   shadows            reads scene, gbuffer (planar)            writes shadows
+//   ambient_occlusion  reads gbuffer                            writes ambient_occlusion
+//   reflection         reads gbuffer                            writes reflection
+//   lighting           reads gbuffer, shadows, and the two above where the frame uses them
+//                                                               writes lighting
+//   resolve            reads gbuffer, lighting (aa > 1)         writes resolved
+//   readback           reads lighting or resolved               writes image
+#include <glm/glm.hpp>
+
+#include "common/image/image.h"
+#include "common/scene/scene.h"
+#include "raster/ao/ao_options.h"
+#include "raster/camera_depth.h"
+#include "raster/frame_graph.h"
+#include "raster/gl/debug.h"
+#include "raster/gl/timer.h"
+#include "raster/passes/gbuffer_pass.h"
+#include "raster/passes/lighting_pass.h"
+#include "raster/passes/moment_pass.h"
+#include "raster/passes/planar_pass.h"
+#include "raster/passes/resolve_pass.h"
+#include "raster/reflection/reflection_frame.h"
+#include "raster/reflection/reflection_options.h"
+#include "raster/render_device.h"
+#include "raster/scene_gpu.h"
+#include "raster/shadow/shadow_options.h"
+#include "raster/supersampling_options.h"
+
+namespace duo::raster {
+
+struct Frame {
+  // What the frame is of, read before any pass.
+  const Scene& scene;  // in the camera-relative frame
+  const GpuScene& gpu_scene;
+  Bounds3 bounds;
+  const ShadowOptions& shadow_options;
+  const SupersamplingOptions& supersampling;
+  const AoOptions& ao_options;
+  const ReflectionOptions& reflection_options;
+  const CameraDepth& camera_depth;
+  glm::dvec3 world_origin;  // added back to exported AO points
+  int aa;                   // samples per pixel side after the G-buffer
+  RenderDevice& device;
+  gl::ErrorLog& errors;
+  gl::PassTimer& timer;
+
+  // The resources, by their names in the graph.
+  GBuffer gbuffer;                // gbuffer
+  ShadowMaps shadows;             // shadows: the maps (or, planar, only their views) …
+  MomentMaps moment_maps;         // … a moment filter's maps …
+  PlanarMasks planar_masks;       // … or the planar technique's masks
+  LightingExtras extras;          // what the lighting pass reads besides the G-buffer and maps
+  gl::Texture ambient_occlusion;  // ambient_occlusion
+  Reflection reflection;          // reflection
+  Lighting lighting;              // lighting
+  Resolved resolved;              // resolved
+  Image image;                    // image
+};
+
+// Adds the frame's passes in order; the graph culls what nothing reads.
+void add_frame_passes(FrameGraph& graph, Frame& frame);
+
+}  // namespace duo::raster
