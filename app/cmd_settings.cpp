@@ -42,10 +42,6 @@ int run_settings(const SettingsArgs& a) {
       std::printf("%s: %s\n", g.title.c_str(), g.summary.c_str());
       for (const SettingSpec& s : g.settings) std::printf("  %s", describe(s).c_str());
     }
-    if (backend == "raster")
-      std::puts("(not yet declared here: shadow.* other than the filters', ao.technique, reflection.*, msaa and "
-                "raster.*; raster/shadow/shadow_options.h, raster/ao/ao_options.h, raster/reflection/reflection_options.h, "
-                "raster/supersampling_options.h and raster/camera_depth.h document them)");
     std::puts("");
   }
   return 0;

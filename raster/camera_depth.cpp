@@ -1,6 +1,7 @@
 #include "raster/camera_depth.h"
 
 #include <cmath>
+#include <vector>
 
 #include "common/util/error.h"
 #include "raster/frustum_fit.h"
@@ -14,22 +15,24 @@ namespace {
 // in its depth row, well inside the fit's 1% margin).
 constexpr float kMinNearOverFar = 1e-5f;
 
-float plane(Settings& settings, const char* key) {
-  const float value = settings.get<float>(key, 0.0f);
-  if (!std::isfinite(value) || value < 0.0f)
-    throw InputError(std::string("--set ") + key + "=" + std::to_string(value) +
-                     ": must be a finite distance > 0 (world units), or 0 to fit it to the scene");
-  return value;
-}
+using Type = SettingSpec::Type;
+const SettingSpec kFormat{.key = "raster.depth_format", .type = Type::Name, .fallback = "float32",
+                          .names = setting_names(kDepthFormats), .doc = "the camera's depth buffer"};
+const SettingSpec kReversedZ{.key = "raster.reversed_z", .type = Type::Flag, .fallback = true,
+                             .doc = "near → 1, far → 0 (with float32 the precise pairing for perspective)"};
+const SettingSpec kNear{.key = "raster.near", .type = Type::Real, .fallback = 0.0, .lo = 0, .hi = 1e30,
+                        .hi_open = true, .unit = "world units", .doc = "the near plane; 0: fitted to the scene"};
+const SettingSpec kFar{.key = "raster.far", .type = Type::Real, .fallback = 0.0, .lo = 0, .hi = 1e30, .hi_open = true,
+                       .unit = "world units", .doc = "the far plane; 0: fitted to the scene"};
 
 }  // namespace
 
 CameraDepth CameraDepth::read(Settings& settings) {
   CameraDepth d;
-  d.format = named_setting(settings, "raster.depth_format", d.format, kDepthFormats);
-  d.reversed_z = settings.get<bool>("raster.reversed_z", d.reversed_z);
-  d.near = plane(settings, "raster.near");
-  d.far = plane(settings, "raster.far");
+  d.format = named_setting(settings, kFormat, d.format, kDepthFormats);
+  d.reversed_z = read_setting(settings, kReversedZ).get<bool>();
+  d.near = read_setting(settings, kNear).get<float>();
+  d.far = read_setting(settings, kFar).get<float>();
   if ((d.near > 0.0f) != (d.far > 0.0f))
     throw InputError("--set raster.near and raster.far: set both (world units) or neither");
   if (d.near > 0.0f && !(d.near < d.far))
@@ -37,6 +40,8 @@ CameraDepth CameraDepth::read(Settings& settings) {
                      ": near must be below far");
   return d;
 }
+
+std::vector<SettingSpec> CameraDepth::settings() { return {kFormat, kReversedZ, kNear, kFar}; }
 
 std::string CameraDepth::to_string() const {
   std::string s = setting_name(format, kDepthFormats) + (reversed_z ? " reversed" : " standard");

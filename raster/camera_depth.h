@@ -13,11 +13,13 @@
 // and far 1e5, standard unorm24 steps by z²·2⁻²⁴/near (3 mm at 7 units),
 // reversed float32 by about z·2⁻²⁴ (0.4 µm) (tests/comparison/coplanar_test.cpp).
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "common/scene/camera.h"
 #include "common/scene/mesh.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 #include "raster/depth_format.h"
 #include "raster/gl/gl.h"
@@ -35,6 +37,7 @@ struct CameraDepth {
   float near = 0.0f, far = 0.0f;
 
   static CameraDepth read(Settings& settings);  // InputError for a bad name or range
+  static std::vector<SettingSpec> settings();   // the declarations read() checks values against
   std::string to_string() const;                // "float32 reversed, fitted", "unorm24, near 0.001 far 100000"
 
   // World → clip for `camera` with this depth's convention and planes.

@@ -51,16 +51,16 @@ struct Frame {
   gl::PassTimer& timer;
 
   // The resources, by their names in the graph.
-  GBuffer gbuffer;                // gbuffer
-  ShadowMaps shadows;             // shadows: the maps (or, planar, only their views) …
-  MomentMaps moment_maps;         // … a moment filter's maps …
-  PlanarMasks planar_masks;       // … or the planar technique's masks
-  LightingExtras extras;          // what the lighting pass reads besides the G-buffer and maps
-  gl::Texture ambient_occlusion;  // ambient_occlusion
-  Reflection reflection;          // reflection
-  Lighting lighting;              // lighting
-  Resolved resolved;              // resolved
-  Image image;                    // image
+  GBuffer gbuffer = {};                // gbuffer
+  ShadowMaps shadows = {};             // shadows: the maps (or, planar, only their views) …
+  MomentMaps moment_maps = {};         // … a moment filter's maps …
+  PlanarMasks planar_masks = {};       // … or the planar technique's masks
+  LightingExtras extras = {};          // what the lighting pass reads besides the G-buffer and maps
+  gl::Texture ambient_occlusion = {};  // ambient_occlusion
+  Reflection reflection = {};          // reflection
+  Lighting lighting = {};              // lighting
+  Resolved resolved = {};              // resolved
+  Image image = {};                    // image
 };
 
 // Adds the frame's passes in order; the graph culls what nothing reads.

@@ -5,7 +5,10 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
 #include "common/util/error.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::raster {
@@ -25,6 +28,27 @@ Enum named_setting(Settings& settings, std::string_view key, Enum fallback, cons
     choices += (choices.empty() ? "" : ", ") + std::string(name);
   }
   throw InputError("--set " + std::string(key) + "=" + text + ": must be one of " + choices);
+}
+
+// The names of a table of (name, value) pairs, for a SettingSpec's choices.
+template <class Names>
+std::vector<std::string> setting_names(const Names& names) {
+  std::vector<std::string> out;
+  for (const auto& [name, value] : names) out.emplace_back(name);
+  return out;
+}
+
+// The value `spec` (a Name declaration whose choices are `names`') names in
+// `settings`, `fallback` when absent: read_setting's checks and message.
+template <class Enum, class Names>
+Enum named_setting(Settings& settings, const SettingSpec& spec, Enum fallback, const Names& names) {
+  std::string current;
+  for (const auto& [name, value] : names)
+    if (value == fallback) current = name;
+  const std::string text = read_setting(settings, spec, current).template get<std::string>();
+  for (const auto& [name, value] : names)
+    if (name == text) return value;
+  return fallback;
 }
 
 // The name of `value` in `names` ("?" if it has none).

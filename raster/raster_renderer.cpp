@@ -31,6 +31,14 @@ namespace duo::raster {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using Type = SettingSpec::Type;
+
+const SettingSpec kCameraRelative{.key = "raster.camera_relative", .type = Type::Flag, .fallback = true,
+                                  .doc = "every pass in the camera-relative frame; false: world coordinates"};
+// Wall time closed by glFinish includes the work on every driver; GL timer
+// queries miss llvmpipe's rasterization (raster/gl/timer.h).
+const SettingSpec kPassClock{.key = "raster.pass_clock", .type = Type::Name, .fallback = "wall",
+                             .names = {"wall", "gpu_query"}, .doc = "how each pass is timed"};
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -72,6 +80,8 @@ void require_frame_memory(const Scene& scene, const ShadowOptions& shadow, const
 
 }  // namespace
 
+std::vector<SettingSpec> frame_settings() { return {kCameraRelative, kPassClock}; }
+
 RenderResult render(const Scene& world_scene, Settings& settings) {
   const Clock::time_point start = Clock::now();
   // Settings and scene first: bad input is reported before any GL work.
@@ -80,16 +90,9 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   const AoOptions ao_options = AoOptions::read(settings);
   const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
   const CameraDepth camera_depth = CameraDepth::read(settings);
-  // [raster.camera_relative] true: every pass works in the camera-relative
-  // frame below; false: in world coordinates, for comparison.
-  const bool camera_relative = settings.get<bool>("raster.camera_relative", true);
-  // [raster.pass_clock] wall (default) | gpu_query: how each pass is timed
-  // (raster/gl/timer.h). Wall time closed by glFinish includes the work on
-  // every driver; GL timer queries miss llvmpipe's rasterization.
-  const std::string clock_name = settings.get<std::string>("raster.pass_clock", "wall");
-  if (clock_name != "wall" && clock_name != "gpu_query")
-    throw InputError("--set raster.pass_clock=" + clock_name + ": expected wall or gpu_query");
-  const gl::PassClock pass_clock = clock_name == "wall" ? gl::PassClock::Wall : gl::PassClock::GpuQuery;
+  const bool camera_relative = read_setting(settings, kCameraRelative).get<bool>();
+  const gl::PassClock pass_clock =
+      read_setting(settings, kPassClock).get<std::string>() == "wall" ? gl::PassClock::Wall : gl::PassClock::GpuQuery;
   // Samples per pixel side of the frame after the G-buffer: aa, or 2 for msaa = 4.
   const int aa = supersampling.block();
   settings.require_all_used();  // a key no raster technique read is a typo

@@ -5,13 +5,20 @@
 
 namespace duo::raster {
 
+namespace {
+
+const SettingSpec kMsaa{.key = "msaa", .type = SettingSpec::Type::Integer, .fallback = 1, .lo = 1, .hi = 4,
+                        .unit = "samples per pixel", .doc = "1, or 4: the G-buffer multisampled instead of supersampled"};
+
+}  // namespace
+
+std::vector<SettingSpec> SupersamplingOptions::settings() { return {supersampling_setting(), kMsaa}; }
+
 SupersamplingOptions SupersamplingOptions::read(Settings& settings) {
   SupersamplingOptions o;
   o.aa = read_supersampling(settings);
-  const double msaa = settings.get<double>("msaa", 1.0);
-  if (msaa != 1.0 && msaa != 4.0)
-    throw InputError("--set msaa=" + std::to_string(msaa) + ": must be 1 or 4 (samples per pixel)");
-  o.msaa = int(msaa);
+  o.msaa = read_setting(settings, kMsaa).get<int>();
+  if (o.msaa != 1 && o.msaa != 4) throw InputError("--set msaa=" + std::to_string(o.msaa) + ": must be 1 or 4 (samples per pixel)");
   if (o.msaa > 1 && o.aa > 1)
     throw InputError("--set msaa=4 contradicts --set aa=" + std::to_string(o.aa) +
                      ": multisampling and supersampling are alternatives");

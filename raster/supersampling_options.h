@@ -11,7 +11,9 @@
 // then box-filters each block to one pixel on the GPU, as the ray tracer does,
 // so both backends agree at silhouettes. Shadow maps do not change with aa.
 #include <string>
+#include <vector>
 
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::raster {
@@ -44,6 +46,7 @@ struct SupersamplingOptions {
   // Reads the settings above; throws InputError for a value out of range, not
   // an integer, or msaa with aa > 1.
   static SupersamplingOptions read(Settings& settings);
+  static std::vector<SettingSpec> settings();  // aa and msaa, as read() checks them
 
   // "4x4 stratum centres, box filter", or "1x1: pixel centre", for reports.
   std::string to_string() const;

@@ -8,7 +8,8 @@ namespace duo::raytrace {
 
 SettingSpec OffsetRule::setting() {
   return {.key = "raytrace.offset", .type = SettingSpec::Type::Text, .fallback = "robust",
-          .doc = "secondary ray origins: robust (interpolation error + Embree's plane error) or naive:EPS (world units)"};
+          .accepts = "robust or naive:EPS (EPS ≥ 0, world units)",
+          .doc = "secondary ray origins: robust (interpolation error + Embree's plane error) or a fixed epsilon along n"};
 }
 
 OffsetRule OffsetRule::from_settings(Settings& settings) {

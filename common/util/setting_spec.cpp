@@ -50,7 +50,8 @@ std::string accepted_values(const SettingSpec& spec) {
     case SettingSpec::Type::Real: return "a number" + spaced(range_text(spec));
     case SettingSpec::Type::Flag: return "true or false";
     case SettingSpec::Type::Reals: return "a list of " + std::to_string(spec.count) + " numbers" + spaced(range_text(spec));
-    case SettingSpec::Type::Text: return "a string";
+    case SettingSpec::Type::Text: return spec.accepts.empty() ? "a string" : spec.accepts;
+    case SettingSpec::Type::Custom: return spec.accepts;
     case SettingSpec::Type::Name: break;
   }
   std::string s;
@@ -74,6 +75,7 @@ nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const n
       break;
     case SettingSpec::Type::Flag: kind = range = value.is_boolean(); break;
     case SettingSpec::Type::Text: kind = range = value.is_string(); break;
+    case SettingSpec::Type::Custom: kind = range = true; break;  // the reader checks it
     case SettingSpec::Type::Name:
       kind = value.is_string();
       range = kind && std::find(spec.names.begin(), spec.names.end(), value.get<std::string>()) != spec.names.end();
@@ -93,7 +95,7 @@ nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const n
 
 std::string describe(const SettingSpec& spec) {
   const nlohmann::json& d = spec.fallback;
-  std::string fallback = d.is_string() ? d.get<std::string>() : d.dump();
+  std::string fallback = d.is_string() ? (d.get<std::string>().empty() ? "\"\"" : d.get<std::string>()) : d.dump();
   if (d.is_number()) {
     const double v = d.get<double>();
     fallback = std::isfinite(v) ? number(v) : v > 0 ? "∞" : "−∞";

@@ -15,7 +15,9 @@
 namespace duo {
 
 struct SettingSpec {
-  enum class Type { Integer, Real, Flag, Name, Reals, Text };  // Text: any string, its reader parses it
+  // Text: any string; Custom: any JSON value. For both the reader parses the
+  // value further, and `accepts` says what it takes.
+  enum class Type { Integer, Real, Flag, Name, Reals, Text, Custom };
   std::string key = {};            // "shadow.pcf_size"
   Type type = Type::Real;
   nlohmann::json fallback = {};    // the default
@@ -25,6 +27,7 @@ struct SettingSpec {
   bool odd = false;                // Integer: odd values only
   std::vector<std::string> names = {};  // Name: the choices
   int count = 0;                   // Reals: how many numbers
+  std::string accepts = {};        // Text, Custom: what the reader takes, for listings
   std::string unit = {};           // "texels", "" for none
   std::string doc = {};            // one line
 };

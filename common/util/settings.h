@@ -82,6 +82,9 @@ class Settings {
     if (!unused.empty()) throw InputError("--set: unknown setting(s): " + unused);
   }
 
+  // The keys read without being set: the names the readers asked for.
+  const std::set<std::string>& asked() const { return queried_; }
+
  private:
   struct Entry {
     nlohmann::json value;

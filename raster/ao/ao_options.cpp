@@ -13,13 +13,19 @@ namespace {
 constexpr std::array<std::pair<std::string_view, AoTechnique>, 4> kTechniques = {
     {{"none", AoTechnique::None}, {"baked", AoTechnique::Baked}, {"ssao", AoTechnique::Ssao}, {"gtao", AoTechnique::Gtao}}};
 
+const SettingSpec kTechnique{.key = "ao.technique", .type = SettingSpec::Type::Name, .fallback = "none",
+                             .names = setting_names(kTechniques),
+                             .doc = "ambient occlusion: scales the ambient term, written to the ao channel"};
+
 }  // namespace
+
+SettingSpec AoOptions::technique_setting() { return kTechnique; }
 
 std::string to_string(AoTechnique technique) { return setting_name(technique, kTechniques); }
 
 AoOptions AoOptions::read(Settings& settings) {
   AoOptions o;
-  o.technique = named_setting(settings, "ao.technique", AoTechnique::None, kTechniques);
+  o.technique = named_setting(settings, kTechnique, AoTechnique::None, kTechniques);
   if (o.technique == AoTechnique::Baked) o.baked = BakedAoOptions::read(settings);
   if (o.technique == AoTechnique::Ssao || o.technique == AoTechnique::Gtao)
     o.screen_space = ScreenSpaceAoOptions::read(settings, o.technique);

@@ -10,6 +10,7 @@
 // runs, the image has no `ao` channel and the ambient is unoccluded.
 #include <string>
 
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 #include "raster/ao/baked_ao_options.h"
 #include "raster/ao/screen_space_ao.h"
@@ -35,6 +36,7 @@ struct AoOptions {
 
   // Reads the settings above; throws InputError naming the key for a bad value.
   static AoOptions read(Settings& settings);
+  static SettingSpec technique_setting();  // [ao.technique]
   std::string to_string() const;  // for the image's raster.ao metadata
 };
 

@@ -59,8 +59,8 @@ struct Lighting {
 // What the lighting pass reads besides the G-buffer and the depth maps, by technique.
 struct LightingExtras {
   GLuint materials = 0;  // the scene's material buffer (GpuScene::material_buffer), read by the material word
-  const MomentMaps* moments = nullptr;     // vsm, evsm: every light's moment map (layer ShadowMaps::layers[i])
-  std::vector<glm::mat4> moment_matrices;  // vsm, evsm: per light, moment_matrix() of its standard-depth view
+  const MomentMaps* moments = nullptr;     // moment filters: every light's moment map (layer ShadowMaps::layers[i])
+  std::vector<glm::mat4> moment_matrices;  // moment filters: per light, moment_matrix() of its standard-depth view
   GLuint planar_masks = 0;                 // planar: GL_TEXTURE_2D_ARRAY at the G-buffer's size, layer i = light i
   // ao.technique ≠ none (raster/ao/ao_options.h): R32F at the G-buffer's size,
   // the occlusion that scales each pixel's ambient term; also written to the
@@ -89,7 +89,7 @@ class LightingPass {
  public:
   LightingPass();  // compiles the default variant; needs a current context
   // `shadows` holds one view per light (kind DUO_SHADOW_NONE: always visible).
-  // `extras` carries the moment maps (vsm, evsm) or the planar masks.
+  // `extras` carries the moment maps (a moment filter's) or the planar masks.
   Lighting execute(const GBuffer& gbuffer, const ShadowMaps& shadows, const ShadowOptions& options,
                    const Scene& scene, const LightingExtras& extras = {}) const;
   // Builds the variant execute() will use and draws it once into 1×1

@@ -60,7 +60,7 @@ inline constexpr double kShadowMemoryBudgetBytes = 4.0 * 1024 * 1024 * 1024;
 // or kShadowMemoryBudgetBytes.
 // With options.cascades.count > 1 a directional light gets that many
 // layers, fitted by fit_cascades to `camera`'s frustum (required then).
-// With a moment filter (vsm, evsm) or shadow.technique=planar only the views
+// With a moment filter or shadow.technique=planar only the views
 // and layers are filled: maps_2d and cubes stay empty, as nothing reads them.
 ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3& bounds, const ShadowOptions& options,
                                 const Camera* camera = nullptr);

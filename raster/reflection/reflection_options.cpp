@@ -20,12 +20,23 @@ std::string vec_text(glm::vec3 v) {
   return "[" + std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z) + "]";
 }
 
-std::vector<float> floats(Settings& settings, const std::string& key, std::size_t count) {
-  auto values = settings.get<std::vector<float>>(key, {});
-  if (values.size() != count)
-    throw InputError("--set " + key + ": needs " + std::to_string(count) + " numbers, got " +
-                     std::to_string(values.size()));
-  return values;
+using Type = SettingSpec::Type;
+const SettingSpec kTechnique{.key = "reflection.technique", .type = Type::Name, .fallback = "environment",
+                             .names = setting_names(kTechniques), .doc = "what a mirror reflects"};
+const SettingSpec kResolution{.key = "reflection.resolution", .type = Type::Integer, .fallback = 256, .lo = 16,
+                              .hi = 2048, .unit = "texels", .doc = "cube techniques: per side of each cube face"};
+const SettingSpec kCubeSamples{.key = "reflection.cube_samples", .type = Type::Integer, .fallback = 4, .lo = 1,
+                               .hi = 16, .doc = "cube_static: environment samples per cube texel and axis"};
+const SettingSpec kProbe{.key = "reflection.probe", .type = Type::Reals, .fallback = "each mirror's centre",
+                         .count = 3, .unit = "world units",
+                         .doc = "cube_dynamic: the probe's position"};
+const SettingSpec kParallax{.key = "reflection.parallax", .type = Type::Flag, .fallback = false,
+                            .doc = "cube_dynamic: parallax-corrected lookups against reflection.proxy_box"};
+const SettingSpec kProxyBox{.key = "reflection.proxy_box", .type = Type::Reals, .fallback = "none",
+                            .count = 6, .unit = "world units", .doc = "with parallax: [min x, y, z, max x, y, z]"};
+
+std::vector<float> floats(Settings& settings, const SettingSpec& spec) {
+  return read_setting(settings, spec).get<std::vector<float>>();
 }
 
 // A key set for a technique that does not read it is a mistake, as an unknown key is.
@@ -40,7 +51,7 @@ std::string to_string(ReflectionTechnique technique) { return setting_name(techn
 
 ReflectionOptions ReflectionOptions::read(Settings& settings) {
   ReflectionOptions o;
-  o.technique = named_setting(settings, "reflection.technique", ReflectionTechnique::Environment, kTechniques);
+  o.technique = named_setting(settings, kTechnique, ReflectionTechnique::Environment, kTechniques);
   const std::string name = raster::to_string(o.technique);
   const bool cube = o.technique == ReflectionTechnique::CubeStatic || o.technique == ReflectionTechnique::CubeDynamic;
   const bool dynamic = o.technique == ReflectionTechnique::CubeDynamic;
@@ -50,20 +61,16 @@ ReflectionOptions ReflectionOptions::read(Settings& settings) {
     for (const char* key : {"reflection.probe", "reflection.parallax", "reflection.proxy_box"})
       reject_unused(settings, key, name);
 
-  o.resolution = settings.get<int>("reflection.resolution", 256);
-  if (o.resolution < 16 || o.resolution > 2048)
-    throw InputError("--set reflection.resolution=" + std::to_string(o.resolution) + ": must be 16…2048 texels");
-  o.cube_samples = settings.get<int>("reflection.cube_samples", 4);
-  if (o.cube_samples < 1 || o.cube_samples > 16)
-    throw InputError("--set reflection.cube_samples=" + std::to_string(o.cube_samples) + ": must be 1…16");
-  if (settings.contains("reflection.probe")) {
-    const std::vector<float> p = floats(settings, "reflection.probe", 3);
+  o.resolution = read_setting(settings, kResolution).get<int>();
+  o.cube_samples = read_setting(settings, kCubeSamples).get<int>();
+  if (settings.contains(kProbe.key)) {
+    const std::vector<float> p = floats(settings, kProbe);
     o.probe = glm::vec3(p[0], p[1], p[2]);
   }
-  o.parallax = settings.get<bool>("reflection.parallax", false);
-  if (settings.contains("reflection.proxy_box")) {
+  o.parallax = read_setting(settings, kParallax).get<bool>();
+  if (settings.contains(kProxyBox.key)) {
     if (!o.parallax) throw InputError("--set reflection.proxy_box: needs reflection.parallax=true");
-    const std::vector<float> b = floats(settings, "reflection.proxy_box", 6);
+    const std::vector<float> b = floats(settings, kProxyBox);
     Bounds3 box;
     box.min = {b[0], b[1], b[2]};
     box.max = {b[3], b[4], b[5]};
@@ -72,6 +79,10 @@ ReflectionOptions ReflectionOptions::read(Settings& settings) {
     o.proxy_box = box;
   }
   return o;
+}
+
+std::vector<SettingSpec> ReflectionOptions::settings() {
+  return {kTechnique, kResolution, kCubeSamples, kProbe, kParallax, kProxyBox};
 }
 
 std::string ReflectionOptions::to_string() const {

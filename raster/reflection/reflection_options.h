@@ -10,10 +10,12 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "common/scene/mesh.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::raster {
@@ -50,6 +52,7 @@ struct ReflectionOptions {
   // Reads the settings above; throws InputError naming the key for a bad
   // value, or for a key that the technique would not use.
   static ReflectionOptions read(Settings& settings);
+  static std::vector<SettingSpec> settings();  // the declarations read() checks values against
   std::string to_string() const;  // for the image's raster.reflection metadata
 };
 

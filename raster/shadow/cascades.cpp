@@ -182,16 +182,6 @@ Cascade fit_cascade(const Frustum& f, float near, float far, const glm::mat4& vi
   return cascade;
 }
 
-float finite_setting(Settings& settings, const char* key, float fallback, float lo, float hi, const char* meaning) {
-  const float value = settings.get<float>(key, fallback);
-  if (!(std::isfinite(value) && value >= lo && value <= hi)) {
-    std::ostringstream message;
-    message << "--set " << key << "=" << value << ": must be in [" << lo << ", " << hi << "] (" << meaning << ")";
-    throw InputError(message.str());
-  }
-  return value;
-}
-
 }  // namespace
 
 std::vector<float> cascade_splits(float near, float far, int count, float lambda) {
@@ -282,29 +272,29 @@ float Cascades::blend_weight(float depth, float band) const {
 
 CascadeOptions CascadeOptions::read(Settings& settings) { return read(settings, CascadeOptions()); }
 
+std::vector<SettingSpec> CascadeOptions::settings() {
+  using Type = SettingSpec::Type;
+  return {{.key = "shadow.cascades", .type = Type::Integer, .fallback = 1, .lo = 1,
+           .hi = cascade_glsl::DUO_MAX_CASCADES, .doc = "maps per directional light, fitted to slices of the view"},
+          {.key = "shadow.cascade_lambda", .type = Type::Real, .fallback = 0.5, .lo = 0, .hi = 1,
+           .unit = "0 uniform, 1 logarithmic splits", .doc = "the practical split scheme's blend"},
+          {.key = "shadow.cascade_fit", .type = Type::Name, .fallback = "sphere", .names = {"sphere", "box"},
+           .doc = "each cascade's map around its slice's bounding sphere (stable) or box (tight)"},
+          {.key = "shadow.cascade_snap", .type = Type::Flag, .fallback = true,
+           .doc = "move each map by whole texels only, so edges do not shimmer as the camera moves"},
+          {.key = "shadow.cascade_blend", .type = Type::Real, .fallback = 0.1, .lo = 0, .hi = 0.5,
+           .unit = "fraction of each cascade's depth extent", .doc = "the band where a cascade blends into the next"}};
+}
+
 CascadeOptions CascadeOptions::read(Settings& settings, const CascadeOptions& defaults) {
   CascadeOptions options = defaults;  // member initialisers, or a preset's values
-  // Read as a number so 2.5 is rejected rather than truncated.
-  const double count = settings.get<double>("shadow.cascades", double(options.count));
-  if (!(count >= 1.0 && count <= double(cascade_glsl::DUO_MAX_CASCADES)) || count != std::floor(count)) {
-    std::ostringstream message;
-    message << "--set shadow.cascades=" << count << ": must be a whole number from 1 to "
-            << cascade_glsl::DUO_MAX_CASCADES;
-    throw InputError(message.str());
-  }
-  options.count = int(count);
-  options.lambda =
-      finite_setting(settings, "shadow.cascade_lambda", options.lambda, 0.0f, 1.0f, "0 uniform, 1 logarithmic splits");
-  const std::string fit = settings.get<std::string>("shadow.cascade_fit", options.fit == CascadeFit::Sphere ? "sphere" : "box");
-  if (fit == "sphere")
-    options.fit = CascadeFit::Sphere;
-  else if (fit == "box")
-    options.fit = CascadeFit::Box;
-  else
-    throw InputError("--set shadow.cascade_fit=" + fit + ": must be sphere or box");
-  options.snap = settings.get<bool>("shadow.cascade_snap", options.snap);
-  options.blend = finite_setting(settings, "shadow.cascade_blend", options.blend, 0.0f, 0.5f,
-                                 "fraction of each cascade's depth extent");
+  const std::vector<SettingSpec> specs = CascadeOptions::settings();
+  options.count = read_setting(settings, specs[0], options.count).get<int>();
+  options.lambda = read_setting(settings, specs[1], options.lambda).get<float>();
+  options.fit = read_setting(settings, specs[2], options.fit == CascadeFit::Sphere ? "sphere" : "box")
+                        .get<std::string>() == "sphere" ? CascadeFit::Sphere : CascadeFit::Box;
+  options.snap = read_setting(settings, specs[3], options.snap).get<bool>();
+  options.blend = read_setting(settings, specs[4], options.blend).get<float>();
   return options;
 }
 

@@ -53,6 +53,7 @@
 
 #include "common/scene/camera.h"
 #include "common/scene/mesh.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 #include "raster/frustum_fit.h"
 #include "raster/shadow/light_view.h"
@@ -94,6 +95,7 @@ struct CascadeOptions {
   // given; throws InputError naming the setting for a value out of range.
   static CascadeOptions read(Settings& settings, const CascadeOptions& defaults);
   static CascadeOptions read(Settings& settings);  // with the member initialisers as defaults
+  static std::vector<SettingSpec> settings();      // the declarations read() checks values against
 
   // "4 cascades, lambda 0.5, sphere fit, snapped, blend 0.1", for reports.
   std::string to_string() const;

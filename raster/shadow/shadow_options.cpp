@@ -23,22 +23,6 @@ std::string number(double value) {
   throw InputError("--set " + std::string(key) + "=" + value + ": " + why);
 }
 
-float finite(Settings& settings, std::string_view key, float fallback) {
-  const float value = settings.get<float>(key, fallback);
-  if (!std::isfinite(value)) bad(key, number(value), "must be a finite number");
-  return value;
-}
-
-float in_range(Settings& settings, std::string_view key, float fallback, float lo, float hi, bool lo_open,
-               const char* unit) {
-  const float value = settings.get<float>(key, fallback);
-  const bool above = lo_open ? value > lo : value >= lo;
-  if (!(above && value <= hi))
-    bad(key, number(value),
-        std::string("must be ") + (lo_open ? "> " : "≥ ") + number(lo) + " and ≤ " + number(hi) + " (" + unit + ")");
-  return value;
-}
-
 // A setting that belongs to a method or filter not in use is a contradiction,
 // not a silent no-op (it is still marked read, so the message is this one).
 void require_in_use(const Settings& settings, std::string_view key, bool in_use, const std::string& needs) {
@@ -134,13 +118,17 @@ BiasLength parse_length(Settings& settings, std::string_view key, BiasLength fal
   return length;
 }
 
+// [shadow.filter]: its choices are the registered filters.
+SettingSpec filter_setting() {
+  SettingSpec spec{.key = "shadow.filter", .type = SettingSpec::Type::Name, .fallback = "hard",
+                   .doc = "how a map becomes visibility: the filters below, each with its own settings"};
+  for (const ShadowFilterType& f : shadow_filters()) spec.names.push_back(f.name);
+  return spec;
+}
+
 // The registered filter shadow.filter names ("must be one of …" otherwise).
 const ShadowFilterType* read_filter(Settings& settings, const ShadowFilterType* fallback) {
-  const std::string name = settings.get<std::string>("shadow.filter", fallback->name);
-  if (const ShadowFilterType* f = find_shadow_filter(name)) return f;
-  std::string names;
-  for (const ShadowFilterType& f : shadow_filters()) names += (names.empty() ? "" : ", ") + f.name;
-  bad("shadow.filter", name, "must be one of " + names);
+  return find_shadow_filter(read_setting(settings, filter_setting(), fallback->name).get<std::string>());
 }
 
 bool reads_setting(const ShadowFilterType& filter, std::string_view key) {
@@ -180,6 +168,58 @@ constexpr std::pair<std::string_view, BiasSide> kSides[] = {{"receiver", BiasSid
 constexpr std::pair<std::string_view, NormalBiasAngle> kAngles[] = {
     {"sin", NormalBiasAngle::Sin}, {"1-cos", NormalBiasAngle::OneMinusCos}, {"1", NormalBiasAngle::One}};
 
+using Type = SettingSpec::Type;
+
+// The shadow technique's and the shadow maps' settings, declared once: read
+// below, listed by `duorender settings`. Their defaults are ShadowOptions'
+// member initialisers (shadow_options.h says what each means); a preset's
+// replace them when read.
+const SettingSpec kTechnique{.key = "shadow.technique", .type = Type::Name, .fallback = "shadow_map",
+                             .names = setting_names(kTechniques),
+                             .doc = "shadow maps, or planar projected shadows onto one receiver (Blinn 1988)"};
+const SettingSpec kPlanarReceiver{.key = "shadow.planar_receiver", .type = Type::Text, .fallback = "",
+                                  .accepts = "a shape or mesh name",
+                                  .doc = "planar: the receiving plane; \"\": the largest planar mesh"};
+const SettingSpec kPreset{.key = "shadow.preset", .type = Type::Text, .fallback = "",
+                          .accepts = "\"\" or filament, unity-urp, unity-hdrp, godot, unreal, falcor",
+                          .doc = "an engine's defaults for every setting below; settings given explicitly win"};
+const SettingSpec kResolution{.key = "shadow.resolution", .type = Type::Integer, .fallback = 2048, .lo = 128,
+                              .hi = 8192, .unit = "texels",
+                              .doc = "per side of each map (of each cube face); a power of two"};
+const SettingSpec kDepthFormat{.key = "shadow.depth_format", .type = Type::Name, .fallback = "unorm24",
+                               .names = setting_names(kDepthFormats), .doc = "the maps' depth format"};
+const SettingSpec kReversedZ{.key = "shadow.reversed_z", .type = Type::Flag, .fallback = false,
+                             .doc = "near → 1, far → 0 in every map"};
+const SettingSpec kCull{.key = "shadow.cull", .type = Type::Name, .fallback = "none", .names = setting_names(kCulls),
+                        .doc = "the caster faces the shadow pass discards"};
+const SettingSpec kBias{.key = "shadow.bias", .type = Type::Custom, .fallback = "slope",
+                        .accepts = "none, or constant, slope, normal_offset, receiver_plane joined by '+' or listed",
+                        .doc = "the bias methods; each method's parameters follow"};
+const SettingSpec kPolygonOffsetFactor{.key = "shadow.polygon_offset_factor", .type = Type::Real, .fallback = 2.0,
+                                       .unit = "× the caster's depth slope", .doc = "slope: glPolygonOffset's factor"};
+const SettingSpec kPolygonOffsetUnits{.key = "shadow.polygon_offset_units", .type = Type::Real, .fallback = 4.0,
+                                      .unit = "depth steps", .doc = "slope: glPolygonOffset's units"};
+const SettingSpec kSlopeBiasClamp{.key = "shadow.slope_bias_clamp", .type = Type::Custom, .fallback = 0.0,
+                                  .accepts = "a depth-range number below 1, or \"N texels\"; ≥ 0, 0: no clamp",
+                                  .doc = "slope: the largest offset the slope bias adds"};
+const SettingSpec kSlopeBiasInShader{.key = "shadow.slope_bias_in_shader", .type = Type::Flag, .fallback = false,
+                                     .doc = "slope: computed in the fragment shader instead of glPolygonOffset"};
+const SettingSpec kConstantBias{.key = "shadow.constant_bias", .type = Type::Custom, .fallback = "1 texel",
+                                .accepts = "a number (world units), or \"N texels\" or \"N depth\"; ≥ 0",
+                                .doc = "constant: how far the receiver moves towards the light"};
+const SettingSpec kNormalBias{.key = "shadow.normal_bias", .type = Type::Real, .fallback = 1.0, .lo = 0, .hi = 64,
+                              .unit = "texels", .doc = "normal_offset: k, the move along N of k·texel·s(θ)"};
+const SettingSpec kNormalBiasAngle{.key = "shadow.normal_bias_angle", .type = Type::Name, .fallback = "sin",
+                                   .names = setting_names(kAngles), .doc = "normal_offset: s(θ)"};
+const SettingSpec kBiasSide{.key = "shadow.bias_side", .type = Type::Name, .fallback = "receiver",
+                            .names = setting_names(kSides),
+                            .doc = "constant, normal_offset: moved on the receiver or on the caster"};
+
+// The depth maps' own settings: none applies to planar shadows or moment maps.
+const SettingSpec* const kDepthMapSettings[] = {&kDepthFormat, &kReversedZ, &kCull, &kBias, &kPolygonOffsetFactor,
+                                                &kPolygonOffsetUnits, &kSlopeBiasClamp, &kSlopeBiasInShader,
+                                                &kConstantBias, &kNormalBias, &kNormalBiasAngle, &kBiasSide};
+
 }  // namespace
 
 std::string to_string(ShadowTechnique technique) { return setting_name(technique, kTechniques); }
@@ -214,7 +254,7 @@ std::string BiasMethods::to_string() const {
 
 ShadowOptions ShadowOptions::read(Settings& settings) {
   // The preset first: its values are the defaults of every read below.
-  const std::string preset = settings.get<std::string>("shadow.preset", "");
+  const std::string preset = read_setting(settings, kPreset).get<std::string>();
   ShadowOptions d;  // member initialisers: the defaults without a preset
   if (!preset.empty()) {
     const ShadowPreset* found = find_shadow_preset(preset);
@@ -228,35 +268,28 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   }
   ShadowOptions o = d;
 
-  o.technique = named_setting(settings, "shadow.technique", d.technique, kTechniques);
+  o.technique = named_setting(settings, kTechnique, d.technique, kTechniques);
   require_in_use(settings, "shadow.planar_receiver", o.technique == ShadowTechnique::Planar, "shadow.technique=planar");
   if (o.technique == ShadowTechnique::Planar) {
     // Planar projected shadows have no map: every shadow-map setting
     // contradicts them (a preset's are ignored, and reset below).
-    for (const char* key : {"shadow.resolution", "shadow.depth_format", "shadow.reversed_z", "shadow.cull",
-                            "shadow.bias", "shadow.polygon_offset_factor", "shadow.polygon_offset_units",
-                            "shadow.slope_bias_clamp", "shadow.slope_bias_in_shader", "shadow.constant_bias",
-                            "shadow.normal_bias", "shadow.normal_bias_angle", "shadow.bias_side", "shadow.filter",
-                            "shadow.cascades", "shadow.cascade_lambda", "shadow.cascade_fit", "shadow.cascade_snap",
-                            "shadow.cascade_blend"})
-      refuse_with_planar(settings, key);
+    for (const char* key : {"shadow.resolution", "shadow.filter"}) refuse_with_planar(settings, key);
+    for (const SettingSpec* s : kDepthMapSettings) refuse_with_planar(settings, s->key);
+    for (const SettingSpec& s : CascadeOptions::settings()) refuse_with_planar(settings, s.key);
     for (const ShadowFilterType& f : shadow_filters())
       for (const FilterSetting& s : f.settings) refuse_with_planar(settings, s.spec.key);
     for (const SettingSpec& s : moment_map_settings()) refuse_with_planar(settings, s.key);
     ShadowOptions planar;  // the plain defaults, so reports and program variants show no map settings
     planar.preset = o.preset;
     planar.technique = ShadowTechnique::Planar;
-    planar.planar_receiver = settings.get<std::string>("shadow.planar_receiver", "");
+    planar.planar_receiver = read_setting(settings, kPlanarReceiver).get<std::string>();
     planar.bias = BiasMethods{};
     return planar;
   }
 
-  const double resolution = settings.get<double>("shadow.resolution", double(d.resolution));
-  const bool power_of_two = resolution == std::floor(resolution) && resolution >= 1.0 &&
-                            (static_cast<long long>(resolution) & (static_cast<long long>(resolution) - 1)) == 0;
-  if (!(resolution >= 128.0 && resolution <= 8192.0) || !power_of_two)
-    bad("shadow.resolution", number(resolution), "must be a power of two from 128 to 8192 (texels)");
-  o.resolution = int(resolution);
+  o.resolution = read_setting(settings, kResolution, d.resolution).get<int>();
+  if ((o.resolution & (o.resolution - 1)) != 0)
+    bad("shadow.resolution", std::to_string(o.resolution), "must be a power of two from 128 to 8192 (texels)");
   o.filter = read_filter(settings, d.filter);
   // Moment maps store filtered depth moments: no depth format, no depth
   // bias (the variance floor replaces it), no culling, no reversed depth.
@@ -264,12 +297,9 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   // ignored (the preset's note says which it set).
   const bool moments = o.moments();
   if (moments) {
-    for (const char* key : {"shadow.depth_format", "shadow.reversed_z", "shadow.cull", "shadow.bias",
-                            "shadow.polygon_offset_factor", "shadow.polygon_offset_units", "shadow.slope_bias_clamp",
-                            "shadow.slope_bias_in_shader", "shadow.constant_bias", "shadow.normal_bias",
-                            "shadow.normal_bias_angle", "shadow.bias_side"})
-      if (settings.contains(key))
-        throw InputError("--set " + std::string(key) + " contradicts --set shadow.filter=" +
+    for (const SettingSpec* s : kDepthMapSettings)
+      if (settings.contains(s->key))
+        throw InputError("--set " + s->key + " contradicts --set shadow.filter=" +
                          o.filter->name + ": moment shadow maps have no depth format, depth bias, culling or reversed depth "
                          "(shadow.vsm_min_variance plays the bias's part)");
     o.vsm = VsmOptions::read(settings, *o.filter);
@@ -277,9 +307,9 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     for (const SettingSpec& s : moment_map_settings())
       require_in_use(settings, s.key, false, "shadow.filter=" + moment_filter_names());
   }
-  o.depth_format = named_setting(settings, "shadow.depth_format", d.depth_format, kDepthFormats);
-  o.reversed_z = settings.get<bool>("shadow.reversed_z", d.reversed_z);
-  o.cull = named_setting(settings, "shadow.cull", d.cull, kCulls);
+  o.depth_format = named_setting(settings, kDepthFormat, d.depth_format, kDepthFormats);
+  o.reversed_z = read_setting(settings, kReversedZ, d.reversed_z).get<bool>();
+  o.cull = named_setting(settings, kCull, d.cull, kCulls);
 
   o.bias = parse_bias(settings, d.bias);
   const BiasMethods& b = o.bias;
@@ -292,17 +322,17 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
   require_in_use(settings, "shadow.normal_bias_angle", b.normal_offset, "shadow.bias including normal_offset");
   require_in_use(settings, "shadow.bias_side", b.constant || b.normal_offset,
                  "shadow.bias including constant or normal_offset");
-  o.polygon_offset_factor = finite(settings, "shadow.polygon_offset_factor", d.polygon_offset_factor);
-  o.polygon_offset_units = finite(settings, "shadow.polygon_offset_units", d.polygon_offset_units);
+  o.polygon_offset_factor = read_setting(settings, kPolygonOffsetFactor, d.polygon_offset_factor).get<float>();
+  o.polygon_offset_units = read_setting(settings, kPolygonOffsetUnits, d.polygon_offset_units).get<float>();
   o.slope_bias_clamp = parse_length(settings, "shadow.slope_bias_clamp", d.slope_bias_clamp, "depth");
   if (o.slope_bias_clamp.unit == BiasLength::Unit::World)
     bad("shadow.slope_bias_clamp", o.slope_bias_clamp.to_string(),
         "must be in depth-range units (a number) or texels (\"7.5 texels\")");
-  o.slope_bias_in_shader = settings.get<bool>("shadow.slope_bias_in_shader", d.slope_bias_in_shader);
+  o.slope_bias_in_shader = read_setting(settings, kSlopeBiasInShader, d.slope_bias_in_shader).get<bool>();
   o.constant_bias = parse_length(settings, "shadow.constant_bias", d.constant_bias);
-  o.normal_bias = in_range(settings, "shadow.normal_bias", d.normal_bias, 0.0f, 64.0f, false, "texels");
-  o.normal_bias_angle = named_setting(settings, "shadow.normal_bias_angle", d.normal_bias_angle, kAngles);
-  o.bias_side = named_setting(settings, "shadow.bias_side", d.bias_side, kSides);
+  o.normal_bias = read_setting(settings, kNormalBias, d.normal_bias).get<float>();
+  o.normal_bias_angle = named_setting(settings, kNormalBiasAngle, d.normal_bias_angle, kAngles);
+  o.bias_side = named_setting(settings, kBiasSide, d.bias_side, kSides);
   if (o.bias_side == BiasSide::Caster && b.constant && o.constant_bias.unit == BiasLength::Unit::DepthRange)
     throw InputError("--set shadow.bias_side=caster: shadow.constant_bias " + o.constant_bias.to_string() +
                      " is a depth offset with no caster-side form (give it in world units or texels)");
@@ -323,6 +353,14 @@ ShadowOptions ShadowOptions::read(Settings& settings) {
     throw InputError("--set shadow.cascades=" + std::to_string(o.cascades.count) + " contradicts --set shadow.filter=" +
                      o.filter->name + ": cascaded moment maps are not implemented (use a depth-map filter)");
   return o;
+}
+
+std::vector<SettingGroup> ShadowOptions::setting_groups() {
+  std::vector<SettingSpec> maps = {kResolution, filter_setting()};
+  for (const SettingSpec* s : kDepthMapSettings) maps.push_back(*s);
+  return {{"shadow", "how shadows are made", {kTechnique, kPreset, kPlanarReceiver}},
+          {"shadow.technique=shadow_map", "shadow maps: their size, depth format and biases", maps},
+          {"shadow cascades", "cascaded maps for directional lights", CascadeOptions::settings()}};
 }
 
 std::string ShadowOptions::to_string() const {

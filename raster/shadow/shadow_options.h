@@ -27,6 +27,7 @@
 //                (2⁻¹⁶, 2⁻²⁴, or for float32 2^(e−23) with e the exponent of
 //                the largest depth in the polygon: GL 4.5 §14.6.5).
 #include <string>
+#include <vector>
 
 #include "common/util/settings.h"
 #include "raster/depth_format.h"
@@ -229,13 +230,16 @@ struct ShadowOptions {
   // lights keep their single map whatever shadow.cascades says. With
   // cascades > 1 each directional light renders `count` maps, each at
   // shadow.resolution², fitted to slices of the camera's frustum. Not with
-  // vsm/evsm (InputError) nor the planar technique.
+  // moment filters (InputError) nor the planar technique.
   CascadeOptions cascades;
 
   // Reads the settings above (shadow.preset first); throws InputError naming
   // the setting for a value out of range, an unknown name, a parameter of a
   // method or filter not in use, or a filter not available yet.
   static ShadowOptions read(Settings& settings);
+  // The declarations read() checks the technique's, the maps' and the
+  // cascades' settings against (the filters' are their own: ShadowFilterType).
+  static std::vector<SettingGroup> setting_groups();
 
   // Every field that matters for the configuration, for reports:
   // "filter hard, bias slope (polygon offset factor 2 units 4), unorm24, standard z, cull none, 2048²".

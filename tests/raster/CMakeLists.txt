@@ -18,6 +18,7 @@ add_executable(raster_tests
   shadow_bias_side_test.cpp
   shadow_filter_registry_test.cpp
   frame_graph_test.cpp
+  settings_listing_test.cpp
   moment_shadow_map_test.cpp
   shadow_allocation_cube_test.cpp
   shadow_options_test.cpp

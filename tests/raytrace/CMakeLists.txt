@@ -10,6 +10,7 @@ add_executable(raytrace_tests
   reference_precision_test.cpp
   renderer_test.cpp
   integrators_test.cpp
+  settings_listing_test.cpp
   phong_environment_test.cpp
   sky_sampling_test.cpp
 )
