@@ -2,9 +2,9 @@
 // A setting that takes one of a fixed list of names (shadow.filter=pcss,
 // ao.technique=gtao, …): the raster options read them all this way, so every
 // bad name gets the same message listing the choices.
+#include <iterator>
 #include <string>
 #include <string_view>
-
 #include <vector>
 
 #include "common/util/error.h"
@@ -34,6 +34,7 @@ Enum named_setting(Settings& settings, std::string_view key, Enum fallback, cons
 template <class Names>
 std::vector<std::string> setting_names(const Names& names) {
   std::vector<std::string> out;
+  out.reserve(std::size(names));
   for (const auto& [name, value] : names) out.emplace_back(name);
   return out;
 }

@@ -60,7 +60,7 @@ std::string accepted_values(const SettingSpec& spec) {
 }
 
 nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const nlohmann::json& fallback) {
-  const nlohmann::json value = settings.get<nlohmann::json>(spec.key, fallback.is_null() ? spec.fallback : fallback);
+  nlohmann::json value = settings.get<nlohmann::json>(spec.key, fallback.is_null() ? spec.fallback : fallback);
   // Two faults, one format: a value of the wrong kind "expected" what is
   // accepted; a value of the right kind out of range "must be" in it.
   bool kind = false, range = false;
