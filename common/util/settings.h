@@ -76,9 +76,9 @@ class Settings {
   // nearest name that a technique did ask for (a typo of a setting in use).
   void require_all_used() const {
     std::string unused;
-    const std::vector<std::string> asked(queried_.begin(), queried_.end());
+    const std::vector<std::string> in_use(queried_.begin(), queried_.end());
     for (const auto& [key, entry] : entries_)
-      if (!entry.used) unused += (unused.empty() ? "" : ", ") + key + did_you_mean(key, asked);
+      if (!entry.used) unused += (unused.empty() ? "" : ", ") + key + did_you_mean(key, in_use);
     if (!unused.empty()) throw InputError("--set: unknown setting(s): " + unused);
   }
 

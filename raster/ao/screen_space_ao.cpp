@@ -34,7 +34,6 @@ std::vector<SettingSpec> ScreenSpaceAoOptions::settings(AoTechnique technique) {
 ScreenSpaceAoOptions ScreenSpaceAoOptions::read(Settings& settings, AoTechnique technique) {
   ScreenSpaceAoOptions o;
   o.gtao = technique == AoTechnique::Gtao;
-  const std::string name = o.gtao ? "gtao" : "ssao";
   o.radius = read_setting(settings, kRadius).get<float>();
   o.samples = read_setting(settings, kSamples).get<int>();
   o.blur_radius = read_setting(settings, kBlurRadius).get<int>();
