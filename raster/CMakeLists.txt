@@ -31,6 +31,9 @@ add_library(raster STATIC
   scene_gpu.cpp
   supersampling_options.cpp
   ao/ao_options.cpp
+  ao/ao_techniques.cpp
+  ao/baked_ao_technique.cpp
+  ao/screen_space_ao_technique.cpp
   ao/baked_ao.cpp
   ao/baked_ao_directions.cpp
   ao/baked_ao_export.cpp

@@ -2,8 +2,6 @@
 
 #include <chrono>
 
-#include "raster/ao/baked_ao.h"
-#include "raster/ao/screen_space_ao_pass.h"
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
 #include "raster/passes/shadow_pass.h"
@@ -17,17 +15,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// A setup step timed on the CPU as its own entry (program builds, warm-up draws), not inside a pass.
-template <class Body>
-void run_setup(Frame& f, const std::string& name, Body&& body) {
-  f.errors.check();
-  f.errors.set_pass(name);
-  const Clock::time_point start = Clock::now();
-  body();
-  f.errors.check();
-  f.timer.add(name, ms_since(start));
 }
 
 // Planar projected shadows: no map, a mask per light at the G-buffer's size.
@@ -95,27 +82,9 @@ void shadows(Frame& f) {
     depth_map_shadows(f);
 }
 
-// Each AO technique's passes fill one R32F texture at the G-buffer's size.
-void ambient_occlusion(Frame& f) {
-  const AoOptions& o = f.ao_options;
-  if (o.technique == AoTechnique::Baked) {  // raster/ao/baked_ao.h: ao_bake_* (the bake) and ao_apply (the frame)
-    f.errors.check();
-    f.errors.set_pass("ao_bake_setup");  // the programs are built on first use, outside the timed passes
-    const BakedAoPass& baked = f.device.pass<BakedAoPass>();
-    f.ambient_occlusion = baked.render(f.errors, f.timer, f.scene, f.gbuffer, f.bounds, o.baked, f.world_origin);
-  } else {  // ssao, gtao: raster/ao/screen_space_ao.h
-    const ScreenSpaceAoPass* pass = nullptr;
-    run_setup(f, "ao_setup", [&] {  // programs built (first use) and warmed up outside the timed passes
-      pass = &f.device.pass<ScreenSpaceAoPass>();
-      pass->warm_up(f.gbuffer, f.scene.camera, o.screen_space);
-    });
-    f.ambient_occlusion = pass->render(f.errors, f.timer, f.gbuffer, f.scene.camera, o.screen_space);
-  }
-  f.extras.ambient_occlusion = f.ambient_occlusion.get();
-}
-
 void lighting(Frame& f) {
   const LightingPass& pass = f.device.pass<LightingPass>();
+  f.extras.ambient_occlusion = f.ambient_occlusion.get();  // 0 without an AO technique
   // The variant is built and drawn once into 1×1 targets first (compile,
   // link, first-draw code generation), timed on the CPU as its own entry, so
   // "lighting" measures the shading alone whichever variant runs.
@@ -147,6 +116,15 @@ void readback(Frame& f) {
 
 }  // namespace
 
+void run_setup(Frame& f, const std::string& name, const std::function<void()>& body) {
+  f.errors.check();
+  f.errors.set_pass(name);
+  const Clock::time_point start = Clock::now();
+  body();
+  f.errors.check();
+  f.timer.add(name, ms_since(start));
+}
+
 void add_frame_passes(FrameGraph& graph, Frame& f) {
   graph.add({"gbuffer", {"scene"}, {"gbuffer"}, [&f] {
                run_pass(f.errors, f.timer, "gbuffer", [&] {
@@ -155,8 +133,7 @@ void add_frame_passes(FrameGraph& graph, Frame& f) {
                });
              }});
   graph.add({"shadows", {"scene", "gbuffer"}, {"shadows"}, [&f] { shadows(f); }});
-  if (f.ao_options.enabled())
-    graph.add({"ambient_occlusion", {"gbuffer"}, {"ambient_occlusion"}, [&f] { ambient_occlusion(f); }});
+  if (f.ao_options.enabled()) f.ao_options.technique->add_passes(graph, f);  // writes ambient_occlusion
   // The reflection technique's radiance of each mirror pixel (raster/reflection/reflection_frame.h).
   graph.add({"reflection", {"gbuffer"}, {"reflection"}, [&f] {
                f.reflection = render_reflections(f.device.pass<ReflectionPass>(), f.errors, f.timer,

@@ -11,6 +11,9 @@
 //                                                               writes lighting
 //   resolve            reads gbuffer, lighting (aa > 1)         writes resolved
 //   readback           reads lighting or resolved               writes image
+#include <functional>
+#include <string>
+
 #include <glm/glm.hpp>
 
 #include "common/image/image.h"
@@ -62,6 +65,10 @@ struct Frame {
   Resolved resolved = {};              // resolved
   Image image = {};                    // image
 };
+
+// A setup step timed on the CPU as its own entry (program builds, warm-up
+// draws), not inside a pass, its GL errors attributed to it.
+void run_setup(Frame& frame, const std::string& name, const std::function<void()>& body);
 
 // Adds the frame's passes in order; the graph culls what nothing reads.
 void add_frame_passes(FrameGraph& graph, Frame& frame);

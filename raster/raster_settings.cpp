@@ -1,8 +1,7 @@
 #include "raster/raster_settings.h"
 
 #include "raster/ao/ao_options.h"
-#include "raster/ao/baked_ao_options.h"
-#include "raster/ao/screen_space_ao.h"
+#include "raster/ao/ao_technique.h"
 #include "raster/camera_depth.h"
 #include "raster/raster_renderer.h"
 #include "raster/reflection/reflection_options.h"
@@ -29,12 +28,7 @@ std::vector<SettingGroup> setting_groups() {
   groups.push_back({"moment maps", "the moment filters' maps (" + moment_filters + "), each reading what it says",
                     moment_map_settings()});
   groups.push_back({"ao", "ambient occlusion", {AoOptions::technique_setting()}});
-  groups.push_back({"ao.technique=baked", "ambient occlusion baked from depth maps over the sphere, per vertex or texel",
-                    BakedAoOptions::settings()});
-  groups.push_back({"ao.technique=ssao", "screen-space AO: hemisphere taps against the G-buffer's depth",
-                    ScreenSpaceAoOptions::settings(AoTechnique::Ssao)});
-  groups.push_back({"ao.technique=gtao", "ground-truth AO: horizon search along slices (Jimenez et al. 2016)",
-                    ScreenSpaceAoOptions::settings(AoTechnique::Gtao)});
+  for (const AoTechniqueType& t : ao_techniques()) groups.push_back({"ao.technique=" + t.name, t.summary, t.settings()});
   groups.push_back({"reflection", "what mirrors reflect, and each technique's settings", ReflectionOptions::settings()});
   return groups;
 }

@@ -12,34 +12,27 @@
 
 #include "common/util/setting_spec.h"
 #include "common/util/settings.h"
+#include "raster/ao/ao_technique.h"
 #include "raster/ao/baked_ao_options.h"
 #include "raster/ao/screen_space_ao.h"
 
 namespace duo::raster {
 
-enum class AoTechnique {
-  None,   // no occlusion: ambient × 1, no pass, no channel
-  Baked,  // depth maps from many directions, per vertex or per lightmap texel (raster/ao/baked_ao.h)
-  Ssao,   // screen-space hemisphere kernel (raster/ao/screen_space_ao.h)
-  Gtao,   // ground-truth AO, horizon based (Jimenez et al. 2016; raster/ao/screen_space_ao.h)
-};
-
 struct AoOptions {
-  // [ao.technique] none | baked | ssao | gtao.
-  AoTechnique technique = AoTechnique::None;
+  // [ao.technique] none, or a registered technique (raster/ao/ao_technique.h):
+  // baked, ssao, gtao. nullptr: none, no occlusion (ambient × 1, no pass, no channel).
+  const AoTechniqueType* technique = nullptr;
   // ao.technique=baked only: the baker's settings (raster/ao/baked_ao_options.h).
   BakedAoOptions baked;
   // ao.technique=ssao | gtao only: their settings (raster/ao/screen_space_ao.h).
   ScreenSpaceAoOptions screen_space;
 
-  bool enabled() const { return technique != AoTechnique::None; }
+  bool enabled() const { return technique != nullptr; }
 
   // Reads the settings above; throws InputError naming the key for a bad value.
   static AoOptions read(Settings& settings);
   static SettingSpec technique_setting();  // [ao.technique]
   std::string to_string() const;  // for the image's raster.ao metadata
 };
-
-std::string to_string(AoTechnique technique);
 
 }  // namespace duo::raster

@@ -26,14 +26,14 @@ const SettingSpec kMultibounce{.key = "ao.multibounce", .type = Type::Flag, .fal
 
 }  // namespace
 
-std::vector<SettingSpec> ScreenSpaceAoOptions::settings(AoTechnique technique) {
-  if (technique == AoTechnique::Gtao) return {kRadius, kSamples, kBlurRadius, kSlices, kThickness, kMultibounce};
+std::vector<SettingSpec> ScreenSpaceAoOptions::settings(bool gtao) {
+  if (gtao) return {kRadius, kSamples, kBlurRadius, kSlices, kThickness, kMultibounce};
   return {kRadius, kSamples, kBlurRadius};
 }
 
-ScreenSpaceAoOptions ScreenSpaceAoOptions::read(Settings& settings, AoTechnique technique) {
+ScreenSpaceAoOptions ScreenSpaceAoOptions::read(Settings& settings, bool gtao) {
   ScreenSpaceAoOptions o;
-  o.gtao = technique == AoTechnique::Gtao;
+  o.gtao = gtao;
   o.radius = read_setting(settings, kRadius).get<float>();
   o.samples = read_setting(settings, kSamples).get<int>();
   o.blur_radius = read_setting(settings, kBlurRadius).get<int>();

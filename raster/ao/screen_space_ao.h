@@ -19,7 +19,6 @@
 
 namespace duo::raster {
 
-enum class AoTechnique;
 
 struct ScreenSpaceAoOptions {
   bool gtao = false;  // which technique: from ao.technique, not a key of its own
@@ -53,8 +52,8 @@ struct ScreenSpaceAoOptions {
   // Reads the keys of `technique` (ssao or gtao) only, so a key of the other
   // is left unused and settings.require_all_used() names it. Throws InputError
   // naming the key for a value out of range.
-  static ScreenSpaceAoOptions read(Settings& settings, AoTechnique technique);
-  static std::vector<SettingSpec> settings(AoTechnique technique);  // what read() checks values against
+  static ScreenSpaceAoOptions read(Settings& settings, bool gtao);
+  static std::vector<SettingSpec> settings(bool gtao);  // what read() checks values against
   std::string to_string() const;
 };
 
