@@ -43,6 +43,11 @@ add_library(raster STATIC
   reflection/mirror_geometry.cpp
   reflection/reflection_frame.cpp
   reflection/reflection_options.cpp
+  reflection/reflection_techniques.cpp
+  reflection/environment_reflection.cpp
+  reflection/cube_static_reflection.cpp
+  reflection/cube_dynamic_reflection.cpp
+  reflection/planar_reflection.cpp
   reflection/reflection_pass.cpp
   ao/screen_space_ao.cpp
   ao/screen_space_ao_pass.cpp

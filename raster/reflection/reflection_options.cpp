@@ -1,7 +1,6 @@
 #include "raster/reflection/reflection_options.h"
 
-#include <string_view>
-#include <utility>
+#include <algorithm>
 #include <vector>
 
 #include "common/util/error.h"
@@ -10,19 +9,18 @@
 namespace duo::raster {
 namespace {
 
-constexpr std::pair<std::string_view, ReflectionTechnique> kTechniques[] = {
-    {"environment", ReflectionTechnique::Environment},
-    {"cube_static", ReflectionTechnique::CubeStatic},
-    {"cube_dynamic", ReflectionTechnique::CubeDynamic},
-    {"planar", ReflectionTechnique::Planar}};
 
 std::string vec_text(glm::vec3 v) {
   return "[" + std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z) + "]";
 }
 
 using Type = SettingSpec::Type;
-const SettingSpec kTechnique{.key = "reflection.technique", .type = Type::Name, .fallback = "environment",
-                             .names = setting_names(kTechniques), .doc = "what a mirror reflects"};
+SettingSpec technique_setting() {
+  SettingSpec spec{.key = "reflection.technique", .type = Type::Name, .fallback = "environment",
+                   .doc = "what a mirror reflects"};
+  for (const ReflectionTechniqueType& t : reflection_techniques()) spec.names.push_back(t.name);
+  return spec;
+}
 const SettingSpec kResolution{.key = "reflection.resolution", .type = Type::Integer, .fallback = 256, .lo = 16,
                               .hi = 2048, .unit = "texels", .doc = "cube techniques: per side of each cube face"};
 const SettingSpec kCubeSamples{.key = "reflection.cube_samples", .type = Type::Integer, .fallback = 4, .lo = 1,
@@ -47,19 +45,12 @@ void reject_unused(const Settings& settings, const std::string& key, const std::
 
 }  // namespace
 
-std::string to_string(ReflectionTechnique technique) { return setting_name(technique, kTechniques); }
-
 ReflectionOptions ReflectionOptions::read(Settings& settings) {
   ReflectionOptions o;
-  o.technique = named_setting(settings, kTechnique, ReflectionTechnique::Environment, kTechniques);
-  const std::string name = raster::to_string(o.technique);
-  const bool cube = o.technique == ReflectionTechnique::CubeStatic || o.technique == ReflectionTechnique::CubeDynamic;
-  const bool dynamic = o.technique == ReflectionTechnique::CubeDynamic;
-  if (!cube) reject_unused(settings, "reflection.resolution", name);
-  if (o.technique != ReflectionTechnique::CubeStatic) reject_unused(settings, "reflection.cube_samples", name);
-  if (!dynamic)
-    for (const char* key : {"reflection.probe", "reflection.parallax", "reflection.proxy_box"})
-      reject_unused(settings, key, name);
+  o.technique = find_reflection_technique(read_setting(settings, technique_setting()).get<std::string>());
+  const std::vector<std::string>& reads = o.technique->settings;
+  for (const SettingSpec* spec : {&kResolution, &kCubeSamples, &kProbe, &kParallax, &kProxyBox})
+    if (std::find(reads.begin(), reads.end(), spec->key) == reads.end()) reject_unused(settings, spec->key, o.technique->name);
 
   o.resolution = read_setting(settings, kResolution).get<int>();
   o.cube_samples = read_setting(settings, kCubeSamples).get<int>();
@@ -82,15 +73,16 @@ ReflectionOptions ReflectionOptions::read(Settings& settings) {
 }
 
 std::vector<SettingSpec> ReflectionOptions::settings() {
-  return {kTechnique, kResolution, kCubeSamples, kProbe, kParallax, kProxyBox};
+  return {technique_setting(), kResolution, kCubeSamples, kProbe, kParallax, kProxyBox};
 }
 
 std::string ReflectionOptions::to_string() const {
-  std::string s = raster::to_string(technique);
-  if (technique == ReflectionTechnique::CubeStatic || technique == ReflectionTechnique::CubeDynamic)
-    s += " resolution=" + std::to_string(resolution);
-  if (technique == ReflectionTechnique::CubeStatic) s += " cube_samples=" + std::to_string(cube_samples);
-  if (technique == ReflectionTechnique::CubeDynamic) {
+  const std::vector<std::string>& reads = technique->settings;
+  auto uses = [&](const char* key) { return std::find(reads.begin(), reads.end(), key) != reads.end(); };
+  std::string s = technique->name;
+  if (uses("reflection.resolution")) s += " resolution=" + std::to_string(resolution);
+  if (uses("reflection.cube_samples")) s += " cube_samples=" + std::to_string(cube_samples);
+  if (uses("reflection.probe")) {
     s += probe ? " probe=" + vec_text(*probe) : std::string(" probe=mesh_centres");
     s += parallax ? " parallax" : "";
     if (proxy_box) s += " proxy_box=" + vec_text(proxy_box->min) + vec_text(proxy_box->max);

@@ -17,19 +17,15 @@
 #include "common/scene/mesh.h"
 #include "common/util/setting_spec.h"
 #include "common/util/settings.h"
+#include "raster/reflection/reflection_technique.h"
 
 namespace duo::raster {
 
-enum class ReflectionTechnique {
-  Environment,  // the environment evaluated analytically along the reflected ray (no geometry): today's default
-  CubeStatic,   // the environment converted to a cube map, solid-angle filtered (raster/reflection/env_cube.h)
-  CubeDynamic,  // the scene rendered into a cube map from a probe (raster/reflection/reflection_pass.h)
-  Planar,       // the scene mirrored about each planar mirror, drawn where the stencil marks it
-};
-
 struct ReflectionOptions {
-  // [reflection.technique] environment | cube_static | cube_dynamic | planar.
-  ReflectionTechnique technique = ReflectionTechnique::Environment;
+  // [reflection.technique] a registered technique (raster/reflection/
+  // reflection_technique.h): environment (the default), cube_static,
+  // cube_dynamic, planar.
+  const ReflectionTechniqueType* technique = &reflection_techniques().front();
   // [reflection.resolution] cube_static, cube_dynamic: texels along a cube
   // face's edge, 16…2048 (and at most GL_MAX_CUBE_MAP_TEXTURE_SIZE, checked
   // when rendering). Default 256.
@@ -55,7 +51,5 @@ struct ReflectionOptions {
   static std::vector<SettingSpec> settings();  // the declarations read() checks values against
   std::string to_string() const;  // for the image's raster.reflection metadata
 };
-
-std::string to_string(ReflectionTechnique technique);
 
 }  // namespace duo::raster

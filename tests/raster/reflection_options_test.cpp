@@ -23,7 +23,7 @@ std::string read_error(const std::vector<std::pair<std::string, nlohmann::json>>
 TEST(ReflectionOptions, DefaultIsTheAnalyticEnvironment) {
   Settings s;
   const ReflectionOptions o = ReflectionOptions::read(s);
-  EXPECT_EQ(o.technique, ReflectionTechnique::Environment);
+  EXPECT_EQ(o.technique->name, "environment");
   EXPECT_EQ(o.to_string(), "environment");
 }
 
