@@ -6,23 +6,32 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "DUO_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
 endif()
 
-# The loaders under test, compiled again from `common`'s own source list: its
-# scene/, image/ and util/ files, instrumented for coverage and checked by ASan
+# The loaders under test, compiled again from the source lists of `common`'s
+# lower layers: its scene/, image/ and util/ files, instrumented for coverage and checked by ASan
 # and UBSan (UB aborts, so the fuzzer keeps the input that caused it). The rest
 # of `common` is not needed, and clang 14 cannot build all of it
 # (shading/shading.cpp uses C++20 parenthesised aggregate initialisation, which
 # clang has only from version 16), so `common` itself is left out of this build.
 set(duo_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 set(duo_fuzz_compile ${duo_fuzz_sanitizers} -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
-get_target_property(loader_sources common SOURCES)
+set(loader_sources "")
+set(loader_libraries "")
+foreach(layer common_util common_image common_scene)
+  get_target_property(layer_sources ${layer} SOURCES)
+  get_target_property(layer_libraries ${layer} LINK_LIBRARIES)
+  list(APPEND loader_sources ${layer_sources})
+  list(APPEND loader_libraries ${layer_libraries})
+endforeach()
 list(FILTER loader_sources INCLUDE REGEX "^(scene|image|util)/")
 list(TRANSFORM loader_sources PREPEND ${PROJECT_SOURCE_DIR}/common/)
-get_target_property(loader_libraries common LINK_LIBRARIES)
+list(FILTER loader_libraries EXCLUDE REGEX "^common_")
+list(REMOVE_DUPLICATES loader_libraries)
 add_library(duo_fuzz_loaders STATIC ${loader_sources})
 target_include_directories(duo_fuzz_loaders PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(duo_fuzz_loaders PUBLIC ${loader_libraries})
 target_compile_options(duo_fuzz_loaders PRIVATE ${duo_fuzz_compile})
-set_target_properties(common PROPERTIES EXCLUDE_FROM_ALL TRUE)
+set_target_properties(common_util common_image common_scene common_render common_metrics common_report
+                      PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
 foreach(target fuzz_scene fuzz_obj fuzz_gltf fuzz_image)
   add_executable(${target} ${target}.cpp)
