@@ -1,5 +1,7 @@
 #include "raster/ao/ao_technique.h"
 
+#include "raster/registry.h"
+
 namespace duo::raster {
 
 // The registration: one line per technique, each defined in its own file
@@ -21,9 +23,7 @@ const std::vector<AoTechniqueType>& ao_techniques() {
 }
 
 const AoTechniqueType* find_ao_technique(std::string_view name) {
-  for (const AoTechniqueType& t : ao_techniques())
-    if (t.name == name) return &t;
-  return nullptr;
+  return find_named(ao_techniques(), name);
 }
 
 }  // namespace duo::raster

@@ -1,5 +1,7 @@
 #include "raster/reflection/reflection_technique.h"
 
+#include "raster/registry.h"
+
 namespace duo::raster {
 
 // The registration: one line per technique, each defined in <name>_reflection.cpp.
@@ -21,9 +23,7 @@ const std::vector<ReflectionTechniqueType>& reflection_techniques() {
 }
 
 const ReflectionTechniqueType* find_reflection_technique(std::string_view name) {
-  for (const ReflectionTechniqueType& t : reflection_techniques())
-    if (t.name == name) return &t;
-  return nullptr;
+  return find_named(reflection_techniques(), name);
 }
 
 }  // namespace duo::raster

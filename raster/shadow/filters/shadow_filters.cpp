@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "raster/gl/program.h"
+#include "raster/registry.h"
 
 namespace duo::raster {
 
@@ -29,9 +30,7 @@ const std::vector<ShadowFilterType>& shadow_filters() {
 }
 
 const ShadowFilterType* find_shadow_filter(std::string_view name) {
-  for (const ShadowFilterType& f : shadow_filters())
-    if (f.name == name) return &f;
-  return nullptr;
+  return find_named(shadow_filters(), name);
 }
 
 const ShadowFilterType& shadow_filter(std::string_view name) {
