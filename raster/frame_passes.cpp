@@ -12,10 +12,8 @@ namespace duo::raster {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using gl::ms_since;
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Planar projected shadows: no map, a mask per light at the G-buffer's size.
 void planar_shadows(Frame& f) {
@@ -137,13 +135,14 @@ void add_frame_passes(FrameGraph& graph, Frame& f) {
   // The reflection technique's radiance of each mirror pixel (raster/reflection/reflection_frame.h).
   graph.add({"reflection", {"gbuffer"}, {"reflection"}, [&f] {
                f.reflection = render_reflections(f.device.pass<ReflectionPass>(), f.errors, f.timer,
-                                                 f.reflection_options, f.scene, f.gpu_scene, f.gbuffer);
+                                                 f.reflection_options, f.scene, f.gpu_scene, f.gbuffer, f.mirrors);
                f.extras.reflection = f.reflection.radiance.get();
              }});
   // A mirror's radiance is read (by the lighting pass, and into the
   // reflection channels) only where the scene has a mirror; else the
   // reflection pass is culled.
-  const bool mirrors = !scene_mirrors(f.scene).empty();
+  f.mirrors = scene_mirrors(f.scene);
+  const bool mirrors = !f.mirrors.empty();
   std::vector<std::string> lit_from = {"gbuffer", "shadows"};
   if (f.ao_options.enabled()) lit_from.push_back("ambient_occlusion");
   if (mirrors) lit_from.push_back("reflection");

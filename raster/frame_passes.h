@@ -28,6 +28,7 @@
 #include "raster/passes/moment_pass.h"
 #include "raster/passes/planar_pass.h"
 #include "raster/passes/resolve_pass.h"
+#include "raster/reflection/mirror_geometry.h"
 #include "raster/reflection/reflection_frame.h"
 #include "raster/reflection/reflection_options.h"
 #include "raster/render_device.h"
@@ -49,6 +50,7 @@ struct Frame {
   const CameraDepth& camera_depth;
   glm::dvec3 world_origin;  // added back to exported AO points
   int aa;                   // samples per pixel side after the G-buffer
+  std::vector<Mirror> mirrors = {};  // scene_mirrors(scene), found once by add_frame_passes
   RenderDevice& device;
   gl::ErrorLog& errors;
   gl::PassTimer& timer;

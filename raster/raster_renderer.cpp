@@ -31,6 +31,7 @@ namespace duo::raster {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using gl::ms_since;
 using Type = SettingSpec::Type;
 
 const SettingSpec kCameraRelative{.key = "raster.camera_relative", .type = Type::Flag, .fallback = true,
@@ -40,9 +41,6 @@ const SettingSpec kCameraRelative{.key = "raster.camera_relative", .type = Type:
 const SettingSpec kPassClock{.key = "raster.pass_clock", .type = Type::Name, .fallback = "wall",
                              .names = {"wall", "gpu_query"}, .doc = "how each pass is timed"};
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 void validate(const Scene& scene) {
   const std::string where = scene.source.empty() ? std::string("scene") : scene.source.string();

@@ -19,26 +19,25 @@ void add_screen_space_passes(FrameGraph& graph, Frame& f) {
              }});
 }
 
-std::string describe(const AoOptions& o) { return o.screen_space.to_string(); }
+// One pass, two techniques: GTAO's settings are SSAO's and its own.
+template <bool Gtao>
+AoTechniqueType screen_space(const char* name, const char* summary) {
+  return {.name = name,
+          .summary = summary,
+          .settings = [] { return ScreenSpaceAoOptions::settings(Gtao); },
+          .read = [](Settings& s, AoOptions& o) { o.screen_space = ScreenSpaceAoOptions::read(s, Gtao); },
+          .describe = [](const AoOptions& o) { return o.screen_space.to_string(); },
+          .add_passes = add_screen_space_passes};
+}
 
 }  // namespace
 
 AoTechniqueType ssao_ao_technique() {
-  return {.name = "ssao",
-          .summary = "screen-space AO: hemisphere taps against the G-buffer's depth",
-          .settings = [] { return ScreenSpaceAoOptions::settings(false); },
-          .read = [](Settings& s, AoOptions& o) { o.screen_space = ScreenSpaceAoOptions::read(s, false); },
-          .describe = describe,
-          .add_passes = add_screen_space_passes};
+  return screen_space<false>("ssao", "screen-space AO: hemisphere taps against the G-buffer's depth");
 }
 
 AoTechniqueType gtao_ao_technique() {
-  return {.name = "gtao",
-          .summary = "ground-truth AO: horizon search along slices (Jimenez et al. 2016)",
-          .settings = [] { return ScreenSpaceAoOptions::settings(true); },
-          .read = [](Settings& s, AoOptions& o) { o.screen_space = ScreenSpaceAoOptions::read(s, true); },
-          .describe = describe,
-          .add_passes = add_screen_space_passes};
+  return screen_space<true>("gtao", "ground-truth AO: horizon search along slices (Jimenez et al. 2016)");
 }
 
 }  // namespace duo::raster

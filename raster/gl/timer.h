@@ -23,6 +23,11 @@ enum class PassClock { Wall, GpuQuery };
 // "wall" or "gpu_query": the name the setting raster.pass_clock takes and metadata records.
 const char* pass_clock_name(PassClock clock);
 
+// Wall-clock milliseconds since `start`, for the CPU-side entries (setup steps, readback).
+inline double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 class PassTimer {
  public:
   explicit PassTimer(PassClock clock = PassClock::Wall) : clock_(clock) {}

@@ -117,10 +117,7 @@ MomentMaps allocate_moment_maps(const VsmOptions& options, int resolution, int l
   return maps;
 }
 
-MomentPass::MomentPass() : no_vertices_(gl::create_vertex_array()) {
-  for (const ShadowFilterType& f : shadow_filters())  // every moment filter's program now, so a bad shader fails at startup
-    if (f.moments()) render_program(f);
-}
+MomentPass::MomentPass() : no_vertices_(gl::create_vertex_array()) {}
 
 const gl::Program& MomentPass::render_program(const ShadowFilterType& filter) const {
   auto it = render_programs_.find(filter.name);

@@ -68,7 +68,7 @@ MomentMaps allocate_moment_maps(const VsmOptions& options, int resolution, int l
 
 class MomentPass {
  public:
-  MomentPass();  // compiles the programs; needs a current context
+  MomentPass();  // needs a current context; each filter's render program is compiled on its first use
 
   // Renders the moments of `view` into `layer` (nothing for DUO_SHADOW_NONE).
   void render(const GpuScene& scene, const LightView& view, const VsmOptions& options, MomentMaps& maps,

@@ -8,8 +8,7 @@ namespace duo::raster {
 
 Reflection render_reflections(const ReflectionPass& pass, gl::ErrorLog& errors, gl::PassTimer& timer,
                               const ReflectionOptions& options, const Scene& scene, const GpuScene& gpu,
-                              const GBuffer& gbuffer) {
-  const std::vector<Mirror> mirrors = scene_mirrors(scene);
+                              const GBuffer& gbuffer, const std::vector<Mirror>& mirrors) {
   if (mirrors.empty()) return {};
   const bool any_planar = std::any_of(mirrors.begin(), mirrors.end(), [](const Mirror& m) { return m.planar; });
   if (options.technique->needs_planar_mirror && !any_planar)

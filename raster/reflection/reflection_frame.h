@@ -18,10 +18,10 @@
 
 namespace duo::raster {
 
-// Throws InputError for planar without a planar mirror mesh. The result's
-// radiance is empty when the scene has no mirror.
+// `mirrors`: scene_mirrors(scene). Throws InputError for planar without a
+// planar mirror mesh. The result's radiance is empty when there is no mirror.
 Reflection render_reflections(const ReflectionPass& pass, gl::ErrorLog& errors, gl::PassTimer& timer,
                               const ReflectionOptions& options, const Scene& scene, const GpuScene& gpu,
-                              const GBuffer& gbuffer);
+                              const GBuffer& gbuffer, const std::vector<Mirror>& mirrors);
 
 }  // namespace duo::raster

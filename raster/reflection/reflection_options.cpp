@@ -33,6 +33,9 @@ const SettingSpec kParallax{.key = "reflection.parallax", .type = Type::Flag, .f
 const SettingSpec kProxyBox{.key = "reflection.proxy_box", .type = Type::Reals, .fallback = "none",
                             .count = 6, .unit = "world units", .doc = "with parallax: [min x, y, z, max x, y, z]"};
 
+// The settings a technique may read besides reflection.technique.
+const SettingSpec* const kTechniqueSettings[] = {&kResolution, &kCubeSamples, &kProbe, &kParallax, &kProxyBox};
+
 std::vector<float> floats(Settings& settings, const SettingSpec& spec) {
   return read_setting(settings, spec).get<std::vector<float>>();
 }
@@ -49,7 +52,7 @@ ReflectionOptions ReflectionOptions::read(Settings& settings) {
   ReflectionOptions o;
   o.technique = find_reflection_technique(read_setting(settings, technique_setting()).get<std::string>());
   const std::vector<std::string>& reads = o.technique->settings;
-  for (const SettingSpec* spec : {&kResolution, &kCubeSamples, &kProbe, &kParallax, &kProxyBox})
+  for (const SettingSpec* spec : kTechniqueSettings)
     if (std::find(reads.begin(), reads.end(), spec->key) == reads.end()) reject_unused(settings, spec->key, o.technique->name);
 
   o.resolution = read_setting(settings, kResolution).get<int>();
@@ -73,7 +76,9 @@ ReflectionOptions ReflectionOptions::read(Settings& settings) {
 }
 
 std::vector<SettingSpec> ReflectionOptions::settings() {
-  return {technique_setting(), kResolution, kCubeSamples, kProbe, kParallax, kProxyBox};
+  std::vector<SettingSpec> specs = {technique_setting()};
+  for (const SettingSpec* spec : kTechniqueSettings) specs.push_back(*spec);
+  return specs;
 }
 
 std::string ReflectionOptions::to_string() const {

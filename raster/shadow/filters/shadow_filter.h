@@ -42,7 +42,6 @@ class FilterValues {
   double number(std::string_view key) const { return at(key).get<double>(); }
   int integer(std::string_view key) const { return at(key).get<int>(); }
   const std::map<std::string, nlohmann::json, std::less<>>& all() const { return values_; }
-  bool operator==(const FilterValues&) const = default;
 
  private:
   std::map<std::string, nlohmann::json, std::less<>> values_;
