@@ -2,8 +2,11 @@
 # GLX/X11, no loader), deferred shading, one shadow map per light with the
 # configurable biases, formats and filters of raster/shadow/shadow_options.h.
 # Shadow filters: one .cpp and one .glsl each in shadow/filters/, registered in
-# shadow/filters/shadow_filters.cpp; found here, so a new one needs no line in this file.
+# shadow/filters/shadow_filters.cpp; shadow techniques one .cpp each in
+# shadow/techniques/, registered in shadow_techniques.cpp. Both are found
+# here, so a new one needs no line in this file.
 file(GLOB DUO_SHADOW_FILTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shadow/filters/*.cpp)
+file(GLOB DUO_SHADOW_TECHNIQUE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shadow/techniques/*.cpp)
 file(GLOB DUO_SHADOW_FILTER_GLSL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shadow/filters/*.glsl)
 add_library(raster STATIC
   gl/debug.cpp
@@ -25,6 +28,7 @@ add_library(raster STATIC
   shadow/shadow_presets.cpp
   shadow/vsm_options.cpp
   ${DUO_SHADOW_FILTER_SOURCES}
+  ${DUO_SHADOW_TECHNIQUE_SOURCES}
   camera_depth.cpp
   frustum_fit.cpp
   render_device.cpp

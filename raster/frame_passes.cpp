@@ -4,7 +4,6 @@
 
 #include "raster/passes/pass_scope.h"
 #include "raster/passes/readback.h"
-#include "raster/passes/shadow_pass.h"
 #include "raster/reflection/reflection_pass.h"
 #include "raster/shaders/raster_shared.h"
 
@@ -14,70 +13,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using gl::ms_since;
 
-
-// Planar projected shadows: no map, a mask per light at the G-buffer's size.
-void planar_shadows(Frame& f) {
-  const PlanarReceiver receiver = find_planar_receiver(f.scene, f.shadow_options.planar_receiver);
-  const PlanarPass& planar = f.device.pass<PlanarPass>();
-  run_pass(f.errors, f.timer, "planar_stencil",
-           [&] { f.planar_masks = planar.prepare(f.gpu_scene, f.gbuffer, receiver, int(f.scene.lights.size())); });
-  for (std::size_t i = 0; i < f.scene.lights.size(); ++i)
-    run_pass(f.errors, f.timer, "planar." + f.scene.lights[i].name,
-             [&] { planar.execute(f.gpu_scene, receiver, f.scene.lights[i], int(i), f.planar_masks); });
-  f.extras.planar_masks = f.planar_masks.masks.get();
-}
-
-// A moment filter: moment maps instead of depth maps, for the 2D views only.
-// The views are standard depth (ShadowOptions::read turns reversed_z off for
-// moment filters), as moment_matrix expects.
-void moment_shadows(Frame& f) {
-  const ShadowOptions& o = f.shadow_options;
-  require_moment_views(f.scene.lights, f.shadows.views, *o.filter);
-  int layers = 0;
-  for (const LightView& view : f.shadows.views) layers += view.kind == shared::DUO_SHADOW_2D ? 1 : 0;
-  f.moment_maps = allocate_moment_maps(o.vsm, o.resolution, layers);
-  const MomentPass& moments = f.device.pass<MomentPass>();
-  run_setup(f, "moments_setup", [&] { moments.prepare_blur(o.vsm); });  // the blur's program, not in a blur pass
-  for (std::size_t i = 0; i < f.scene.lights.size(); ++i) {
-    const LightView& view = f.shadows.views[i];
-    f.extras.moment_matrices.push_back(moment_matrix(view));
-    if (view.kind != shared::DUO_SHADOW_2D) continue;  // no geometry: nothing would read the map
-    const std::string& name = f.scene.lights[i].name;
-    run_pass(f.errors, f.timer, "moments." + name,
-             [&] { moments.render(f.gpu_scene, view, o.vsm, f.moment_maps, f.shadows.layers[i]); });
-    run_pass(f.errors, f.timer, "moments_blur." + name, [&] { moments.blur(o.vsm, f.moment_maps, f.shadows.layers[i]); });
-  }
-  if (f.moment_maps.levels > 1)
-    run_pass(f.errors, f.timer, "moments_mipmaps", [&] { moments.build_mipmaps(f.moment_maps); });
-  f.extras.moments = &f.moment_maps;
-}
-
-// Depth maps: one pass per light with geometry, one per cascade of a cascaded directional light.
-void depth_map_shadows(Frame& f) {
-  const ShadowPass& pass = f.device.pass<ShadowPass>();
-  for (std::size_t i = 0; i < f.scene.lights.size(); ++i) {
-    if (f.shadows.views[i].kind == shared::DUO_SHADOW_NONE) continue;  // no geometry: nothing would read the map
-    const std::string name = "shadow." + f.scene.lights[i].name;
-    if (f.shadows.cascade_count(i) > 1) {
-      for (int c = 0; c < f.shadows.cascade_count(i); ++c)
-        run_pass(f.errors, f.timer, name + ".c" + std::to_string(c),
-                 [&] { pass.execute(f.gpu_scene, f.shadow_options, f.shadows, i, c); });
-      continue;
-    }
-    run_pass(f.errors, f.timer, name, [&] { pass.execute(f.gpu_scene, f.shadow_options, f.shadows, i); });
-  }
-}
-
+// The maps or masks of the chosen technique (raster/shadow/techniques/).
 void shadows(Frame& f) {
   f.errors.set_pass("shadow allocation");
   f.shadows = allocate_shadow_maps(f.scene.lights, f.bounds, f.shadow_options, &f.scene.camera);
   f.extras.materials = f.gpu_scene.material_buffer();
-  if (f.shadow_options.technique == ShadowTechnique::Planar)
-    planar_shadows(f);
-  else if (f.shadow_options.moments())
-    moment_shadows(f);
-  else
-    depth_map_shadows(f);
+  f.shadow_options.technique->render(f);
 }
 
 void lighting(Frame& f) {

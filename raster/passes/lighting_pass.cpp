@@ -95,7 +95,7 @@ std::string variant_configuration(const ShadowOptions& options, bool reversed_z,
          "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset && options.receiver_moves()) + ";\n" +
          "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n" +
          "const bool DUO_VSM_MIPMAPS = " + flag(options.moments() && options.vsm.mipmaps) + ";\n" +
-         "const bool DUO_SHADOW_PLANAR = " + flag(options.technique == ShadowTechnique::Planar) + ";\n" +
+         "const bool DUO_SHADOW_PLANAR = " + flag(!options.technique->renders_maps) + ";\n" +
          "const bool DUO_SHADOW_CASCADES = " + flag(options.cascades.count > 1) + ";\n" +
          "const bool DUO_SHADOW_MAPS_2D = " + flag(content.maps_2d) + ";\n" +
          "const bool DUO_SHADOW_MAPS_CUBE = " + flag(content.maps_cube) + ";\n" +

@@ -128,7 +128,7 @@ ShadowMaps allocate_shadow_maps(const std::vector<Light>& lights, const Bounds3&
   // Moment filters render moment maps and planar shadows masks instead
   // (raster/passes/moment_pass.h, planar_pass.h): the views and layers
   // above are all they read, so no depth map is allocated or checked.
-  if (options.technique != ShadowTechnique::ShadowMap || options.moments()) return maps;
+  if (!options.technique->renders_maps || options.moments()) return maps;
 
   // GL limits are queried, never assumed.
   const int r = options.resolution;

@@ -275,7 +275,9 @@ CascadeOptions CascadeOptions::read(Settings& settings) { return read(settings, 
 std::vector<SettingSpec> CascadeOptions::settings() {
   using Type = SettingSpec::Type;
   return {{.key = "shadow.cascades", .type = Type::Integer, .fallback = 1, .lo = 1,
-           .hi = cascade_glsl::DUO_MAX_CASCADES, .doc = "maps per directional light, fitted to slices of the view"},
+           .hi = cascade_glsl::DUO_MAX_CASCADES,
+           .doc = "maps per directional light, fitted to slices of the view; > 1 chooses the cascades "
+                  "technique, which named alone has 4"},
           {.key = "shadow.cascade_lambda", .type = Type::Real, .fallback = 0.5, .lo = 0, .hi = 1,
            .unit = "0 uniform, 1 logarithmic splits", .doc = "the practical split scheme's blend"},
           {.key = "shadow.cascade_fit", .type = Type::Name, .fallback = "sphere", .names = {"sphere", "box"},

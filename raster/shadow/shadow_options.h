@@ -33,13 +33,10 @@
 #include "raster/depth_format.h"
 #include "raster/shadow/cascades.h"
 #include "raster/shadow/filters/shadow_filter.h"
+#include "raster/shadow/techniques/shadow_technique.h"
 #include "raster/shadow/vsm_options.h"
 
 namespace duo::raster {
-
-// How shadows are made at all: shadow maps (every setting below), or planar
-// projected shadows (raster/passes/planar_pass.h), which read none of them.
-enum class ShadowTechnique { ShadowMap, Planar };
 
 enum class CullMode { None, Back, Front };  // which caster faces the shadow pass discards
 
@@ -72,15 +69,11 @@ struct BiasMethods {
 };
 
 struct ShadowOptions {
-  // [shadow.technique] shadow_map | planar. planar: planar projected shadows
-  // (Blinn 1988, "Me and my (fake) shadow"): every caster is drawn flattened
-  // onto one receiver plane, from each light, into a per-light visibility
-  // mask at the camera's resolution; only the receiver can be shadowed
-  // (raster/passes/planar_pass.h). The shadow-map settings (shadow.resolution,
-  // depth_format, reversed_z, cull, bias and its parameters, filter and its
-  // parameters) do not apply: given explicitly with planar they are an
-  // InputError; from a preset they are ignored.
-  ShadowTechnique technique = ShadowTechnique::ShadowMap;
+  // [shadow.technique] a registered technique (raster/shadow/techniques/:
+  // shadow_map, cascades, planar), which reads the settings below that it
+  // uses. planar reads none of the maps' settings: given explicitly with it
+  // they are an InputError; from a preset they are ignored.
+  const ShadowTechniqueType* technique = &shadow_technique("shadow_map");
 
   // [shadow.planar_receiver] planar: the name of the shape or mesh the
   // shadows fall on; it must be planar (every vertex within 1e-4 of the
@@ -228,17 +221,19 @@ struct ShadowOptions {
   // shadow.cascade_snap, shadow.cascade_blend] Cascaded shadow maps
   // (raster/shadow/cascades.h): directional lights only; spot, point and area
   // lights keep their single map whatever shadow.cascades says. With
-  // cascades > 1 each directional light renders `count` maps, each at
+  // cascades > 1 (the cascades technique, which shadow_map hands over to
+  // when a preset or shadow.cascades asks for more than one) each
+  // directional light renders `count` maps, each at
   // shadow.resolution², fitted to slices of the camera's frustum. Not with
   // moment filters (InputError) nor the planar technique.
   CascadeOptions cascades;
 
-  // Reads the settings above (shadow.preset first); throws InputError naming
-  // the setting for a value out of range, an unknown name, a parameter of a
-  // method or filter not in use, or a filter not available yet.
+  // Reads the settings above (shadow.preset first, then the technique's);
+  // throws InputError naming the setting for a value out of range, an
+  // unknown name, or a parameter of a technique, method or filter not in use.
   static ShadowOptions read(Settings& settings);
-  // The declarations read() checks the technique's, the maps' and the
-  // cascades' settings against (the filters' are their own: ShadowFilterType).
+  // shadow.technique and shadow.preset, then each technique's settings (the
+  // filters' are their own: ShadowFilterType).
   static std::vector<SettingGroup> setting_groups();
 
   // Every field that matters for the configuration, for reports:
@@ -246,7 +241,6 @@ struct ShadowOptions {
   std::string to_string() const;
 };
 
-std::string to_string(ShadowTechnique technique);
 std::string to_string(DepthFormat format);
 std::string to_string(CullMode cull);
 std::string to_string(NormalBiasAngle angle);

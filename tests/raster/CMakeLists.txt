@@ -17,6 +17,7 @@ add_executable(raster_tests
   settings_test.cpp
   shadow_bias_side_test.cpp
   shadow_filter_registry_test.cpp
+  shadow_technique_registry_test.cpp
   frame_graph_test.cpp
   settings_listing_test.cpp
   moment_shadow_map_test.cpp
