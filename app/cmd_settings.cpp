@@ -1,7 +1,8 @@
-// duorender settings [--backend B] [--json]: every registered setting with
-// its type and range, default, unit and one line of documentation, printed
-// from the declarations the readers check values against (SettingSpec), so
-// the listing is what --set accepts.
+// duorender settings [--backend B | --suite] [--json]: every registered
+// setting with its type and range, default, unit and one line of
+// documentation, printed from the declarations the readers check values
+// against (SettingSpec), so the listing is what --set accepts; with --suite,
+// the fields of a suite file instead.
 #include <cstdio>
 #include <memory>
 
@@ -12,32 +13,38 @@
 #include "raster/raster_settings.h"
 #include "raytrace/integrators/integrator.h"
 #include "raytrace/raytrace_renderer.h"
+#include "suite/suite_file.h"
 
 namespace duo::app {
 namespace {
 
 struct SettingsArgs {
   std::string backend;
+  bool suite = false;
   bool json = false;
 };
 
 int run_settings(const SettingsArgs& a) {
   std::vector<std::pair<std::string, std::vector<SettingGroup>>> backends;
-  if (a.backend.empty() || a.backend == "raster") backends.emplace_back("raster", raster::setting_groups());
-  for (const std::string& name : raytrace::integrator_names())
-    if (a.backend.empty() || a.backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
+  if (a.suite) {
+    backends.emplace_back("suite file", suite::suite_fields());
+  } else {
+    if (a.backend.empty() || a.backend == "raster") backends.emplace_back("raster", raster::setting_groups());
+    for (const std::string& name : raytrace::integrator_names())
+      if (a.backend.empty() || a.backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
+  }
   if (a.json) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& [backend, groups] : backends)
       for (const SettingGroup& g : groups)
         for (const SettingSpec& s : g.settings)
           out.push_back({{"backend", backend}, {"group", g.title}, {"key", s.key}, {"accepts", accepted_values(s)},
-                         {"default", s.fallback}, {"unit", s.unit}, {"doc", s.doc}});
+                         {"default", s.fallback}, {"required", s.required}, {"unit", s.unit}, {"doc", s.doc}});
     std::puts(out.dump(1).c_str());
     return 0;
   }
   for (const auto& [backend, groups] : backends) {
-    std::printf("== backend %s ==\n", backend.c_str());
+    std::printf(a.suite ? "== %s ==\n" : "== backend %s ==\n", backend.c_str());
     for (const SettingGroup& g : groups) {
       std::printf("%s: %s\n", g.title.c_str(), g.summary.c_str());
       for (const SettingSpec& s : g.settings) std::printf("  %s", describe(s).c_str());
@@ -56,7 +63,8 @@ Subcommand add_settings_command(CLI::App& app) {
   std::vector<std::string> names = {"raster"};
   for (const std::string& n : raytrace::integrator_names()) names.push_back(n);
   cmd->add_option("-b,--backend", a->backend, "Only this backend's settings")->check(CLI::IsMember(names));
-  cmd->add_flag("--json", a->json, "As a JSON array of {backend, group, key, accepts, default, unit, doc}");
+  cmd->add_flag("--suite", a->suite, "The fields of a suite file instead (suites/*.json)")->excludes("--backend");
+  cmd->add_flag("--json", a->json, "As a JSON array of {backend, group, key, accepts, default, required, unit, doc}");
   return {cmd, [a] { return run_settings(*a); }};
 }
 

@@ -15,42 +15,106 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-const std::set<std::string> kEffects = {"shadow", "ao", "reflection", "beauty"};
+using Type = SettingSpec::Type;
 
-std::string name_of(JsonObject& o, const std::string& key) {
-  std::string s = o.string(key);
-  if (s.empty() || s.find_first_of("/\\\n\t") != std::string::npos) o.fail(key, "must be a non-empty name without / \\ or control characters");
+// The suite file's fields, declared once: read below (each object's unknown
+// keys refused by JsonObject), listed by `duorender settings --suite`. Values
+// a spec cannot state whole (lists, objects, names) are Custom, and the
+// reader checks them further.
+const SettingSpec kFormat{.key = "format", .type = Type::Name, .names = {"duorender-suite"},
+                          .doc = "what the file is", .required = true};
+const SettingSpec kVersion{.key = "version", .type = Type::Integer, .lo = 1, .hi = 1,
+                           .doc = "the format's version", .required = true};
+const SettingSpec kName{.key = "name", .type = Type::Text,
+                        .accepts = "a non-empty name without / \\ or control characters",
+                        .doc = "names the suite, a study, a family or a curve in files and reports",
+                        .required = true};
+const SettingSpec kDescription{.key = "description", .type = Type::Text, .fallback = "",
+                               .doc = "what the suite measures"};
+const SettingSpec kRepeats{.key = "repeats", .type = Type::Integer, .fallback = 3, .lo = 1, .hi = 100,
+                           .unit = "timed runs", .doc = "per job: its median, min and max are recorded"};
+const SettingSpec kOwnRepeats{.key = "repeats", .type = Type::Integer, .lo = 1, .hi = 100, .unit = "timed runs",
+                              .doc = "absent: the suite's; replaces it for long renders"};
+const SettingSpec kScenes{.key = "scenes", .type = Type::Custom,
+                          .accepts = "an object of NAME: {file, width, height, set}",
+                          .doc = "the scenes the studies render, by the names they use", .required = true};
+const SettingSpec kStudies{.key = "studies", .type = Type::Custom, .accepts = "a non-empty list of studies",
+                           .doc = "what is measured", .required = true};
+const SettingSpec kFile{.key = "file", .type = Type::Text, .accepts = "a scene file's path",
+                        .doc = "relative to the suite file", .required = true};
+const SettingSpec kWidth{.key = "width", .type = Type::Integer, .fallback = 0, .lo = 0, .hi = 16384,
+                         .unit = "pixels", .doc = "the image's width; 0: the scene file's"};
+const SettingSpec kHeight{.key = "height", .type = Type::Integer, .fallback = 0, .lo = 0, .hi = 16384,
+                          .unit = "pixels", .doc = "the image's height; 0: the scene file's"};
+const SettingSpec kSet{.key = "set", .type = Type::Custom, .fallback = Json::object(),
+                       .accepts = "an object of KEY: VALUE (a number, string, boolean or array)",
+                       .doc = "renderer settings and scene values, as `render --set` takes them"};
+const SettingSpec kEffect{.key = "effect", .type = Type::Name, .names = {"shadow", "ao", "reflection", "beauty"},
+                          .doc = "what the study judges: visibility, AO, reflections or the whole image",
+                          .required = true};
+const SettingSpec kStudyScenes{.key = "scenes", .type = Type::Custom,
+                               .accepts = "a non-empty list of the suite's scene names",
+                               .doc = "where it is measured", .required = true};
+const SettingSpec kError{.key = "error", .type = Type::Text, .accepts = "a compare.json number's path",
+                         .doc = "the error that judges it; * = the mean over lights", .required = true};
+const SettingSpec kCostExcludes{.key = "cost_excludes", .type = Type::Custom,
+                                .accepts = "a list of regular expressions",
+                                .doc = "pass names left out of the cost; absent: the set-up steps"};
+const SettingSpec kReference{.key = "reference", .type = Type::Custom, .accepts = "an object {backend, set}",
+                             .doc = "the ray-traced image its jobs are judged against", .required = true};
+const SettingSpec kFamilies{.key = "families", .type = Type::Custom, .accepts = "a non-empty list of families",
+                            .doc = "the techniques compared", .required = true};
+const SettingSpec kCurve{.key = "curve", .type = Type::Custom, .accepts = "an object {name, backend, set, spp, repeats}",
+                         .doc = "a ray tracer's error against its time, on the same axes; absent: none"};
+const SettingSpec kSweep{.key = "sweep", .type = Type::Custom, .accepts = "an object of KEY: [VALUE, …]",
+                         .doc = "the Cartesian product of its lists, a job each; absent: one job"};
+const SettingSpec kFamilyReference{.key = "reference", .type = Type::Custom, .accepts = "an object {backend, set}",
+                                   .doc = "absent: the study's; replaces it for this family"};
+const SettingSpec kSpp{.key = "spp", .type = Type::Custom, .accepts = "a non-empty list of sample counts",
+                       .doc = "a job per count", .required = true};
+const SettingSpec kSampleCount{.key = "spp", .type = Type::Integer, .lo = 1, .hi = 1 << 20,
+                               .unit = "samples per pixel"};  // each of kSpp's counts
+
+// backend: its choices are the registered backends (the ray-traced ones
+// only, for a reference or a curve); `fallback` where absent.
+SettingSpec backend_setting(const std::string& fallback, bool ray_traced, const std::string& doc) {
+  SettingSpec spec{.key = "backend", .type = Type::Name, .fallback = fallback, .doc = doc};
+  for (const std::string& name : backend_names())
+    if (!ray_traced || name != "raster") spec.names.push_back(name);
+  return spec;
+}
+
+std::string name_of(JsonObject& o) {
+  std::string s = o.setting(kName).get<std::string>();
+  if (s.empty() || s.find_first_of("/\\\n\t") != std::string::npos) o.fail(kName.key, "expected " + kName.accepts);
   return s;
 }
 
 // {KEY: VALUE, …}: every value a JSON scalar or array (what --set takes).
-Json settings_of(JsonObject& o, const std::string& key) {
-  if (!o.has(key)) return Json::object();
-  const Json& v = o.required(key);
-  if (!v.is_object()) o.fail(key, "expected an object of KEY: VALUE settings");
+Json settings_of(JsonObject& o) {
+  const Json v = o.setting(kSet);
+  if (!v.is_object()) o.fail(kSet.key, "expected " + kSet.accepts);
   for (const auto& [k, value] : v.items())
-    if (value.is_object() || value.is_null()) o.fail_at(o.child_path(key) + "/" + k, "expected a number, string, boolean or array");
+    if (value.is_object() || value.is_null()) o.fail_at(o.child_path(kSet.key) + "/" + k, "expected a number, string, boolean or array");
   return v;
 }
 
-RenderSpec render_spec(JsonObject& o, const std::string& default_backend) {
+RenderSpec render_spec(JsonObject& o, const SettingSpec& backend) {
   RenderSpec r;
-  r.backend = o.has("backend") ? o.string("backend") : default_backend;
-  if (!is_backend(r.backend)) o.fail("backend", "must be raster, " + ray_traced_backends());
-  r.set = settings_of(o, "set");
+  r.backend = o.setting(backend).get<std::string>();
+  r.set = settings_of(o);
   return r;
 }
 
-int repeats_of(JsonObject& o, int fallback) {
-  const int n = o.integer("repeats", fallback);
-  if (n < 1 || n > 100) o.fail("repeats", "must be 1 … 100");
-  return n;
-}
+int repeats_of(JsonObject& o, const SettingSpec& spec) { return o.setting(spec).get<int>(); }
+
+const SettingSpec kReferenceBackend = backend_setting("raytrace", true, "a reference is ray traced");
+const SettingSpec kFamilyBackend = backend_setting("raster", false, "what renders the family's jobs");
+const SettingSpec kCurveBackend = backend_setting("pathtrace", true, "the curve is ray traced");
 
 RenderSpec reference_spec(JsonObject& parent, const std::string& key) {
   JsonObject o = parent.object(key);
-  RenderSpec r = render_spec(o, "raytrace");
-  if (r.backend == "raster") o.fail("backend", "a reference is ray traced: " + ray_traced_backends());
+  RenderSpec r = render_spec(o, kReferenceBackend);
   o.reject_unknown_keys();
   return r;
 }
@@ -58,20 +122,20 @@ RenderSpec reference_spec(JsonObject& parent, const std::string& key) {
 Family family(const Json& v, const std::string& path, const fs::path& file) {
   JsonObject o(v, path, file);
   Family f;
-  f.name = name_of(o, "name");
-  f.render = render_spec(o, "raster");
-  if (o.has("repeats")) f.render.repeats = repeats_of(o, 1);
-  if (o.has("sweep")) {
-    JsonObject sweep = o.object("sweep");
+  f.name = name_of(o);
+  f.render = render_spec(o, kFamilyBackend);
+  if (o.has(kOwnRepeats.key)) f.render.repeats = repeats_of(o, kOwnRepeats);
+  if (o.has(kSweep.key)) {
+    JsonObject sweep = o.object(kSweep.key);
     for (const auto& [key, values] : sweep.value().items()) {
       sweep.required(key);
       if (!values.is_array() || values.empty()) sweep.fail(key, "expected a non-empty list of values");
       f.sweep.emplace_back(key, std::vector<Json>(values.begin(), values.end()));
     }
   }
-  if (o.has("reference")) {
+  if (o.has(kFamilyReference.key)) {
     f.has_reference = true;
-    f.reference = reference_spec(o, "reference");
+    f.reference = reference_spec(o, kFamilyReference.key);
   }
   o.reject_unknown_keys();
   return f;
@@ -80,12 +144,11 @@ Family family(const Json& v, const std::string& path, const fs::path& file) {
 Study study(const Json& v, const std::string& path, const fs::path& file, const Suite& suite) {
   JsonObject o(v, path, file);
   Study s;
-  s.name = name_of(o, "name");
-  s.effect = o.string("effect");
-  if (!kEffects.count(s.effect)) o.fail("effect", "must be shadow, ao, reflection or beauty");
-  s.error = o.string("error");
-  const Json& scenes = o.required("scenes");
-  if (!scenes.is_array() || scenes.empty()) o.fail("scenes", "expected a non-empty list of the suite's scene names");
+  s.name = name_of(o);
+  s.effect = o.setting(kEffect).get<std::string>();
+  s.error = o.setting(kError).get<std::string>();
+  const Json& scenes = o.required(kStudyScenes.key);
+  if (!scenes.is_array() || scenes.empty()) o.fail(kStudyScenes.key, "expected " + kStudyScenes.accepts);
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const std::string where = o.child_path("scenes") + "/" + std::to_string(i);
     if (!scenes[i].is_string()) json_fail(file, where, "expected a scene name");
@@ -94,9 +157,9 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
       json_fail(file, where, "no scene '" + name + "' in the suite's scenes");
     s.scenes.push_back(name);
   }
-  if (o.has("cost_excludes")) {
-    const Json& ex = o.required("cost_excludes");
-    if (!ex.is_array()) o.fail("cost_excludes", "expected a list of regular expressions");
+  if (o.has(kCostExcludes.key)) {
+    const Json& ex = o.required(kCostExcludes.key);
+    if (!ex.is_array()) o.fail(kCostExcludes.key, "expected " + kCostExcludes.accepts);
     s.cost_excludes.clear();
     for (std::size_t i = 0; i < ex.size(); ++i) {
       const std::string where = o.child_path("cost_excludes") + "/" + std::to_string(i);
@@ -109,33 +172,32 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
       s.cost_excludes.push_back(ex[i].get<std::string>());
     }
   }
-  s.reference = reference_spec(o, "reference");
-  const Json& families = o.required("families");
-  if (!families.is_array() || families.empty()) o.fail("families", "expected a non-empty list");
+  s.reference = reference_spec(o, kReference.key);
+  const Json& families = o.required(kFamilies.key);
+  if (!families.is_array() || families.empty()) o.fail(kFamilies.key, "expected " + kFamilies.accepts);
   std::set<std::string> names;
   for (std::size_t i = 0; i < families.size(); ++i) {
     s.families.push_back(family(families[i], o.child_path("families") + "/" + std::to_string(i), file));
     if (!names.insert(s.families.back().name).second)
       json_fail(file, o.child_path("families") + "/" + std::to_string(i), "two families are called '" + s.families.back().name + "'");
   }
-  if (o.has("curve")) {
-    JsonObject c = o.object("curve");
+  if (o.has(kCurve.key)) {
+    JsonObject c = o.object(kCurve.key);
     s.has_curve = true;
-    s.curve.name = name_of(c, "name");
-    s.curve.render = render_spec(c, "pathtrace");
-    if (c.has("repeats")) s.curve.render.repeats = repeats_of(c, 1);
-    if (s.curve.render.backend == "raster") c.fail("backend", "the curve is ray traced: " + ray_traced_backends());
+    s.curve.name = name_of(c);
+    s.curve.render = render_spec(c, kCurveBackend);
+    if (c.has(kOwnRepeats.key)) s.curve.render.repeats = repeats_of(c, kOwnRepeats);
     // Every integrator traces a light's visibility exactly (a hard light's is
     // the reference's own 0 or 1), so a shadow study would score the curve 0
     // and advise it as free and perfect: judge it on the beauty instead.
     if (s.effect == "shadow")
       c.fail("backend", "a ray-traced curve on a shadow study is scored on visibility, which every integrator "
                         "traces exactly: give it a study of effect \"beauty\" against a converged reference");
-    const Json& spp = c.required("spp");
-    if (!spp.is_array() || spp.empty()) c.fail("spp", "expected a non-empty list of sample counts");
+    const Json& spp = c.required(kSpp.key);
+    if (!spp.is_array() || spp.empty()) c.fail(kSpp.key, "expected " + kSpp.accepts);
     for (std::size_t i = 0; i < spp.size(); ++i) {
-      if (!spp[i].is_number_integer() || spp[i].get<int>() < 1 || spp[i].get<int>() > (1 << 20))
-        json_fail(file, c.child_path("spp") + "/" + std::to_string(i), "expected a sample count 1 … 2^20");
+      const std::string fault = setting_fault(kSampleCount, spp[i]);
+      if (!fault.empty()) json_fail(file, c.child_path(kSpp.key) + "/" + std::to_string(i), fault + ", got " + spp[i].dump());
       s.curve.spp.push_back(spp[i].get<int>());
     }
     c.reject_unknown_keys();
@@ -158,34 +220,43 @@ Suite load_suite(const fs::path& path) {
   Json doc = Json::parse(in, nullptr, false);
   if (doc.is_discarded()) throw InputError(path.string() + ": not valid JSON");
   JsonObject root(doc, "", path);
-  if (root.string("format") != "duorender-suite") root.fail("format", "expected \"duorender-suite\"");
-  if (root.integer("version") != 1) root.fail("version", "only version 1 is known");
+  root.setting(kFormat);
+  root.setting(kVersion);
   Suite suite;
   suite.source = fs::absolute(path);
-  suite.name = name_of(root, "name");
-  suite.description = root.has("description") ? root.string("description") : "";
-  suite.repeats = repeats_of(root, 3);
-  JsonObject scenes = root.object("scenes");
+  suite.name = name_of(root);
+  suite.description = root.setting(kDescription).get<std::string>();
+  suite.repeats = repeats_of(root, kRepeats);
+  JsonObject scenes = root.object(kScenes.key);
   for (const auto& [name, value] : scenes.value().items()) {
     JsonObject s(scenes.required(name), scenes.child_path(name), path);
     SuiteScene sc;
     sc.name = name;
-    sc.file = fs::absolute(path).parent_path() / s.string("file");
-    sc.width = s.integer("width", 0);
-    sc.height = s.integer("height", 0);
-    if (sc.width < 0 || sc.height < 0 || sc.width > 16384 || sc.height > 16384)
-      s.fail("width", "width and height must be 1 … 16384 (or absent: the scene file's)");
-    sc.set = settings_of(s, "set");
+    sc.file = fs::absolute(path).parent_path() / s.setting(kFile).get<std::string>();
+    sc.width = s.setting(kWidth).get<int>();
+    sc.height = s.setting(kHeight).get<int>();
+    sc.set = settings_of(s);
     s.reject_unknown_keys();
     suite.scenes.push_back(sc);
   }
-  if (suite.scenes.empty()) root.fail("scenes", "expected at least one scene");
-  const Json& studies = root.required("studies");
-  if (!studies.is_array() || studies.empty()) root.fail("studies", "expected a non-empty list");
+  if (suite.scenes.empty()) root.fail(kScenes.key, "expected at least one scene");
+  const Json& studies = root.required(kStudies.key);
+  if (!studies.is_array() || studies.empty()) root.fail(kStudies.key, "expected " + kStudies.accepts);
   for (std::size_t i = 0; i < studies.size(); ++i)
     suite.studies.push_back(study(studies[i], "/studies/" + std::to_string(i), path, suite));
   root.reject_unknown_keys();
   return suite;
+}
+
+std::vector<SettingGroup> suite_fields() {
+  return {{"/", "a suite file", {kFormat, kVersion, kName, kDescription, kRepeats, kScenes, kStudies}},
+          {"/scenes/NAME", "a scene the studies render", {kFile, kWidth, kHeight, kSet}},
+          {"/studies/I", "a study: what is judged, where, and against what",
+           {kName, kEffect, kStudyScenes, kError, kCostExcludes, kReference, kFamilies, kCurve}},
+          {"/studies/I/reference", "the study's reference", {kReferenceBackend, kSet}},
+          {"/studies/I/families/J", "a technique and its sweep",
+           {kName, kFamilyBackend, kSet, kSweep, kFamilyReference, kOwnRepeats}},
+          {"/studies/I/curve", "a ray tracer at several sample counts", {kName, kCurveBackend, kSet, kSpp, kOwnRepeats}}};
 }
 
 Suite quick_variant(Suite suite) {

@@ -28,11 +28,17 @@
 // as `duorender render --set` takes them. A sweep is the Cartesian product of its lists.
 // --quick keeps the first and last value of every list (sweep and spp), halves image
 // sizes (at least 16 pixels), runs each job once and divides a reference's spp by 4.
+//
+// Every field is declared once (suite_file.cpp) and read through its
+// declaration, so the errors share --set's words and `duorender settings
+// --suite` lists each field with its type, range and default.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "common/util/setting_spec.h"
 
 namespace duo::suite {
 
@@ -92,5 +98,8 @@ Suite load_suite(const std::filesystem::path& path);
 
 // The --quick variant, as described above.
 Suite quick_variant(Suite suite);
+
+// The fields of a suite file, by the JSON path of the object that holds them.
+std::vector<SettingGroup> suite_fields();
 
 }  // namespace duo::suite

@@ -57,6 +57,14 @@ int JsonObject::integer(const std::string& key) {
 }
 int JsonObject::integer(const std::string& key, int fallback) { return has(key) ? integer(key) : fallback; }
 
+nlohmann::json JsonObject::setting(const SettingSpec& spec) {
+  if (!has(spec.key) && !spec.required) return spec.fallback;
+  const nlohmann::json& v = required(spec.key);  // "missing field" when absent
+  const std::string fault = setting_fault(spec, v);
+  if (!fault.empty()) fail(spec.key, fault + ", got " + (v.is_string() ? v.get<std::string>() : v.dump()));
+  return v;
+}
+
 glm::vec3 JsonObject::vec3(const std::string& key) { return json_vec3(required(key), child_path(key), file_); }
 glm::vec3 JsonObject::vec3(const std::string& key, glm::vec3 fallback) { return has(key) ? vec3(key) : fallback; }
 

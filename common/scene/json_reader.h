@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/util/setting_spec.h"
+
 namespace duo {
 
 class JsonObject {
@@ -34,6 +36,10 @@ class JsonObject {
   glm::vec3 vec3(const std::string& key);
   glm::vec3 vec3(const std::string& key, glm::vec3 fallback);
   JsonObject object(const std::string& key);
+  // The value of spec.key, checked against `spec` with read_setting's words
+  // ("FILE: /path/key: must be from 1 to 100"); the spec's default when
+  // absent, or "missing field" when the spec is required.
+  nlohmann::json setting(const SettingSpec& spec);
 
   // Throws on the first key that was never read: unknown keys are errors.
   void reject_unknown_keys() const;

@@ -59,8 +59,7 @@ std::string accepted_values(const SettingSpec& spec) {
   return "one of " + s;
 }
 
-nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const nlohmann::json& fallback) {
-  nlohmann::json value = settings.get<nlohmann::json>(spec.key, fallback.is_null() ? spec.fallback : fallback);
+std::string setting_fault(const SettingSpec& spec, const nlohmann::json& value) {
   // Two faults, one format: a value of the wrong kind "expected" what is
   // accepted; a value of the right kind out of range "must be" in it.
   bool kind = false, range = false;
@@ -86,11 +85,17 @@ nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const n
         kind = range = value[i].is_number() && in_range(spec, value[i].get<double>());
       break;
   }
-  if (range) return value;
-  const std::string shown = value.is_string() ? value.get<std::string>() : value.dump();
+  if (range) return "";
   const std::string unit = spec.unit.empty() ? "" : " (" + spec.unit + ")";
-  if (kind) throw InputError("--set " + spec.key + "=" + shown + ": must be " + accepted_range(spec) + unit);
-  throw InputError("--set " + spec.key + "=" + shown + ": expected " + accepted_values(spec) + unit);
+  return (kind ? "must be " + accepted_range(spec) : "expected " + accepted_values(spec)) + unit;
+}
+
+nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const nlohmann::json& fallback) {
+  nlohmann::json value = settings.get<nlohmann::json>(spec.key, fallback.is_null() ? spec.fallback : fallback);
+  const std::string fault = setting_fault(spec, value);
+  if (fault.empty()) return value;
+  const std::string shown = value.is_string() ? value.get<std::string>() : value.dump();
+  throw InputError("--set " + spec.key + "=" + shown + ": " + fault);
 }
 
 std::string describe(const SettingSpec& spec) {
@@ -100,7 +105,9 @@ std::string describe(const SettingSpec& spec) {
     const double v = d.get<double>();
     fallback = std::isfinite(v) ? number(v) : v > 0 ? "∞" : "−∞";
   }
-  std::string line = spec.key + "  " + accepted_values(spec) + ", default " + fallback;
+  // A file's field may be required, or optional without a default (its doc says what absence means).
+  std::string line = spec.key + "  " + accepted_values(spec) +
+                     (spec.required ? ", required" : d.is_null() ? "" : ", default " + fallback);
   if (!spec.unit.empty()) line += " (" + spec.unit + ")";
   return line + "\n    " + spec.doc + "\n";
 }

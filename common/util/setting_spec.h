@@ -30,6 +30,7 @@ struct SettingSpec {
   std::string accepts = {};        // Text, Custom: what the reader takes, for listings
   std::string unit = {};           // "texels", "" for none
   std::string doc = {};            // one line
+  bool required = false;           // a file's field that must be given (JsonObject::setting); no default
 };
 
 // Settings as listings group them: a technique or integrator, what it is,
@@ -45,6 +46,10 @@ struct SettingGroup {
 // <accepted_values> (unit)" for a value of the wrong kind, "…: must be
 // <accepted_range> (unit)" for one out of range.
 nlohmann::json read_setting(Settings& settings, const SettingSpec& spec, const nlohmann::json& fallback = {});
+// What is wrong with `value` for `spec`: "" when it is accepted, else the
+// fault as read_setting words it after the key ("must be from 1 to 100").
+// Files name the place their own way (JsonObject::setting).
+std::string setting_fault(const SettingSpec& spec, const nlohmann::json& value);
 
 // "a whole number from 1 to 9, odd", "a number > 0 and ≤ 64", "one of hard, pcf": what read_setting accepts.
 std::string accepted_values(const SettingSpec& spec);

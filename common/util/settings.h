@@ -59,19 +59,6 @@ class Settings {
     }
   }
 
-  // get(), refused outside [lo, hi] with one message format: "--set spp=0: must be from 1 to 1048576".
-  template <class T>
-  T get_in_range(std::string_view key, T fallback, T lo, T hi) {
-    const T v = get<T>(key, fallback);
-    if (!(v >= lo && v <= hi)) {
-      std::string text = std::to_string(v);
-      if (contains(key)) text = entries_.find(std::string(key))->second.value.dump();
-      throw InputError("--set " + std::string(key) + "=" + text + ": must be from " + std::to_string(lo) + " to " +
-                       std::to_string(hi));
-    }
-    return v;
-  }
-
   // Throws InputError naming every key that was set but never read, with the
   // nearest name that a technique did ask for (a typo of a setting in use).
   void require_all_used() const {

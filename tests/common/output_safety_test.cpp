@@ -13,6 +13,7 @@
 
 #include "common/image/image_io.h"
 #include "common/util/atomic_file.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 #include "common/util/text_file.h"
 #include "common/util/interrupt_cleanup.h"
@@ -96,7 +97,7 @@ TEST(SettingsReads, IntegersAreWholeAndInRangeAndTyposGetTheNearestName) {
   EXPECT_THROW(s.get<int>("spp", 1), InputError);
   s.set("spp", 0);
   try {
-    s.get_in_range<int>("spp", 16, 1, 1 << 20);
+    read_setting(s, {.key = "spp", .type = SettingSpec::Type::Integer, .fallback = 16, .lo = 1, .hi = 1 << 20});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "--set spp=0: must be from 1 to 1048576");

@@ -52,8 +52,9 @@ TEST(ShadowTechniqueRegistry, DeclarationsAreComplete) {
       EXPECT_EQ(s.key.rfind("shadow.", 0), 0u) << s.key;
       EXPECT_FALSE(s.doc.empty()) << s.key;
       Settings none;
-      if (s.type != SettingSpec::Type::Custom)
+      if (s.type != SettingSpec::Type::Custom) {
         EXPECT_EQ(read_setting(none, s), s.fallback) << s.key << ": its default passes its own check";
+      }
     }
   }
   EXPECT_EQ(find_shadow_technique("stencil"), nullptr);
