@@ -92,7 +92,7 @@ std::string name_of(JsonObject& o) {
 
 // {KEY: VALUE, …}: every value a JSON scalar or array (what --set takes).
 Json settings_of(JsonObject& o) {
-  const Json v = o.setting(kSet);
+  Json v = o.setting(kSet);
   if (!v.is_object()) o.fail(kSet.key, "expected " + kSet.accepts);
   for (const auto& [k, value] : v.items())
     if (value.is_object() || value.is_null()) o.fail_at(o.child_path(kSet.key) + "/" + k, "expected a number, string, boolean or array");
