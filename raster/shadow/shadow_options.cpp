@@ -11,12 +11,6 @@
 namespace duo::raster {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-
 // [shadow.technique]: its choices are the registered techniques.
 SettingSpec technique_setting() {
   SettingSpec spec{.key = "shadow.technique", .type = SettingSpec::Type::Name, .fallback = "shadow_map",
@@ -39,20 +33,6 @@ int shader_code(NormalBiasAngle angle) {
     case NormalBiasAngle::One: break;
   }
   return DUO_NORMAL_BIAS_ONE;
-}
-
-std::string BiasLength::to_string() const {
-  const char* name = unit == Unit::World ? " world" : unit == Unit::Texels ? (value == 1.0f ? " texel" : " texels")
-                                                                            : " depth";
-  return number(value) + name;
-}
-
-std::string BiasMethods::to_string() const {
-  std::string s;
-  for (auto [on, name] : {std::pair{constant, "constant"}, std::pair{slope, "slope"},
-                          std::pair{normal_offset, "normal_offset"}, std::pair{receiver_plane, "receiver_plane"}})
-    if (on) s += (s.empty() ? "" : "+") + std::string(name);
-  return s.empty() ? "none" : s;
 }
 
 ShadowOptions ShadowOptions::read(Settings& settings) {

@@ -17,16 +17,7 @@
 namespace duo::raster {
 namespace {
 
-std::string error_of(const test::SettingList& list) {
-  Settings settings;
-  for (const auto& [key, value] : list) settings.set(key, value);
-  try {
-    ShadowOptions::read(settings);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const test::SettingList& list) { return test::shadow_options_error(list); }
 
 // A filter other than `f` of the same map kind, or of the other kind when it is the only one.
 const ShadowFilterType& other_than(const ShadowFilterType& f) {
@@ -98,20 +89,10 @@ TEST(ShadowFilterRegistry, EveryFilterRendersABoundedShadow) {
     SCOPED_TRACE(f.name);
     const RenderResult r = test::render_raster(scene, {{"shadow.filter", f.name}, {"shadow.resolution", 512}});
     const Image& image = r.image;
-    const int v = image.channel("visibility.sun"), id = image.channel("objectid");
-    int outside = 0, ground = 0, umbra = 0, lit = 0;
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) {
-        const float value = image.at(x, y, v);
-        outside += !(value >= 0.0f && value <= 1.0f);
-        if (image.at(x, y, id) != 1.0f) continue;
-        ++ground;
-        umbra += value < 0.1f;
-        lit += value > 0.95f;
-      }
-    EXPECT_EQ(outside, 0);
-    EXPECT_GT(umbra, 40);
-    EXPECT_GT(lit, ground * 9 / 10);
+    const test::GroundShadow g = test::ground_shadow(image);
+    EXPECT_EQ(g.outside, 0);
+    EXPECT_GT(g.umbra, 40);
+    EXPECT_GT(g.lit, g.ground * 9 / 10);
     EXPECT_NE(image.metadata.at("raster.shadow").find("filter " + f.name), std::string::npos);
   }
 }

@@ -17,16 +17,7 @@
 namespace duo::raster {
 namespace {
 
-std::string error_of(const test::SettingList& list) {
-  Settings settings;
-  for (const auto& [key, value] : list) settings.set(key, value);
-  try {
-    ShadowOptions::read(settings);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const test::SettingList& list) { return test::shadow_options_error(list); }
 
 const ShadowTechniqueType* chosen(const test::SettingList& list) {
   Settings settings;
@@ -133,20 +124,10 @@ TEST(ShadowTechniqueRegistry, EveryTechniqueRendersABoundedShadow) {
     test::SettingList settings = {{"shadow.technique", t.name}};
     if (t.renders_maps) settings.emplace_back("shadow.resolution", 512);
     const Image& image = test::render_raster(scene, settings).image;
-    const int v = image.channel("visibility.sun"), id = image.channel("objectid");
-    int outside = 0, ground = 0, umbra = 0, lit = 0;
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) {
-        const float value = image.at(x, y, v);
-        outside += !(value >= 0.0f && value <= 1.0f);
-        if (image.at(x, y, id) != 1.0f) continue;
-        ++ground;
-        umbra += value < 0.1f;
-        lit += value > 0.95f;
-      }
-    EXPECT_EQ(outside, 0);
-    EXPECT_GT(umbra, 40);
-    EXPECT_GT(lit, ground * 9 / 10);
+    const test::GroundShadow g = test::ground_shadow(image);
+    EXPECT_EQ(g.outside, 0);
+    EXPECT_GT(g.umbra, 40);
+    EXPECT_GT(g.lit, g.ground * 9 / 10);
     Settings read;
     for (const auto& [key, value] : settings) read.set(key, value);
     EXPECT_EQ(image.metadata.at("raster.shadow"), ShadowOptions::read(read).to_string());

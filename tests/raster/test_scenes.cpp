@@ -11,10 +11,12 @@
 #include "common/scene/camera.h"
 #include "common/scene/shapes.h"
 #include "common/shading/shading.h"
+#include "common/util/error.h"
 #include "common/util/settings.h"
 #include "raster/raster_renderer.h"
 #include "raster/shaders/raster_shared.h"
 #include "raster/shadow/light_view.h"
+#include "raster/shadow/shadow_options.h"
 #include "tests/support/scene_builders.h"
 
 namespace duo::test {
@@ -25,6 +27,17 @@ RenderResult render_raster(const Scene& scene, const SettingList& list) {
   RenderResult r = raster::render(scene, settings);
   describe_scene(scene, r.image);  // as `duorender render` writes it, for compare
   return r;
+}
+
+std::string shadow_options_error(const SettingList& list) {
+  Settings settings;
+  for (const auto& [key, value] : list) settings.set(key, value);
+  try {
+    raster::ShadowOptions::read(settings);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 Scene box_over_plane(const Light& light, int size) {
@@ -41,6 +54,21 @@ Scene box_over_plane(const Light& light, int size) {
   add_emitter_lights(scene);  // an area light gets its quad
   scene.environment.radiance = glm::vec3(0.1f);
   return scene;
+}
+
+GroundShadow ground_shadow(const Image& image) {
+  const int v = image.channel("visibility.sun"), id = image.channel("objectid");
+  GroundShadow g;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const float value = image.at(x, y, v);
+      g.outside += !(value >= 0.0f && value <= 1.0f);
+      if (image.at(x, y, id) != 1.0f) continue;
+      ++g.ground;
+      g.umbra += value < 0.1f;
+      g.lit += value > 0.95f;
+    }
+  return g;
 }
 
 std::optional<glm::vec3> pixel_position(const Scene& scene, const Image& image, int x, int y) {

@@ -22,10 +22,21 @@ using SettingList = std::vector<std::pair<std::string, nlohmann::json>>;
 // description (as `duorender render` writes it).
 RenderResult render_raster(const Scene& scene, const SettingList& settings = {});
 
+// raster::ShadowOptions::read's InputError message for those settings, "" when they read.
+std::string shadow_options_error(const SettingList& settings);
+
 // A 10 × 10 ground quad at y = 0 (normal +y, object id 1) and a unit box whose
 // bottom is at y = 1 (object id 2) over the origin, seen from straight above
 // by a 60° camera at height 12; lit by `light`, constant environment 0.1.
 Scene box_over_plane(const Light& light, int size = 192);
+
+// visibility.sun over box_over_plane's ground (object id 1): how many ground
+// pixels, how many below 0.1 (umbra) and above 0.95 (lit), and how many
+// pixels anywhere fall outside [0, 1].
+struct GroundShadow {
+  int ground = 0, umbra = 0, lit = 0, outside = 0;
+};
+GroundShadow ground_shadow(const Image& image);
 
 // The world point a pixel shows, from the depth channel along the pixel's
 // primary ray; nothing on background.

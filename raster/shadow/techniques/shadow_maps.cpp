@@ -202,6 +202,20 @@ const SettingSpec* const kDepthMapSettings[] = {&kDepthFormat, &kReversedZ, &kCu
 
 }  // namespace
 
+std::string BiasLength::to_string() const {
+  const char* name = unit == Unit::World ? " world" : unit == Unit::Texels ? (value == 1.0f ? " texel" : " texels")
+                                                                            : " depth";
+  return number(value) + name;
+}
+
+std::string BiasMethods::to_string() const {
+  std::string s;
+  for (auto [on, name] : {std::pair{constant, "constant"}, std::pair{slope, "slope"},
+                          std::pair{normal_offset, "normal_offset"}, std::pair{receiver_plane, "receiver_plane"}})
+    if (on) s += (s.empty() ? "" : "+") + std::string(name);
+  return s.empty() ? "none" : s;
+}
+
 std::string to_string(DepthFormat format) { return setting_name(format, kDepthFormats); }
 std::string to_string(CullMode cull) { return setting_name(cull, kCulls); }
 std::string to_string(NormalBiasAngle angle) { return setting_name(angle, kAngles); }
