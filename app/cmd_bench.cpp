@@ -1,8 +1,9 @@
-// duorender bench [SCENE] [--json OUT] [--quick] [--scaling [--out DIR]]: what the project's passes cost,
+// duorender bench [SCENE] [--json OUT] [--quick] [--tutorial | --scaling [--out DIR]]: what the project's passes cost,
 // side by side in one run (bench/): Embree's raw ray throughput on the bench
 // scene's own rays, the ray tracer's integrators against those ceilings, the path
 // tracer against Embree's tutorial path tracer, the rasterizer's passes (GL timer
-// queries) and every beauty metric at 1080p; --scaling: bench/scaling.h.
+// queries) and every beauty metric at 1080p; --tutorial: only the path
+// tracer against the tutorial; --scaling: bench/scaling.h.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,7 @@ struct BenchArgs {
   std::string json;
   bool quick = false;
   bool scaling = false;
+  bool tutorial = false;
   std::string out = "out/scaling";
 };
 
@@ -78,6 +80,27 @@ int run_scaling(const BenchArgs& args) {
   return 0;
 }
 
+// The path tracer against Embree's tutorial path tracer on the same scene, marginal samples/s.
+void report_tutorial(const Scene& scene, int spp, int runs, nlohmann::json& out) {
+  if (const auto c = bench::compare_with_tutorial(scene, spp, 4, runs)) {
+    std::printf("pathtrace vs Embree tutorial (%d vs %d spp, path length %d, marginal, median of %d): ours %.3f "
+                "Msamples/s, tutorial %.3f, ratio %.2f (min %.2f, max %.2f; last whole runs at %d spp: ours %.2f s, "
+                "tutorial %.2f s)\n",
+                c->spp_high, c->spp_low, c->max_path_length, c->repeats, c->ours_msamples_per_s.median,
+                c->tutorial_msamples_per_s.median, c->ratio.median, c->ratio.min, c->ratio.max, c->spp_high,
+                c->ours_high_s, c->tutorial_high_s);
+    out["tutorial_pathtracer"] = {{"spp", {c->spp_low, c->spp_high}},
+                                  {"max_path_length", c->max_path_length},
+                                  {"repeats", c->repeats},
+                                  {"ours_marginal_msamples_per_s", stats_json(c->ours_msamples_per_s)},
+                                  {"tutorial_marginal_msamples_per_s", stats_json(c->tutorial_msamples_per_s)},
+                                  {"ratio", stats_json(c->ratio)},
+                                  {"command", c->command}};
+  } else {
+    std::printf("embree-tools' pathtracer not found: no comparison with Embree's tutorial\n");
+  }
+}
+
 int run_bench(const BenchArgs& args) {
   if (args.scaling) return run_scaling(args);
   const int runs = args.quick ? 3 : 7, spp = args.quick ? 4 : 16;
@@ -85,6 +108,11 @@ int run_bench(const BenchArgs& args) {
 
   if (!args.json.empty()) prepare_output(args.json, std::vector<std::filesystem::path>{args.scene});
   const Scene scene = bench::bench_scene(args.scene);
+  if (args.tutorial) {  // that comparison alone, for iterating on the path tracer
+    report_tutorial(scene, spp, runs, out);
+    if (!args.json.empty()) write_text_atomically(args.json, out.dump(2) + "\n");
+    return 0;
+  }
   std::printf("Embree ceilings: %s + sphere, %zu triangles, %dx%d, %d runs\n", args.scene.c_str(),
               scene.triangle_count(), scene.camera.width, scene.camera.height, runs);
   std::printf("%-42s %10s %10s %10s\n", "rays", "Mrays/s", "min", "max");
@@ -107,23 +135,7 @@ int run_bench(const BenchArgs& args) {
                                   {"ceiling", t.ceiling}};
   }
 
-  if (const auto c = bench::compare_with_tutorial(scene, spp, 4, runs)) {
-    std::printf("pathtrace vs Embree tutorial (%d vs %d spp, path length %d, marginal, median of %d): ours %.3f "
-                "Msamples/s, tutorial %.3f, ratio %.2f (min %.2f, max %.2f; last whole runs at %d spp: ours %.2f s, "
-                "tutorial %.2f s)\n",
-                c->spp_high, c->spp_low, c->max_path_length, c->repeats, c->ours_msamples_per_s.median,
-                c->tutorial_msamples_per_s.median, c->ratio.median, c->ratio.min, c->ratio.max, c->spp_high,
-                c->ours_high_s, c->tutorial_high_s);
-    out["tutorial_pathtracer"] = {{"spp", {c->spp_low, c->spp_high}},
-                                  {"max_path_length", c->max_path_length},
-                                  {"repeats", c->repeats},
-                                  {"ours_marginal_msamples_per_s", stats_json(c->ours_msamples_per_s)},
-                                  {"tutorial_marginal_msamples_per_s", stats_json(c->tutorial_msamples_per_s)},
-                                  {"ratio", stats_json(c->ratio)},
-                                  {"command", c->command}};
-  } else {
-    std::printf("embree-tools' pathtracer not found: no comparison with Embree's tutorial\n");
-  }
+  report_tutorial(scene, spp, runs, out);
 
   std::printf("%-10s %10s %10s %10s %12s   (1920x1080, %d runs)\n", "metric", "median ms", "min ms", "max ms",
               "Mpixels/s", runs);
@@ -245,6 +257,7 @@ Subcommand add_bench_command(CLI::App& app) {
   cmd->add_option("scene", args->scene, "Bench scene (a sphere of 81,920 triangles is added)")->capture_default_str();
   cmd->add_option("--json", args->json, "Write the figures as JSON");
   cmd->add_flag("--quick", args->quick, "Fewer repeats");
+  cmd->add_flag("--tutorial", args->tutorial, "Only the path tracer against Embree's tutorial path tracer");
   cmd->add_flag("--scaling", args->scaling,
                 "Scaling curves instead: both backends against triangles (10k-10M), pixels (256²-2048²) and lights "
                 "(1-16), with peak memory, fitted exponents and a log-log SVG");
