@@ -89,6 +89,7 @@ int run_render(const RenderArgs& args) {
   for (const std::string& out : args.outputs) prepare_output(out, inputs);
   if (!args.json.empty() && args.json != "-") prepare_output(args.json, inputs);
   const Scene scene = load_scene(args.scene, overrides);
+  for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
 
   // llvmpipe reads its thread count when the context is made.
   if (args.backend == "raster" && args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);

@@ -70,7 +70,8 @@ void add_emitter_lights(Scene& scene) {
     if (material.type != MaterialType::Emissive) continue;
     Light light;
     light.type = LightType::Area;
-    // A glTF shape's meshes share its name: the second and later are <name>_2, _3, ….
+    // Named after its mesh, '.' made '_' (a glTF part <shape>.<node> is light <shape>_<node>);
+    // a name met again takes _2, _3, ….
     std::string base = mesh.name;
     std::replace(base.begin(), base.end(), '.', '_');
     const auto taken = [&](const std::string& name) {

@@ -20,6 +20,10 @@
 namespace duo {
 namespace {
 
+// The luminous efficacy glTF's photometric light units are converted at:
+// 683 lm/W, that of 555 nm light (the SI definition of the candela).
+constexpr double kLumensPerWatt = 683.0;
+
 class Reader {
  public:
   Reader(const tinygltf::Model& model, const std::filesystem::path& file) : model_(model), file_(file) {}
@@ -135,23 +139,41 @@ class Importer {
     if (!visited_.insert(index).second) read_.fail(where, "node reached twice (a cycle, or a node with two parents)");
     const tinygltf::Node& n = model_.nodes[std::size_t(index)];
     const glm::mat4 world = parent * local_transform(n);
-    if (n.mesh >= 0) mesh(n.mesh, world);
+    const std::string name = n.name.empty() ? "node" + std::to_string(index) : n.name;
+    if (n.mesh >= 0) mesh(n.mesh, world, name);
+    if (n.skin >= 0) unmodelled("skins");
+    if (n.camera >= 0) camera(n.camera, world, where);
     if (const auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light"))
       light(it->second.Get("light").GetNumberAsInt(), world, where);
     for (int child : n.children) node(child, world, depth + 1);
   }
 
+  // What the file holds that the import leaves out, each with how often it was met.
+  void unmodelled(const std::string& feature, int count = 1) {
+    if (count > 0) unmodelled_[feature] += count;
+  }
+  std::vector<std::string> unmodelled_list() const {
+    std::vector<std::string> out;
+    for (const auto& [feature, count] : unmodelled_) out.push_back(feature + " (" + std::to_string(count) + ")");
+    return out;
+  }
+
   GltfImport result;
 
  private:
-  void mesh(int index, const glm::mat4& world) {
+  void mesh(int index, const glm::mat4& world, const std::string& node_name) {
     if (std::size_t(index) >= model_.meshes.size()) read_.fail("/meshes/" + std::to_string(index), "out of range");
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
     const tinygltf::Mesh& m = model_.meshes[std::size_t(index)];
     for (std::size_t p = 0; p < m.primitives.size(); ++p) {
       const tinygltf::Primitive& prim = m.primitives[p];
       const std::string where = "/meshes/" + std::to_string(index) + "/primitives/" + std::to_string(p);
-      if (prim.mode != TINYGLTF_MODE_TRIANGLES) continue;  // points and lines are not surfaces
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES) {  // points and lines are not surfaces
+        unmodelled("points and lines");
+        continue;
+      }
+      if (!prim.targets.empty()) unmodelled("morph targets");
+      if (prim.attributes.count("COLOR_0")) unmodelled("vertex colours");
       const auto position = prim.attributes.find("POSITION");
       if (position == prim.attributes.end()) read_.fail(where, "no POSITION attribute");
       // DUO_MAX_TRIANGLES from the accessor counts, before the primitive is
@@ -175,7 +197,7 @@ class Importer {
         if (i >= positions.size()) read_.fail(where + "/indices", "index " + std::to_string(i) + " out of range");
 
       TriangleMesh out;
-      out.name = m.name;
+      out.name = m.primitives.size() > 1 ? node_name + "." + std::to_string(p) : node_name;
       out.material = material(prim.material);
       for (glm::vec3& q : positions) q = glm::vec3(world * glm::vec4(q, 1.0f));
       if (normals.empty()) {  // glTF asks for flat normals: one vertex per corner
@@ -211,7 +233,15 @@ class Importer {
       if (std::size_t(index) >= model_.materials.size()) read_.fail("/materials/" + std::to_string(index), "out of range");
       const tinygltf::Material& g = model_.materials[std::size_t(index)];
       m.name = g.name.empty() ? "material" + std::to_string(index) : g.name;
-      const glm::vec3 emission = rgb(g.emissiveFactor, glm::vec3(0.0f));
+      glm::vec3 emission = rgb(g.emissiveFactor, glm::vec3(0.0f));
+      if (const auto it = g.extensions.find("KHR_materials_emissive_strength");
+          it != g.extensions.end() && it->second.Has("emissiveStrength")) {
+        const double strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
+        if (!(std::isfinite(strength) && strength >= 0.0))
+          read_.fail("/materials/" + std::to_string(index), "emissiveStrength must be a finite number >= 0");
+        emission *= float(strength);
+      }
+      note_unmodelled(g);
       if (emission != glm::vec3(0.0f)) {  // an emitter: a light, reflecting nothing (common/scene/area_light.h)
         m.type = MaterialType::Emissive;
         m.albedo = glm::vec3(0.0f);
@@ -229,16 +259,18 @@ class Importer {
     const tinygltf::Light& g = model_.lights[std::size_t(index)];
     Light l;
     l.name = g.name.empty() ? "light" + std::to_string(index) : g.name;
-    const glm::vec3 power = rgb(g.color, glm::vec3(1.0f)) * float(g.intensity);
+    // KHR_lights_punctual's units are photometric; 683 lm/W converts them to
+    // radiometric ones, as Blender's importer does.
+    const glm::vec3 power = rgb(g.color, glm::vec3(1.0f)) * float(g.intensity / kLumensPerWatt);
     l.position = glm::vec3(world[3]);
     const glm::vec3 down = -glm::vec3(world[2]);  // the node's −Z
     l.direction = glm::length(down) > 0.0f ? glm::normalize(down) : glm::vec3(0, 0, -1);
     if (g.type == "directional") {
       l.type = LightType::Directional;
-      l.irradiance = power;  // lux → irradiance
+      l.irradiance = power;  // lux → W/m²
     } else if (g.type == "point" || g.type == "spot") {
       l.type = g.type == "spot" ? LightType::Spot : LightType::Point;
-      l.intensity = power;  // candela → W/sr
+      l.intensity = power;  // cd → W/sr
       l.inner_deg = float(glm::degrees(g.spot.innerConeAngle));
       l.outer_deg = float(glm::degrees(g.spot.outerConeAngle));
       if (l.type == LightType::Spot && !(l.inner_deg >= 0.0f && l.inner_deg < l.outer_deg && l.outer_deg < 90.0f))
@@ -249,8 +281,45 @@ class Importer {
     result.lights.push_back(l);
   }
 
+  void camera(int index, const glm::mat4& world, const std::string& where) {
+    if (std::size_t(index) >= model_.cameras.size()) read_.fail(where, "camera index out of range");
+    const tinygltf::Camera& g = model_.cameras[std::size_t(index)];
+    if (g.type != "perspective") {
+      unmodelled("orthographic cameras");
+      return;
+    }
+    GltfCamera c;
+    c.name = g.name.empty() ? "camera" + std::to_string(index) : g.name;
+    c.position = glm::vec3(world[3]);
+    const glm::vec3 forward = -glm::vec3(world[2]), up = glm::vec3(world[1]);  // the node's −Z and +Y
+    if (!(glm::length(forward) > 0.0f) || !(glm::length(glm::cross(forward, up)) > 0.0f))
+      read_.fail(where, "camera node's transform is degenerate");
+    c.forward = glm::normalize(forward);
+    c.up = glm::normalize(up);
+    c.vfov_deg = float(glm::degrees(g.perspective.yfov));
+    if (!(c.vfov_deg > 0.0f && c.vfov_deg < 180.0f))
+      read_.fail("/cameras/" + std::to_string(index), "yfov must be in (0, π) radians");
+    c.aspect = g.perspective.aspectRatio > 0.0 ? float(g.perspective.aspectRatio) : 0.0f;
+    result.cameras.push_back(c);
+  }
+
+  // A material's parts the import does not render.
+  void note_unmodelled(const tinygltf::Material& g) {
+    const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
+    int textures = 0;
+    for (int texture : {pbr.baseColorTexture.index, pbr.metallicRoughnessTexture.index, g.normalTexture.index,
+                        g.occlusionTexture.index, g.emissiveTexture.index})
+      textures += texture >= 0;
+    unmodelled("material textures", textures);
+    if (pbr.metallicFactor > 0.0) unmodelled("metallic materials");
+    if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) unmodelled("alpha modes " + g.alphaMode);
+    for (const auto& [name, value] : g.extensions)
+      if (name != "KHR_materials_emissive_strength") unmodelled("material extension " + name);
+  }
+
   const tinygltf::Model& model_;
   Reader read_;
+  std::map<std::string, int> unmodelled_;
   std::map<int, std::uint32_t> materials_;
   std::set<int> visited_;  // nodes walked so far
   std::uint64_t triangles_ = 0;  // in the primitives met so far
@@ -345,6 +414,11 @@ GltfImport import_gltf(const std::filesystem::path& file) {
       if (!child[i]) importer.node(int(i), identity, 0);
   }
   if (importer.result.meshes.empty()) throw InputError(file.string() + ": no triangle primitives");
+  importer.unmodelled("animations", int(model.animations.size()));
+  for (const std::string& extension : model.extensionsUsed)
+    if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength")
+      importer.unmodelled("extension " + extension);
+  importer.result.unmodelled = importer.unmodelled_list();
   return std::move(importer.result);
 }
 

@@ -37,6 +37,9 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<TriangleMesh> meshes;  // meshes[i].object_id == i + 1
   Environment environment;
+  // What the loader met but does not render ("FILE: present but not
+  // rendered: …"), for the CLI to print as warnings.
+  std::vector<std::string> warnings;
 
   Bounds3 bounds() const {
     Bounds3 b;

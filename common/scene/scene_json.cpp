@@ -270,13 +270,17 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
   o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, sphere_grid, mesh, gltf)");
 }
 
+// A glTF file's cameras, named <shape>.<camera>, moved by their shape's transform.
+using GltfCameras = std::vector<GltfCamera>;
+
 // A `gltf` shape (common/scene/gltf_import.h): every triangle primitive of the
-// file as a mesh with the shape's object id, the file's materials (named
-// <shape>.<material>) unless `material` names one for all, and its
-// KHR_lights_punctual lights (named <shape>_<light>, letters, digits and _
-// kept), all moved by the shape's `transform`.
-void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, std::uint32_t object_id,
-                    const Path& scene_dir, const std::map<std::string, std::uint32_t>& material_index) {
+// file as a mesh of its own, named <shape>.<node> with its own object id, the
+// file's materials (named <shape>.<material>, which later shapes may name)
+// unless `material` names one for all, its KHR_lights_punctual lights (named <shape>_<light>, letters, digits
+// and _ kept) and its cameras (<shape>.<camera>), all moved by the shape's
+// `transform`. What the file holds but the scene cannot render is a warning.
+void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, const Path& scene_dir,
+                    std::map<std::string, std::uint32_t>& material_index, GltfCameras& cameras) {
   const Path file = scene_dir / o.string("file");
   GltfImport imported;
   try {
@@ -294,14 +298,18 @@ void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, std::u
   o.reject_unknown_keys();
   const auto first_material = std::uint32_t(scene.materials.size());
   if (!shared)
-    for (Material m : imported.materials) {
+    for (Material m : imported.materials) {  // later shapes may name them too
       m.name = name + "." + m.name;
+      material_index.emplace(m.name, std::uint32_t(scene.materials.size()));
       scene.materials.push_back(std::move(m));
     }
+  std::set<std::string> parts;
   for (TriangleMesh& mesh : imported.meshes) {
     transform_mesh(mesh, transform);
-    mesh.name = name;
-    mesh.object_id = object_id;
+    const std::string part = name + "." + mesh.name;
+    mesh.name = part;
+    for (int k = 2; !parts.insert(mesh.name).second; ++k) mesh.name = part + "_" + std::to_string(k);
+    mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
     mesh.material = shared ? *shared : first_material + mesh.material;
     scene.meshes.push_back(std::move(mesh));
   }
@@ -316,6 +324,54 @@ void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, std::u
     light.direction = glm::length(d) > 0.0f ? glm::normalize(d) : light.direction;
     scene.lights.push_back(std::move(light));
   }
+  for (GltfCamera c : imported.cameras) {
+    c.name = name + "." + c.name;
+    c.position = glm::vec3(transform * glm::vec4(c.position, 1.0f));
+    c.forward = glm::normalize(glm::mat3(transform) * c.forward);
+    c.up = glm::normalize(glm::mat3(transform) * c.up);
+    cameras.push_back(c);
+  }
+  if (!imported.unmodelled.empty()) {
+    std::string list;
+    for (const std::string& feature : imported.unmodelled) list += (list.empty() ? "" : ", ") + feature;
+    scene.warnings.push_back(file.string() + ": present but not rendered: " + list);
+  }
+}
+
+// `"camera": {"gltf": "<shape>.<camera>", "width": W, "height": H}`, or with
+// no camera in the scene file the first glTF camera: its view and vertical
+// field of view; the size given, else 640 wide and as high as its aspect
+// ratio makes it (4:3 without one).
+Camera gltf_camera(const GltfCamera& c, JsonObject* o) {
+  Camera camera;
+  camera.position = c.position;
+  camera.look_at = c.position + c.forward;
+  camera.up = c.up;
+  camera.vfov_deg = c.vfov_deg;
+  const float aspect = c.aspect > 0.0f ? c.aspect : 4.0f / 3.0f;
+  camera.width = o ? o->integer("width", 640) : 640;
+  camera.height = o && o->has("height") ? o->integer("height") : std::max(1, int(std::lround(camera.width / aspect)));
+  for (const char* side : {"width", "height"}) {
+    const int v = std::string(side) == "width" ? camera.width : camera.height;
+    if (o && (v < 1 || v > kMaxImageSide)) o->fail(side, "must be in [1, " + std::to_string(kMaxImageSide) + "] pixels");
+  }
+  if (o) o->reject_unknown_keys();
+  return camera;
+}
+
+// The camera when the scene file has none of its own, or names a glTF one.
+Camera scene_camera(JsonObject& root, const GltfCameras& cameras) {
+  if (!root.has("camera")) {
+    if (cameras.empty()) root.required("camera");  // "missing field"
+    return gltf_camera(cameras.front(), nullptr);
+  }
+  JsonObject o = root.object("camera");
+  const std::string name = o.string("gltf");
+  for (const GltfCamera& c : cameras)
+    if (c.name == name) return gltf_camera(c, &o);
+  std::string names;
+  for (const GltfCamera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
+  o.fail("gltf", "no glTF camera '" + name + "' (" + (names.empty() ? "the shapes bring none" : "there are " + names) + ")");
 }
 
 Environment parse_environment(JsonObject o, const Path& scene_dir) {
@@ -369,13 +425,18 @@ Scene parse_scene(const Json& document, const Path& source) {
       scene.exercises.push_back(tags[i].get<std::string>());
     }
   }
-  scene.camera = parse_camera(root.object("camera"));
+  // A camera of the scene's own is read first (its errors before the
+  // shapes'); a glTF camera once the shapes have brought theirs.
+  const bool own_camera = root.has("camera") && !root.required("camera").contains("gltf");
+  if (own_camera) scene.camera = parse_camera(root.object("camera"));
 
   std::map<std::string, std::uint32_t> material_index;
-  JsonObject materials = root.object("materials");
-  for (const auto& item : materials.value().items()) {
-    material_index[item.key()] = std::uint32_t(scene.materials.size());
-    scene.materials.push_back(parse_material(materials.object(item.key()), item.key()));
+  if (root.has("materials")) {  // optional: glTF shapes bring their own
+    JsonObject materials = root.object("materials");
+    for (const auto& item : materials.value().items()) {
+      material_index[item.key()] = std::uint32_t(scene.materials.size());
+      scene.materials.push_back(parse_material(materials.object(item.key()), item.key()));
+    }
   }
 
   if (root.has("lights")) {
@@ -393,13 +454,14 @@ Scene parse_scene(const Json& document, const Path& source) {
   const Json& shapes = root.required("shapes");
   if (!shapes.is_array() || shapes.empty()) root.fail("shapes", "expected a non-empty array");
   std::set<std::string> shape_names;
+  GltfCameras gltf_cameras;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     JsonObject o(shapes[i], root.child_path("shapes") + "/" + std::to_string(i), source);
     const std::string type = o.string("type");
     const std::string name = o.has("name") ? identifier(o, "name") : "shape" + std::to_string(i);
     if (!shape_names.insert(name).second) o.fail("name", "duplicate shape name '" + name + "'");
     if (type == "gltf") {
-      add_gltf_shape(scene, o, name, std::uint32_t(i + 1), source.parent_path(), material_index);
+      add_gltf_shape(scene, o, name, source.parent_path(), material_index, gltf_cameras);
       continue;
     }
     const std::string material = o.string("material");
@@ -410,9 +472,10 @@ Scene parse_scene(const Json& document, const Path& source) {
     o.reject_unknown_keys();
     mesh.name = name;
     mesh.material = m->second;
-    mesh.object_id = std::uint32_t(i + 1);
+    mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
     scene.meshes.push_back(std::move(mesh));
   }
+  if (!own_camera) scene.camera = scene_camera(root, gltf_cameras);
 
   // Every emitter is a light and every area light an emitting mesh after the
   // shapes (common/scene/area_light.h).

@@ -130,11 +130,165 @@ TEST_F(GltfImport, MeshesMaterialsLightsAndNodeTransforms) {
     const Light& light = scene.lights[0];
     EXPECT_EQ(light.name, "prop_bulb");
     EXPECT_EQ(light.type, LightType::Point);
-    EXPECT_NEAR(light.intensity.g, 10.0f, 1e-5f) << "20 cd × colour 0.5";
+    EXPECT_NEAR(light.intensity.g, 10.0f / 683.0f, 1e-7f) << "20 cd × colour 0.5, at 683 lm/W";
     // The child's (0, 0, 1) turned with its parent is (1, 0, 0), then moved by (2, 0, 0).
     EXPECT_NEAR(light.position.x, 3.0f, 1e-5f);
     EXPECT_NEAR(light.position.z, 0.0f, 1e-5f);
   }
+}
+
+fs::path write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Blender's exporter writes a 3 W/m² sun as 2049 lux and a point light in
+// candela (both ×683 lm/W, its photometric lighting mode); they arrive in
+// watts, as Blender's importer reads them back.
+TEST_F(GltfImport, PhotometricLightsArriveInRadiometricUnits) {
+  tinygltf::Model model = quad_model(true);
+  tinygltf::Light sun;
+  sun.name = "sun";
+  sun.type = "directional";
+  sun.intensity = 2049.0;
+  model.lights.push_back(sun);
+  tinygltf::Node holder;
+  tinygltf::Value::Object reference;
+  reference["light"] = tinygltf::Value(1);
+  holder.extensions["KHR_lights_punctual"] = tinygltf::Value(reference);
+  model.nodes.push_back(holder);
+  model.scenes[0].nodes.push_back(2);
+  write_model(model, dir / "sun.gltf", false);
+  const Scene scene = load_scene(write_scene(dir, "sun.gltf"));
+  ASSERT_EQ(scene.lights.size(), 2u);
+  EXPECT_EQ(scene.lights[1].name, "prop_sun");
+  EXPECT_EQ(scene.lights[1].type, LightType::Directional);
+  EXPECT_NEAR(scene.lights[1].irradiance.r, 3.0f, 1e-6f) << "2049 lux / 683 lm/W";
+  EXPECT_NEAR(scene.lights[1].direction.z, -1.0f, 1e-6f) << "down the node's −Z";
+  EXPECT_NEAR(scene.lights[0].intensity.r, 20.0f / 683.0f, 1e-7f);
+}
+
+TEST_F(GltfImport, EmissiveStrengthScalesTheEmission) {
+  tinygltf::Model model = quad_model(true);
+  model.materials[0].emissiveFactor = {1.0, 0.8, 0.5};
+  tinygltf::Value::Object strength;
+  strength["emissiveStrength"] = tinygltf::Value(4.0);
+  model.materials[0].extensions["KHR_materials_emissive_strength"] = tinygltf::Value(strength);
+  model.extensionsUsed.push_back("KHR_materials_emissive_strength");
+  write_model(model, dir / "glow.gltf", false);
+  const Scene scene = load_scene(write_scene(dir, "glow.gltf"));
+  const Material& m = scene.materials[scene.meshes.at(0).material];
+  EXPECT_EQ(m.type, MaterialType::Emissive);
+  EXPECT_NEAR(m.radiance.g, 3.2f, 1e-6f) << "0.8 × strength 4";
+  strength["emissiveStrength"] = tinygltf::Value(-1.0);
+  model.materials[0].extensions["KHR_materials_emissive_strength"] = tinygltf::Value(strength);
+  write_model(model, dir / "bad.gltf", false);
+  EXPECT_THROW(load_scene(write_scene(dir, "bad.gltf")), InputError);
+}
+
+// Each primitive is an object of its own, named <shape>.<node>, with its own
+// object id; the shapes after it number on, and the scene's own materials may
+// be left out when the file brings them.
+TEST_F(GltfImport, EveryNodeIsAnObjectOfItsOwn) {
+  tinygltf::Model model = quad_model(true);
+  tinygltf::Node second;
+  second.name = "lid";
+  second.mesh = 0;
+  second.translation = {0, 3, 0};
+  model.nodes.push_back(second);
+  model.scenes[0].nodes.push_back(2);
+  model.nodes[0].name = "base";
+  write_model(model, dir / "two.gltf", false);
+  const Scene scene = load_scene(write_text(dir / "two.json", R"({"format": "duorender-scene", "version": 1,
+    "camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], "vfov_deg": 45, "width": 32, "height": 32},
+    "shapes": [{"type": "gltf", "name": "prop", "file": "two.gltf"},
+               {"type": "quad", "material": "prop.red paint", "corners": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]]}]})"));
+  ASSERT_EQ(scene.meshes.size(), 3u);
+  EXPECT_EQ(scene.meshes[0].name, "prop.base");
+  EXPECT_EQ(scene.meshes[1].name, "prop.lid");
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) EXPECT_EQ(scene.meshes[i].object_id, i + 1) << i;
+  EXPECT_NEAR(scene.meshes[1].positions[0].y, 3.0f, 1e-6f);
+}
+
+// A glTF camera: the scene's when it names one or has none of its own; the
+// size given, else 640 wide at the camera's aspect ratio.
+TEST_F(GltfImport, CamerasAreTheScenesWhenNamedOrWhenItHasNone) {
+  tinygltf::Model model = quad_model(true);
+  tinygltf::Camera camera;
+  camera.name = "view";
+  camera.type = "perspective";
+  camera.perspective.yfov = glm::radians(40.0);
+  camera.perspective.aspectRatio = 2.0;
+  camera.perspective.znear = 0.1;
+  model.cameras.push_back(camera);
+  tinygltf::Node holder;
+  holder.camera = 0;
+  holder.translation = {0, 1, 6};
+  model.nodes.push_back(holder);
+  model.scenes[0].nodes.push_back(2);
+  write_model(model, dir / "cam.gltf", false);
+  const std::string head = R"({"format": "duorender-scene", "version": 1, )";
+  const std::string shapes = R"("shapes": [{"type": "gltf", "name": "prop", "file": "cam.gltf"}]})";
+  const Scene implicit = load_scene(write_text(dir / "a.json", head + shapes));
+  EXPECT_NEAR(implicit.camera.vfov_deg, 40.0f, 1e-4f);
+  EXPECT_NEAR(glm::distance(implicit.camera.position, glm::vec3(0, 1, 6)), 0.0f, 1e-6f);
+  EXPECT_NEAR(implicit.camera.look_at.z, 5.0f, 1e-6f) << "down the node's −Z";
+  EXPECT_EQ(implicit.camera.width, 640);
+  EXPECT_EQ(implicit.camera.height, 320);
+  const Scene named =
+      load_scene(write_text(dir / "b.json", head + R"("camera": {"gltf": "prop.view", "width": 100}, )" + shapes));
+  EXPECT_EQ(named.camera.width, 100);
+  EXPECT_EQ(named.camera.height, 50);
+  try {
+    load_scene(write_text(dir / "c.json", head + R"("camera": {"gltf": "prop.other"}, )" + shapes));
+    FAIL() << "an unknown glTF camera must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/camera/gltf: no glTF camera 'prop.other' (there are prop.view)"),
+              std::string::npos)
+        << e.what();
+  }
+  write_model(quad_model(true), dir / "nocam.gltf", false);
+  EXPECT_THROW(load_scene(write_text(dir / "d.json", head + R"("shapes": [{"type": "gltf", "file": "nocam.gltf"}]})")),
+               InputError)
+      << "no camera anywhere";
+}
+
+// What the file holds but the scene cannot render is one warning naming each.
+TEST_F(GltfImport, UnrenderedFeaturesAreNamedInAWarning) {
+  tinygltf::Model model = quad_model(true);
+  model.materials[0].pbrMetallicRoughness.baseColorTexture.index = 0;
+  model.materials[0].pbrMetallicRoughness.metallicFactor = 1.0;
+  tinygltf::Animation spin;  // its sampler's data is never read, only counted
+  tinygltf::AnimationSampler sampler;
+  sampler.input = model.meshes[0].primitives[0].indices;
+  sampler.output = model.meshes[0].primitives[0].attributes.at("POSITION");
+  spin.samplers.push_back(sampler);
+  tinygltf::AnimationChannel channel;
+  channel.sampler = 0, channel.target_node = 0, channel.target_path = "translation";
+  spin.channels.push_back(channel);
+  model.animations.push_back(spin);
+  tinygltf::Camera flat;
+  flat.type = "orthographic";
+  flat.orthographic.xmag = flat.orthographic.ymag = 1.0;
+  flat.orthographic.zfar = 10.0;
+  model.cameras.push_back(flat);
+  tinygltf::Node holder;
+  holder.camera = 0;
+  model.nodes.push_back(holder);
+  model.scenes[0].nodes.push_back(2);
+  model.extensionsUsed.push_back("KHR_materials_clearcoat");
+  write_model(model, dir / "rich.gltf", false);
+  const Scene scene = load_scene(write_scene(dir, "rich.gltf"));
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  const std::string& w = scene.warnings[0];
+  EXPECT_NE(w.find("rich.gltf: present but not rendered: "), std::string::npos) << w;
+  for (const char* feature : {"animations (1)", "material textures (1)", "metallic materials (1)",
+                              "orthographic cameras (1)", "extension KHR_materials_clearcoat (1)"})
+    EXPECT_NE(w.find(feature), std::string::npos) << feature << " in " << w;
+  model = quad_model(true);
+  model.materials[0].pbrMetallicRoughness.metallicFactor = 0.0;
+  write_model(model, dir / "plain.gltf", false);
+  EXPECT_TRUE(load_scene(write_scene(dir, "plain.gltf")).warnings.empty());
 }
 
 // glTF asks importers to give a primitive without normals flat ones: the two

@@ -108,11 +108,11 @@ Part part_of(const Scene& scene, const Image& image, int x, int y) {
 
 TEST_F(Emitters, GltfEmitterIsALightInEveryBackendAndReflectsNothing) {
   const Scene scene = gltf_emitter_scene(dir);
-  // The cylinder is the scene's only light: an area light named after the
-  // shape, two-sided and not flat (the rasterizer's point stand-in).
+  // The cylinder is the scene's only light: an area light named after its
+  // part, two-sided and not flat (the rasterizer's point stand-in).
   ASSERT_EQ(scene.lights.size(), 1u);
   const Light& lamp = scene.lights[0];
-  EXPECT_EQ(lamp.name, "asset");
+  EXPECT_EQ(lamp.name, "asset_lamp") << "after its part, asset.lamp";
   EXPECT_EQ(lamp.type, LightType::Area);
   EXPECT_FALSE(lamp.flat);
   EXPECT_TRUE(lamp.two_sided);
@@ -133,7 +133,7 @@ TEST_F(Emitters, GltfEmitterIsALightInEveryBackendAndReflectsNothing) {
   std::map<std::string, double> floor_mean;
   for (const auto& [backend, image] : images) {
     SCOPED_TRACE(backend);
-    EXPECT_TRUE(image.has_channel("visibility.asset"));
+    EXPECT_TRUE(image.has_channel("visibility.asset_lamp"));
     int emitter = 0, wrong = 0, floor = 0;
     double floor_sum = 0.0;
     for (int y = 0; y < image.height(); ++y)
