@@ -69,10 +69,29 @@ bool is_scene_key(const std::string& key) {
          first == "environment" || first == "offset";
 }
 
-void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides) {
+std::string overridden_light(const SceneOverride& o) {
+  const std::vector<std::string> parts = split_dots(o.key.rfind("scene.", 0) == 0 ? o.key.substr(6) : o.key);
+  return parts.size() >= 3 && parts[0] == "lights" ? parts[1] : "";
+}
+
+std::vector<SceneOverride> apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides) {
+  std::vector<SceneOverride> deferred;
   for (const SceneOverride& o : overrides) {
     if (!is_scene_key(o.key)) throw InputError("--set " + o.key + ": not a scene key");
     const std::vector<std::string> parts = split_dots(o.key.rfind("scene.", 0) == 0 ? o.key.substr(6) : o.key);
+    // A light by a name the file does not hold may be a glTF shape's: left to parse_scene.
+    const std::string light = overridden_light(o);
+    if (!light.empty() && !std::all_of(light.begin(), light.end(), ::isdigit)) {
+      const nlohmann::json* lights = document.is_object() && document.contains("lights") ? &document["lights"] : nullptr;
+      const bool held = lights && lights->is_array() &&
+                        std::any_of(lights->begin(), lights->end(), [&](const nlohmann::json& l) {
+                          return l.is_object() && l.value("name", "") == light;
+                        });
+      if (!held) {
+        deferred.push_back(o);
+        continue;
+      }
+    }
     nlohmann::json* node = &document;
     nlohmann::json* parent = nullptr;
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -94,6 +113,7 @@ void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>&
     *node = Settings::parse_value(o.value);
     if (parts.size() == 3 && parts[0] == "lights" && parent) replace_other_direction_form(*parent, parts[2]);
   }
+  return deferred;
 }
 
 }  // namespace duo

@@ -270,6 +270,44 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
   o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, sphere_grid, mesh, gltf)");
 }
 
+// An imported light as the scene format writes it, for parse_light.
+Json light_json(const Light& l) {
+  auto rgb = [](glm::vec3 v) { return Json::array({v.x, v.y, v.z}); };
+  Json j = {{"name", l.name}};
+  switch (l.type) {
+    case LightType::Directional:
+      j.update({{"type", "directional"}, {"direction", rgb(l.direction)}, {"irradiance", rgb(l.irradiance)}});
+      break;
+    case LightType::Spot:
+      j.update({{"type", "spot"}, {"position", rgb(l.position)}, {"direction", rgb(l.direction)},
+                {"intensity", rgb(l.intensity)}, {"inner_deg", l.inner_deg}, {"outer_deg", l.outer_deg}});
+      break;
+    default: j.update({{"type", "point"}, {"position", rgb(l.position)}, {"intensity", rgb(l.intensity)}}); break;
+  }
+  return j;
+}
+
+// The --set overrides of lights the scene file does not hold, each marked once a light takes it.
+struct LightOverrides {
+  std::vector<SceneOverride> list;
+  std::vector<bool> taken;
+};
+
+// An imported light with the overrides that name it, checked as a scene file's light is.
+Light overridden(const Light& light, LightOverrides& overrides, const Path& source) {
+  std::vector<SceneOverride> mine;
+  for (std::size_t i = 0; i < overrides.list.size(); ++i)
+    if (overridden_light(overrides.list[i]) == light.name) {
+      mine.push_back(overrides.list[i]);
+      overrides.taken[i] = true;
+    }
+  if (mine.empty()) return light;
+  Json document = {{"lights", Json::array({light_json(light)})}};
+  if (!apply_overrides(document, mine).empty()) throw std::logic_error("an imported light's override was deferred");
+  Light l = parse_light(JsonObject(document["lights"][0], "/lights(" + light.name + ", imported)", source));
+  return l;
+}
+
 // A glTF file's cameras, named <shape>.<camera>, moved by their shape's transform.
 using GltfCameras = std::vector<GltfCamera>;
 
@@ -280,7 +318,8 @@ using GltfCameras = std::vector<GltfCamera>;
 // and _ kept) and its cameras (<shape>.<camera>), all moved by the shape's
 // `transform`. What the file holds but the scene cannot render is a warning.
 void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, const Path& scene_dir,
-                    std::map<std::string, std::uint32_t>& material_index, GltfCameras& cameras) {
+                    std::map<std::string, std::uint32_t>& material_index, GltfCameras& cameras,
+                    LightOverrides& light_overrides) {
   const Path file = scene_dir / o.string("file");
   GltfImport imported;
   try {
@@ -322,7 +361,7 @@ void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, const 
     light.position = glm::vec3(transform * glm::vec4(light.position, 1.0f));
     const glm::vec3 d = glm::mat3(transform) * light.direction;
     light.direction = glm::length(d) > 0.0f ? glm::normalize(d) : light.direction;
-    scene.lights.push_back(std::move(light));
+    scene.lights.push_back(overridden(light, light_overrides, o.file()));
   }
   for (GltfCamera c : imported.cameras) {
     c.name = name + "." + c.name;
@@ -410,7 +449,7 @@ Environment parse_environment(JsonObject o, const Path& scene_dir) {
 
 }  // namespace
 
-Scene parse_scene(const Json& document, const Path& source) {
+Scene parse_scene(const Json& document, const Path& source, const std::vector<SceneOverride>& light_overrides) {
   Scene scene;
   scene.source = source;
   JsonObject root(document, "", source);
@@ -455,13 +494,14 @@ Scene parse_scene(const Json& document, const Path& source) {
   if (!shapes.is_array() || shapes.empty()) root.fail("shapes", "expected a non-empty array");
   std::set<std::string> shape_names;
   GltfCameras gltf_cameras;
+  LightOverrides imported_light_overrides{light_overrides, std::vector<bool>(light_overrides.size(), false)};
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     JsonObject o(shapes[i], root.child_path("shapes") + "/" + std::to_string(i), source);
     const std::string type = o.string("type");
     const std::string name = o.has("name") ? identifier(o, "name") : "shape" + std::to_string(i);
     if (!shape_names.insert(name).second) o.fail("name", "duplicate shape name '" + name + "'");
     if (type == "gltf") {
-      add_gltf_shape(scene, o, name, source.parent_path(), material_index, gltf_cameras);
+      add_gltf_shape(scene, o, name, source.parent_path(), material_index, gltf_cameras, imported_light_overrides);
       continue;
     }
     const std::string material = o.string("material");
@@ -476,6 +516,10 @@ Scene parse_scene(const Json& document, const Path& source) {
     scene.meshes.push_back(std::move(mesh));
   }
   if (!own_camera) scene.camera = scene_camera(root, gltf_cameras);
+  for (std::size_t i = 0; i < light_overrides.size(); ++i)
+    if (!imported_light_overrides.taken[i])
+      throw InputError(source.string() + ": --set " + light_overrides[i].key + ": nothing named '" +
+                       overridden_light(light_overrides[i]) + "'");
 
   // Every emitter is a light and every area light an emitting mesh after the
   // shapes (common/scene/area_light.h).
@@ -499,12 +543,13 @@ Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides) 
   } catch (const Json::exception& e) {  // syntax errors, and numbers such as 1e999 that overflow
     throw InputError(path.string() + ": invalid JSON: " + e.what());
   }
+  std::vector<SceneOverride> light_overrides;
   try {
-    apply_overrides(document, overrides);
+    light_overrides = apply_overrides(document, overrides);
   } catch (const InputError& e) {
     throw InputError(path.string() + ": " + e.what());
   }
-  return parse_scene(document, path);
+  return parse_scene(document, path, light_overrides);
 }
 
 }  // namespace duo

@@ -22,14 +22,22 @@ struct SceneOverride {
 bool is_scene_key(const std::string& key);
 
 // Applies overrides to the raw JSON document. Throws InputError for a path that
-// does not exist in the document and is not a known field.
-void apply_overrides(nlohmann::json& document, const std::vector<SceneOverride>& overrides);
+// does not exist in the document and is not a known field. Returns those that
+// address a light by a name the document does not hold (lights.NAME.…): a
+// glTF shape's light, which parse_scene overrides once it is imported.
+[[nodiscard]] std::vector<SceneOverride> apply_overrides(nlohmann::json& document,
+                                                         const std::vector<SceneOverride>& overrides);
+// The light an override addresses by name (lights.NAME.…), "" for any other key.
+std::string overridden_light(const SceneOverride& o);
 
 // Validates and flattens a scene document. Throws InputError naming `source`, the
 // JSON path and what is wrong: bad type, unknown key, missing field, non-finite
 // number, non-positive size, unknown material, unreadable OBJ. Relative mesh paths
 // resolve against source's directory.
-Scene parse_scene(const nlohmann::json& document, const std::filesystem::path& source);
+// `light_overrides`: apply_overrides' deferred ones, applied to the glTF
+// shapes' lights as they are imported; one no light takes is an InputError.
+Scene parse_scene(const nlohmann::json& document, const std::filesystem::path& source,
+                  const std::vector<SceneOverride>& light_overrides = {});
 
 // Reads, overrides and parses a scene file.
 Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});

@@ -186,6 +186,32 @@ TEST_F(GltfImport, EmissiveStrengthScalesTheEmission) {
   EXPECT_THROW(load_scene(write_scene(dir, "bad.gltf")), InputError);
 }
 
+// An imported light is reachable by --set as a scene file's light is, with its checks.
+TEST_F(GltfImport, ImportedLightsTakeSetOverrides) {
+  write_model(quad_model(true), dir / "prop.gltf", false);
+  const fs::path scene_file = write_scene(dir, "prop.gltf");
+  const Scene scene = load_scene(scene_file, {{"lights.prop_bulb.intensity", "[1, 2, 3]"},
+                                              {"lights.prop_bulb.position", "[0, 5, 0]"}});
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_EQ(scene.lights[0].intensity, glm::vec3(1, 2, 3));
+  EXPECT_EQ(scene.lights[0].position, glm::vec3(0, 5, 0));
+  try {
+    load_scene(scene_file, {{"lights.prop_bulb.intensity", "[-1, 0, 0]"}});
+    FAIL() << "a negative intensity must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("prop_bulb"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("intensity"), std::string::npos) << e.what();
+  }
+  try {
+    load_scene(scene_file, {{"lights.prop_lamp.intensity", "[1, 1, 1]"}});
+    FAIL() << "no light prop_lamp";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set lights.prop_lamp.intensity: nothing named 'prop_lamp'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // Each primitive is an object of its own, named <shape>.<node>, with its own
 // object id; the shapes after it number on, and the scene's own materials may
 // be left out when the file brings them.
