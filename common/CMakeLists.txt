@@ -25,6 +25,7 @@ add_library(common_scene STATIC
   scene/gltf_import.cpp
   scene/scene_json.cpp
   scene/overrides.cpp
+  scene/obj_materials.cpp
   scene/shapes.cpp
   scene/mesh_check.cpp
   scene/translate.cpp

@@ -270,6 +270,63 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
   o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, sphere_grid, mesh, gltf)");
 }
 
+// One warning naming what an imported file holds but the scene cannot render.
+void warn_unrendered(Scene& scene, const Path& file, const std::vector<std::string>& features) {
+  if (features.empty()) return;
+  std::string list;
+  for (const std::string& feature : features) list += (list.empty() ? "" : ", ") + feature;
+  scene.warnings.push_back(file.string() + ": present but not rendered: " + list);
+}
+
+// A `mesh` shape without `material`: its OBJ's own materials (`mtllib`,
+// common/scene/obj_materials.h), one object per material named
+// <shape>.<material> (faces without `usemtl` <shape>.default, diffuse white),
+// each material <shape>.<material>; an OBJ without materials needs `material`.
+void add_obj_with_materials(Scene& scene, JsonObject& o, const std::string& name, const Path& scene_dir,
+                            std::map<std::string, std::uint32_t>& material_index) {
+  const Path obj = scene_dir / o.string("obj");
+  ObjImport imported;
+  try {
+    imported = import_obj(obj, true);
+  } catch (const InputError& e) {
+    o.fail("obj", e.what());
+  }
+  if (imported.materials.empty()) o.required("material");  // "missing field": nothing else to shade it with
+  TriangleMesh whole = std::move(imported.mesh);
+  if (o.has("transform")) transform_mesh(whole, parse_transform(o.object("transform")));
+  o.reject_unknown_keys();
+  Material plain;
+  plain.name = "default";
+  plain.albedo = glm::vec3(1.0f);
+  imported.materials.push_back(plain);  // index −1's
+  const auto first = std::uint32_t(scene.materials.size());
+  std::vector<bool> used(imported.materials.size(), false);
+  for (std::int32_t m : imported.face_material) used[m < 0 ? imported.materials.size() - 1 : std::size_t(m)] = true;
+  for (std::size_t m = 0; m < imported.materials.size(); ++m) {
+    Material material = imported.materials[m];
+    material.name = name + "." + material.name;
+    material_index.emplace(material.name, std::uint32_t(scene.materials.size()));
+    scene.materials.push_back(material);
+    if (!used[m]) continue;
+    TriangleMesh part;
+    part.name = material.name;
+    for (std::size_t t = 0; t < whole.triangles.size(); ++t) {
+      const std::int32_t fm = imported.face_material[t];
+      if ((fm < 0 ? imported.materials.size() - 1 : std::size_t(fm)) != m) continue;
+      const auto base = std::uint32_t(part.positions.size());
+      for (std::uint32_t corner : {whole.triangles[t].x, whole.triangles[t].y, whole.triangles[t].z}) {
+        part.positions.push_back(whole.positions[corner]);
+        part.normals.push_back(whole.normals[corner]);
+      }
+      part.triangles.push_back({base, base + 1, base + 2});
+    }
+    part.material = first + std::uint32_t(m);
+    part.object_id = std::uint32_t(scene.meshes.size() + 1);
+    scene.meshes.push_back(std::move(part));
+  }
+  warn_unrendered(scene, obj, imported.unmodelled);
+}
+
 // An imported light as the scene format writes it, for parse_light.
 Json light_json(const Light& l) {
   auto rgb = [](glm::vec3 v) { return Json::array({v.x, v.y, v.z}); };
@@ -370,11 +427,7 @@ void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, const 
     c.up = glm::normalize(glm::mat3(transform) * c.up);
     cameras.push_back(c);
   }
-  if (!imported.unmodelled.empty()) {
-    std::string list;
-    for (const std::string& feature : imported.unmodelled) list += (list.empty() ? "" : ", ") + feature;
-    scene.warnings.push_back(file.string() + ": present but not rendered: " + list);
-  }
+  warn_unrendered(scene, file, imported.unmodelled);
 }
 
 // `"camera": {"gltf": "<shape>.<camera>", "width": W, "height": H}`, or with
@@ -502,6 +555,10 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
     if (!shape_names.insert(name).second) o.fail("name", "duplicate shape name '" + name + "'");
     if (type == "gltf") {
       add_gltf_shape(scene, o, name, source.parent_path(), material_index, gltf_cameras, imported_light_overrides);
+      continue;
+    }
+    if (type == "mesh" && !o.has("material")) {
+      add_obj_with_materials(scene, o, name, source.parent_path(), material_index);
       continue;
     }
     const std::string material = o.string("material");

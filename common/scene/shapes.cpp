@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <istream>
 #include <map>
+#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <tiny_obj_loader.h>
 
+#include "common/scene/obj_materials.h"
 #include "common/util/error.h"
 #include "common/util/regular_file.h"
 #include "common/util/resource_limits.h"
@@ -207,12 +209,15 @@ struct TextBuffer : std::streambuf {
 
 }  // namespace
 
-TriangleMesh load_obj(const std::filesystem::path& path) {
+TriangleMesh load_obj(const std::filesystem::path& path) { return import_obj(path, false).mesh; }
+
+ObjImport import_obj(const std::filesystem::path& path, bool with_materials) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": OBJ: no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": OBJ: a directory, not a file");
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
   std::uint64_t triangles = 0;  // at most, as scanned
   {
     // A regular file within the memory cap (regular_file.h), scanned as it
@@ -228,23 +233,32 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
                    text.size() + counts.records * kObjBytesPerRecord + counts.triangles * kObjBytesPerTriangle);
     TextBuffer buffer(text);
     std::istream in(&buffer);
-    std::vector<tinyobj::material_t> materials;
     std::string warning, error;
-    // No MaterialReader: `mtllib` is not followed. Materials come from the
-    // scene file, and a mtllib naming a FIFO blocked the load for ever.
-    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, nullptr, /*triangulate=*/true,
-                          /*default_vcols_fallback=*/false)) {
+    // `mtllib` is followed only when the materials are asked for, and read as
+    // a regular file: one naming a FIFO blocked tinyobjloader's own reader.
+    RegularMtlReader mtl(path.parent_path());
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, with_materials ? &mtl : nullptr,
+                          /*triangulate=*/true, /*default_vcols_fallback=*/false)) {
       std::string why = error.empty() ? "cannot be read" : error;
       while (!why.empty() && why.back() == '\n') why.pop_back();
       throw InputError(path.string() + ": OBJ " + why);
     }
+    if (!mtl.refusal().empty()) throw InputError(path.string() + ": " + mtl.refusal());
   }
-  TriangleMesh mesh;
+  ObjImport result;
+  std::set<std::string> unmodelled;
+  for (const tinyobj::material_t& m : materials) result.materials.push_back(obj_material(m, unmodelled));
+  result.unmodelled.assign(unmodelled.begin(), unmodelled.end());
+  TriangleMesh& mesh = result.mesh;
   mesh.positions.reserve(3 * triangles);
   mesh.normals.reserve(3 * triangles);
   mesh.triangles.reserve(triangles);
   bool all_normals = true;
-  for (const tinyobj::shape_t& shape : shapes)
+  for (const tinyobj::shape_t& shape : shapes) {
+    for (std::size_t f = 0; f < shape.mesh.indices.size() / 3; ++f) {  // triangulated: 3 corners a face
+      const int m = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
+      result.face_material.push_back(m >= 0 && std::size_t(m) < result.materials.size() ? m : -1);
+    }
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
       // Index arithmetic in size_t: 3·index in int overflows for face indices past 2^31/3.
       if (idx.vertex_index < 0 || 3 * std::size_t(idx.vertex_index) + 2 >= attrib.vertices.size())
@@ -259,6 +273,7 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
         mesh.normals.emplace_back(0.0f);
       }
     }
+  }
   if (mesh.positions.empty()) throw InputError(path.string() + ": OBJ has no faces");
   for (std::uint32_t i = 0; i < mesh.positions.size(); i += 3) mesh.triangles.push_back({i, i + 1, i + 2});
   for (glm::vec3 p : mesh.positions)
@@ -277,7 +292,7 @@ TriangleMesh load_obj(const std::filesystem::path& path) {
     float len = glm::length(n);
     n = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1);
   }
-  return mesh;
+  return result;
 }
 
 void transform_mesh(TriangleMesh& mesh, const glm::mat4& object_to_world) {

@@ -2,10 +2,14 @@
 // Tessellation of the scene format's shapes into TriangleMeshes (object space;
 // the loader applies the shape's transform and assigns object id and material).
 #include <array>
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
+#include "common/scene/material.h"
 #include "common/scene/mesh.h"
 
 namespace duo {
@@ -30,11 +34,20 @@ TriangleMesh make_sphere(float radius, int subdivisions);
 TriangleMesh make_sphere_grid(long long triangles, float radius, float spacing);
 
 // Triangles of a Wavefront OBJ file (via tinyobjloader); vertex normals from the
-// file when every face has them, else each face's flat normal. `mtllib` is not
-// followed (materials come from the scene). Throws InputError naming the file
-// when it is not a regular file, is larger than DUO_MAX_MEMORY_MIB, has more
-// triangles than DUO_MAX_TRIANGLES (at the face that passes it), cannot be
-// read or has no triangles.
+// file when every face has them, else each face's flat normal. Throws
+// InputError naming the file when it is not a regular file, is larger than
+// DUO_MAX_MEMORY_MIB, has more triangles than DUO_MAX_TRIANGLES (at the face
+// that passes it), cannot be read or has no triangles.
+struct ObjImport {
+  TriangleMesh mesh;                        // every face
+  std::vector<std::int32_t> face_material;  // per triangle: its `usemtl` in `materials`, −1 for none
+  std::vector<Material> materials;          // the `mtllib`'s (common/scene/obj_materials.h), named as there
+  std::vector<std::string> unmodelled;      // what they hold but cannot render, for a warning
+};
+// With `with_materials`, its `mtllib` is read too (a regular file beside it;
+// InputError when it cannot be read); without, it is not opened.
+ObjImport import_obj(const std::filesystem::path& path, bool with_materials);
+// The mesh alone, `mtllib` not followed (materials come from the scene).
 TriangleMesh load_obj(const std::filesystem::path& path);
 
 // Applies an affine transform to positions, and its inverse transpose to normals.

@@ -1,6 +1,7 @@
 // Scene parsing: the bundled scene loads, and every kind of bad input gives one
 // InputError naming the file, the JSON path and what is wrong.
 #include <fstream>
+#include <map>
 
 #include <unistd.h>
 
@@ -203,6 +204,51 @@ TEST_F(SceneFile, ObjMeshesResolveRelativeToTheSceneFile) {
   std::ofstream(dir / "meshes" / "bad.obj") << "v 0 0 0\nf 1 7 9\n";
   doc["shapes"][1]["obj"] = "meshes/bad.obj";
   EXPECT_NE(error_of(write(doc.dump())).find("/shapes/1/obj: "), std::string::npos);
+}
+
+// A `mesh` shape without `material` takes its OBJ's mtllib: one object per
+// material, named <shape>.<material>, Kd diffuse, Ks + Ns Blinn-Phong (scaled
+// to Kd + Ks ≤ 1), Ke an emitter; faces without usemtl <shape>.default; a
+// texture map is named in a warning.
+TEST_F(SceneFile, ObjMeshesWithoutAMaterialTakeTheirMtllib) {
+  std::ofstream(dir / "parts.mtl") << "newmtl red\nKd 0.8 0.1 0.1\nmap_Kd red.png\n"
+                                      "newmtl shiny\nKd 0.6 0.6 0.6\nKs 0.6 0.6 0.6\nNs 64\n"
+                                      "newmtl glow\nKd 0 0 0\nKe 2 2 1\n";
+  std::ofstream(dir / "parts.obj") << "mtllib parts.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                      "f 1 2 3\nusemtl red\nf 2 4 3\nusemtl shiny\nf 1 2 4\nusemtl glow\nf 1 4 3\n";
+  nlohmann::json doc = nlohmann::json::parse(kValid);
+  doc["shapes"] = nlohmann::json::array({{{"type", "mesh"}, {"name", "parts"}, {"obj", "parts.obj"}}});
+  const Scene s = load_scene(write(doc.dump()));
+  ASSERT_EQ(s.meshes.size(), 4u);
+  std::map<std::string, const TriangleMesh*> by_name;
+  for (const TriangleMesh& m : s.meshes) by_name[m.name] = &m;
+  for (const char* part : {"parts.red", "parts.shiny", "parts.glow", "parts.default"}) {
+    ASSERT_TRUE(by_name.count(part)) << part;
+    EXPECT_EQ(by_name[part]->triangles.size(), 1u) << part;
+  }
+  for (std::size_t i = 0; i < s.meshes.size(); ++i) EXPECT_EQ(s.meshes[i].object_id, i + 1);
+  const Material& red = s.materials[by_name["parts.red"]->material];
+  EXPECT_EQ(red.type, MaterialType::Diffuse);
+  EXPECT_NEAR(red.albedo.r, 0.8f, 1e-6f);
+  const Material& shiny = s.materials[by_name["parts.shiny"]->material];
+  EXPECT_EQ(shiny.type, MaterialType::Phong);
+  EXPECT_NEAR(shiny.albedo.r + shiny.specular.r, 1.0f, 1e-6f) << "0.6 + 0.6 scaled to 1";
+  EXPECT_NEAR(shiny.exponent, 64.0f, 1e-6f);
+  EXPECT_EQ(s.materials[by_name["parts.glow"]->material].type, MaterialType::Emissive);
+  EXPECT_NEAR(s.materials[by_name["parts.glow"]->material].radiance.r, 2.0f, 1e-6f);
+  EXPECT_EQ(s.materials[by_name["parts.default"]->material].albedo, glm::vec3(1.0f));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("map_Kd textures"), std::string::npos) << s.warnings[0];
+
+  std::ofstream(dir / "bare.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  doc["shapes"][0]["obj"] = "bare.obj";
+  const std::string bare = error_of(write(doc.dump()));
+  EXPECT_NE(bare.find("/shapes/0/material: missing field"), std::string::npos) << bare;
+  std::ofstream(dir / "lost.obj") << "mtllib lost.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
+  doc["shapes"][0]["obj"] = "lost.obj";
+  const std::string lost = error_of(write(doc.dump()));
+  EXPECT_NE(lost.find("/shapes/0/obj: "), std::string::npos) << lost;
+  EXPECT_NE(lost.find("lost.mtl"), std::string::npos) << lost;
 }
 
 TEST_F(SceneFile, OverridesAddressLightsAndShapesByName) {

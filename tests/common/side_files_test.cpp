@@ -87,6 +87,17 @@ TEST_F(SideFiles, ObjMtllibThatIsAFifoIsNotOpened) {
   EXPECT_EQ(triangles, 1u);
 }
 
+// When the OBJ's own materials are read (a `mesh` shape without `material`),
+// the mtllib is read as a regular file: a FIFO is refused, naming it.
+TEST_F(SideFiles, ObjMtllibReadForItsMaterialsMustBeARegularFile) {
+  make_fifo(dir / "pipe.mtl");
+  const fs::path obj = dir / "tri.obj";
+  std::ofstream(obj) << "mtllib pipe.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+  const auto what = run_unblocking(dir / "pipe.mtl", [obj] { import_obj(obj, true); });
+  ASSERT_TRUE(what) << "import_obj blocked on the mtllib FIFO";
+  expect_mentions(*what, {"tri.obj", "pipe.mtl", "FIFO"});
+}
+
 TEST_F(SideFiles, GltfBufferThatIsAFifoIsRefusedNamingIt) {
   make_fifo(dir / "pipe.bin");
   const fs::path gltf = write_triangle_gltf(dir, "pipe.bin");

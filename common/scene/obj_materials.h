@@ -1,0 +1,38 @@
+#pragma once
+// An OBJ file's materials, from its `mtllib` (Wavefront's MTL format), as
+// duorender's: Ke > 0 an emitter of radiance Ke; else Ks > 0 a normalized
+// Blinn-Phong with albedo Kd, specular Ks and exponent Ns (both scaled down
+// where Kd + Ks > 1, to conserve energy); else diffuse with albedo Kd. Colours
+// are clamped to [0, 1]. Texture maps and transparency are not rendered, and
+// are named for a warning.
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <tiny_obj_loader.h>
+
+#include "common/scene/material.h"
+
+namespace duo {
+
+// Reads a `mtllib` beside the OBJ as a regular file within DUO_MAX_MEMORY_MIB
+// (regular_file.h), never a FIFO or a device; the first refusal is kept for
+// the caller to throw (tinyobjloader only warns).
+class RegularMtlReader : public tinyobj::MaterialReader {
+ public:
+  explicit RegularMtlReader(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* index, std::string* warning, std::string* error) override;
+  const std::string& refusal() const { return refusal_; }
+
+ private:
+  std::filesystem::path dir_;
+  std::string refusal_;
+};
+
+// `m` as a duorender material, adding what it holds but cannot render to `unmodelled`.
+Material obj_material(const tinyobj::material_t& m, std::set<std::string>& unmodelled);
+
+}  // namespace duo
