@@ -23,6 +23,7 @@ add_library(common_scene STATIC
   scene/camera.cpp
   scene/json_reader.cpp
   scene/gltf_import.cpp
+  scene/imported_shapes.cpp
   scene/scene_json.cpp
   scene/overrides.cpp
   scene/obj_materials.cpp

@@ -12,9 +12,10 @@
 #include "common/image/image_io.h"
 #include "common/scene/area_light.h"
 #include "common/scene/environment.h"
+#include "common/scene/gltf_import.h"
 #include "common/scene/json_reader.h"
 #include "common/scene/scene_loader.h"
-#include "common/scene/gltf_import.h"
+#include "common/scene/imported_shapes.h"
 #include "common/scene/shapes.h"
 #include "common/scene/translate.h"
 #include "common/util/error.h"
@@ -152,6 +153,8 @@ void apply_offset(Scene& scene, JsonObject& root) {
     json_fail(root.file(), path, "camera position and look_at round to the same float point after the offset");
 }
 
+}  // namespace
+
 Light parse_light(JsonObject o) {
   Light l;
   const std::string type = o.string("type");
@@ -191,6 +194,8 @@ Light parse_light(JsonObject o) {
   return l;
 }
 
+namespace {
+
 Material parse_material(JsonObject o, const std::string& name) {
   Material m;
   m.name = name;
@@ -219,6 +224,8 @@ Material parse_material(JsonObject o, const std::string& name) {
 }
 
 // translate, rotate_deg about axis, scale: applied as scale, then rotation, then translation.
+}  // namespace
+
 glm::mat4 parse_transform(JsonObject o) {
   const glm::vec3 translate = o.vec3("translate", glm::vec3(0));
   const float rotate_deg = o.number("rotate_deg", 0.0f);
@@ -234,6 +241,8 @@ glm::mat4 parse_transform(JsonObject o) {
   m = glm::rotate(m, glm::radians(rotate_deg), axis);
   return glm::scale(m, scale);
 }
+
+namespace {
 
 TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& scene_dir) {
   if (type == "quad") {
@@ -268,202 +277,6 @@ TriangleMesh parse_geometry(JsonObject& o, const std::string& type, const Path& 
     }
   }
   o.fail("type", "unknown shape type '" + type + "' (quad, box, sphere, sphere_grid, mesh, gltf)");
-}
-
-// One warning naming what an imported file holds but the scene cannot render.
-void warn_unrendered(Scene& scene, const Path& file, const std::vector<std::string>& features) {
-  if (features.empty()) return;
-  std::string list;
-  for (const std::string& feature : features) list += (list.empty() ? "" : ", ") + feature;
-  scene.warnings.push_back(file.string() + ": present but not rendered: " + list);
-}
-
-// A `mesh` shape without `material`: its OBJ's own materials (`mtllib`,
-// common/scene/obj_materials.h), one object per material named
-// <shape>.<material> (faces without `usemtl` <shape>.default, diffuse white),
-// each material <shape>.<material>; an OBJ without materials needs `material`.
-void add_obj_with_materials(Scene& scene, JsonObject& o, const std::string& name, const Path& scene_dir,
-                            std::map<std::string, std::uint32_t>& material_index) {
-  const Path obj = scene_dir / o.string("obj");
-  ObjImport imported;
-  try {
-    imported = import_obj(obj, true);
-  } catch (const InputError& e) {
-    o.fail("obj", e.what());
-  }
-  if (imported.materials.empty()) o.required("material");  // "missing field": nothing else to shade it with
-  TriangleMesh whole = std::move(imported.mesh);
-  if (o.has("transform")) transform_mesh(whole, parse_transform(o.object("transform")));
-  o.reject_unknown_keys();
-  Material plain;
-  plain.name = "default";
-  plain.albedo = glm::vec3(1.0f);
-  imported.materials.push_back(plain);  // index −1's
-  const auto first = std::uint32_t(scene.materials.size());
-  std::vector<bool> used(imported.materials.size(), false);
-  for (std::int32_t m : imported.face_material) used[m < 0 ? imported.materials.size() - 1 : std::size_t(m)] = true;
-  for (std::size_t m = 0; m < imported.materials.size(); ++m) {
-    Material material = imported.materials[m];
-    material.name = name + "." + material.name;
-    material_index.emplace(material.name, std::uint32_t(scene.materials.size()));
-    scene.materials.push_back(material);
-    if (!used[m]) continue;
-    TriangleMesh part;
-    part.name = material.name;
-    for (std::size_t t = 0; t < whole.triangles.size(); ++t) {
-      const std::int32_t fm = imported.face_material[t];
-      if ((fm < 0 ? imported.materials.size() - 1 : std::size_t(fm)) != m) continue;
-      const auto base = std::uint32_t(part.positions.size());
-      for (std::uint32_t corner : {whole.triangles[t].x, whole.triangles[t].y, whole.triangles[t].z}) {
-        part.positions.push_back(whole.positions[corner]);
-        part.normals.push_back(whole.normals[corner]);
-      }
-      part.triangles.push_back({base, base + 1, base + 2});
-    }
-    part.material = first + std::uint32_t(m);
-    part.object_id = std::uint32_t(scene.meshes.size() + 1);
-    scene.meshes.push_back(std::move(part));
-  }
-  warn_unrendered(scene, obj, imported.unmodelled);
-}
-
-// An imported light as the scene format writes it, for parse_light.
-Json light_json(const Light& l) {
-  auto rgb = [](glm::vec3 v) { return Json::array({v.x, v.y, v.z}); };
-  Json j = {{"name", l.name}};
-  switch (l.type) {
-    case LightType::Directional:
-      j.update({{"type", "directional"}, {"direction", rgb(l.direction)}, {"irradiance", rgb(l.irradiance)}});
-      break;
-    case LightType::Spot:
-      j.update({{"type", "spot"}, {"position", rgb(l.position)}, {"direction", rgb(l.direction)},
-                {"intensity", rgb(l.intensity)}, {"inner_deg", l.inner_deg}, {"outer_deg", l.outer_deg}});
-      break;
-    default: j.update({{"type", "point"}, {"position", rgb(l.position)}, {"intensity", rgb(l.intensity)}}); break;
-  }
-  return j;
-}
-
-// The --set overrides of lights the scene file does not hold, each marked once a light takes it.
-struct LightOverrides {
-  std::vector<SceneOverride> list;
-  std::vector<bool> taken;
-};
-
-// An imported light with the overrides that name it, checked as a scene file's light is.
-Light overridden(const Light& light, LightOverrides& overrides, const Path& source) {
-  std::vector<SceneOverride> mine;
-  for (std::size_t i = 0; i < overrides.list.size(); ++i)
-    if (overridden_light(overrides.list[i]) == light.name) {
-      mine.push_back(overrides.list[i]);
-      overrides.taken[i] = true;
-    }
-  if (mine.empty()) return light;
-  Json document = {{"lights", Json::array({light_json(light)})}};
-  if (!apply_overrides(document, mine).empty()) throw std::logic_error("an imported light's override was deferred");
-  Light l = parse_light(JsonObject(document["lights"][0], "/lights(" + light.name + ", imported)", source));
-  return l;
-}
-
-// A glTF file's cameras, named <shape>.<camera>, moved by their shape's transform.
-using GltfCameras = std::vector<GltfCamera>;
-
-// A `gltf` shape (common/scene/gltf_import.h): every triangle primitive of the
-// file as a mesh of its own, named <shape>.<node> with its own object id, the
-// file's materials (named <shape>.<material>, which later shapes may name)
-// unless `material` names one for all, its KHR_lights_punctual lights (named <shape>_<light>, letters, digits
-// and _ kept) and its cameras (<shape>.<camera>), all moved by the shape's
-// `transform`. What the file holds but the scene cannot render is a warning.
-void add_gltf_shape(Scene& scene, JsonObject& o, const std::string& name, const Path& scene_dir,
-                    std::map<std::string, std::uint32_t>& material_index, GltfCameras& cameras,
-                    LightOverrides& light_overrides) {
-  const Path file = scene_dir / o.string("file");
-  GltfImport imported;
-  try {
-    imported = import_gltf(file);
-  } catch (const InputError& e) {
-    o.fail("file", e.what());
-  }
-  std::optional<std::uint32_t> shared;
-  if (o.has("material")) {
-    const auto m = material_index.find(o.string("material"));
-    if (m == material_index.end()) o.fail("material", "unknown material '" + o.string("material") + "'");
-    shared = m->second;
-  }
-  const glm::mat4 transform = o.has("transform") ? parse_transform(o.object("transform")) : glm::mat4(1.0f);
-  o.reject_unknown_keys();
-  const auto first_material = std::uint32_t(scene.materials.size());
-  if (!shared)
-    for (Material m : imported.materials) {  // later shapes may name them too
-      m.name = name + "." + m.name;
-      material_index.emplace(m.name, std::uint32_t(scene.materials.size()));
-      scene.materials.push_back(std::move(m));
-    }
-  std::set<std::string> parts;
-  for (TriangleMesh& mesh : imported.meshes) {
-    transform_mesh(mesh, transform);
-    const std::string part = name + "." + mesh.name;
-    mesh.name = part;
-    for (int k = 2; !parts.insert(mesh.name).second; ++k) mesh.name = part + "_" + std::to_string(k);
-    mesh.object_id = std::uint32_t(scene.meshes.size() + 1);
-    mesh.material = shared ? *shared : first_material + mesh.material;
-    scene.meshes.push_back(std::move(mesh));
-  }
-  for (Light light : imported.lights) {
-    std::string id = name + "_";
-    for (char c : light.name) id += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
-    light.name = id;
-    for (const Light& other : scene.lights)
-      if (other.name == light.name) o.fail("file", "light '" + light.name + "' is already in the scene");
-    light.position = glm::vec3(transform * glm::vec4(light.position, 1.0f));
-    const glm::vec3 d = glm::mat3(transform) * light.direction;
-    light.direction = glm::length(d) > 0.0f ? glm::normalize(d) : light.direction;
-    scene.lights.push_back(overridden(light, light_overrides, o.file()));
-  }
-  for (GltfCamera c : imported.cameras) {
-    c.name = name + "." + c.name;
-    c.position = glm::vec3(transform * glm::vec4(c.position, 1.0f));
-    c.forward = glm::normalize(glm::mat3(transform) * c.forward);
-    c.up = glm::normalize(glm::mat3(transform) * c.up);
-    cameras.push_back(c);
-  }
-  warn_unrendered(scene, file, imported.unmodelled);
-}
-
-// `"camera": {"gltf": "<shape>.<camera>", "width": W, "height": H}`, or with
-// no camera in the scene file the first glTF camera: its view and vertical
-// field of view; the size given, else 640 wide and as high as its aspect
-// ratio makes it (4:3 without one).
-Camera gltf_camera(const GltfCamera& c, JsonObject* o) {
-  Camera camera;
-  camera.position = c.position;
-  camera.look_at = c.position + c.forward;
-  camera.up = c.up;
-  camera.vfov_deg = c.vfov_deg;
-  const float aspect = c.aspect > 0.0f ? c.aspect : 4.0f / 3.0f;
-  camera.width = o ? o->integer("width", 640) : 640;
-  camera.height = o && o->has("height") ? o->integer("height") : std::max(1, int(std::lround(camera.width / aspect)));
-  for (const char* side : {"width", "height"}) {
-    const int v = std::string(side) == "width" ? camera.width : camera.height;
-    if (o && (v < 1 || v > kMaxImageSide)) o->fail(side, "must be in [1, " + std::to_string(kMaxImageSide) + "] pixels");
-  }
-  if (o) o->reject_unknown_keys();
-  return camera;
-}
-
-// The camera when the scene file has none of its own, or names a glTF one.
-Camera scene_camera(JsonObject& root, const GltfCameras& cameras) {
-  if (!root.has("camera")) {
-    if (cameras.empty()) root.required("camera");  // "missing field"
-    return gltf_camera(cameras.front(), nullptr);
-  }
-  JsonObject o = root.object("camera");
-  const std::string name = o.string("gltf");
-  for (const GltfCamera& c : cameras)
-    if (c.name == name) return gltf_camera(c, &o);
-  std::string names;
-  for (const GltfCamera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
-  o.fail("gltf", "no glTF camera '" + name + "' (" + (names.empty() ? "the shapes bring none" : "there are " + names) + ")");
 }
 
 Environment parse_environment(JsonObject o, const Path& scene_dir) {
@@ -546,7 +359,7 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
   const Json& shapes = root.required("shapes");
   if (!shapes.is_array() || shapes.empty()) root.fail("shapes", "expected a non-empty array");
   std::set<std::string> shape_names;
-  GltfCameras gltf_cameras;
+  std::vector<GltfCamera> gltf_cameras;
   LightOverrides imported_light_overrides{light_overrides, std::vector<bool>(light_overrides.size(), false)};
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     JsonObject o(shapes[i], root.child_path("shapes") + "/" + std::to_string(i), source);
