@@ -8,6 +8,8 @@
 
 namespace duo {
 
+inline constexpr int kMaxImageSide = 16384;  // pixels a side; larger requests are almost surely mistakes
+
 struct Camera {
   glm::vec3 position{0.0f};
   glm::vec3 look_at{0.0f, 0.0f, -1.0f};

@@ -14,8 +14,6 @@ namespace {
 using Json = nlohmann::json;
 using Path = std::filesystem::path;
 
-constexpr int kMaxImageSide = 16384;  // pixels, as a scene file's camera
-
 // One warning naming what an imported file holds but the scene cannot render.
 void warn_unrendered(Scene& scene, const Path& file, const std::vector<std::string>& features) {
   if (features.empty()) return;

@@ -24,7 +24,6 @@
 namespace duo {
 namespace {
 
-constexpr int kMaxImageSide = 16384;     // pixels; larger requests are almost surely mistakes
 constexpr int kMaxSphereSubdivisions = 8;  // 20·4^8 = 1.3 M triangles
 constexpr float kMaxSunAngularRadiusDeg = 10.0f;  // degrees; the real sun is 0.27°
 
