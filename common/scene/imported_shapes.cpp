@@ -194,6 +194,10 @@ Camera scene_camera(JsonObject& root, const std::vector<GltfCamera>& cameras) {
     return gltf_camera(cameras.front(), nullptr);
   }
   JsonObject o = root.object("camera");
+  if (!o.has("gltf")) {  // only a size: the first glTF camera's
+    if (cameras.empty()) o.required("position");  // "missing field": no camera to size
+    return gltf_camera(cameras.front(), &o);
+  }
   const std::string name = o.string("gltf");
   for (const GltfCamera& c : cameras)
     if (c.name == name) return gltf_camera(c, &o);

@@ -103,8 +103,13 @@ std::vector<SceneOverride> apply_overrides(nlohmann::json& document, const std::
       } else if (node->is_object()) {
         // The last segment may add a field the file leaves at its default; the
         // scene validation then rejects it if it is not a field at all.
-        if (!node->contains(part) && i + 1 < parts.size())
+        // A scene without a camera of its own takes a glTF shape's; its size
+        // may still be set (camera.width), which makes a camera object for it.
+        const bool glTF_camera_size = i == 0 && part == "camera" && parts.size() == 2 &&
+                                      (parts[1] == "width" || parts[1] == "height");
+        if (!node->contains(part) && i + 1 < parts.size() && !glTF_camera_size)
           throw InputError("--set " + o.key + ": the scene has no '" + part + "'");
+        if (glTF_camera_size && !node->contains(part)) (*node)[part] = nlohmann::json::object();
         node = &(*node)[part];
       } else {
         throw InputError("--set " + o.key + ": '" + parts[i - 1] + "' is not an object or array");

@@ -331,7 +331,9 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
   }
   // A camera of the scene's own is read first (its errors before the
   // shapes'); a glTF camera once the shapes have brought theirs.
-  const bool own_camera = root.has("camera") && !root.required("camera").contains("gltf");
+  // A camera object with neither `gltf` nor `position` only sizes the first glTF camera.
+  const bool own_camera = root.has("camera") && !root.required("camera").contains("gltf") &&
+                          root.required("camera").contains("position");
   if (own_camera) scene.camera = parse_camera(root.object("camera"));
 
   std::map<std::string, std::uint32_t> material_index;

@@ -1,6 +1,7 @@
 // The scene format's `gltf` shape: a small glTF 2.0 file written by the test
 // with tinygltf (a unit quad on a translated, rotated node, a red base colour,
 // a point light on a child node), read back as .gltf and as .glb.
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -236,6 +237,38 @@ TEST_F(GltfImport, EveryNodeIsAnObjectOfItsOwn) {
   EXPECT_NEAR(scene.meshes[1].positions[0].y, 3.0f, 1e-6f);
 }
 
+// The asset Blender 3.4's own exporter writes (tests/assets/make_lit_gltf.py,
+// its default photometric mode): a 3 W/m² sun 60° up, exported as 2049 lux,
+// arrives as 3 W/m²; its camera (40° vertical, 3:2) is the scene's; floor and
+// box are objects of their own with their materials, and the scene file names
+// no camera, material or light of its own.
+TEST_F(GltfImport, ABlenderExportArrivesWithItsSunCameraAndParts) {
+  const fs::path asset = fs::path(DUO_SCENES_DIR).parent_path() / "tests/assets/lit-box.glb";
+  const Scene scene = load_scene(write_text(dir / "lit.json", R"({"format": "duorender-scene", "version": 1,
+    "shapes": [{"type": "gltf", "name": "asset", "file": ")" + asset.string() + R"("}]})"));
+  ASSERT_EQ(scene.lights.size(), 1u);
+  const Light& sun = scene.lights[0];
+  EXPECT_EQ(sun.name, "asset_sun");
+  EXPECT_EQ(sun.type, LightType::Directional);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(sun.irradiance[c], 3.0f, 1e-6f) << "2049 lux / 683 lm/W";
+  EXPECT_NEAR(sun.direction.y, -std::sin(glm::radians(60.0f)), 1e-5f) << "60° above the horizon";
+  EXPECT_NEAR(sun.direction.z, -0.5f, 1e-5f);
+  EXPECT_NEAR(scene.camera.vfov_deg, 40.0f, 1e-4f);
+  EXPECT_EQ(scene.camera.width, 640);
+  EXPECT_EQ(scene.camera.height, 427) << "640 / 1.5";
+  EXPECT_NEAR(glm::distance(scene.camera.position, glm::vec3(0, 3, 6)), 0.0f, 1e-5f);
+  const glm::vec3 forward = glm::normalize(scene.camera.look_at - scene.camera.position);
+  EXPECT_NEAR(forward.y, -std::sin(glm::radians(25.0f)), 1e-5f) << "tilted 25° down";
+  ASSERT_EQ(scene.meshes.size(), 2u);
+  EXPECT_EQ(scene.meshes[0].name, "asset.floor");
+  EXPECT_EQ(scene.meshes[1].name, "asset.box");
+  EXPECT_EQ(scene.meshes[1].object_id, 2u);
+  const Material& red = scene.materials[scene.meshes[1].material];
+  EXPECT_EQ(red.name, "asset.red");
+  EXPECT_NEAR(red.albedo.r, 0.8f, 1e-6f);
+  EXPECT_NEAR(red.albedo.g, 0.1f, 1e-6f);
+}
+
 // A glTF camera: the scene's when it names one or has none of its own; the
 // size given, else 640 wide at the camera's aspect ratio.
 TEST_F(GltfImport, CamerasAreTheScenesWhenNamedOrWhenItHasNone) {
@@ -265,6 +298,11 @@ TEST_F(GltfImport, CamerasAreTheScenesWhenNamedOrWhenItHasNone) {
       load_scene(write_text(dir / "b.json", head + R"("camera": {"gltf": "prop.view", "width": 100}, )" + shapes));
   EXPECT_EQ(named.camera.width, 100);
   EXPECT_EQ(named.camera.height, 50);
+  // The CLI's --width on a scene whose camera is the file's.
+  const Scene sized = load_scene(dir / "a.json", {{"camera.width", "200"}});
+  EXPECT_EQ(sized.camera.width, 200);
+  EXPECT_EQ(sized.camera.height, 100);
+  EXPECT_NEAR(sized.camera.vfov_deg, 40.0f, 1e-4f);
   try {
     load_scene(write_text(dir / "c.json", head + R"("camera": {"gltf": "prop.other"}, )" + shapes));
     FAIL() << "an unknown glTF camera must be refused";
