@@ -13,6 +13,7 @@
 #include "raster/raster_settings.h"
 #include "raytrace/integrators/integrator.h"
 #include "raytrace/raytrace_renderer.h"
+#include "suite/backend.h"
 #include "suite/suite_file.h"
 
 namespace duo::app {
@@ -60,8 +61,7 @@ Subcommand add_settings_command(CLI::App& app) {
   auto a = std::make_shared<SettingsArgs>();
   CLI::App* cmd = app.add_subcommand("settings", "List the registered --set settings: type, range, default, unit, "
                                                  "what each does");
-  std::vector<std::string> names = {"raster"};
-  for (const std::string& n : raytrace::integrator_names()) names.push_back(n);
+  const std::vector<std::string> names = suite::backend_names();
   cmd->add_option("-b,--backend", a->backend, "Only this backend's settings")->check(CLI::IsMember(names));
   cmd->add_flag("--suite", a->suite, "The fields of a suite file instead (suites/*.json)")->excludes("--backend");
   cmd->add_flag("--json", a->json, "As a JSON array of {backend, group, key, accepts, default, required, unit, doc}");

@@ -106,8 +106,6 @@ RenderSpec render_spec(JsonObject& o, const SettingSpec& backend) {
   return r;
 }
 
-int repeats_of(JsonObject& o, const SettingSpec& spec) { return o.setting(spec).get<int>(); }
-
 const SettingSpec kReferenceBackend = backend_setting("raytrace", true, "a reference is ray traced");
 const SettingSpec kFamilyBackend = backend_setting("raster", false, "what renders the family's jobs");
 const SettingSpec kCurveBackend = backend_setting("pathtrace", true, "the curve is ray traced");
@@ -124,7 +122,7 @@ Family family(const Json& v, const std::string& path, const fs::path& file) {
   Family f;
   f.name = name_of(o);
   f.render = render_spec(o, kFamilyBackend);
-  if (o.has(kOwnRepeats.key)) f.render.repeats = repeats_of(o, kOwnRepeats);
+  if (o.has(kOwnRepeats.key)) f.render.repeats = o.setting(kOwnRepeats).get<int>();
   if (o.has(kSweep.key)) {
     JsonObject sweep = o.object(kSweep.key);
     for (const auto& [key, values] : sweep.value().items()) {
@@ -186,7 +184,7 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
     s.has_curve = true;
     s.curve.name = name_of(c);
     s.curve.render = render_spec(c, kCurveBackend);
-    if (c.has(kOwnRepeats.key)) s.curve.render.repeats = repeats_of(c, kOwnRepeats);
+    if (c.has(kOwnRepeats.key)) s.curve.render.repeats = c.setting(kOwnRepeats).get<int>();
     // Every integrator traces a light's visibility exactly (a hard light's is
     // the reference's own 0 or 1), so a shadow study would score the curve 0
     // and advise it as free and perfect: judge it on the beauty instead.
@@ -226,7 +224,7 @@ Suite load_suite(const fs::path& path) {
   suite.source = fs::absolute(path);
   suite.name = name_of(root);
   suite.description = root.setting(kDescription).get<std::string>();
-  suite.repeats = repeats_of(root, kRepeats);
+  suite.repeats = root.setting(kRepeats).get<int>();
   JsonObject scenes = root.object(kScenes.key);
   for (const auto& [name, value] : scenes.value().items()) {
     JsonObject s(scenes.required(name), scenes.child_path(name), path);

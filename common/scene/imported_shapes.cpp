@@ -97,28 +97,27 @@ void add_obj_with_materials(Scene& scene, JsonObject& o, const std::string& name
   plain.name = "default";
   plain.albedo = glm::vec3(1.0f);
   imported.materials.push_back(plain);  // index −1's
-  const auto first = std::uint32_t(scene.materials.size());
-  std::vector<bool> used(imported.materials.size(), false);
-  for (std::int32_t m : imported.face_material) used[m < 0 ? imported.materials.size() - 1 : std::size_t(m)] = true;
+  // One pass over the faces, each into its material's part (faces without `usemtl`: the last, plain).
+  std::vector<TriangleMesh> parts(imported.materials.size());
+  for (std::size_t t = 0; t < whole.triangles.size(); ++t) {
+    const std::int32_t fm = imported.face_material[t];
+    TriangleMesh& part = parts[fm < 0 ? parts.size() - 1 : std::size_t(fm)];
+    const auto base = std::uint32_t(part.positions.size());
+    for (std::uint32_t corner : {whole.triangles[t].x, whole.triangles[t].y, whole.triangles[t].z}) {
+      part.positions.push_back(whole.positions[corner]);
+      part.normals.push_back(whole.normals[corner]);
+    }
+    part.triangles.push_back({base, base + 1, base + 2});
+  }
   for (std::size_t m = 0; m < imported.materials.size(); ++m) {
     Material material = imported.materials[m];
     material.name = name + "." + material.name;
     material_index.emplace(material.name, std::uint32_t(scene.materials.size()));
-    scene.materials.push_back(material);
-    if (!used[m]) continue;
-    TriangleMesh part;
+    TriangleMesh& part = parts[m];
     part.name = material.name;
-    for (std::size_t t = 0; t < whole.triangles.size(); ++t) {
-      const std::int32_t fm = imported.face_material[t];
-      if ((fm < 0 ? imported.materials.size() - 1 : std::size_t(fm)) != m) continue;
-      const auto base = std::uint32_t(part.positions.size());
-      for (std::uint32_t corner : {whole.triangles[t].x, whole.triangles[t].y, whole.triangles[t].z}) {
-        part.positions.push_back(whole.positions[corner]);
-        part.normals.push_back(whole.normals[corner]);
-      }
-      part.triangles.push_back({base, base + 1, base + 2});
-    }
-    part.material = first + std::uint32_t(m);
+    part.material = std::uint32_t(scene.materials.size());
+    scene.materials.push_back(std::move(material));
+    if (part.triangles.empty()) continue;
     part.object_id = std::uint32_t(scene.meshes.size() + 1);
     scene.meshes.push_back(std::move(part));
   }

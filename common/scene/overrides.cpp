@@ -80,7 +80,7 @@ std::vector<SceneOverride> apply_overrides(nlohmann::json& document, const std::
     if (!is_scene_key(o.key)) throw InputError("--set " + o.key + ": not a scene key");
     const std::vector<std::string> parts = split_dots(o.key.rfind("scene.", 0) == 0 ? o.key.substr(6) : o.key);
     // A light by a name the file does not hold may be a glTF shape's: left to parse_scene.
-    const std::string light = overridden_light(o);
+    const std::string light = parts.size() >= 3 && parts[0] == "lights" ? parts[1] : "";
     if (!light.empty() && !std::all_of(light.begin(), light.end(), ::isdigit)) {
       const nlohmann::json* lights = document.is_object() && document.contains("lights") ? &document["lights"] : nullptr;
       const bool held = lights && lights->is_array() &&
