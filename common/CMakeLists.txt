@@ -33,6 +33,8 @@ add_library(common_scene STATIC
   scene/area_light.cpp
   scene/environment.cpp
   shading/shading.cpp
+  shading/ggx_vndf.cpp
+  shading/dfg_table.cpp
 )
 target_include_directories(common_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(common_scene PUBLIC common_image)

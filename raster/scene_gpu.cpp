@@ -21,6 +21,9 @@ GpuMaterial gpu_material(const Material& material) {
     case MaterialType::Phong:
       return {glm::vec4(material.albedo, float(shading::DUO_MATERIAL_PHONG)), glm::vec4(0.0f),
               glm::vec4(material.specular, material.exponent)};
+    case MaterialType::MetallicRoughness:
+      return {glm::vec4(material.albedo, float(shading::DUO_MATERIAL_METALLIC_ROUGHNESS)), glm::vec4(0.0f),
+              glm::vec4(material.metallic, material.roughness, 0.0f, 0.0f)};
     case MaterialType::Emissive:
       break;
   }

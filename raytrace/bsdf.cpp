@@ -2,24 +2,57 @@
 
 #include <cmath>
 
+#include "common/shading/ggx_vndf.h"
 #include "common/shading/shading.h"
 #include "raytrace/sampling/sampling.h"
 
 namespace duo::raytrace {
 
-Bsdf::Bsdf(glm::vec3 albedo, glm::vec3 specular, float exponent, bool phong)
-    : albedo_(albedo), specular_(specular), exponent_(exponent), phong_(phong), p_specular_(0.0f) {
-  if (phong_) {
+Bsdf::Bsdf(Kind kind, glm::vec3 albedo, glm::vec3 specular, float exponent)
+    : kind_(kind), albedo_(albedo), specular_(specular), exponent_(exponent), p_specular_(0.0f) {
+  if (kind_ == Kind::Phong) {
     const float d = std::max(0.0f, luminance(albedo_)), s = std::max(0.0f, luminance(specular_));
     p_specular_ = d + s > 0.0f ? s / (d + s) : 0.0f;
   }
 }
 
-bool Bsdf::reflects() const { return max_component(albedo_) > 0.0f || (phong_ && max_component(specular_) > 0.0f); }
+Bsdf Bsdf::metallic_roughness(const Material& m) {
+  Bsdf b(Kind::MetallicRoughness, m.albedo, glm::vec3(0.0f), 0.0f);
+  b.metallic_ = m.metallic;
+  b.roughness_ = m.roughness;
+  b.alpha_ = m.roughness * m.roughness;
+  return b;
+}
+
+Bsdf Bsdf::of(const Material& m) {
+  if (m.type == MaterialType::Phong) return phong(m);
+  if (m.type == MaterialType::MetallicRoughness) return metallic_roughness(m);
+  return lambertian(m.albedo);
+}
+
+bool Bsdf::smooth() const { return alpha_ < shading::DUO_SMOOTH_ALPHA; }
+
+bool Bsdf::reflects() const {
+  // A metallic-roughness surface always reflects: its f0 is at least 0.04 (dielectric) or the base colour.
+  if (kind_ == Kind::MetallicRoughness) return max_component(shading::metallic_f0(albedo_, metallic_)) > 0.0f;
+  return max_component(albedo_) > 0.0f || (kind_ == Kind::Phong && max_component(specular_) > 0.0f);
+}
 
 glm::vec3 Bsdf::eval(glm::vec3 n, glm::vec3 wi, glm::vec3 wo) const {
-  if (phong_) return shading::phong_brdf(albedo_, specular_, exponent_, n, wi, wo);
+  switch (kind_) {
+    case Kind::Phong: return shading::phong_brdf(albedo_, specular_, exponent_, n, wi, wo);
+    case Kind::MetallicRoughness: return shading::metallic_roughness_brdf(albedo_, metallic_, roughness_, n, wi, wo);
+    case Kind::Lambertian: break;
+  }
   return glm::dot(n, wi) > 0.0f ? albedo_ * (1.0f / kPi) : glm::vec3(0.0f);
+}
+
+float Bsdf::specular_probability(glm::vec3 n, glm::vec3 wo) const {
+  if (kind_ != Kind::MetallicRoughness) return p_specular_;
+  const glm::vec3 f0 = shading::metallic_f0(albedo_, metallic_);
+  const float s = luminance(shading::schlick_fresnel(f0, glm::dot(n, wo)));
+  const float d = luminance(shading::metallic_diffuse(albedo_, metallic_) * (glm::vec3(1.0f) - f0));
+  return s + d > 0.0f ? s / (s + d) : 0.0f;
 }
 
 float Bsdf::specular_pdf(glm::vec3 n, glm::vec3 wi, glm::vec3 wo) const {
@@ -29,22 +62,28 @@ float Bsdf::specular_pdf(glm::vec3 n, glm::vec3 wi, glm::vec3 wo) const {
   const glm::vec3 h = sum / len;
   const float cos_h = glm::dot(n, h), wo_h = glm::dot(wo, h);
   if (!(cos_h > 0.0f) || !(wo_h > 0.0f)) return 0.0f;
+  if (kind_ == Kind::MetallicRoughness) {  // D_wo(h)/(4 wo·h) = G₁(wo)·D(h)/(4 n·wo)
+    if (smooth()) return 0.0f;
+    const float cos_o = glm::dot(n, wo);
+    return shading::smith_g1(alpha_, cos_o) * shading::ggx_distribution(alpha_, cos_h) / (4.0f * cos_o);
+  }
   return (exponent_ + 1.0f) / (2.0f * kPi) * std::pow(cos_h, exponent_) / (4.0f * wo_h);
 }
 
 float Bsdf::pdf(glm::vec3 n, glm::vec3 wi, glm::vec3 wo) const {
   const float cos_i = glm::dot(n, wi);
-  if (!phong_) return cosine_hemisphere_pdf(cos_i);
+  if (kind_ == Kind::Lambertian) return cosine_hemisphere_pdf(cos_i);
   if (!(cos_i > 0.0f)) return 0.0f;
-  float p = (1.0f - p_specular_) * cosine_hemisphere_pdf(cos_i);
-  if (p_specular_ > 0.0f) p += p_specular_ * specular_pdf(n, wi, wo);
+  const float p_specular = specular_probability(n, wo);
+  float p = (1.0f - p_specular) * cosine_hemisphere_pdf(cos_i);
+  if (p_specular > 0.0f) p += p_specular * specular_pdf(n, wi, wo);
   return p;
 }
 
 BsdfSample Bsdf::sample(glm::vec3 n, glm::vec3 wo, Rng& rng) const {
   BsdfSample s;
   const Frame frame(n);
-  if (!phong_) {
+  if (kind_ == Kind::Lambertian) {
     const glm::vec3 local = cosine_hemisphere(rng.uniform2());
     s.wi = glm::normalize(frame.to_world(local));
     s.pdf = cosine_hemisphere_pdf(local.z);
@@ -53,9 +92,22 @@ BsdfSample Bsdf::sample(glm::vec3 n, glm::vec3 wo, Rng& rng) const {
     return s;
   }
   if (!reflects()) return s;
-  const bool specular = rng.uniform() < p_specular_;
+  const float p_specular = specular_probability(n, wo);
+  const bool specular = rng.uniform() < p_specular;
   const glm::vec2 u = rng.uniform2();
-  if (specular) {
+  if (specular && kind_ == Kind::MetallicRoughness) {
+    const float cos_o = glm::dot(n, wo);
+    if (!(cos_o > 0.0f)) return s;
+    if (smooth()) {  // the mirror lobe
+      s.wi = glm::normalize(2.0f * cos_o * n - wo);
+      s.weight = shading::schlick_fresnel(shading::metallic_f0(albedo_, metallic_), cos_o) / p_specular;
+      s.delta = s.valid = true;
+      return s;
+    }
+    const glm::vec3 local_wo(glm::dot(wo, frame.x), glm::dot(wo, frame.y), cos_o);
+    const glm::vec3 h = glm::normalize(frame.to_world(shading::sample_ggx_vndf(local_wo, alpha_, u)));
+    s.wi = glm::normalize(2.0f * glm::dot(wo, h) * h - wo);
+  } else if (specular) {
     const float cos_h = std::pow(u.x, 1.0f / (exponent_ + 1.0f));
     const float sin_h = std::sqrt(std::max(0.0f, 1.0f - cos_h * cos_h));
     const float phi = 2.0f * kPi * u.y;

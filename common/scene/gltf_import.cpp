@@ -222,11 +222,12 @@ class Importer {
     }
   }
 
-  // Index into result.materials of glTF material `index` (−1: the default).
+  // Index into result.materials of glTF material `index` (−1: the default,
+  // which is every default of the specification: white, metallic 1, roughness 1).
   std::uint32_t material(int index) {
     if (const auto it = materials_.find(index); it != materials_.end()) return it->second;
     Material m;
-    m.type = MaterialType::Diffuse;
+    m.type = MaterialType::MetallicRoughness;
     m.albedo = glm::vec3(1.0f);
     m.name = "default";
     if (index >= 0) {
@@ -247,7 +248,10 @@ class Importer {
         m.albedo = glm::vec3(0.0f);
         m.radiance = glm::max(emission, glm::vec3(0.0f));
       } else {
-        m.albedo = glm::clamp(rgb(g.pbrMetallicRoughness.baseColorFactor, glm::vec3(1.0f)), 0.0f, 1.0f);
+        const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
+        m.albedo = glm::clamp(rgb(pbr.baseColorFactor, glm::vec3(1.0f)), 0.0f, 1.0f);
+        m.metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
+        m.roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
       }
     }
     result.materials.push_back(m);
@@ -311,7 +315,6 @@ class Importer {
                         g.occlusionTexture.index, g.emissiveTexture.index})
       textures += texture >= 0;
     unmodelled("material textures", textures);
-    if (pbr.metallicFactor > 0.0) unmodelled("metallic materials");
     if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) unmodelled("alpha modes " + g.alphaMode);
     for (const auto& [name, value] : g.extensions)
       if (name != "KHR_materials_emissive_strength") unmodelled("material extension " + name);

@@ -6,18 +6,22 @@
 
 namespace duo {
 
-enum class MaterialType { Diffuse, Mirror, Emissive, Phong };
+enum class MaterialType { Diffuse, Mirror, Emissive, Phong, MetallicRoughness };
 
 struct Material {
   std::string name;
   MaterialType type = MaterialType::Diffuse;
-  glm::vec3 albedo{0.0f};       // diffuse: Lambertian reflectance in [0, 1]
+  glm::vec3 albedo{0.0f};       // diffuse: Lambertian reflectance in [0, 1]; metallic_roughness: base colour in [0, 1]
   glm::vec3 reflectance{0.0f};  // mirror: specular reflectance in [0, 1]
   glm::vec3 radiance{0.0f};     // emissive: emitted radiance, W/(m²·sr)
   // phong: normalized, energy-conserving Blinn-Phong, albedo (above) as its
   // diffuse part; albedo + specular <= 1 per channel.
   glm::vec3 specular{0.0f};     // phong: specular reflectance in [0, 1]
   float exponent = 0.0f;        // phong: Blinn-Phong exponent, > 0
+  // metallic_roughness: glTF 2.0's BRDF (common/shading/shading.glsl), albedo
+  // (above) as its base colour.
+  float metallic = 0.0f;        // metallic_roughness: in [0, 1]; 0 dielectric (F0 = 0.04), 1 metal (F0 = base colour)
+  float roughness = 1.0f;       // metallic_roughness: perceptual roughness in [0, 1]; GGX α = roughness²
 };
 
 }  // namespace duo

@@ -72,6 +72,12 @@ std::array<glm::vec3, 4> quad_corners(JsonObject& o, const std::string& key) {
   return c;
 }
 
+float unit_number(JsonObject& o, const std::string& key, float fallback) {
+  const float v = o.number(key, fallback);
+  if (!(v >= 0 && v <= 1)) o.fail(key, "must be in [0, 1]");
+  return v;
+}
+
 float positive(JsonObject& o, const std::string& key, float fallback) {
   float v = o.number(key, fallback);
   if (!(v > 0)) o.fail(key, "must be > 0");
@@ -215,8 +221,13 @@ Material parse_material(JsonObject o, const std::string& name) {
     m.exponent = positive(o, "exponent", 0.0f);
     const glm::vec3 sum = m.albedo + m.specular;
     if (sum.x > 1 || sum.y > 1 || sum.z > 1) o.fail("specular", "albedo + specular must be <= 1 per channel");
+  } else if (type == "metallic_roughness") {  // glTF 2.0's pbrMetallicRoughness, its defaults
+    m.type = MaterialType::MetallicRoughness;
+    m.albedo = o.has("base_color") ? unit_interval(o, "base_color") : glm::vec3(1.0f);
+    m.metallic = unit_number(o, "metallic", 1.0f);
+    m.roughness = unit_number(o, "roughness", 1.0f);
   } else {
-    o.fail("type", "unknown material type '" + type + "' (diffuse, mirror, emissive, phong)");
+    o.fail("type", "unknown material type '" + type + "' (diffuse, mirror, emissive, phong, metallic_roughness)");
   }
   o.reject_unknown_keys();
   return m;

@@ -4,7 +4,8 @@
 // common subset: float literals with an f suffix, by-value parameters, structs
 // built as Type(a, b, c), and functions marked DUO_SHARED.
 //
-// Model: Lambertian diffuse and normalized Blinn-Phong surfaces lit by the
+// Model: Lambertian diffuse, normalized Blinn-Phong and glTF 2.0
+// metallic-roughness surfaces lit by the
 // scene's lights with hard shadows, plus the environment's mean radiance times
 // the reflectance as ambient (unoccluded: the AO issues add occlusion); mirrors
 // reflect the environment; emitters emit. Linear-light RGB throughout.
@@ -23,6 +24,7 @@ const int DUO_MATERIAL_DIFFUSE = 0;
 const int DUO_MATERIAL_MIRROR = 1;
 const int DUO_MATERIAL_EMISSIVE = 2;
 const int DUO_MATERIAL_PHONG = 3;
+const int DUO_MATERIAL_METALLIC_ROUGHNESS = 4;
 
 // A light as the shading code sees it.
 struct LightParams {
@@ -144,6 +146,86 @@ DUO_SHARED vec3 phong_direct(vec3 albedo, vec3 specular, float exponent, vec3 n,
 // view and for wide lobes, see the shading test). A real-time approximation.
 DUO_SHARED vec3 phong_ambient(vec3 albedo, vec3 specular, vec3 environment) {
   return (albedo + specular) * environment;
+}
+
+// glTF 2.0 metallic-roughness (The Khronos Group, glTF 2.0 Specification,
+// Appendix B, "BRDF Implementation"), for base colour b, metallic m and
+// perceptual roughness r, α = r²:
+//   f0 = mix(0.04, b, m),  c_diff = b·(1 − m),
+//   F = f0 + (1 − f0)·(1 − |wo·h|)⁵                   (Schlick 1994)
+//   D = α²/(π((n·h)²(α² − 1) + 1)²)                   (GGX, Trowbridge-Reitz; Walter et al. 2007)
+//   V = G₂/(4 n·wi n·wo)                              (height-correlated Smith, Heitz 2014, JCGT 3(2))
+//     = 0.5/(n·wi·√((n·wo)²(1 − α²) + α²) + n·wo·√((n·wi)²(1 − α²) + α²)),
+//   f(wi, wo) = (1 − F)·c_diff/π + F·D·V,  h = normalize(wi + wo).
+// Below α = DUO_SMOOTH_ALPHA the lobe is a mirror, a delta that no light
+// sample can meet: the BRDF leaves it out and the integrators trace it
+// (the reflected direction, weighted by F(n·wo)).
+const float DUO_SMOOTH_ALPHA = 1e-3f;
+
+DUO_SHARED float ggx_distribution(float alpha, float n_h) {
+  if (n_h <= 0.0f) return 0.0f;
+  float a2 = alpha * alpha;
+  float d = n_h * n_h * (a2 - 1.0f) + 1.0f;
+  return a2 / (DUO_PI * d * d);
+}
+
+DUO_SHARED float smith_visibility(float alpha, float n_l, float n_v) {
+  float a2 = alpha * alpha;
+  float by_view = n_l * sqrt(n_v * n_v * (1.0f - a2) + a2);
+  float by_light = n_v * sqrt(n_l * n_l * (1.0f - a2) + a2);
+  return 0.5f / (by_view + by_light);
+}
+
+DUO_SHARED vec3 schlick_fresnel(vec3 f0, float cos_theta) {
+  float m = 1.0f - clamp(cos_theta, 0.0f, 1.0f);
+  float m2 = m * m;
+  return f0 + (vec3(1.0f) - f0) * (m2 * m2 * m);
+}
+
+DUO_SHARED vec3 metallic_f0(vec3 base_color, float metallic) {
+  return mix(vec3(0.04f), base_color, metallic);
+}
+
+DUO_SHARED vec3 metallic_diffuse(vec3 base_color, float metallic) {
+  return base_color * (1.0f - metallic);
+}
+
+// f(wi, wo) as above, 0 when wi or wo lies below the surface; n, wi (towards
+// the light) and wo (towards the viewer) unit.
+DUO_SHARED vec3 metallic_roughness_brdf(vec3 base_color, float metallic, float roughness, vec3 n, vec3 wi, vec3 wo) {
+  float n_l = dot(n, wi);
+  float n_v = dot(n, wo);
+  if (n_l <= 0.0f || n_v <= 0.0f) return vec3(0.0f);
+  vec3 h = normalize(wi + wo);
+  vec3 fresnel = schlick_fresnel(metallic_f0(base_color, metallic), dot(wo, h));
+  vec3 diffuse = (vec3(1.0f) - fresnel) * metallic_diffuse(base_color, metallic) * (1.0f / DUO_PI);
+  float alpha = roughness * roughness;
+  if (alpha < DUO_SMOOTH_ALPHA) return diffuse;
+  return diffuse + fresnel * (ggx_distribution(alpha, dot(n, h)) * smith_visibility(alpha, n_l, n_v));
+}
+
+// The analogue of lambert_direct: f(wi, wo)·E·max(0, n·wi)·v for one light
+// sample with visibility v in [0, 1].
+DUO_SHARED vec3 metallic_roughness_direct(vec3 base_color, float metallic, float roughness, vec3 n, vec3 wo,
+                                          LightSample s, float visibility) {
+  return metallic_roughness_brdf(base_color, metallic, roughness, n, s.wi, wo) * s.irradiance *
+         (max(dot(n, s.wi), 0.0f) * visibility);
+}
+
+// Light a metallic-roughness surface reflects from an environment by the
+// split-sum approximation (Karis, "Real Shading in Unreal Engine 4", SIGGRAPH
+// 2013 course): the environment's integral and the BRDF's are taken apart,
+//   L_o ≈ (f0·A + B)·L_spec + c_diff·(1 − f0)·C·L_diff,
+// dfg = (A, B, C) the environment-BRDF table at (n·wo, roughness)
+// (common/shading/dfg_table.h), L_spec the environment prefiltered along the
+// reflected ray for the roughness, L_diff the irradiance over π. Under a
+// uniform environment (L_spec = L_diff = L) it is exact for single scattering:
+// the table holds the BRDF's integrals.
+DUO_SHARED vec3 metallic_roughness_ambient(vec3 base_color, float metallic, vec3 dfg, vec3 specular_radiance,
+                                           vec3 diffuse_radiance) {
+  vec3 f0 = metallic_f0(base_color, metallic);
+  return (f0 * dfg.x + vec3(dfg.y)) * specular_radiance +
+         metallic_diffuse(base_color, metallic) * (vec3(1.0f) - f0) * (dfg.z * diffuse_radiance);
 }
 
 // Equirectangular (latitude-longitude) maps, one convention for both backends,

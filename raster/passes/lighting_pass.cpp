@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/scene/environment.h"
+#include "common/shading/dfg_table.h"
 #include "common/shading/shading.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/reflection/reflection_shared.h"
@@ -57,7 +58,7 @@ float receiver_plane_epsilon(DepthFormat format) {
 // cube map and diffuse and emissive materials only: lighting 58.5 → 49.5 ms),
 // and the environment's kind, so a constant environment runs no sky model.
 struct FrameContent {
-  bool maps_2d = true, maps_cube = true, phong = true, mirror = true;  // default: everything
+  bool maps_2d = true, maps_cube = true, phong = true, mirror = true, metallic_roughness = true;  // default: everything
   int environment = -1;  // DUO_ENVIRONMENT_*; -1: any
 };
 
@@ -68,7 +69,7 @@ int environment_kind(const Environment& environment) {
 }
 
 FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
-  FrameContent c{false, false, false, false, environment_kind(scene.environment)};
+  FrameContent c{false, false, false, false, false, environment_kind(scene.environment)};
   for (const LightView& view : shadows.views) {
     c.maps_2d = c.maps_2d || view.kind == shared::DUO_SHADOW_2D;
     c.maps_cube = c.maps_cube || view.kind == shared::DUO_SHADOW_CUBE;
@@ -76,6 +77,7 @@ FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
   for (const Material& m : scene.materials) {
     c.phong = c.phong || m.type == MaterialType::Phong;
     c.mirror = c.mirror || m.type == MaterialType::Mirror;
+    c.metallic_roughness = c.metallic_roughness || m.type == MaterialType::MetallicRoughness;
   }
   return c;
 }
@@ -101,6 +103,7 @@ std::string variant_configuration(const ShadowOptions& options, bool reversed_z,
          "const bool DUO_SHADOW_MAPS_CUBE = " + flag(content.maps_cube) + ";\n" +
          "const bool DUO_FRAME_PHONG = " + flag(content.phong) + ";\n" +
          "const bool DUO_FRAME_MIRROR = " + flag(content.mirror) + ";\n" +
+         "const bool DUO_FRAME_METALLIC_ROUGHNESS = " + flag(content.metallic_roughness) + ";\n" +
          "const int DUO_FRAME_ENVIRONMENT = " + std::to_string(content.environment) + ";\n";
 }
 
@@ -155,6 +158,21 @@ LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
   glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
 }
 
+GLuint LightingPass::dfg_texture() const {
+  if (dfg_) return dfg_.get();
+  const std::vector<glm::vec3>& texels = shading::DfgTable::get().texels();
+  constexpr int size = shading::DfgTable::kSize;
+  dfg_ = gl::create_texture(GL_TEXTURE_2D);
+  glTextureStorage2D(dfg_.get(), 1, GL_RGB32F, size, size);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(dfg_.get(), 0, 0, 0, size, size, GL_RGB, GL_FLOAT, texels.data());
+  glTextureParameteri(dfg_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(dfg_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(dfg_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(dfg_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return dfg_.get();
+}
+
 void set_light_uniforms(const gl::Program& program, const std::vector<Light>& lights) {
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const shading::LightParams light = shading::light_params(lights[i]);
@@ -185,8 +203,8 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
                             const Scene& scene, const LightingExtras& extras, int target_width,
                             int target_height) const {
   using namespace shared;
-  const gl::Program& shader =
-      program(variant_configuration(options, shadows.reversed_z, frame_content(shadows, scene)), options);
+  const FrameContent content = frame_content(shadows, scene);
+  const gl::Program& shader = program(variant_configuration(options, shadows.reversed_z, content), options);
   Lighting out;
   out.beauty = gl::create_target_2d(GL_RGBA32F, target_width, target_height);
   std::vector<GLuint> colors = {out.beauty.get()};
@@ -301,6 +319,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   shader.set("u_ambient_occlusion_on", extras.ambient_occlusion != 0);
   glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION), extras.reflection);
   shader.set("u_reflection_on", extras.reflection != 0);
+  if (content.metallic_roughness) glBindTextureUnit(GLuint(DUO_UNIT_DFG), dfg_texture());
   glUseProgram(shader.get());
   glBindVertexArray(no_vertices_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -310,6 +329,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glBindTextureUnit(moment_unit, 0);
   glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), 0);
   glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION), 0);
+  glBindTextureUnit(GLuint(DUO_UNIT_DFG), 0);
   for (GLuint unit : {compare_2d, compare_cube}) {
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);

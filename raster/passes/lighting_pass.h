@@ -110,6 +110,10 @@ class LightingPass {
 
   mutable std::map<std::string, gl::Program> programs_;  // by their configuration text; the device lock serialises use
   mutable std::set<std::pair<std::string, std::size_t>> warmed_;  // (configuration, lights) prepare() has drawn
+  // The environment-BRDF table (common/shading/dfg_table.h) as a texture,
+  // made on the first frame with a metallic-roughness material.
+  GLuint dfg_texture() const;
+  mutable gl::Texture dfg_;
   mutable gl::Buffer cascade_block_;  // the CascadeBlock uniform buffer of cascaded variants
   Sampler compare_sampler_;  // the shadow maps read through GL_COMPARE_REF_TO_TEXTURE, bilinear
   gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one

@@ -7,8 +7,8 @@
 // which define shadow_filter). Also writes each light's visibility, four
 // lights per target.
 //
-// What the frame lacks is compiled out: DUO_FRAME_PHONG and DUO_FRAME_MIRROR
-// (its material types) and DUO_SHADOW_MAPS_2D, _CUBE (its map kinds, shadow_map.glsl).
+// What the frame lacks is compiled out: DUO_FRAME_PHONG, DUO_FRAME_MIRROR and
+// DUO_FRAME_METALLIC_ROUGHNESS (its material types) and DUO_SHADOW_MAPS_2D, _CUBE (its map kinds, shadow_map.glsl).
 //
 // Techniques other than the depth-map filters (constants of the variant):
 //   DUO_SHADOW_MOMENTS: the filter reads the light's moment map
@@ -27,6 +27,8 @@ uniform bool u_ambient_occlusion_on;   // ao.technique ≠ none: the ambient ter
 // reflection_shared.glsl; environment_radiance and its uniforms: reflection_environment.glsl.
 layout(binding = DUO_UNIT_REFLECTION) uniform sampler2D u_reflection;
 uniform bool u_reflection_on;          // false: mirrors reflect the environment analytically
+// The split-sum's environment-BRDF table (A, B, C) by (n·wo, roughness): common/shading/dfg_table.h.
+layout(binding = DUO_UNIT_DFG) uniform sampler2D u_dfg;
 
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
@@ -63,6 +65,19 @@ vec3 frame_environment(vec3 d) {
   if (DUO_FRAME_ENVIRONMENT == DUO_ENVIRONMENT_CONSTANT) return u_environment_constant;
   if (DUO_FRAME_ENVIRONMENT == DUO_ENVIRONMENT_SKY) return sky_radiance(u_sun_direction, d);
   return environment_radiance(d);
+}
+
+// The environment-BRDF table at (n·wo, roughness).
+vec3 dfg(float n_dot_v, float roughness) {
+  return texture(u_dfg, vec2(clamp(n_dot_v, 0.0, 1.0), roughness)).rgb;
+}
+
+// The split-sum's specular radiance along the reflected direction r for a
+// perceptual roughness: the environment itself for a smooth surface (a
+// mirror), its mean for a rough one (exact under a constant environment).
+vec3 specular_environment(vec3 r, float roughness) {
+  if (roughness * roughness < DUO_SMOOTH_ALPHA) return frame_environment(r);
+  return u_ambient;
 }
 
 // The visibility of map `s` (light i's, or one of its cascades), by the configured filter.
@@ -153,6 +168,8 @@ void main() {
     if (material == DUO_MATERIAL_DIFFUSE) direct += lambert_direct(albedo, n, s, visibility[i]);
     if (DUO_FRAME_PHONG && material == DUO_MATERIAL_PHONG)
       direct += phong_direct(albedo, specular.rgb, specular.a, n, wo, s, visibility[i]);
+    if (DUO_FRAME_METALLIC_ROUGHNESS && material == DUO_MATERIAL_METALLIC_ROUGHNESS)
+      direct += metallic_roughness_direct(albedo, specular.x, specular.y, n, wo, s, visibility[i]);
   }
   o_visibility0 = vec4(visibility[0], visibility[1], visibility[2], visibility[3]);
   o_visibility1 = vec4(visibility[4], visibility[5], visibility[6], visibility[7]);
@@ -163,13 +180,17 @@ void main() {
     o_cascade1 = vec4(cascade[4], cascade[5], cascade[6], cascade[7]);
   }
 
-  // The occlusion of the ambient term (1 = open); mirrors reflect the environment unscaled.
+  // The occlusion of the ambient term (1 = open): of a metallic-roughness
+  // surface's diffuse part only; mirrors reflect the environment unscaled.
   float ao = u_ambient_occlusion_on ? texelFetch(u_ambient_occlusion, pixel, 0).r : 1.0;
   vec3 radiance;
   if (material == DUO_MATERIAL_DIFFUSE)
     radiance = direct + ao * lambert_ambient(albedo, u_ambient);
   else if (DUO_FRAME_PHONG && material == DUO_MATERIAL_PHONG)
     radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
+  else if (DUO_FRAME_METALLIC_ROUGHNESS && material == DUO_MATERIAL_METALLIC_ROUGHNESS)
+    radiance = direct + metallic_roughness_ambient(albedo, specular.x, dfg(dot(n, wo), specular.y),
+                                                   specular_environment(reflect(-wo, n), specular.y), ao * u_ambient);
   else if (DUO_FRAME_MIRROR && material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
                                : mirror_ambient(albedo, frame_environment(reflect(-wo, n)));

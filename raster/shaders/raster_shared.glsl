@@ -47,7 +47,8 @@ const int DUO_UNIT_AO_SOURCE = 19;           // screen-space AO blur: the raw or
 const int DUO_UNIT_AO_BAKE_MAPS = 20;        // AO bake: sampler2DArray, the batch's depth maps
 const int DUO_UNIT_AO_BAKE_SUMS = 21;        // AO bake: sampler2D RGBA32F, (Σ V·cos, Σ cos, batches, 0) per bake point
 const int DUO_UNIT_AO_BAKE_LIGHTMAP = 22;    // AO bake: sampler2D R32F, the dilated lightmap, bilinear
-const int DUO_UNIT_COUNT = 23;               // one past the highest unit
+const int DUO_UNIT_DFG = 23;                 // sampler2D: RGB32F, the environment-BRDF table (common/shading/dfg_table.h), bilinear
+const int DUO_UNIT_COUNT = 24;               // one past the highest unit
 
 // Outputs of the resolve pass, in draw-buffer order: the image-size targets
 // readback copies (raster/passes/readback.h), each the block mean of its

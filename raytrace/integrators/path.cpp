@@ -19,6 +19,9 @@
 //     then a bounce sampled from the BSDF (raytrace/bsdf.h: cosine-weighted for
 //     diffuse, throughput × ρ; for phong one of the diffuse and Blinn lobes by
 //     luminance, throughput × f·cos/pdf with the lobes' mixture pdf).
+//   metallic_roughness (shared metallic_roughness_brdf): as phong, its lobes
+//     the diffuse one and GGX's visible normals (Heitz 2018); on a smooth
+//     surface the specular lobe is a mirror, found as a mirror's is.
 //   mirror: the reflected direction, throughput × reflectance (no NEE).
 //   an emitter (an area light's mesh): adds its radiance towards the ray and
 //     ends the path: emitters reflect nothing.
@@ -106,7 +109,7 @@ class PathIntegrator final : public Integrator {
       const Material& material = scene_.materials[mesh.material];
       const bool mirror = material.type == MaterialType::Mirror;
       const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;  // phong: its diffuse part
-      const Bsdf bsdf = material.type == MaterialType::Phong ? Bsdf::phong(material) : Bsdf::lambertian(albedo);
+      const Bsdf bsdf = Bsdf::of(material);
       if (vertex == 0) write_visible_point(out, layout_, hit.t, s, albedo_channel(material), mesh);
       if (mesh.area_light >= 0) {  // an emitter: NEE samples it too
         const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng);
@@ -127,7 +130,7 @@ class PathIntegrator final : public Integrator {
         if (!b.valid) break;
         dir = b.wi;
         bsdf_pdf = b.pdf;
-        full_weight = false;
+        full_weight = b.delta;
         throughput *= b.weight;  // f·cos/pdf
       }
       if (!(glm::dot(dir, s.ng) > 0.0f)) break;  // below the true surface (shading normal): absorbed

@@ -8,6 +8,12 @@
 //   phong:    Σ_lights phong_direct(albedo, specular, exponent, n, wo, sample, visibility)
 //             + phong_ambient(albedo, specular, L_env), wo = −(ray direction): the
 //             rasterizer's lighting pass term for term (raster/shaders/lighting_fs.glsl)
+//   metallic_roughness: Σ_lights metallic_roughness_direct(…) + metallic_roughness_ambient
+//             of L_env with the environment-BRDF table (common/shading/dfg_table.h) at
+//             (n·wo, roughness), as the rasterizer's split-sum under a constant
+//             environment; a smooth one (α < DUO_SMOOTH_ALPHA) reflects
+//             F(n·wo)·L(reflected ray), followed as a mirror's, in place of the
+//             specular ambient
 //   mirror:   reflectance · L(reflected ray), the reflected ray shaded by these same
 //             rules, to raytrace.max_depth mirror bounces; past it mirror_ambient
 //             of the environment along the reflected ray (no geometry: what the
@@ -49,6 +55,7 @@
 #include <array>
 #include <cmath>
 
+#include "common/shading/dfg_table.h"
 #include "common/util/error.h"
 #include "raytrace/integrators/integrator.h"
 #include "raytrace/lights.h"
@@ -112,16 +119,24 @@ class WhittedIntegrator final : public Integrator {
       case MaterialType::Phong:
         beauty = shading::phong_ambient(material.albedo, material.specular, ambient_);
         break;
-      case MaterialType::Mirror: {
-        if (depth >= max_depth_) {
-          beauty = shading::mirror_ambient(material.reflectance,
-                                           environment_radiance(scene_, mirror_direction(ray.direction, s.n)));
-        } else {
-          ++rays.secondary;
-          const embree::Ray reflected = s.spawn(offset_, mirror_direction(ray.direction, s.n));
-          beauty = material.reflectance * shade(reflected, bvh_.bvh.intersect(reflected), depth + 1, rng, nullptr, rays);
-        }
+      case MaterialType::Mirror:
+        beauty = material.reflectance * reflected(ray, s, depth, rng, rays);
         if (out) write3(*out, reflection_, beauty);
+        break;
+      case MaterialType::MetallicRoughness: {
+        const float mu = glm::dot(s.n, -ray.direction);
+        glm::vec3 dfg = shading::DfgTable::get().lookup(mu, material.roughness);
+        glm::vec3 specular = ambient_;
+        if (material.roughness * material.roughness < shading::DUO_SMOOTH_ALPHA) {  // a mirror: Schlick's F(μ) exactly
+          const float m5 = std::pow(1.0f - std::clamp(mu, 0.0f, 1.0f), 5.0f);
+          dfg = {1.0f - m5, m5, dfg.z};
+          specular = reflected(ray, s, depth, rng, rays);
+          if (out)
+            write3(*out, reflection_,
+                   shading::metallic_roughness_ambient(material.albedo, material.metallic, {dfg.x, dfg.y, 0.0f},
+                                                       specular, glm::vec3(0.0f)));
+        }
+        beauty = shading::metallic_roughness_ambient(material.albedo, material.metallic, dfg, specular, ambient_);
         break;
       }
       case MaterialType::Emissive:  // every emitter is an area light's mesh (validate_meshes)
@@ -139,12 +154,23 @@ class WhittedIntegrator final : public Integrator {
     return beauty;
   }
 
+  // Radiance arriving at s along the mirror direction of `ray`: the reflected
+  // ray shaded, or past raytrace.max_depth the environment along it.
+  glm::vec3 reflected(const embree::Ray& ray, const SurfacePoint& s, int depth, Rng& rng, RayCount& rays) const {
+    const glm::vec3 direction = mirror_direction(ray.direction, s.n);
+    if (depth >= max_depth_) return environment_radiance(scene_, direction);
+    ++rays.secondary;
+    const embree::Ray next = s.spawn(offset_, direction);
+    return shade(next, bvh_.bvh.intersect(next), depth + 1, rng, nullptr, rays);
+  }
+
   // Visibility of light i at s and its direct contribution to a diffuse or phong
   // surface seen from unit direction wo.
   void light(std::size_t i, const SurfacePoint& s, const Material& material, glm::vec3 wo, Rng& rng, RayCount& rays,
              float& visibility, glm::vec3& direct) const {
     const bool diffuse = material.type == MaterialType::Diffuse;
     const bool phong = material.type == MaterialType::Phong;
+    const bool metallic_roughness = material.type == MaterialType::MetallicRoughness;
     if (scene_.lights[i].type != LightType::Area) {
       const shading::LightSample centre = lights_.centre_sample(i, s.p);
       if (!shading::light_reaches(s.n, centre)) return;  // visibility stays 0, no ray
@@ -168,6 +194,9 @@ class WhittedIntegrator final : public Integrator {
       if (diffuse) direct = shading::lambert_direct(material.albedo, s.n, centre, visibility);
       if (phong)
         direct = shading::phong_direct(material.albedo, material.specular, material.exponent, s.n, wo, centre, visibility);
+      if (metallic_roughness)
+        direct = shading::metallic_roughness_direct(material.albedo, material.metallic, material.roughness, s.n, wo,
+                                                    centre, visibility);
       return;
     }
     const Light& emitter = scene_.lights[i];
@@ -192,12 +221,15 @@ class WhittedIntegrator final : public Integrator {
       if (phong)
         sum += shading::phong_brdf(material.albedo, material.specular, material.exponent, s.n, a.wi, wo) * a.weight *
                cos_theta;
+      else if (metallic_roughness)
+        sum += shading::metallic_roughness_brdf(material.albedo, material.metallic, material.roughness, s.n, a.wi, wo) *
+               a.weight * cos_theta;
       else
         sum += a.weight * cos_theta;
     }
     visibility = reaching ? float(unoccluded) / float(reaching) : 0.0f;
     if (diffuse) direct = material.albedo * (1.0f / kPi) * sum / float(light_samples_);
-    if (phong) direct = sum / float(light_samples_);
+    if (phong || metallic_roughness) direct = sum / float(light_samples_);
   }
 
   const Scene& scene_;

@@ -7,6 +7,7 @@ add_executable(common_tests
   shapes_test.cpp
   side_files_test.cpp
   shading_test.cpp
+  metallic_roughness_test.cpp
   image_io_test.cpp
   output_safety_test.cpp
   metrics_test.cpp

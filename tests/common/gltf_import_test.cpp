@@ -65,6 +65,8 @@ tinygltf::Model quad_model(bool with_normals) {
   tinygltf::Material material;
   material.name = "red paint";
   material.pbrMetallicRoughness.baseColorFactor = {0.8, 0.1, 0.05, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.25;
+  material.pbrMetallicRoughness.roughnessFactor = 0.6;
   model.materials.push_back(material);
   tinygltf::Light light;
   light.name = "bulb";
@@ -124,9 +126,11 @@ TEST_F(GltfImport, MeshesMaterialsLightsAndNodeTransforms) {
     EXPECT_NEAR(mesh.normals[0].x, 1.0f, 1e-6f) << "+z turned 90° about +y is +x";
     const Material& material = scene.materials[mesh.material];
     EXPECT_EQ(material.name, "prop.red paint");
-    EXPECT_EQ(material.type, MaterialType::Diffuse);
+    EXPECT_EQ(material.type, MaterialType::MetallicRoughness);
     EXPECT_NEAR(material.albedo.r, 0.8f, 1e-6f);
     EXPECT_NEAR(material.albedo.b, 0.05f, 1e-6f);
+    EXPECT_NEAR(material.metallic, 0.25f, 1e-6f);
+    EXPECT_NEAR(material.roughness, 0.6f, 1e-6f);
     ASSERT_EQ(scene.lights.size(), 1u);
     const Light& light = scene.lights[0];
     EXPECT_EQ(light.name, "prop_bulb");
@@ -346,7 +350,7 @@ TEST_F(GltfImport, UnrenderedFeaturesAreNamedInAWarning) {
   ASSERT_EQ(scene.warnings.size(), 1u);
   const std::string& w = scene.warnings[0];
   EXPECT_NE(w.find("rich.gltf: present but not rendered: "), std::string::npos) << w;
-  for (const char* feature : {"animations (1)", "material textures (1)", "metallic materials (1)",
+  for (const char* feature : {"animations (1)", "material textures (1)",
                               "orthographic cameras (1)", "extension KHR_materials_clearcoat (1)"})
     EXPECT_NE(w.find(feature), std::string::npos) << feature << " in " << w;
   model = quad_model(true);
