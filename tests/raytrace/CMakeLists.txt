@@ -12,6 +12,7 @@ add_executable(raytrace_tests
   integrators_test.cpp
   settings_listing_test.cpp
   phong_environment_test.cpp
+  metallic_roughness_test.cpp
   sky_sampling_test.cpp
 )
 # TBB directly: render_loop_test sizes its own task_arena.

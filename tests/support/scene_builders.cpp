@@ -43,6 +43,11 @@ Material emissive(glm::vec3 radiance) {
   return {.name = "emissive", .type = MaterialType::Emissive, .radiance = radiance};
 }
 
+Material metallic_roughness(glm::vec3 base_color, float metallic, float roughness) {
+  return {.name = "metallic_roughness", .type = MaterialType::MetallicRoughness, .albedo = base_color,
+          .metallic = metallic, .roughness = roughness};
+}
+
 Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance) {
   return {.name = name,
           .type = LightType::Directional,

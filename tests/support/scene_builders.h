@@ -25,6 +25,8 @@ std::uint32_t add_emitter(Scene& scene, TriangleMesh mesh, glm::vec3 radiance, c
 Material diffuse(glm::vec3 albedo);
 Material mirror(glm::vec3 reflectance);
 Material emissive(glm::vec3 radiance);
+// glTF's metallic-roughness (base colour, metallic and roughness in [0, 1]).
+Material metallic_roughness(glm::vec3 base_color, float metallic, float roughness);
 
 // Directions need not be unit: they are normalized, as the scene loader does.
 Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance);
