@@ -44,6 +44,11 @@ add_library(raster STATIC
   ao/baked_ao_options.cpp
   ao/lightmap_atlas.cpp
   reflection/env_cube.cpp
+  ibl/ibl_options.cpp
+  ibl/ibl_techniques.cpp
+  ibl/mean_ibl.cpp
+  ibl/split_sum_ibl.cpp
+  ibl/prefiltered_environment.cpp
   reflection/mirror_geometry.cpp
   reflection/reflection_frame.cpp
   reflection/reflection_options.cpp

@@ -7,6 +7,7 @@
 //   shadows            reads scene, gbuffer (planar)            writes shadows
 //   ambient_occlusion  reads gbuffer                            writes ambient_occlusion
 //   reflection         reads gbuffer                            writes reflection
+//   ibl                reads scene (metallic-roughness frames)  writes ibl
 //   lighting           reads gbuffer, shadows, and the two above where the frame uses them
 //                                                               writes lighting
 //   resolve            reads gbuffer, lighting (aa > 1)         writes resolved
@@ -23,6 +24,7 @@
 #include "raster/frame_graph.h"
 #include "raster/gl/debug.h"
 #include "raster/gl/timer.h"
+#include "raster/ibl/ibl_options.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/lighting_pass.h"
 #include "raster/passes/moment_pass.h"
@@ -47,6 +49,7 @@ struct Frame {
   const SupersamplingOptions& supersampling;
   const AoOptions& ao_options;
   const ReflectionOptions& reflection_options;
+  const IblOptions& ibl_options;
   const CameraDepth& camera_depth;
   glm::dvec3 world_origin;  // added back to exported AO points
   int aa;                   // samples per pixel side after the G-buffer
@@ -62,6 +65,8 @@ struct Frame {
   PlanarMasks planar_masks = {};       // … or the planar technique's masks
   LightingExtras extras = {};          // what the lighting pass reads besides the G-buffer and maps
   gl::Texture ambient_occlusion = {};  // ambient_occlusion
+  gl::Texture ibl_cube = {};           // ibl: the split-sum's prefiltered environment (extras.ibl reads it)
+  bool ibl_ran = false;                // ibl: the frame has metallic-roughness materials
   Reflection reflection = {};          // reflection
   Lighting lighting = {};              // lighting
   Resolved resolved = {};              // resolved

@@ -23,6 +23,7 @@
 #include "common/util/resource_limits.h"
 #include "raster/frame_graph.h"
 #include "raster/frame_passes.h"
+#include "raster/ibl/ibl_options.h"
 #include "raster/gl/framebuffer.h"
 #include "raster/gl/target_cache.h"
 #include "raster/shadow/shadow_presets.h"
@@ -87,6 +88,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
   const AoOptions ao_options = AoOptions::read(settings);
   const ReflectionOptions reflection_options = ReflectionOptions::read(settings);
+  const IblOptions ibl_options = IblOptions::read(settings);
   const CameraDepth camera_depth = CameraDepth::read(settings);
   const bool camera_relative = read_setting(settings, kCameraRelative).get<bool>();
   const gl::PassClock pass_clock =
@@ -128,6 +130,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
                     .supersampling = supersampling,
                     .ao_options = ao_options,
                     .reflection_options = reflection_options,
+                    .ibl_options = ibl_options,
                     .camera_depth = camera_depth,
                     .world_origin = world_origin,
                     .aa = aa,
@@ -153,6 +156,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();
+  if (frame_state.ibl_ran) result.image.metadata["raster.ibl"] = ibl_options.to_string();
   result.image.metadata["raster.device"] = result.device;
   result.image.metadata["raster.pass_clock"] = gl::pass_clock_name(pass_clock);
   result.total_ms = ms_since(start);

@@ -4,6 +4,7 @@
 #include "raster/ao/ao_technique.h"
 #include "raster/camera_depth.h"
 #include "raster/raster_renderer.h"
+#include "raster/ibl/ibl_options.h"
 #include "raster/reflection/reflection_options.h"
 #include "raster/shadow/filters/shadow_filter.h"
 #include "raster/shadow/shadow_options.h"
@@ -30,6 +31,9 @@ std::vector<SettingGroup> setting_groups() {
   groups.push_back({"ao", "ambient occlusion", {AoOptions::technique_setting()}});
   for (const AoTechniqueType& t : ao_techniques()) groups.push_back({"ao.technique=" + t.name, t.summary, t.settings()});
   groups.push_back({"reflection", "what mirrors reflect, and each technique's settings", ReflectionOptions::settings()});
+  groups.push_back({"ibl", "image-based lighting of metallic-roughness surfaces", {IblOptions::technique_setting()}});
+  for (const IblTechniqueType& t : ibl_techniques())
+    if (!t.settings().empty()) groups.push_back({"ibl.technique=" + t.name, t.summary, t.settings()});
   return groups;
 }
 

@@ -228,6 +228,56 @@ DUO_SHARED vec3 metallic_roughness_ambient(vec3 base_color, float metallic, vec3
          metallic_diffuse(base_color, metallic) * (vec3(1.0f) - f0) * (dfg.z * diffuse_radiance);
 }
 
+// Multiple-scattering energy compensation for the split-sum (Fdez-Agüera, "A
+// Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting",
+// JCGT 8(1), 2019): the single-scattering lobe reflects E_ss = A + B of a
+// white environment, so E_ms = 1 − E_ss is what its paths scatter more than
+// once; those arrive as uniformly spread light, of the colour
+//   F_ms = FssEss·F_avg/(1 − E_ms·F_avg),  FssEss = f0·A + B,  F_avg = f0 + (1 − f0)/21,
+// and add F_ms·E_ms·L_diff to metallic_roughness_ambient. It brightens rough
+// metals towards what a multiple-scattering reference reflects; this
+// project's reference BRDF scatters once, so the path tracer does not.
+DUO_SHARED vec3 multiscatter_ambient(vec3 base_color, float metallic, vec3 dfg, vec3 diffuse_radiance) {
+  vec3 f0 = metallic_f0(base_color, metallic);
+  vec3 fss_ess = f0 * dfg.x + vec3(dfg.y);
+  float e_ms = 1.0f - (dfg.x + dfg.y);
+  vec3 f_avg = f0 + (vec3(1.0f) - f0) * (1.0f / 21.0f);
+  vec3 f_ms = fss_ess * f_avg / (vec3(1.0f) - f_avg * e_ms);
+  return f_ms * (e_ms * diffuse_radiance);
+}
+
+// Specular occlusion from ambient occlusion (Lagarde & de Rousiers, "Moving
+// Frostbite to Physically Based Rendering 3.0", SIGGRAPH 2014 course notes,
+// §4.10.2): the fraction of the specular lobe that an occlusion `ao` in
+// [0, 1] leaves open at view cosine n·wo for GGX α:
+//   SO = clamp((n·wo + ao)^(2^(−16α − 1)) − 1 + ao, 0, 1).
+DUO_SHARED float specular_occlusion(float n_dot_v, float ao, float alpha) {
+  return clamp(pow(max(n_dot_v + ao, 0.0f), exp2(-16.0f * alpha - 1.0f)) - 1.0f + ao, 0.0f, 1.0f);
+}
+
+// Real spherical harmonics of bands 0–2 at a unit direction d, index
+// k = l(l + 1) + m (Sloan, "Stupid Spherical Harmonics (SH) Tricks", GDC 2008).
+DUO_SHARED float sh9_basis(int k, vec3 d) {
+  if (k == 0) return 0.282095f;
+  if (k == 1) return 0.488603f * d.y;
+  if (k == 2) return 0.488603f * d.z;
+  if (k == 3) return 0.488603f * d.x;
+  if (k == 4) return 1.092548f * d.x * d.y;
+  if (k == 5) return 1.092548f * d.y * d.z;
+  if (k == 6) return 0.315392f * (3.0f * d.z * d.z - 1.0f);
+  if (k == 7) return 1.092548f * d.x * d.z;
+  return 0.546274f * (d.x * d.x - d.y * d.y);
+}
+
+// The diffuse radiance E(n)/π from its nine coefficients
+// (raster/ibl/prefiltered_environment.h), clamped at 0 (a band-limited
+// irradiance can ring below it opposite a bright, small source).
+DUO_SHARED vec3 sh9_radiance(vec3 c[9], vec3 n) {
+  vec3 sum = vec3(0.0f);
+  for (int k = 0; k < 9; ++k) sum += c[k] * sh9_basis(k, n);
+  return max(sum, vec3(0.0f));
+}
+
 // Equirectangular (latitude-longitude) maps, one convention for both backends,
 // for a unit world direction d and the map's rotation about +y (radians):
 //   d' = d rotated by -rotation about +y (the map turns with +rotation),

@@ -319,7 +319,16 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   shader.set("u_ambient_occlusion_on", extras.ambient_occlusion != 0);
   glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION), extras.reflection);
   shader.set("u_reflection_on", extras.reflection != 0);
-  if (content.metallic_roughness) glBindTextureUnit(GLuint(DUO_UNIT_DFG), dfg_texture());
+  if (content.metallic_roughness) {
+    glBindTextureUnit(GLuint(DUO_UNIT_DFG), dfg_texture());
+    glBindTextureUnit(GLuint(DUO_UNIT_IBL_CUBE), extras.ibl.cube);
+    shader.set("u_ibl_mode", extras.ibl.mode);
+    shader.set("u_ibl_max_lod", float(extras.ibl.levels - 1));
+    for (std::size_t k = 0; k < extras.ibl.sh.size(); ++k)
+      shader.set(("u_ibl_sh[" + std::to_string(k) + "]").c_str(), extras.ibl.sh[k]);
+    shader.set("u_ibl_multiscatter", extras.ibl.multiscatter);
+    shader.set("u_ibl_specular_occlusion", extras.ibl.specular_occlusion && extras.ambient_occlusion != 0);
+  }
   glUseProgram(shader.get());
   glBindVertexArray(no_vertices_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -330,6 +339,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glBindTextureUnit(GLuint(DUO_UNIT_AMBIENT_OCCLUSION), 0);
   glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION), 0);
   glBindTextureUnit(GLuint(DUO_UNIT_DFG), 0);
+  glBindTextureUnit(GLuint(DUO_UNIT_IBL_CUBE), 0);
   for (GLuint unit : {compare_2d, compare_cube}) {
     glBindTextureUnit(unit, 0);
     glBindSampler(unit, 0);

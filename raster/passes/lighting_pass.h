@@ -36,6 +36,7 @@
 
 #include "common/scene/scene.h"
 #include "raster/gl/program.h"
+#include "raster/ibl/ibl_technique.h"
 #include "raster/passes/gbuffer_pass.h"
 #include "raster/passes/moment_pass.h"
 #include "raster/passes/shadow_pass.h"
@@ -69,6 +70,8 @@ struct LightingExtras {
   // A mirror in the scene (raster/reflection/reflection_frame.h): RGBA32F at the
   // G-buffer's size, each mirror pixel's radiance, used as its beauty.
   GLuint reflection = 0;
+  // Metallic-roughness frames: the IBL technique's environment (raster/ibl/ibl_technique.h).
+  IblLighting ibl;
 };
 
 // The program comes in variants, one per shadow configuration (filter,

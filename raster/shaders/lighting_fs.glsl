@@ -29,6 +29,13 @@ layout(binding = DUO_UNIT_REFLECTION) uniform sampler2D u_reflection;
 uniform bool u_reflection_on;          // false: mirrors reflect the environment analytically
 // The split-sum's environment-BRDF table (A, B, C) by (n·wo, roughness): common/shading/dfg_table.h.
 layout(binding = DUO_UNIT_DFG) uniform sampler2D u_dfg;
+// The IBL technique's environment for metallic-roughness surfaces (raster/ibl/ibl_technique.h).
+uniform int u_ibl_mode;                 // DUO_IBL_MEAN or DUO_IBL_SPLIT_SUM
+layout(binding = DUO_UNIT_IBL_CUBE) uniform samplerCube u_ibl_cube;  // split-sum: mip m = roughness m/u_ibl_max_lod
+uniform float u_ibl_max_lod;            // the cube's mip levels − 1
+uniform vec3 u_ibl_sh[9];               // split-sum: the diffuse radiance's SH9 coefficients
+uniform bool u_ibl_multiscatter;        // add multiscatter_ambient
+uniform bool u_ibl_specular_occlusion;  // scale the specular term by specular_occlusion(ao)
 
 uniform int u_light_count;
 uniform LightParams u_lights[DUO_MAX_LIGHTS];
@@ -72,12 +79,32 @@ vec3 dfg(float n_dot_v, float roughness) {
   return texture(u_dfg, vec2(clamp(n_dot_v, 0.0, 1.0), roughness)).rgb;
 }
 
-// The split-sum's specular radiance along the reflected direction r for a
-// perceptual roughness: the environment itself for a smooth surface (a
-// mirror), its mean for a rough one (exact under a constant environment).
+// L_spec along the reflected direction r for a perceptual roughness: the
+// environment itself for a smooth surface (a mirror), else the technique's
+// prefiltered cube or the environment's mean.
 vec3 specular_environment(vec3 r, float roughness) {
   if (roughness * roughness < DUO_SMOOTH_ALPHA) return frame_environment(r);
+  if (u_ibl_mode == DUO_IBL_SPLIT_SUM) return textureLod(u_ibl_cube, r, roughness * u_ibl_max_lod).rgb;
   return u_ambient;
+}
+
+// L_diff about the unit normal n: the technique's SH9 irradiance over π, or the environment's mean.
+vec3 diffuse_environment(vec3 n) {
+  if (u_ibl_mode == DUO_IBL_SPLIT_SUM) return sh9_radiance(u_ibl_sh, n);
+  return u_ambient;
+}
+
+// The ambient term of a metallic-roughness surface (metallic x, roughness y
+// of `parameters`) with occlusion ao of its diffuse part.
+vec3 metallic_roughness_environment(vec3 base_color, vec2 parameters, vec3 n, vec3 wo, float ao) {
+  float n_v = dot(n, wo);
+  vec3 table = dfg(n_v, parameters.y);
+  vec3 diffuse = ao * diffuse_environment(n);
+  float open = u_ibl_specular_occlusion ? specular_occlusion(n_v, ao, parameters.y * parameters.y) : 1.0;
+  vec3 radiance = metallic_roughness_ambient(base_color, parameters.x, table,
+                                             open * specular_environment(reflect(-wo, n), parameters.y), diffuse);
+  if (u_ibl_multiscatter) radiance += multiscatter_ambient(base_color, parameters.x, table, diffuse);
+  return radiance;
 }
 
 // The visibility of map `s` (light i's, or one of its cascades), by the configured filter.
@@ -189,8 +216,7 @@ void main() {
   else if (DUO_FRAME_PHONG && material == DUO_MATERIAL_PHONG)
     radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
   else if (DUO_FRAME_METALLIC_ROUGHNESS && material == DUO_MATERIAL_METALLIC_ROUGHNESS)
-    radiance = direct + metallic_roughness_ambient(albedo, specular.x, dfg(dot(n, wo), specular.y),
-                                                   specular_environment(reflect(-wo, n), specular.y), ao * u_ambient);
+    radiance = direct + metallic_roughness_environment(albedo, specular.xy, n, wo, ao);
   else if (DUO_FRAME_MIRROR && material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
                                : mirror_ambient(albedo, frame_environment(reflect(-wo, n)));

@@ -29,7 +29,11 @@ const int DUO_MATERIAL_DARK_BACK = 1073741824;  // 2^30
 // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS (GL 4.5 §7.10; at least 80), which
 // RenderDevice checks against DUO_UNIT_COUNT at start-up; how many one stage
 // reads at once (at most GL_MAX_TEXTURE_IMAGE_UNITS, at least 16; the lighting
-// pass reads 11) the linker checks.
+// pass reads 13) the linker checks.
+// The image-based lighting of metallic-roughness surfaces (raster/ibl/ibl_technique.h).
+const int DUO_IBL_MEAN = 0;       // the environment's mean radiance for diffuse and specular
+const int DUO_IBL_SPLIT_SUM = 1;  // the prefiltered cube (specular) and SH9 irradiance (diffuse)
+
 const int DUO_UNIT_GBUFFER = 0;              // 0-3, + DUO_GBUFFER_*; 4: the msaa unpack's depth
 const int DUO_UNIT_SHADOW_2D = 6;            // sampler2DArray: one layer per directional or spot light
 const int DUO_UNIT_SHADOW_CUBE = 7;          // samplerCubeArray: one cube per point or area light (and wide spot)
@@ -48,7 +52,8 @@ const int DUO_UNIT_AO_BAKE_MAPS = 20;        // AO bake: sampler2DArray, the bat
 const int DUO_UNIT_AO_BAKE_SUMS = 21;        // AO bake: sampler2D RGBA32F, (Σ V·cos, Σ cos, batches, 0) per bake point
 const int DUO_UNIT_AO_BAKE_LIGHTMAP = 22;    // AO bake: sampler2D R32F, the dilated lightmap, bilinear
 const int DUO_UNIT_DFG = 23;                 // sampler2D: RGB32F, the environment-BRDF table (common/shading/dfg_table.h), bilinear
-const int DUO_UNIT_COUNT = 24;               // one past the highest unit
+const int DUO_UNIT_IBL_CUBE = 24;            // samplerCube: RGB32F, the split-sum's prefiltered environment, a roughness per mip
+const int DUO_UNIT_COUNT = 25;               // one past the highest unit
 
 // Outputs of the resolve pass, in draw-buffer order: the image-size targets
 // readback copies (raster/passes/readback.h), each the block mean of its

@@ -69,12 +69,14 @@ TEST(FrameGraph, TheFrameCullsTheReflectionPassWithoutAMirror) {
     const SupersamplingOptions supersampling = SupersamplingOptions::read(settings);
     const AoOptions ao = AoOptions::read(settings);
     const ReflectionOptions reflection = ReflectionOptions::read(settings);
+    const IblOptions ibl = IblOptions::read(settings);
     const CameraDepth depth = CameraDepth::read(settings);
     const RenderDevice::Session session(device);
     const GpuScene gpu(scene);
     gl::PassTimer timer;
     Frame f{.scene = scene, .gpu_scene = gpu, .bounds = scene.bounds(), .shadow_options = shadow,
-            .supersampling = supersampling, .ao_options = ao, .reflection_options = reflection, .camera_depth = depth,
+            .supersampling = supersampling, .ao_options = ao, .reflection_options = reflection, .ibl_options = ibl,
+            .camera_depth = depth,
             .world_origin = {}, .aa = supersampling.block(), .device = device, .errors = device.errors(), .timer = timer};
     FrameGraph graph;
     add_frame_passes(graph, f);
@@ -87,6 +89,9 @@ TEST(FrameGraph, TheFrameCullsTheReflectionPassWithoutAMirror) {
   Scene mirrored = plain;
   mirrored.materials.front().type = MaterialType::Mirror;
   EXPECT_EQ(plan(mirrored, {}), (Names{"gbuffer", "shadows", "reflection", "lighting", "readback"}));
+  Scene metal = plain;  // the environment's image-based lighting runs for metallic-roughness frames only
+  metal.materials.front().type = MaterialType::MetallicRoughness;
+  EXPECT_EQ(plan(metal, {}), (Names{"gbuffer", "shadows", "ibl", "lighting", "readback"}));
 }
 
 }  // namespace
