@@ -28,6 +28,7 @@ add_executable(raster_tests
   supersampling_test.cpp
   target_cache_test.cpp
   phong_area_light_environment_test.cpp
+  metallic_roughness_raster_test.cpp
   test_scenes.cpp
 )
 target_link_libraries(raster_tests PRIVATE raster test_support GTest::gtest_main)
