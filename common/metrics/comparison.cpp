@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "common/render/channels.h"
@@ -27,7 +28,7 @@ const Image& zero_nonfinite(const Image& image, std::optional<Image>& copy, std:
   return out;
 }
 
-constexpr const char* kAnalyses[] = {"objectid", "shadow", "ao", "reflection", "noise"};
+constexpr const char* kAnalyses[] = {"objectid", "shadow", "ao", "reflection", "noise", "materials"};
 
 }  // namespace
 
@@ -57,6 +58,36 @@ MetricSelection MetricSelection::parse(const std::string& list) {
   }
   return selection;
 }
+
+namespace {
+
+// The beauty error over each material's pixels: the per-pixel metrics
+// recomputed on the material's part of the mask, FLIP as the mean of its map there.
+std::vector<MaterialError> material_errors(const MetricInput& input, const SceneDescription& scene,
+                                           const std::vector<float>& flip_map) {
+  std::map<std::string, std::vector<std::uint32_t>> ids_of;
+  for (const auto& [id, object] : scene.objects) ids_of[object.material].push_back(id);
+  std::vector<MaterialError> out;
+  for (const auto& [material, ids] : ids_of) {
+    PixelMask mask = objects_mask(input.reference, input.test, ids);
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = mask[i] && input.mask[i];
+    MaterialError e{material, mask_count(mask), {}};
+    if (e.pixels == 0) continue;
+    const MetricInput part{input.reference, input.test, mask, input.pixels_per_degree};
+    for (const MetricDefinition& metric : beauty_metrics())
+      if (metric.name == "mae" || metric.name == "rmse" || metric.name == "relmse")
+        e.metrics.emplace_back(metric.name, metric.compute(part).value);
+    if (!flip_map.empty()) {
+      double sum = 0.0;
+      for (std::size_t i = 0; i < mask.size(); ++i) sum += mask[i] ? double(flip_map[i]) : 0.0;
+      e.metrics.emplace_back("flip", sum / double(e.pixels));
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace
 
 bool MetricSelection::wants(const std::string& name) const {
   return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
@@ -113,6 +144,9 @@ Comparison compare_images(const Image& reference_in, const Image& test_in, const
       c.shadows = analyse_shadows(reference, test, mask, *scene);
   if (wanted.wants("ao")) c.ao = analyse_ao(reference, test, mask);
   if (wanted.wants("reflection")) c.reflection = analyse_reflection(reference, test, mask, options.pixels_per_degree);
+  if (wanted.wants("materials") && reference.has_channel(channels::objectid) && test.has_channel(channels::objectid))
+    if (const std::optional<SceneDescription> scene = read_scene_description(reference_in))
+      c.materials = material_errors(input, *scene, c.flip_map);
   if (wanted.wants("noise") && reference.has_channel("variance")) {
     const int v = reference.channel("variance");
     double variance = 0.0, squared = 0.0;

@@ -6,6 +6,9 @@
 //   shadow.<light>    shadow_artefacts.h, when both images have visibility channels
 //                     and the reference carries its scene description
 //   ao, reflection    ao_artefacts.h, when both images have the channels
+//   materials         mae, rmse, relmse and flip per material, over the mask's
+//                     pixels of the objects that have it (the reference's
+//                     scene description names them): e.g. one roughness each
 // Pixels with a non-finite value in either image are counted, zeroed for the
 // spatial filters and left out of the mask.
 #include <optional>
@@ -57,6 +60,13 @@ struct ReferenceNoise {
   bool within_floor = false;         // noise_corrected_mse ≤ mse_floor: the reference's noise is as large as the difference
 };
 
+// The beauty error over one material's pixels.
+struct MaterialError {
+  std::string material;
+  std::size_t pixels = 0;
+  std::vector<std::pair<std::string, double>> metrics;  // mae, rmse, relmse, flip (when computed)
+};
+
 struct Comparison {
   int width = 0, height = 0;
   MaskSummary mask;
@@ -69,6 +79,7 @@ struct Comparison {
   std::optional<AoErrors> ao;
   std::optional<ReflectionErrors> reflection;
   std::optional<ReferenceNoise> reference_noise;  // when the reference has a variance channel
+  std::vector<MaterialError> materials;  // by material name, those with compared pixels
 
   double beauty_value(const std::string& metric) const;  // InputError when unknown
 };

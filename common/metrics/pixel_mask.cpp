@@ -57,9 +57,6 @@ std::string MaskSpec::to_string() const {
   return "";
 }
 
-namespace {
-
-// Pixels whose object id, in both images, is one of `ids`.
 PixelMask objects_mask(const Image& reference, const Image& test, const std::vector<std::uint32_t>& ids) {
   PixelMask mask = same_object_mask(reference, test);
   const int c = reference.channel(channels::objectid);
@@ -70,8 +67,6 @@ PixelMask objects_mask(const Image& reference, const Image& test, const std::vec
     }
   return mask;
 }
-
-}  // namespace
 
 PixelMask build_mask(const MaskSpec& spec, const Image& reference, const Image& test) {
   const std::size_t n = std::size_t(reference.width()) * reference.height();

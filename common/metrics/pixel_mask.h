@@ -36,6 +36,9 @@ struct MaskSpec {
   std::string to_string() const;
 };
 
+// Pixels whose object id, in both images, is one of `ids`.
+PixelMask objects_mask(const Image& reference, const Image& test, const std::vector<std::uint32_t>& ids);
+
 // The mask a spec selects for this pair (never empty: every pixel is flagged or not).
 PixelMask build_mask(const MaskSpec& spec, const Image& reference, const Image& test);
 

@@ -58,6 +58,14 @@ Json comparison_json(const Comparison& c, const Image& reference, const Image& t
   j["beauty"] = Json::object();
   for (const auto& [name, value] : c.beauty) j["beauty"][name] = number(value);
   if (c.objectid_agreement) j["objectid_agreement"] = *c.objectid_agreement;
+  if (!c.materials.empty()) {
+    j["materials"] = Json::object();
+    for (const MaterialError& m : c.materials) {
+      Json& entry = j["materials"][m.material];
+      entry["pixels"] = m.pixels;
+      for (const auto& [name, value] : m.metrics) entry[name] = number(value);
+    }
+  }
   if (!c.shadows.empty()) {
     j["shadow"] = Json::object();
     for (const ShadowArtefacts& s : c.shadows)
@@ -95,6 +103,9 @@ Json comparison_json(const Comparison& c, const Image& reference, const Image& t
   for (const MetricDefinition& m : beauty_metrics()) definitions["beauty." + m.name] = m.formula;
   for (const auto& [key, text] : kShadowDefinitions) definitions["shadow." + key] = text;
   for (const auto& [key, text] : kAoDefinitions) definitions[key] = text;
+  definitions["materials"] =
+      "per material of the reference's scene description: beauty mae, rmse, relmse over its objects' compared "
+      "pixels, and flip as the mean of the FLIP map there";
   definitions["reference_noise.grey_mse"] = "mean of (grey_test − grey_reference)², grey = (R+G+B)/3, over the compared pixels";
   definitions["reference_noise.mse_floor"] =
       "mean of the reference's variance channel (variance of each pixel's mean of grey) over the compared pixels: "
@@ -140,6 +151,11 @@ std::string comparison_summary(const Comparison& c, const Image& reference, cons
   if (c.reflection)
     s += "reflection: flip " + format("%.4f", c.reflection->flip) + ", rmse " + format("%.4f", c.reflection->rmse) +
          " (glint-dominated) over " + std::to_string(c.reflection->pixels) + " reflective pixels\n";
+  for (const MaterialError& m : c.materials) {
+    s += "material " + m.material + " (" + std::to_string(m.pixels) + " px):";
+    for (const auto& [name, value] : m.metrics) s += " " + name + " " + format("%.5g", value);
+    s += "\n";
+  }
   if (c.reference_noise)
     s += "reference noise: grey MSE " + format("%.4g", c.reference_noise->grey_mse) + ", its floor " +
          format("%.4g", c.reference_noise->mse_floor) + ", noise-corrected " +

@@ -133,6 +133,49 @@ TEST(Masks, ByMaterialNeedsTheSceneDescriptionAndSelectsItsObjects) {
   EXPECT_THROW(compare_images(ref, test, {MaskSpec::parse("material=green")}), InputError);
 }
 
+TEST(MaterialsSection, EachMaterialsErrorIsOverItsOwnPixels) {
+  // Three objects, two sharing material "metal": the test is off by 0.1 on
+  // object 1 (metal) and 0.3 on object 2 (glass), exact on object 3 (metal).
+  // So metal's mae is 0.1 over its 6 pixels' 3 off (0.05), rmse √(3·0.01/6),
+  // glass's 0.3; and every number stays within the mask.
+  Scene scene;
+  scene.materials = {{"metal", MaterialType::Diffuse, glm::vec3(0.5f)}, {"glass", MaterialType::Diffuse, glm::vec3(0.2f)}};
+  for (std::uint32_t id : {1u, 2u, 3u}) {
+    TriangleMesh m;
+    m.name = "object" + std::to_string(id);
+    m.object_id = id;
+    m.material = id == 2 ? 1 : 0;
+    scene.meshes.push_back(m);
+  }
+  Image ref(9, 1, {"R", "G", "B", "objectid"});
+  for (int x = 0; x < 9; ++x) {
+    for (int c = 0; c < 3; ++c) ref.at(x, 0, c) = 0.5f;
+    ref.at(x, 0, 3) = float(x / 3 + 1);
+  }
+  Image test = ref;
+  for (int x = 0; x < 6; ++x)
+    for (int c = 0; c < 3; ++c) test.at(x, 0, c) += x < 3 ? 0.1f : 0.3f;
+  EXPECT_TRUE(compare_images(ref, test).materials.empty()) << "no scene description, no breakdown";
+  describe_scene(scene, ref);
+  const Comparison c = compare_images(ref, test);
+  ASSERT_EQ(c.materials.size(), 2u);
+  auto value = [](const MaterialError& m, const std::string& name) {
+    for (const auto& [key, v] : m.metrics)
+      if (key == name) return v;
+    return -1.0;
+  };
+  const MaterialError& glass = c.materials[0].material == "glass" ? c.materials[0] : c.materials[1];
+  const MaterialError& metal = c.materials[0].material == "metal" ? c.materials[0] : c.materials[1];
+  EXPECT_EQ(metal.pixels, 6u);
+  EXPECT_EQ(glass.pixels, 3u);
+  EXPECT_NEAR(value(metal, "mae"), 0.05, 1e-6);
+  EXPECT_NEAR(value(metal, "rmse"), std::sqrt(3 * 0.01 / 6), 1e-6);
+  EXPECT_NEAR(value(glass, "mae"), 0.3, 1e-6);
+  EXPECT_GT(value(glass, "flip"), value(metal, "flip"));
+  const Comparison only_metal = compare_images(ref, test, {MaskSpec::parse("material=metal")});
+  ASSERT_EQ(only_metal.materials.size(), 1u) << "a material outside the mask has no pixels to report";
+}
+
 TEST(Masks, FromAnImage) {
   const auto path = std::filesystem::temp_directory_path() / ("duo_mask_" + std::to_string(::getpid()) + ".exr");
   Image mask(10, 1, {"Y"});
