@@ -414,16 +414,43 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
   return scene;
 }
 
+namespace {
+
+// A glTF file named as the scene: the one shape, named after the file's stem
+// (its characters outside identifier() replaced by '_'), with the file's own
+// camera, lights and materials.
+Json gltf_scene_document(const Path& path) {
+  std::string name = path.stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  if (name.empty()) name = "asset";
+  return Json{{"format", "duorender-scene"},
+              {"version", 1},
+              {"shapes", Json::array({Json{{"type", "gltf"}, {"name", name}, {"file", path.filename().string()}}})}};
+}
+
+bool is_gltf(const Path& path) {
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".gltf" || extension == ".glb";
+}
+
+}  // namespace
+
 Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides) {
   if (!std::filesystem::is_regular_file(path))
     throw InputError(path.string() + ": " + (std::filesystem::exists(path) ? "not a regular file" : "no such file"));
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot be read");
   Json document;
-  try {
-    document = Json::parse(in);
-  } catch (const Json::exception& e) {  // syntax errors, and numbers such as 1e999 that overflow
-    throw InputError(path.string() + ": invalid JSON: " + e.what());
+  if (is_gltf(path)) {
+    document = gltf_scene_document(path);
+  } else {
+    std::ifstream in(path);
+    if (!in) throw InputError(path.string() + ": cannot be read");
+    try {
+      document = Json::parse(in);
+    } catch (const Json::exception& e) {  // syntax errors, and numbers such as 1e999 that overflow
+      throw InputError(path.string() + ": invalid JSON: " + e.what());
+    }
   }
   std::vector<SceneOverride> light_overrides;
   try {

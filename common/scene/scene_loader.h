@@ -39,7 +39,10 @@ std::string overridden_light(const SceneOverride& o);
 Scene parse_scene(const nlohmann::json& document, const std::filesystem::path& source,
                   const std::vector<SceneOverride>& light_overrides = {});
 
-// Reads, overrides and parses a scene file.
+// Reads, overrides and parses a scene file. A .gltf or .glb file is a scene
+// of its own: one gltf shape named after the file's stem, with the file's
+// camera, lights and materials (and the default black environment: --set
+// environment.… gives it one).
 Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});
 
 }  // namespace duo

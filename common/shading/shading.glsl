@@ -228,6 +228,18 @@ DUO_SHARED vec3 metallic_roughness_ambient(vec3 base_color, float metallic, vec3
          metallic_diffuse(base_color, metallic) * (vec3(1.0f) - f0) * (dfg.z * diffuse_radiance);
 }
 
+// The direction the split-sum reads its prefiltered radiance along for a
+// surface of GGX α: the lobe's dominant direction leans from the mirror
+// direction r towards the normal n as α grows, the off-specular peak that the
+// prefilter's n = v = r assumption loses (Lagarde & de Rousiers, "Moving
+// Frostbite to Physically Based Rendering 3.0", SIGGRAPH 2014 course notes,
+// §4.9.3, fitted to GGX):
+//   s = (1 − α)(√(1 − α) + α),  d = normalize(mix(n, r, s)).
+DUO_SHARED vec3 specular_dominant_direction(vec3 n, vec3 r, float alpha) {
+  float s = (1.0f - alpha) * (sqrt(1.0f - alpha) + alpha);
+  return normalize(mix(n, r, s));
+}
+
 // Multiple-scattering energy compensation for the split-sum (Fdez-Agüera, "A
 // Multiple-Scattering Microfacet Model for Real-Time Image-based Lighting",
 // JCGT 8(1), 2019): the single-scattering lobe reflects E_ss = A + B of a

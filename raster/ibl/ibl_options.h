@@ -17,6 +17,10 @@ struct IblOptions {
   // [ibl.size] split_sum: texels along a cube face's edge at roughness 0, a
   // power of two in 8…256. Default 64.
   int size = 64;
+  // [ibl.dominant_direction] split_sum: read the prefiltered cube along the
+  // GGX lobe's dominant direction (Lagarde & de Rousiers 2014), not the
+  // mirror direction. Default true, as Frostbite and Filament do.
+  bool dominant_direction = true;
   // [ibl.multiscatter] split_sum: add Fdez-Agüera's multiple-scattering term. Default false.
   bool multiscatter = false;
   // [ibl.specular_occlusion] split_sum: scale the specular term by Lagarde's

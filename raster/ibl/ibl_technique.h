@@ -31,6 +31,7 @@ struct IblLighting {
   GLuint cube = 0;                     // split-sum: the prefiltered cube, a roughness per mip
   int levels = 1;                      // its mip levels: mip m holds roughness m/(levels − 1)
   std::array<glm::vec3, 9> sh{};       // split-sum: the diffuse radiance's SH9 coefficients
+  bool dominant_direction = false;     // read L_spec along specular_dominant_direction, not the mirror direction
   bool multiscatter = false;           // add the multiple-scattering term (shading.glsl's multiscatter_ambient)
   bool specular_occlusion = false;     // scale L_spec by specular_occlusion from the AO technique's occlusion
 };

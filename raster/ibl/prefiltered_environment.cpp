@@ -32,6 +32,9 @@ CubeTexels texels_of(const CubeImage& cube) {
 
 // Environment samples per texel side of the base cube.
 constexpr int kSubsamples = 4;
+// GGX samples per prefiltered texel (filtered importance sampling reads the
+// source at the level whose texels match each sample's solid angle).
+constexpr int kPrefilterSamples = 128;
 
 // Half the size: each texel the solid-angle-weighted mean of its 2 × 2 children.
 CubeImage downsample(const CubeImage& cube) {
@@ -58,29 +61,74 @@ CubeImage downsample(const CubeImage& cube) {
 
 }  // namespace
 
-CubeImage prefilter_level(const CubeImage& source, float roughness) {
-  const CubeTexels from = texels_of(source);
+namespace {
+
+// The bilinear lookup of one level along unit d, within the face d selects
+// (clamped at its edges: the coarse levels are smooth where faces meet).
+glm::vec3 bilinear(const CubeImage& c, glm::vec3 d) {
+  float s = 0.0f, t = 0.0f;
+  const int face = cube_face(d, s, t);
+  const float x = std::clamp(s * float(c.size) - 0.5f, 0.0f, float(c.size - 1));
+  const float y = std::clamp(t * float(c.size) - 0.5f, 0.0f, float(c.size - 1));
+  const int x0 = std::min(int(x), c.size - 1), y0 = std::min(int(y), c.size - 1);
+  const int x1 = std::min(x0 + 1, c.size - 1), y1 = std::min(y0 + 1, c.size - 1);
+  const float fx = x - float(x0), fy = y - float(y0);
+  const glm::vec3 bottom = glm::mix(c.texel(face, x0, y0), c.texel(face, x1, y0), fx);
+  const glm::vec3 top = glm::mix(c.texel(face, x0, y1), c.texel(face, x1, y1), fx);
+  return glm::mix(bottom, top, fy);
+}
+
+// The chain's radiance along d at a fractional level (trilinear).
+glm::vec3 trilinear(const std::vector<CubeImage>& chain, glm::vec3 d, float lod) {
+  const float clamped = std::clamp(lod, 0.0f, float(chain.size() - 1));
+  const int k = std::min(int(clamped), int(chain.size()) - 1);
+  const int next = std::min(k + 1, int(chain.size()) - 1);
+  return glm::mix(bilinear(chain[std::size_t(k)], d), bilinear(chain[std::size_t(next)], d), clamped - float(k));
+}
+
+// The i-th of n points of the Hammersley set (van der Corput in base 2).
+glm::vec2 hammersley(std::uint32_t i, std::uint32_t n) {
+  std::uint32_t bits = i;
+  bits = (bits << 16u) | (bits >> 16u);
+  bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+  bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+  bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+  bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+  return {(float(i) + 0.5f) / float(n), float(bits) * 0x1p-32f};
+}
+
+}  // namespace
+
+CubeImage prefilter_level(const std::vector<CubeImage>& chain, int size, float roughness) {
   const float alpha = roughness * roughness;
+  const double texel_solid_angle = 4.0 * 3.14159265358979 / (6.0 * double(chain.front().size) * chain.front().size);
   CubeImage out;
-  out.size = source.size;
-  const int n = source.size;
-  for (auto& face : out.faces) face.assign(std::size_t(n) * std::size_t(n), glm::vec3(0.0f));
-  tbb::parallel_for(0, 6 * n, [&](int row) {  // one texel row of one face per task
-    const int face = row / n, j = row % n;
-    for (int i = 0; i < n; ++i) {
-      const glm::vec3 r = cube_direction(face, (float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n));
+  out.size = size;
+  for (auto& face : out.faces) face.assign(std::size_t(size) * std::size_t(size), glm::vec3(0.0f));
+  tbb::parallel_for(0, 6 * size, [&](int row) {  // one texel row of one face per task
+    const int face = row / size, j = row % size;
+    for (int i = 0; i < size; ++i) {
+      const glm::vec3 r = cube_direction(face, (float(i) + 0.5f) / float(size), (float(j) + 0.5f) / float(size));
+      // An orthonormal frame about r (Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 2017).
+      const float sign = std::copysign(1.0f, r.z), a = -1.0f / (sign + r.z), b = r.x * r.y * a;
+      const glm::vec3 tx(1.0f + sign * r.x * r.x * a, sign * b, -sign * r.x), ty(b, sign + r.y * r.y * a, -r.y);
       glm::dvec3 sum(0.0);
       double weight = 0.0;
-      for (std::size_t k = 0; k < from.direction.size(); ++k) {
-        const glm::vec3 l = from.direction[k];
+      for (int k = 0; k < kPrefilterSamples; ++k) {
+        const glm::vec2 u = hammersley(std::uint32_t(k), std::uint32_t(kPrefilterSamples));
+        const float cos_h = std::sqrt((1.0f - u.x) / (1.0f + (alpha * alpha - 1.0f) * u.x));  // h ∝ D(h)·(n·h)
+        const float sin_h = std::sqrt(std::max(0.0f, 1.0f - cos_h * cos_h)), phi = 2.0f * shading::DUO_PI * u.y;
+        const glm::vec3 h = sin_h * std::cos(phi) * tx + sin_h * std::sin(phi) * ty + cos_h * r;
+        const glm::vec3 l = 2.0f * glm::dot(r, h) * h - r;
         const float r_l = glm::dot(r, l);
         if (!(r_l > 0.0f)) continue;
-        const float r_h = glm::dot(r, glm::normalize(r + l));
-        const double w = double(shading::ggx_distribution(alpha, r_h)) * r_l * from.solid_angle[k];
-        sum += w * glm::dvec3(from.radiance[k]);
-        weight += w;
+        // l's density with n = v = r is D/4: the level whose texels match a sample's share of the lobe.
+        const double pdf = std::max(double(shading::ggx_distribution(alpha, cos_h)) / 4.0, 1e-12);
+        const float lod = float(0.5 * std::log2(1.0 / (double(kPrefilterSamples) * pdf * texel_solid_angle)) + 1.0);
+        sum += double(r_l) * glm::dvec3(trilinear(chain, glm::normalize(l), lod));
+        weight += r_l;
       }
-      out.faces[std::size_t(face)][std::size_t(j) * std::size_t(n) + std::size_t(i)] =
+      out.faces[std::size_t(face)][std::size_t(j) * std::size_t(size) + std::size_t(i)] =
           weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
     }
   });
@@ -105,13 +153,11 @@ std::array<glm::vec3, 9> irradiance_sh9(const CubeImage& cube) {
 PrefilteredEnvironment prefilter_environment(const Environment& environment, int size) {
   PrefilteredEnvironment p;
   const int levels = std::max(1, int(std::log2(double(size))) - 1);  // down to 4 × 4
-  CubeImage source = environment_to_cube(environment, size, kSubsamples);
-  p.sh = irradiance_sh9(source);
-  p.levels.push_back(source);
-  for (int m = 1; m < levels; ++m) {
-    source = downsample(source);
-    p.levels.push_back(prefilter_level(source, float(m) / float(levels - 1)));
-  }
+  std::vector<CubeImage> chain = {environment_to_cube(environment, size, kSubsamples)};
+  while (chain.back().size > 1) chain.push_back(downsample(chain.back()));
+  p.sh = irradiance_sh9(chain.front());
+  p.levels.push_back(chain.front());
+  for (int m = 1; m < levels; ++m) p.levels.push_back(prefilter_level(chain, size >> m, float(m) / float(levels - 1)));
   return p;
 }
 

@@ -5,10 +5,12 @@
 // - a cube map whose mip level m holds the environment prefiltered with the
 //   GGX lobe of perceptual roughness r_m = m/(levels − 1), under Karis's
 //   assumption n = v = R (the lobe about the reflected direction R):
-//     L_m(R) = Σ_l L(l)·D(α_m, R·h)·max(0, R·l)·dω_l / Σ_l D(α_m, R·h)·max(0, R·l)·dω_l,
-//   h = normalize(R + l), α_m = r_m², summed over the texels l of the
-//   environment's cube at level m's size (env_cube.h's solid-angle means at
-//   level 0, each level below the solid-angle mean of 2 × 2 texels above);
+//     L_m(R) = Σ_k L(l_k)·(R·l_k) / Σ_k (R·l_k),
+//   l_k = reflect(−R, h_k), h_k drawn ∝ D(α_m, ·)·cos about R (a Hammersley
+//   set), each read from the environment's mip chain (solid-angle means of
+//   2 × 2 texels) at the level whose texels match the sample's solid angle
+//   1/(N·pdf), pdf = D/4: filtered importance sampling (Křivánek & Colbert,
+//   "Real-time Shading with Filtered Importance Sampling", EGSR 2008);
 //   level 0 is the environment itself (a mirror);
 // - the irradiance as nine spherical-harmonic coefficients (Ramamoorthi &
 //   Hanrahan, "An Efficient Representation for Irradiance Environment Maps",
@@ -33,8 +35,9 @@ struct PrefilteredEnvironment {
 // `size` texels per face at level 0 (a power of two ≥ 8); levels down to 4 × 4.
 PrefilteredEnvironment prefilter_environment(const Environment& environment, int size);
 
-// One level by the sum above, from `source` (its texels' solid angles exact).
-CubeImage prefilter_level(const CubeImage& source, float roughness);
+// One level of `size` texels per face by the sum above, from the
+// environment's mip chain (chain[0] the base cube, each next half its size).
+CubeImage prefilter_level(const std::vector<CubeImage>& chain, int size, float roughness);
 
 // The nine coefficients of the diffuse radiance of `cube` (see above).
 std::array<glm::vec3, 9> irradiance_sh9(const CubeImage& cube);

@@ -1,7 +1,7 @@
 // The split-sum approximation (Karis, "Real Shading in Unreal Engine 4",
 // SIGGRAPH 2013 course notes): L_spec from the environment prefiltered with
 // the GGX lobe for the surface's roughness, read along the reflected
-// direction at mip roughness·(levels − 1); L_diff from nine spherical-harmonic
+// (or, by default, its dominant direction) at mip roughness·(levels − 1); L_diff from nine spherical-harmonic
 // coefficients of the irradiance (raster/ibl/prefiltered_environment.h).
 // Optionally Fdez-Agüera's multiple-scattering term and Lagarde's specular
 // occlusion (common/shading/shading.glsl).
@@ -11,6 +11,7 @@
 //
 // Parameters:
 //   ibl.size                int, default 64: cube texels per face edge at roughness 0 (power of two, 8…256)
+//   ibl.dominant_direction  bool, default true: read along the lobe's dominant direction (Lagarde 2014)
 //   ibl.multiscatter        bool, default false: add the multiple-scattering term
 //   ibl.specular_occlusion  bool, default false: scale L_spec by the specular occlusion of the AO technique's AO
 #include <chrono>
@@ -28,6 +29,8 @@ namespace {
 using Type = SettingSpec::Type;
 const SettingSpec kSize{.key = "ibl.size", .type = Type::Integer, .fallback = 64, .lo = 8, .hi = 256,
                         .unit = "texels", .doc = "split_sum: per side of each cube face at roughness 0 (a power of two)"};
+const SettingSpec kDominantDirection{.key = "ibl.dominant_direction", .type = Type::Flag, .fallback = true,
+                                     .doc = "split_sum: read the cube along the lobe's dominant direction (Lagarde 2014)"};
 const SettingSpec kMultiscatter{.key = "ibl.multiscatter", .type = Type::Flag, .fallback = false,
                                 .doc = "split_sum: add the multiple-scattering term (Fdez-Agüera 2019)"};
 const SettingSpec kSpecularOcclusion{.key = "ibl.specular_occlusion", .type = Type::Flag, .fallback = false,
@@ -64,6 +67,7 @@ void prepare(Frame& f) {
                              .cube = f.ibl_cube.get(),
                              .levels = int(prefiltered.levels.size()),
                              .sh = prefiltered.sh,
+                             .dominant_direction = f.ibl_options.dominant_direction,
                              .multiscatter = f.ibl_options.multiscatter,
                              .specular_occlusion = f.ibl_options.specular_occlusion};
 }
@@ -73,18 +77,21 @@ void prepare(Frame& f) {
 IblTechniqueType split_sum_ibl() {
   return {.name = "split_sum",
           .summary = "GGX-prefiltered cube map and SH9 irradiance with the DFG table (Karis 2013)",
-          .settings = [] { return std::vector<SettingSpec>{kSize, kMultiscatter, kSpecularOcclusion}; },
+          .settings = [] { return std::vector<SettingSpec>{kSize, kDominantDirection, kMultiscatter, kSpecularOcclusion}; },
           .read =
               [](Settings& s, IblOptions& o) {
                 o.size = read_setting(s, kSize).get<int>();
                 if ((o.size & (o.size - 1)) != 0)
                   throw InputError("--set ibl.size=" + std::to_string(o.size) + ": must be a power of two");
+                o.dominant_direction = read_setting(s, kDominantDirection).get<bool>();
                 o.multiscatter = read_setting(s, kMultiscatter).get<bool>();
                 o.specular_occlusion = read_setting(s, kSpecularOcclusion).get<bool>();
               },
           .describe =
               [](const IblOptions& o) {
-                return "split_sum size=" + std::to_string(o.size) + (o.multiscatter ? " multiscatter" : "") +
+                return "split_sum size=" + std::to_string(o.size) +
+                       (o.dominant_direction ? " dominant_direction" : " mirror_direction") +
+                       (o.multiscatter ? " multiscatter" : "") +
                        (o.specular_occlusion ? " specular_occlusion" : "");
               },
           .prepare = prepare};

@@ -326,6 +326,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
     shader.set("u_ibl_max_lod", float(extras.ibl.levels - 1));
     for (std::size_t k = 0; k < extras.ibl.sh.size(); ++k)
       shader.set(("u_ibl_sh[" + std::to_string(k) + "]").c_str(), extras.ibl.sh[k]);
+    shader.set("u_ibl_dominant_direction", extras.ibl.dominant_direction);
     shader.set("u_ibl_multiscatter", extras.ibl.multiscatter);
     shader.set("u_ibl_specular_occlusion", extras.ibl.specular_occlusion && extras.ambient_occlusion != 0);
   }

@@ -34,6 +34,7 @@ uniform int u_ibl_mode;                 // DUO_IBL_MEAN or DUO_IBL_SPLIT_SUM
 layout(binding = DUO_UNIT_IBL_CUBE) uniform samplerCube u_ibl_cube;  // split-sum: mip m = roughness m/u_ibl_max_lod
 uniform float u_ibl_max_lod;            // the cube's mip levels − 1
 uniform vec3 u_ibl_sh[9];               // split-sum: the diffuse radiance's SH9 coefficients
+uniform bool u_ibl_dominant_direction; // read L_spec along specular_dominant_direction
 uniform bool u_ibl_multiscatter;        // add multiscatter_ambient
 uniform bool u_ibl_specular_occlusion;  // scale the specular term by specular_occlusion(ao)
 
@@ -79,13 +80,15 @@ vec3 dfg(float n_dot_v, float roughness) {
   return texture(u_dfg, vec2(clamp(n_dot_v, 0.0, 1.0), roughness)).rgb;
 }
 
-// L_spec along the reflected direction r for a perceptual roughness: the
-// environment itself for a smooth surface (a mirror), else the technique's
-// prefiltered cube or the environment's mean.
-vec3 specular_environment(vec3 r, float roughness) {
-  if (roughness * roughness < DUO_SMOOTH_ALPHA) return frame_environment(r);
-  if (u_ibl_mode == DUO_IBL_SPLIT_SUM) return textureLod(u_ibl_cube, r, roughness * u_ibl_max_lod).rgb;
-  return u_ambient;
+// L_spec for the reflected direction r about the unit normal n and a
+// perceptual roughness: the environment itself for a smooth surface (a
+// mirror), else the technique's prefiltered cube or the environment's mean.
+vec3 specular_environment(vec3 n, vec3 r, float roughness) {
+  float alpha = roughness * roughness;
+  if (alpha < DUO_SMOOTH_ALPHA) return frame_environment(r);
+  if (u_ibl_mode != DUO_IBL_SPLIT_SUM) return u_ambient;
+  vec3 d = u_ibl_dominant_direction ? specular_dominant_direction(n, r, alpha) : r;
+  return textureLod(u_ibl_cube, d, roughness * u_ibl_max_lod).rgb;
 }
 
 // L_diff about the unit normal n: the technique's SH9 irradiance over π, or the environment's mean.
@@ -102,7 +105,7 @@ vec3 metallic_roughness_environment(vec3 base_color, vec2 parameters, vec3 n, ve
   vec3 diffuse = ao * diffuse_environment(n);
   float open = u_ibl_specular_occlusion ? specular_occlusion(n_v, ao, parameters.y * parameters.y) : 1.0;
   vec3 radiance = metallic_roughness_ambient(base_color, parameters.x, table,
-                                             open * specular_environment(reflect(-wo, n), parameters.y), diffuse);
+                                             open * specular_environment(n, reflect(-wo, n), parameters.y), diffuse);
   if (u_ibl_multiscatter) radiance += multiscatter_ambient(base_color, parameters.x, table, diffuse);
   return radiance;
 }
