@@ -273,6 +273,30 @@ TEST_F(GltfImport, ABlenderExportArrivesWithItsSunCameraAndParts) {
   EXPECT_NEAR(red.albedo.g, 0.1f, 1e-6f);
 }
 
+// A .glb named as the scene is a scene of its own: one shape named after the
+// file's stem (characters outside identifiers become '_'), the file's camera,
+// lights and materials, --set overrides included, and the import's errors name the file.
+TEST_F(GltfImport, AGltfFileIsASceneOfItsOwn) {
+  const fs::path asset = fs::path(DUO_SCENES_DIR).parent_path() / "tests/assets/lit-box.glb";
+  fs::copy_file(asset, dir / "my lit.box.glb");
+  const Scene scene = load_scene(dir / "my lit.box.glb", {{"lights.my_lit_box_sun.irradiance", "[1, 2, 3]"},
+                                                          {"environment", R"({"type": "constant", "radiance": [0.1, 0.1, 0.1]})"}});
+  ASSERT_EQ(scene.meshes.size(), 2u);
+  EXPECT_EQ(scene.meshes[1].name, "my_lit_box.box");
+  EXPECT_EQ(scene.materials[scene.meshes[1].material].type, MaterialType::MetallicRoughness);
+  EXPECT_EQ(scene.camera.width, 640) << "the file's camera";
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_NEAR(scene.lights[0].irradiance.b, 3.0f, 1e-6f) << "--set reaches the file's light";
+  EXPECT_NEAR(scene.environment.radiance.g, 0.1f, 1e-6f);
+  std::ofstream(dir / "broken.glb") << "not a glb";
+  try {
+    load_scene(dir / "broken.glb");
+    ADD_FAILURE() << "a broken .glb loads";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.glb"), std::string::npos) << e.what();
+  }
+}
+
 // A glTF camera: the scene's when it names one or has none of its own; the
 // size given, else 640 wide at the camera's aspect ratio.
 TEST_F(GltfImport, CamerasAreTheScenesWhenNamedOrWhenItHasNone) {

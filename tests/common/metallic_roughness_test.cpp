@@ -175,6 +175,44 @@ TEST(MetallicRoughness, WhiteDielectricAtNormalViewReflectsAtMostWhatArrives) {
   }
 }
 
+TEST(SplitSumTerms, MultiscatteringMakesAWhiteMetalReflectEverything) {
+  // With f0 = 1: F_avg = 1, FssEss = E_ss, so the two terms sum to
+  // E_ss + E_ss·E_ms/(1 − E_ms) = E_ss + E_ms = 1 under a white environment:
+  // the compensation's defining identity (Fdez-Agüera 2019, eq. 15), at any
+  // table entry. Bound: float rounding.
+  const shading::DfgTable& table = shading::DfgTable::get();
+  for (const int i : {0, 10, 31})
+    for (const int j : {4, 16, 31}) {
+      const glm::vec3 dfg = table.texel(i, j), white(1.0f);
+      const glm::vec3 single = shading::metallic_roughness_ambient(white, 1.0f, dfg, white, white);
+      const glm::vec3 multiple = shading::multiscatter_ambient(white, 1.0f, dfg, white);
+      EXPECT_LT(single.x, 1.0f - 1e-4f) << i << " " << j << ": single scattering alone loses some";
+      EXPECT_NEAR(single.x + multiple.x, 1.0f, 1e-5f) << i << " " << j;
+    }
+}
+
+TEST(SplitSumTerms, SpecularOcclusionAndDominantDirectionHaveTheirLimits) {
+  // Lagarde & de Rousiers' fits at their ends: an open surface (ao = 1) keeps
+  // all its specular light and a closed one (ao = 0) none; the dominant
+  // direction is the mirror direction on a smooth surface and the normal on
+  // the roughest (α = 1).
+  for (const float n_v : {0.1f, 0.5f, 1.0f})
+    for (const float alpha : {0.0f, 0.3f, 1.0f}) {
+      EXPECT_EQ(shading::specular_occlusion(n_v, 1.0f, alpha), 1.0f);
+      EXPECT_EQ(shading::specular_occlusion(n_v, 0.0f, alpha), 0.0f);
+      const float half = shading::specular_occlusion(n_v, 0.5f, alpha);
+      EXPECT_GT(half, 0.0f);
+      EXPECT_LT(half, 1.0f);
+    }
+  const glm::vec3 n(0, 0, 1), r = glm::normalize(glm::vec3(1, 0, 1));
+  const glm::vec3 smooth = shading::specular_dominant_direction(n, r, 0.0f);
+  const glm::vec3 rough = shading::specular_dominant_direction(n, r, 1.0f);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(smooth[c], r[c], 1e-6f);
+    EXPECT_NEAR(rough[c], n[c], 1e-6f);
+  }
+}
+
 TEST(DfgTable, MatchesNumericalIntegrationOfTheBrdf) {
   // The table's A and B (visible-normal estimator) against brute-force
   // quadrature of the shared BRDF at texel centres: a white metal reflects
