@@ -164,8 +164,8 @@ class WhittedIntegrator final : public Integrator {
     return shade(next, bvh_.bvh.intersect(next), depth + 1, rng, nullptr, rays);
   }
 
-  // Visibility of light i at s and its direct contribution to a diffuse or phong
-  // surface seen from unit direction wo.
+  // Visibility of light i at s and its direct contribution to a diffuse, phong
+  // or metallic-roughness surface seen from unit direction wo.
   void light(std::size_t i, const SurfacePoint& s, const Material& material, glm::vec3 wo, Rng& rng, RayCount& rays,
              float& visibility, glm::vec3& direct) const {
     const bool diffuse = material.type == MaterialType::Diffuse;
