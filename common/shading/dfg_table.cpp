@@ -61,7 +61,8 @@ glm::vec3 DfgTable::integrate(float n_dot_v, float roughness) {
 DfgTable::DfgTable() : texels_(std::size_t(kSize) * kSize) {
   // Each texel draws from its own seed, so the table is the same for any thread count.
   tbb::parallel_for(0, kSize * kSize, [this](int k) {
-    texels_[std::size_t(k)] = integrate((float(k % kSize) + 0.5f) / kSize, (float(k / kSize) + 0.5f) / kSize);
+    const int i = k % kSize, j = k / kSize;  // texel (i, j): μ along i, roughness along j
+    texels_[std::size_t(k)] = integrate((float(i) + 0.5f) / kSize, (float(j) + 0.5f) / kSize);
   });
 }
 

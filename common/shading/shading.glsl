@@ -284,7 +284,7 @@ DUO_SHARED float sh9_basis(int k, vec3 d) {
 // The diffuse radiance E(n)/π from its nine coefficients
 // (raster/ibl/prefiltered_environment.h), clamped at 0 (a band-limited
 // irradiance can ring below it opposite a bright, small source).
-DUO_SHARED vec3 sh9_radiance(vec3 c[9], vec3 n) {
+DUO_SHARED vec3 sh9_radiance(const vec3 c[9], vec3 n) {
   vec3 sum = vec3(0.0f);
   for (int k = 0; k < 9; ++k) sum += c[k] * sh9_basis(k, n);
   return max(sum, vec3(0.0f));
