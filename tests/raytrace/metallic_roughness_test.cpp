@@ -24,24 +24,32 @@ glm::vec3 normal_of(const Image& image, int x, int y) {
   return {value(image, x, y, "normal.X"), value(image, x, y, "normal.Y"), value(image, x, y, "normal.Z")};
 }
 
-// ∫ f(wi, wo) cos θi dωi of the shared BRDF (grey base colour b), by the
-// midpoint rule over 512 × 1024 (θ, φ) cells (measured converged to 1e-5 at
-// roughness ≥ 0.25 by common's DfgTable test).
-double directional_albedo(float b, float metallic, float roughness, double cos_o) {
-  const glm::vec3 n(0, 0, 1), wo(float(std::sqrt(std::max(0.0, 1 - cos_o * cos_o))), 0.0f, float(cos_o));
+// The midpoint rule for ∫ f(ω) dω over 512 × 1024 (θ, φ) cells of the hemisphere about +z, in double.
+template <class F>
+double hemisphere_integral(F f) {
   constexpr int nt = 512, np = 1024;
   double sum = 0;
   for (int i = 0; i < nt; ++i) {
     const double theta = (i + 0.5) * (M_PI / 2) / nt;
     for (int j = 0; j < np; ++j) {
       const double phi = (j + 0.5) * 2 * M_PI / np;
-      const glm::vec3 wi(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
-                         float(std::cos(theta)));
-      sum += double(shading::metallic_roughness_brdf(glm::vec3(b), metallic, roughness, n, wi, wo).x) * wi.z *
+      sum += f(glm::vec3(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
+                         float(std::cos(theta)))) *
              std::sin(theta);
     }
   }
   return sum * (M_PI / 2 / nt) * (2 * M_PI / np);
+}
+
+glm::vec3 view(double cos_o) { return {float(std::sqrt(std::max(0.0, 1 - cos_o * cos_o))), 0.0f, float(cos_o)}; }
+
+// ∫ f(wi, wo) cos θi dωi of the shared BRDF (grey base colour b) by the rule
+// above (measured converged to 1e-5 at roughness ≥ 0.25 by common's DfgTable test).
+double directional_albedo(float b, float metallic, float roughness, double cos_o) {
+  const glm::vec3 n(0, 0, 1), wo = view(cos_o);
+  return hemisphere_integral([&](glm::vec3 wi) {
+    return double(shading::metallic_roughness_brdf(glm::vec3(b), metallic, roughness, n, wi, wo).x) * wi.z;
+  });
 }
 
 TEST(MetallicRoughnessBsdf, MixturePdfIntegratesToOneLessTheLobeBelowTheHorizon) {
@@ -53,19 +61,8 @@ TEST(MetallicRoughnessBsdf, MixturePdfIntegratesToOneLessTheLobeBelowTheHorizon)
   const raytrace::Bsdf bsdf = raytrace::Bsdf::metallic_roughness(metallic_roughness(glm::vec3(0.8f), 0.5f, 0.7f));
   const glm::vec3 n(0, 0, 1);
   for (const double cos_o : {1.0, 0.3}) {
-    const glm::vec3 wo(float(std::sqrt(1 - cos_o * cos_o)), 0.0f, float(cos_o));
-    constexpr int nt = 512, np = 1024;
-    double sum = 0;
-    for (int i = 0; i < nt; ++i) {
-      const double theta = (i + 0.5) * (M_PI / 2) / nt;
-      for (int j = 0; j < np; ++j) {
-        const double phi = (j + 0.5) * 2 * M_PI / np;
-        const glm::vec3 wi(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
-                           float(std::cos(theta)));
-        sum += double(bsdf.pdf(n, wi, wo)) * std::sin(theta);
-      }
-    }
-    sum *= (M_PI / 2 / nt) * (2 * M_PI / np);
+    const glm::vec3 wo = view(cos_o);
+    const double sum = hemisphere_integral([&](glm::vec3 wi) { return double(bsdf.pdf(n, wi, wo)); });
     raytrace::Rng rng(7, 0, 0, 1);
     int lost = 0;
     constexpr int draws = 100000;
@@ -178,23 +175,12 @@ TEST(PathTracerMetallicRoughness, DirectLightMatchesWhittedUnderAnAreaLight) {
     const Scene scene = parse_scene(nlohmann::json::parse(text), "glossy_area.json");
     const Image path = render_with(scene, "pathtrace", {{"spp", 64}, {"pathtrace.max_depth", 1}}).image;
     const Image whitted = render_with(scene, "raytrace", {{"raytrace.light_samples", 64}}).image;
-    double sum = 0, sum2 = 0, peak = 0, mean = 0;
-    int n = 0;
-    for (int y = 0; y < 18; ++y)
-      for (int x = 0; x < 24; ++x) {
-        if (value(path, x, y, "objectid") != 1.0f) continue;
-        const double d = grey(beauty(path, x, y)) - grey(beauty(whitted, x, y));
-        sum += d, sum2 += d * d, ++n;
-        peak = std::max(peak, grey(beauty(whitted, x, y)));
-        mean += grey(beauty(whitted, x, y));
-      }
-    mean /= n;
-    const double diff = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - diff * diff) / n);
-    ASSERT_GT(n, 200);
-    EXPECT_GT(peak, 3 * mean) << material << ": the highlight is in view";
-    EXPECT_NEAR(diff, 0.0, 3 * se) << material;
+    const ObjectDifference d = object_difference(path, whitted);
+    ASSERT_GT(d.pixels, 200);
+    EXPECT_GT(d.reference_peak, 3 * d.reference_mean) << material << ": the highlight is in view";
+    EXPECT_NEAR(d.mean, 0.0, 3 * d.se) << material;
     RecordProperty(std::string("area_difference_metallic_") + (std::string(material).find("\"metallic\": 1") != std::string::npos ? "1" : "0"),
-                   std::to_string(diff) + " (se " + std::to_string(se) + ", mean " + std::to_string(mean) + ")");
+                   std::to_string(d.mean) + " (se " + std::to_string(d.se) + ", mean " + std::to_string(d.reference_mean) + ")");
   }
 }
 

@@ -175,23 +175,12 @@ TEST(PathTracerPhong, DirectLightMatchesWhittedUnderAnAreaLight) {
   const Scene scene = parse_scene(nlohmann::json::parse(text), "phong_area.json");
   const Image path = render_with(scene, "pathtrace", {{"spp", 64}, {"pathtrace.max_depth", 1}}).image;
   const Image whitted = render_with(scene, "raytrace", {{"raytrace.light_samples", 64}}).image;
-  double sum = 0, sum2 = 0, peak = 0, mean = 0;
-  int n = 0;
-  for (int y = 0; y < 18; ++y)
-    for (int x = 0; x < 24; ++x) {
-      if (value(path, x, y, "objectid") != 1.0f) continue;
-      const double d = grey(beauty(path, x, y)) - grey(beauty(whitted, x, y));
-      sum += d, sum2 += d * d, ++n;
-      peak = std::max(peak, grey(beauty(whitted, x, y)));
-      mean += grey(beauty(whitted, x, y));
-    }
-  mean /= n;
-  const double diff = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - diff * diff) / n);
-  ASSERT_GT(n, 200);
-  EXPECT_GT(peak, 3 * mean);  // the highlight is in view
-  EXPECT_NEAR(diff, 0.0, 3 * se);
-  RecordProperty("phong_area_difference", std::to_string(diff) + " (se " + std::to_string(se) + ", mean " +
-                                              std::to_string(mean) + ")");
+  const ObjectDifference d = object_difference(path, whitted);
+  ASSERT_GT(d.pixels, 200);
+  EXPECT_GT(d.reference_peak, 3 * d.reference_mean);  // the highlight is in view
+  EXPECT_NEAR(d.mean, 0.0, 3 * d.se);
+  RecordProperty("phong_area_difference", std::to_string(d.mean) + " (se " + std::to_string(d.se) + ", mean " +
+                                              std::to_string(d.reference_mean) + ")");
 }
 
 // --- the importance-sampled environment ---------------------------------------------

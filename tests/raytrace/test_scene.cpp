@@ -1,6 +1,7 @@
 #include "test_scene.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <utility>
@@ -85,6 +86,25 @@ Environment equirect_environment(int width, int height, const std::function<glm:
   environment.equirect = map;
   environment.rotation_deg = rotation_deg;
   return environment;
+}
+
+ObjectDifference object_difference(const Image& test, const Image& reference) {
+  auto grey = [](glm::vec3 v) { return (double(v.x) + v.y + v.z) / 3.0; };
+  ObjectDifference d;
+  double sum = 0, sum2 = 0;
+  for (int y = 0; y < test.height(); ++y)
+    for (int x = 0; x < test.width(); ++x) {
+      if (value(test, x, y, "objectid") != 1.0f) continue;
+      const double r = grey(beauty(reference, x, y)), diff = grey(beauty(test, x, y)) - r;
+      sum += diff, sum2 += diff * diff, ++d.pixels;
+      d.reference_peak = std::max(d.reference_peak, r);
+      d.reference_mean += r;
+    }
+  if (d.pixels == 0) return d;
+  d.reference_mean /= d.pixels;
+  d.mean = sum / d.pixels;
+  d.se = std::sqrt(std::max(0.0, sum2 / d.pixels - d.mean * d.mean) / d.pixels);
+  return d;
 }
 
 float value(const Image& image, int x, int y, const std::string& channel) {

@@ -41,6 +41,16 @@ Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent);
 Environment equirect_environment(int width, int height, const std::function<glm::vec3(int, int)>& texel,
                                  float rotation_deg = 0.0f);
 
+// The grey beauty difference test − reference over the pixels where the test
+// sees object 1: its mean, the standard error of that mean (from the
+// differences' spread, so the image's own variation cancels), and the
+// reference's mean and peak grey there.
+struct ObjectDifference {
+  double mean = 0, se = 0, reference_mean = 0, reference_peak = 0;
+  int pixels = 0;
+};
+ObjectDifference object_difference(const Image& test, const Image& reference);
+
 // Channel value of pixel (x, y) by name.
 float value(const Image& image, int x, int y, const std::string& channel);
 glm::vec3 beauty(const Image& image, int x, int y);
