@@ -33,11 +33,30 @@ add_library(common_scene STATIC
   scene/area_light.cpp
   scene/environment.cpp
   shading/shading.cpp
-  shading/ggx_vndf.cpp
   shading/dfg_table.cpp
 )
 target_include_directories(common_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(common_scene PUBLIC common_image)
+target_link_libraries(common_scene PUBLIC common_image common_brdf)
+# The environment-BRDF table is integrated at build time (common/shading/dfg_table.h)
+# by a tool over the BRDF's own sampling code, common_brdf.
+add_library(common_brdf STATIC
+  shading/ggx_vndf.cpp
+  shading/dfg_integral.cpp
+)
+target_include_directories(common_brdf PUBLIC ${PROJECT_SOURCE_DIR})
+add_executable(make_dfg_table shading/make_dfg_table.cpp)
+target_link_libraries(make_dfg_table PRIVATE common_brdf TBB::tbb)
+set(DUO_DFG_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/dfg_table_data.inc)
+add_custom_command(
+  OUTPUT ${DUO_DFG_DATA}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND make_dfg_table > ${DUO_DFG_DATA}.tmp
+  COMMAND ${CMAKE_COMMAND} -E rename ${DUO_DFG_DATA}.tmp ${DUO_DFG_DATA}
+  DEPENDS make_dfg_table
+  COMMENT "Integrating the environment-BRDF table"
+  VERBATIM)
+target_sources(common_scene PRIVATE ${DUO_DFG_DATA})
+target_include_directories(common_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_library(common_render STATIC
   render/channels.cpp
   render/scene_description.cpp

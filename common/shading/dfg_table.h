@@ -28,7 +28,8 @@ class DfgTable {
   static constexpr int kSize = 32;            // texels along μ and along r
   static constexpr int kSamplesPerSide = 128;  // kSamplesPerSide² samples per texel
 
-  // The table, computed on first use (17 M BRDF samples: ~1 s of CPU), then shared.
+  // The table. Its texels are integrate()'s at the texel centres, computed
+  // at build time (17 M BRDF samples, ~1 s of CPU: common/shading/make_dfg_table.cpp).
   static const DfgTable& get();
   // (A, B, C) at texel (i, j), i along μ, j along r.
   glm::vec3 texel(int i, int j) const { return texels_[std::size_t(j) * kSize + std::size_t(i)]; }
@@ -37,7 +38,7 @@ class DfgTable {
   // Row-major, μ fastest: what the rasterizer uploads.
   const std::vector<glm::vec3>& texels() const { return texels_; }
 
-  // (A, B, C) at one (μ, r) by the table's own estimator.
+  // (A, B, C) at one (μ, r) by the table's own estimator (common/shading/dfg_integral.cpp).
   static glm::vec3 integrate(float n_dot_v, float roughness);
 
  private:

@@ -246,6 +246,18 @@ TEST(DfgTable, MatchesNumericalIntegrationOfTheBrdf) {
   }
 }
 
+TEST(DfgTable, TheBuiltTableIsTheEstimatorsExactly) {
+  // The texels are written at build time as hex floats; they must be what
+  // integrate() gives now, bit for bit (a stale table would not be).
+  const shading::DfgTable& table = shading::DfgTable::get();
+  constexpr int size = shading::DfgTable::kSize;
+  for (const int i : {0, 7, 31})
+    for (const int j : {0, 12, 31}) {
+      const glm::vec3 now = shading::DfgTable::integrate((float(i) + 0.5f) / size, (float(j) + 0.5f) / size);
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(table.texel(i, j)[c], now[c]) << i << " " << j << " " << c;
+    }
+}
+
 TEST(DfgTable, MirrorRowIsSchlicksFresnel) {
   // Roughness 0's row: A + B = 1 (a white mirror reflects all) and B = (1 − μ)⁵ exactly.
   const shading::DfgTable& table = shading::DfgTable::get();
