@@ -1,6 +1,7 @@
 #include "suite/suite_report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
@@ -231,6 +232,65 @@ std::string jobs_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& r
   return s + "</table>\n";
 }
 
+// a < b with runs of digits compared as numbers ("r2" before "r10").
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
+      const std::string x = a.substr(i, ie - i), y = b.substr(j, je - j);
+      if (x.size() != y.size()) return x.size() < y.size();  // no leading zeros in names that matter here
+      if (x != y) return x < y;
+      i = ie, j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i, ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+// The study's error metric per material where compare broke it down
+// (compare.json's materials.<name>.<metric>: e.g. one roughness per sphere),
+// one row per job; empty when no job has a breakdown.
+std::string material_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& records) {
+  const Group& g = a.group;
+  std::string metric = "flip";
+  for (const char* m : {"mae", "rmse", "relmse", "flip"})
+    if (g.error_metric.ends_with(std::string(".") + m)) metric = m;
+  const std::string prefix = "materials.", suffix = "." + metric;
+  std::vector<std::size_t> rows = g.identical;
+  for (const AnalysisPoint& p : g.points) rows.push_back(p.record);
+  std::sort(rows.begin(), rows.end());
+  std::vector<std::string> materials;
+  for (std::size_t i : rows)
+    for (const auto& [key, value] : records[i].metrics)
+      if (key.starts_with(prefix) && key.ends_with(suffix) && key.size() > prefix.size() + suffix.size()) {
+        const std::string material = key.substr(prefix.size(), key.size() - prefix.size() - suffix.size());
+        if (std::find(materials.begin(), materials.end(), material) == materials.end()) materials.push_back(material);
+      }
+  if (materials.empty()) return "";
+  std::sort(materials.begin(), materials.end(), natural_less);
+  std::string s = "<h3>By material</h3>\n<p class=\"hint-text\">" + esc(metric) +
+                  " over each material's pixels (<code>materials.&lt;name&gt;." + esc(metric) +
+                  "</code> of compare.json).</p>\n<div class=\"scroll\"><table class=\"materials\">\n<tr><th class=\"left\">"
+                  "configuration</th><th>cost (median)</th>";
+  for (const std::string& m : materials) s += "<th>" + esc(m) + "</th>";
+  s += "</tr>\n";
+  for (std::size_t i : rows) {
+    const SuiteRecord& r = records[i];
+    s += "<tr><td class=\"left\">" + esc(r.label) + "</td><td>" + ms(r.cost_ms.median) + "</td>";
+    for (const std::string& m : materials) {
+      const auto v = r.metrics.find(prefix + m + suffix);
+      s += v == r.metrics.end() ? "<td class=\"na\">&mdash;</td>" : "<td>" + num(v->second) + "</td>";
+    }
+    s += "</tr>\n";
+  }
+  return s + "</table></div>\n";
+}
+
 std::string group_section(std::size_t n, const GroupAnalysis& a, const SuiteReportInput& in) {
   const Group& g = a.group;
   std::vector<std::string> curves;
@@ -261,6 +321,7 @@ std::string group_section(std::size_t n, const GroupAnalysis& a, const SuiteRepo
        "most that.</p>\n<div class=\"scroll\">" + level_table(a, a.equal_error, false) + "</div>\n";
   s += "<h3>Crossover</h3>\n<p class=\"hint-text\">The first curve point whose error is at most the family's best "
        "within the same time.</p>\n<div class=\"scroll\">" + crossover_table(a) + "</div>\n";
+  s += material_table(a, in.records);
   s += "<h3>Every job</h3>\n<div class=\"scroll\">" + jobs_table(a, in.records) + "</div>\n";
   return s + "</section>\n";
 }

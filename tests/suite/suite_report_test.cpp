@@ -161,6 +161,26 @@ TEST_F(SuiteReport, EverySectionPerStudyAndScene) {
   EXPECT_NE(html.find("1 without a finite error or cost"), std::string::npos);
 }
 
+// Where compare broke the error down per material, a table gives the study's
+// metric per material and job, names in natural order (r2 before r10); a study
+// without a breakdown has none.
+TEST_F(SuiteReport, ByMaterialWhereCompareBrokeTheErrorDown) {
+  SuiteReportInput in = input();
+  for (SuiteRecord& r : in.records) {
+    if (r.study != "ao") continue;
+    r.error_metric = "beauty.flip";
+    r.metrics["materials.metal_r10.flip"] = 0.25;
+    r.metrics["materials.metal_r2.flip"] = 0.125;
+    r.metrics["materials.metal_r2.mae"] = 0.5;  // another metric: not this table's
+  }
+  const std::string html = suite_report_html(in);
+  EXPECT_EQ(count(html, "<h3>By material</h3>"), 1u) << "only the ao study has a breakdown";
+  EXPECT_NE(html.find("<th>cost (median)</th><th>metal_r2</th><th>metal_r10</th></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"left\">ssao · r=1</td><td>0.5&nbsp;ms</td><td>0.125</td><td>0.25</td></tr>"),
+            std::string::npos);
+  EXPECT_LT(html.find("<h3>By material</h3>"), html.rfind("<h3>Every job</h3>")) << "before the jobs of its section";
+}
+
 TEST_F(SuiteReport, StatesTheClockThatTimedTheRasterPasses) {
   SuiteReportInput in = input();
   const std::string wall = "raster passes timed by the wall clock closed by glFinish (raster.pass_clock=wall)";
