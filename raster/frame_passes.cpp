@@ -1,6 +1,5 @@
 #include "raster/frame_passes.h"
 
-#include <algorithm>
 #include <chrono>
 
 #include "raster/passes/pass_scope.h"
@@ -86,16 +85,13 @@ void add_frame_passes(FrameGraph& graph, Frame& f) {
   f.mirrors = scene_mirrors(f.scene);
   const bool mirrors = !f.mirrors.empty();
   // The environment's image-based lighting, for metallic-roughness surfaces only.
-  const bool metallic_roughness = std::any_of(f.scene.materials.begin(), f.scene.materials.end(), [](const Material& m) {
-    return m.type == MaterialType::MetallicRoughness;
-  });
   graph.add({"ibl", {"scene"}, {"ibl"}, [&f] {
                f.ibl_options.technique->prepare(f);
                f.ibl_ran = true;
              }});
   std::vector<std::string> lit_from = {"gbuffer", "shadows"};
   if (f.ao_options.enabled()) lit_from.push_back("ambient_occlusion");
-  if (metallic_roughness) lit_from.push_back("ibl");
+  if (f.scene.has_material(MaterialType::MetallicRoughness)) lit_from.push_back("ibl");
   if (mirrors) lit_from.push_back("reflection");
   graph.add({"lighting", lit_from, {"lighting"}, [&f] { lighting(f); }});
   if (f.aa > 1)

@@ -46,6 +46,12 @@ struct Scene {
     for (const TriangleMesh& m : meshes) b.extend(m.bounds());
     return b;
   }
+  // Whether any material is of `type` (a frame runs the passes its materials need).
+  bool has_material(MaterialType type) const {
+    for (const Material& m : materials)
+      if (m.type == type) return true;
+    return false;
+  }
   std::size_t triangle_count() const {
     std::size_t n = 0;
     for (const TriangleMesh& m : meshes) n += m.triangles.size();

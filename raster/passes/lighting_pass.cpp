@@ -74,11 +74,9 @@ FrameContent frame_content(const ShadowMaps& shadows, const Scene& scene) {
     c.maps_2d = c.maps_2d || view.kind == shared::DUO_SHADOW_2D;
     c.maps_cube = c.maps_cube || view.kind == shared::DUO_SHADOW_CUBE;
   }
-  for (const Material& m : scene.materials) {
-    c.phong = c.phong || m.type == MaterialType::Phong;
-    c.mirror = c.mirror || m.type == MaterialType::Mirror;
-    c.metallic_roughness = c.metallic_roughness || m.type == MaterialType::MetallicRoughness;
-  }
+  c.phong = scene.has_material(MaterialType::Phong);
+  c.mirror = scene.has_material(MaterialType::Mirror);
+  c.metallic_roughness = scene.has_material(MaterialType::MetallicRoughness);
   return c;
 }
 

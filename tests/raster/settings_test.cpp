@@ -75,6 +75,28 @@ TEST(RasterSettings, BadResolutionIsInputError) {
   }
 }
 
+TEST(RasterSettings, BadIblSettingsAreInputErrorsNamingTheKey) {
+  // The ibl.* settings are read for every frame (a scene without
+  // metallic-roughness materials runs no ibl pass, but a bad value is still
+  // a mistake), and another technique's setting is an unused key.
+  const std::vector<std::pair<std::string, nlohmann::json>> bad = {
+      {"ibl.size", 48}, {"ibl.size", 4}, {"ibl.size", 512}, {"ibl.technique", "prefiltered"}, {"ibl.multiscatter", 2}};
+  for (const auto& [key, value] : bad) {
+    Settings settings;
+    settings.set(key, value);
+    try {
+      render(small_scene(), settings);
+      FAIL() << key << "=" << value.dump() << " should be rejected";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  Settings settings;
+  settings.set("ibl.technique", "mean");
+  settings.set("ibl.size", 32);  // split_sum's
+  EXPECT_THROW(render(small_scene(), settings), InputError);
+}
+
 TEST(RasterSettings, NonNumericOffsetIsInputError) {
   Settings settings;
   settings.set("shadow.polygon_offset_factor", "steep");
