@@ -85,10 +85,7 @@ void add_frame_passes(FrameGraph& graph, Frame& f) {
   f.mirrors = scene_mirrors(f.scene);
   const bool mirrors = !f.mirrors.empty();
   // The environment's image-based lighting, for metallic-roughness surfaces only.
-  graph.add({"ibl", {"scene"}, {"ibl"}, [&f] {
-               f.ibl_options.technique->prepare(f);
-               f.ibl_ran = true;
-             }});
+  graph.add({"ibl", {"scene"}, {"ibl"}, [&f] { f.ibl_options.technique->prepare(f); }});
   std::vector<std::string> lit_from = {"gbuffer", "shadows"};
   if (f.ao_options.enabled()) lit_from.push_back("ambient_occlusion");
   if (f.scene.has_material(MaterialType::MetallicRoughness)) lit_from.push_back("ibl");

@@ -66,7 +66,6 @@ struct Frame {
   LightingExtras extras = {};          // what the lighting pass reads besides the G-buffer and maps
   gl::Texture ambient_occlusion = {};  // ambient_occlusion
   gl::Texture ibl_cube = {};           // ibl: the split-sum's prefiltered environment (extras.ibl reads it)
-  bool ibl_ran = false;                // ibl: the frame has metallic-roughness materials
   Reflection reflection = {};          // reflection
   Lighting lighting = {};              // lighting
   Resolved resolved = {};              // resolved

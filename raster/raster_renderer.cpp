@@ -156,7 +156,8 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();
-  if (frame_state.ibl_ran) result.image.metadata["raster.ibl"] = ibl_options.to_string();
+  if (scene.has_material(MaterialType::MetallicRoughness))  // the frames whose ibl pass ran
+    result.image.metadata["raster.ibl"] = ibl_options.to_string();
   result.image.metadata["raster.device"] = result.device;
   result.image.metadata["raster.pass_clock"] = gl::pass_clock_name(pass_clock);
   result.total_ms = ms_since(start);

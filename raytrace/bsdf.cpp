@@ -30,7 +30,7 @@ Bsdf Bsdf::of(const Material& m) {
   return lambertian(m.albedo);
 }
 
-bool Bsdf::smooth() const { return alpha_ < shading::DUO_SMOOTH_ALPHA; }
+bool Bsdf::smooth() const { return shading::mirror_lobe(alpha_); }
 
 bool Bsdf::reflects() const {
   // A metallic-roughness surface always reflects: its f0 is at least 0.04 (dielectric) or the base colour.

@@ -8,14 +8,6 @@
 #include "common/shading/shading.h"
 
 namespace duo::shading {
-namespace {
-
-float fifth_power(float x) {
-  const float x2 = x * x;
-  return x2 * x2 * x;
-}
-
-}  // namespace
 
 glm::vec3 DfgTable::integrate(float n_dot_v, float roughness) {
   const float mu = std::clamp(n_dot_v, 1e-4f, 1.0f);
@@ -31,28 +23,25 @@ glm::vec3 DfgTable::integrate(float n_dot_v, float roughness) {
   for (int y = 0; y < n; ++y) {
     for (int x = 0; x < n; ++x) {
       const glm::vec2 u((float(x) + jitter()) / n, (float(y) + jitter()) / n);
-      if (alpha >= DUO_SMOOTH_ALPHA) {
+      if (!mirror_lobe(alpha)) {
         const glm::vec3 h = sample_ggx_vndf(wo, alpha, u);
         const float wo_h = glm::dot(wo, h);
         const glm::vec3 wi = 2.0f * wo_h * h - wo;
         if (wi.z > 0.0f && wo_h > 0.0f) {
           const float weight = smith_g2(alpha, wi.z, wo.z) / smith_g1(alpha, wo.z);  // f·cos/pdf without F
-          const float m5 = fifth_power(1.0f - wo_h);
-          a += weight * (1.0f - m5);
-          b += weight * m5;
+          const glm::vec2 f = schlick_weights(wo_h);
+          a += weight * f.x;
+          b += weight * f.y;
         }
       }
       // Cosine-weighted wi: (1 − (1 − wo·h)⁵)/π·cos/pdf = 1 − (1 − wo·h)⁵.
       const float r = std::sqrt(u.x), phi = 2.0f * DUO_PI * u.y;
       const glm::vec3 wi(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u.x)));
-      c += 1.0f - fifth_power(1.0f - std::clamp(glm::dot(wo, glm::normalize(wi + wo)), 0.0f, 1.0f));
+      c += schlick_weights(glm::dot(wo, glm::normalize(wi + wo))).x;
     }
   }
   const double count = double(n) * n;
-  if (alpha < DUO_SMOOTH_ALPHA) {  // the mirror: F(μ) exactly
-    const float m5 = fifth_power(1.0f - mu);
-    return {1.0f - m5, m5, float(c / count)};
-  }
+  if (mirror_lobe(alpha)) return {schlick_weights(mu), float(c / count)};  // the mirror: F(μ) exactly
   return {float(a / count), float(b / count), float(c / count)};
 }
 

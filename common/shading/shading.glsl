@@ -162,6 +162,11 @@ DUO_SHARED vec3 phong_ambient(vec3 albedo, vec3 specular, vec3 environment) {
 // (the reflected direction, weighted by F(n·wo)).
 const float DUO_SMOOTH_ALPHA = 1e-3f;
 
+// Whether GGX α's lobe is that mirror.
+DUO_SHARED bool mirror_lobe(float alpha) {
+  return alpha < DUO_SMOOTH_ALPHA;
+}
+
 DUO_SHARED float ggx_distribution(float alpha, float n_h) {
   if (n_h <= 0.0f) return 0.0f;
   float a2 = alpha * alpha;
@@ -182,6 +187,15 @@ DUO_SHARED vec3 schlick_fresnel(vec3 f0, float cos_theta) {
   return f0 + (vec3(1.0f) - f0) * (m2 * m2 * m);
 }
 
+// Schlick's F(μ) as the weights of f0 and 1: F = f0·A + B with
+// A = 1 − (1 − μ)⁵, B = (1 − μ)⁵ (a mirror's row of the split-sum table).
+DUO_SHARED vec2 schlick_weights(float cos_theta) {
+  float m = 1.0f - clamp(cos_theta, 0.0f, 1.0f);
+  float m2 = m * m;
+  float m5 = m2 * m2 * m;
+  return vec2(1.0f - m5, m5);
+}
+
 DUO_SHARED vec3 metallic_f0(vec3 base_color, float metallic) {
   return mix(vec3(0.04f), base_color, metallic);
 }
@@ -200,7 +214,7 @@ DUO_SHARED vec3 metallic_roughness_brdf(vec3 base_color, float metallic, float r
   vec3 fresnel = schlick_fresnel(metallic_f0(base_color, metallic), dot(wo, h));
   vec3 diffuse = (vec3(1.0f) - fresnel) * metallic_diffuse(base_color, metallic) * (1.0f / DUO_PI);
   float alpha = roughness * roughness;
-  if (alpha < DUO_SMOOTH_ALPHA) return diffuse;
+  if (mirror_lobe(alpha)) return diffuse;
   return diffuse + fresnel * (ggx_distribution(alpha, dot(n, h)) * smith_visibility(alpha, n_l, n_v));
 }
 

@@ -10,26 +10,6 @@
 namespace duo::raster {
 namespace {
 
-// The texel centre directions and solid angles of a cube, face-major.
-struct CubeTexels {
-  std::vector<glm::vec3> direction;
-  std::vector<float> solid_angle;
-  std::vector<glm::vec3> radiance;
-};
-
-CubeTexels texels_of(const CubeImage& cube) {
-  CubeTexels t;
-  const int n = cube.size;
-  for (int face = 0; face < 6; ++face)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        t.direction.push_back(cube_direction(face, (float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n)));
-        t.solid_angle.push_back(float(cube_texel_solid_angle(n, i, j)));
-        t.radiance.push_back(cube.texel(face, i, j));
-      }
-  return t;
-}
-
 // Environment samples per texel side of the base cube.
 constexpr int kSubsamples = 4;
 // GGX samples per prefiltered texel (filtered importance sampling reads the
@@ -58,10 +38,6 @@ CubeImage downsample(const CubeImage& cube) {
   }
   return out;
 }
-
-}  // namespace
-
-namespace {
 
 // The bilinear lookup of one level along unit d, within the face d selects
 // (clamped at its edges: the coarse levels are smooth where faces meet).
@@ -97,8 +73,8 @@ glm::vec2 hammersley(std::uint32_t i, std::uint32_t n) {
   return {(float(i) + 0.5f) / float(n), float(bits) * 0x1p-32f};
 }
 
-}  // namespace
-
+// One level of `size` texels per face by the sum of prefiltered_environment.h,
+// from the environment's mip chain (chain[0] the base cube, each next half its size).
 CubeImage prefilter_level(const std::vector<CubeImage>& chain, int size, float roughness) {
   const float alpha = roughness * roughness;
   const double texel_solid_angle = 4.0 * 3.14159265358979 / (6.0 * double(chain.front().size) * chain.front().size);
@@ -135,14 +111,19 @@ CubeImage prefilter_level(const std::vector<CubeImage>& chain, int size, float r
   return out;
 }
 
+}  // namespace
+
 std::array<glm::vec3, 9> irradiance_sh9(const CubeImage& cube) {
-  const CubeTexels t = texels_of(cube);
   std::array<glm::dvec3, 9> sum{};
-  for (std::size_t k = 0; k < t.direction.size(); ++k) {
-    const glm::vec3 d = t.direction[k];
-    for (int c = 0; c < 9; ++c)
-      sum[std::size_t(c)] += double(shading::sh9_basis(c, d)) * t.solid_angle[k] * glm::dvec3(t.radiance[k]);
-  }
+  const int n = cube.size;
+  for (int face = 0; face < 6; ++face)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const glm::vec3 d = cube_direction(face, (float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n));
+        const auto solid_angle = float(cube_texel_solid_angle(n, i, j));
+        const glm::dvec3 radiance(cube.texel(face, i, j));
+        for (int c = 0; c < 9; ++c) sum[std::size_t(c)] += double(shading::sh9_basis(c, d)) * solid_angle * radiance;
+      }
   // Â_l/π per band: the clamped cosine's convolution, over π for radiance.
   constexpr std::array<double, 9> band = {1.0, 2.0 / 3, 2.0 / 3, 2.0 / 3, 0.25, 0.25, 0.25, 0.25, 0.25};
   std::array<glm::vec3, 9> out{};

@@ -35,10 +35,6 @@ struct PrefilteredEnvironment {
 // `size` texels per face at level 0 (a power of two ≥ 8); levels down to 4 × 4.
 PrefilteredEnvironment prefilter_environment(const Environment& environment, int size);
 
-// One level of `size` texels per face by the sum above, from the
-// environment's mip chain (chain[0] the base cube, each next half its size).
-CubeImage prefilter_level(const std::vector<CubeImage>& chain, int size, float roughness);
-
 // The nine coefficients of the diffuse radiance of `cube` (see above).
 std::array<glm::vec3, 9> irradiance_sh9(const CubeImage& cube);
 

@@ -85,7 +85,7 @@ vec3 dfg(float n_dot_v, float roughness) {
 // mirror), else the technique's prefiltered cube or the environment's mean.
 vec3 specular_environment(vec3 n, vec3 r, float roughness) {
   float alpha = roughness * roughness;
-  if (alpha < DUO_SMOOTH_ALPHA) return frame_environment(r);
+  if (mirror_lobe(alpha)) return frame_environment(r);
   if (u_ibl_mode != DUO_IBL_SPLIT_SUM) return u_ambient;
   vec3 d = u_ibl_dominant_direction ? specular_dominant_direction(n, r, alpha) : r;
   return textureLod(u_ibl_cube, d, roughness * u_ibl_max_lod).rgb;

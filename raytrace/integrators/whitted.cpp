@@ -127,9 +127,8 @@ class WhittedIntegrator final : public Integrator {
         const float mu = glm::dot(s.n, -ray.direction);
         glm::vec3 dfg = shading::DfgTable::get().lookup(mu, material.roughness);
         glm::vec3 specular = ambient_;
-        if (material.roughness * material.roughness < shading::DUO_SMOOTH_ALPHA) {  // a mirror: Schlick's F(μ) exactly
-          const float m5 = std::pow(1.0f - std::clamp(mu, 0.0f, 1.0f), 5.0f);
-          dfg = {1.0f - m5, m5, dfg.z};
+        if (shading::mirror_lobe(material.roughness * material.roughness)) {  // a mirror: Schlick's F(μ) exactly
+          dfg = glm::vec3(shading::schlick_weights(mu), dfg.z);
           specular = reflected(ray, s, depth, rng, rays);
           if (out)
             write3(*out, reflection_,

@@ -144,7 +144,9 @@ TEST(MetallicRoughness, WhiteMetalFurnaceLosesOnlyWhatSingleScatteringMisses) {
       const double e = directional_albedo(1.0f, 1.0f, roughness, cos_o, roughness < 0.3f ? 2048 : 512);
       RecordProperty("white_metal_" + std::to_string(cos_o) + "_" + std::to_string(roughness), std::to_string(e));
       EXPECT_LE(e, previous) << "cos_o " << cos_o << " roughness " << roughness;
-      if (roughness == 0.1f) EXPECT_GT(e, 0.99) << cos_o;
+      if (roughness == 0.1f) {
+        EXPECT_GT(e, 0.99) << cos_o;
+      }
       previous = e;
     }
     EXPECT_LT(previous, cos_o < 0.3 ? 0.7 : 0.95) << "rough metal loses energy at cos_o " << cos_o;

@@ -165,17 +165,7 @@ TEST(PathTracerMetallicRoughness, DirectLightMatchesWhittedUnderAnAreaLight) {
   // per-pixel difference within 3 of its standard errors.
   for (const char* material : {R"({"type": "metallic_roughness", "base_color": [0.5, 0.5, 0.5], "metallic": 0, "roughness": 0.3})",
                                R"({"type": "metallic_roughness", "base_color": [0.9, 0.9, 0.9], "metallic": 1, "roughness": 0.5})"}) {
-    const std::string text = std::string(R"({"format": "duorender-scene", "version": 1,
-      "camera": {"position": [0, 3, 6], "look_at": [0, 0, 1], "vfov_deg": 50, "width": 24, "height": 18},
-      "materials": {"glossy": )") + material + R"(},
-      "shapes": [{"type": "quad", "name": "floor", "material": "glossy",
-                  "corners": [[-6, 0, -6], [-6, 0, 6], [6, 0, 6], [6, 0, -6]]}],
-      "lights": [{"type": "area", "name": "panel", "radiance": [4, 4, 4],
-                  "corners": [[-1, 2, -1], [1, 2, -1], [1, 2, 1], [-1, 2, 1]]}]})";
-    const Scene scene = parse_scene(nlohmann::json::parse(text), "glossy_area.json");
-    const Image path = render_with(scene, "pathtrace", {{"spp", 64}, {"pathtrace.max_depth", 1}}).image;
-    const Image whitted = render_with(scene, "raytrace", {{"raytrace.light_samples", 64}}).image;
-    const ObjectDifference d = object_difference(path, whitted);
+    const ObjectDifference d = direct_light_path_against_whitted(nlohmann::json::parse(material));
     ASSERT_GT(d.pixels, 200);
     EXPECT_GT(d.reference_peak, 3 * d.reference_mean) << material << ": the highlight is in view";
     EXPECT_NEAR(d.mean, 0.0, 3 * d.se) << material;

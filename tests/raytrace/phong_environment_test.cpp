@@ -165,17 +165,8 @@ TEST(PathTracerPhong, DirectLightMatchesWhittedUnderAnAreaLight) {
   // light. The camera sees the panel's highlight on the floor. Bound: the mean
   // of the per-pixel difference within 3 of its standard errors (from the
   // differences' spread, so the image's own variation cancels).
-  const char* text = R"({"format": "duorender-scene", "version": 1,
-    "camera": {"position": [0, 3, 6], "look_at": [0, 0, 1], "vfov_deg": 50, "width": 24, "height": 18},
-    "materials": {"shiny": {"type": "phong", "albedo": [0.3, 0.3, 0.3], "specular": [0.6, 0.6, 0.6], "exponent": 32}},
-    "shapes": [{"type": "quad", "name": "floor", "material": "shiny",
-                "corners": [[-6, 0, -6], [-6, 0, 6], [6, 0, 6], [6, 0, -6]]}],
-    "lights": [{"type": "area", "name": "panel", "radiance": [4, 4, 4],
-                "corners": [[-1, 2, -1], [1, 2, -1], [1, 2, 1], [-1, 2, 1]]}]})";
-  const Scene scene = parse_scene(nlohmann::json::parse(text), "phong_area.json");
-  const Image path = render_with(scene, "pathtrace", {{"spp", 64}, {"pathtrace.max_depth", 1}}).image;
-  const Image whitted = render_with(scene, "raytrace", {{"raytrace.light_samples", 64}}).image;
-  const ObjectDifference d = object_difference(path, whitted);
+  const ObjectDifference d = direct_light_path_against_whitted(
+      {{"type", "phong"}, {"albedo", {0.3, 0.3, 0.3}}, {"specular", {0.6, 0.6, 0.6}}, {"exponent", 32}});
   ASSERT_GT(d.pixels, 200);
   EXPECT_GT(d.reference_peak, 3 * d.reference_mean);  // the highlight is in view
   EXPECT_NEAR(d.mean, 0.0, 3 * d.se);

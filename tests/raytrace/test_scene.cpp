@@ -6,6 +6,7 @@
 #include <memory>
 #include <utility>
 
+#include "common/scene/scene_loader.h"
 #include "raytrace/raytrace_renderer.h"
 
 namespace duo::test {
@@ -105,6 +106,21 @@ ObjectDifference object_difference(const Image& test, const Image& reference) {
   d.mean = sum / d.pixels;
   d.se = std::sqrt(std::max(0.0, sum2 / d.pixels - d.mean * d.mean) / d.pixels);
   return d;
+}
+
+ObjectDifference direct_light_path_against_whitted(const nlohmann::json& material) {
+  const nlohmann::json document = nlohmann::json::parse(R"({"format": "duorender-scene", "version": 1,
+    "camera": {"position": [0, 3, 6], "look_at": [0, 0, 1], "vfov_deg": 50, "width": 24, "height": 18},
+    "shapes": [{"type": "quad", "name": "floor", "material": "floor",
+                "corners": [[-6, 0, -6], [-6, 0, 6], [6, 0, 6], [6, 0, -6]]}],
+    "lights": [{"type": "area", "name": "panel", "radiance": [4, 4, 4],
+                "corners": [[-1, 2, -1], [1, 2, -1], [1, 2, 1], [-1, 2, 1]]}]})");
+  nlohmann::json with_material = document;
+  with_material["materials"] = {{"floor", material}};
+  const Scene scene = parse_scene(with_material, "area_floor.json");
+  const Image path = render_with(scene, "pathtrace", {{"spp", 64}, {"pathtrace.max_depth", 1}}).image;
+  const Image whitted = render_with(scene, "raytrace", {{"raytrace.light_samples", 64}}).image;
+  return object_difference(path, whitted);
 }
 
 float value(const Image& image, int x, int y, const std::string& channel) {

@@ -51,6 +51,12 @@ struct ObjectDifference {
 };
 ObjectDifference object_difference(const Image& test, const Image& reference);
 
+// A 12 × 12 floor of `material` (a scene-format material, JSON) under a 2 × 2
+// area light 2 up (radiance 4), its highlight in view of a 24 × 18 camera:
+// the path tracer's direct light (spp 64, max_depth 1: NEE + BSDF sampling
+// with MIS) against Whitted's NEE alone (64 light samples).
+ObjectDifference direct_light_path_against_whitted(const nlohmann::json& material);
+
 // Channel value of pixel (x, y) by name.
 float value(const Image& image, int x, int y, const std::string& channel);
 glm::vec3 beauty(const Image& image, int x, int y);
