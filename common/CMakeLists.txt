@@ -16,6 +16,7 @@ add_library(common_image STATIC
   image/image.cpp
   image/image_io.cpp
   image/rgb8_image.cpp
+  image/texture_image.cpp
 )
 target_include_directories(common_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(common_image PUBLIC common_util)
@@ -25,12 +26,15 @@ add_library(common_scene STATIC
   scene/gltf_import.cpp
   scene/imported_shapes.cpp
   scene/scene_json.cpp
+  scene/texture_json.cpp
   scene/overrides.cpp
   scene/obj_materials.cpp
   scene/shapes.cpp
   scene/mesh_check.cpp
   scene/translate.cpp
   scene/area_light.cpp
+  scene/tangents.cpp
+  scene/texture_lookup.cpp
   scene/environment.cpp
   shading/shading.cpp
   shading/dfg_table.cpp

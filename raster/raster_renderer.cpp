@@ -42,6 +42,11 @@ const SettingSpec kCameraRelative{.key = "raster.camera_relative", .type = Type:
 const SettingSpec kPassClock{.key = "raster.pass_clock", .type = Type::Name, .fallback = "wall",
                              .names = {"wall", "gpu_query"}, .doc = "how each pass is timed"};
 
+// Texture maps are mipmapped as their samplers ask; where they are, an
+// anisotropic footprint takes up to this many probes (EXT_texture_filter_anisotropic,
+// GL 4.6 §8.14.3), clamped to the driver's most.
+const SettingSpec kAnisotropy{.key = "texture.anisotropy", .type = Type::Real, .fallback = 16.0, .lo = 1.0, .hi = 16.0,
+                              .doc = "most probes of an anisotropic texture lookup (1: isotropic trilinear)"};
 
 void validate(const Scene& scene) {
   const std::string where = scene.source.empty() ? std::string("scene") : scene.source.string();
@@ -79,7 +84,7 @@ void require_frame_memory(const Scene& scene, const ShadowOptions& shadow, const
 
 }  // namespace
 
-std::vector<SettingSpec> frame_settings() { return {kCameraRelative, kPassClock}; }
+std::vector<SettingSpec> frame_settings() { return {kCameraRelative, kPassClock, kAnisotropy}; }
 
 RenderResult render(const Scene& world_scene, Settings& settings) {
   const Clock::time_point start = Clock::now();
@@ -91,6 +96,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   const IblOptions ibl_options = IblOptions::read(settings);
   const CameraDepth camera_depth = CameraDepth::read(settings);
   const bool camera_relative = read_setting(settings, kCameraRelative).get<bool>();
+  const auto anisotropy = read_setting(settings, kAnisotropy).get<float>();
   const gl::PassClock pass_clock =
       read_setting(settings, kPassClock).get<std::string>() == "wall" ? gl::PassClock::Wall : gl::PassClock::GpuQuery;
   // Samples per pixel side of the frame after the G-buffer: aa, or 2 for msaa = 4.
@@ -119,7 +125,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   gl::target_cache::begin_frame();  // the previous frame's targets are taken back by this one
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
-  const GpuScene gpu_scene(scene);
+  const GpuScene gpu_scene(scene, anisotropy);
   const Bounds3 bounds = scene.bounds();
 
   gl::PassTimer timer(pass_clock);
@@ -158,6 +164,9 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   if (reflection.radiance) result.image.metadata["raster.reflection"] = reflection_options.to_string();
   if (scene.has_material(MaterialType::MetallicRoughness))  // the frames whose ibl pass ran
     result.image.metadata["raster.ibl"] = ibl_options.to_string();
+  if (gpu_scene.maps().any())
+    result.image.metadata["raster.textures"] = "mipmapped as each sampler asks, anisotropy " +
+                                               std::to_string(int(gpu_scene.maps().anisotropy()));
   result.image.metadata["raster.device"] = result.device;
   result.image.metadata["raster.pass_clock"] = gl::pass_clock_name(pass_clock);
   result.total_ms = ms_since(start);

@@ -31,7 +31,7 @@ GpuMaterial gpu_material(const Material& material) {
           glm::vec4(0.0f)};
 }
 
-GpuScene::GpuScene(const Scene& scene) {
+GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotropy) {
   std::vector<GpuVertex> vertices;
   std::vector<std::uint32_t> indices;
   vertices.reserve(scene.triangle_count() * 3);
@@ -41,8 +41,15 @@ GpuScene::GpuScene(const Scene& scene) {
       throw InputError(scene.source.string() + ": more than 2^32 vertices");
     const auto base = std::uint32_t(vertices.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-      vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material});
+      vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material,
+                          mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i],
+                          mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i]});
     vertex_ranges_.emplace_back(base, std::uint32_t(vertices.size()));
+    const auto first = std::uint32_t(indices.size()), count = std::uint32_t(3 * mesh.triangles.size());
+    if (!runs_.empty() && runs_.back().material == mesh.material)
+      runs_.back().count += count;
+    else
+      runs_.push_back({mesh.material, first, count});
     for (glm::uvec3 t : mesh.triangles) {
       indices.insert(indices.end(), {base + t.x, base + t.y, base + t.z});
       zero_area_triangles_ += zero_area(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
@@ -85,6 +92,26 @@ GpuScene::GpuScene(const Scene& scene) {
   attribute(DUO_ATTRIBUTE_NORMAL, 3, GL_FLOAT, offsetof(GpuVertex, normal), false);
   attribute(DUO_ATTRIBUTE_OBJECT_ID, 1, GL_UNSIGNED_INT, offsetof(GpuVertex, object_id), true);
   attribute(DUO_ATTRIBUTE_MATERIAL, 1, GL_UNSIGNED_INT, offsetof(GpuVertex, material), true);
+  attribute(DUO_ATTRIBUTE_UV, 2, GL_FLOAT, offsetof(GpuVertex, uv), false);
+  attribute(DUO_ATTRIBUTE_TANGENT, 4, GL_FLOAT, offsetof(GpuVertex, tangent), false);
+}
+
+void GpuScene::draw_with_maps(const gl::Program& program) const {
+  if (!maps_.any()) {
+    program.set("u_maps", 0);
+    draw();
+    return;
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(shared::DUO_BINDING_MATERIALS), materials_.get());
+  glBindVertexArray(vertex_array_.get());
+  for (const IndexRun& run : runs_) {
+    if (run.count == 0) continue;
+    maps_.bind(run.material, program);
+    glDrawElements(GL_TRIANGLES, GLsizei(run.count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::uintptr_t(run.first) * sizeof(std::uint32_t)));
+  }
+  glBindVertexArray(0);
+  GpuMaterialMaps::unbind();
 }
 
 void GpuScene::draw() const {

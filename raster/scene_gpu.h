@@ -9,6 +9,8 @@
 
 #include "common/scene/scene.h"
 #include "raster/gl/object.h"
+#include "raster/gl/program.h"
+#include "raster/material_maps.h"
 
 namespace duo::raster {
 
@@ -18,6 +20,8 @@ struct GpuVertex {
   glm::vec3 normal;          // unit shading normal
   std::uint32_t object_id;   // TriangleMesh::object_id
   std::uint32_t material;    // index into the material buffer
+  glm::vec2 uv;              // TriangleMesh::uvs, 0 without
+  glm::vec4 tangent;         // TriangleMesh::tangents, 0 without
 };
 
 // One material as gbuffer_fs.glsl reads it (std430: three vec4).
@@ -32,12 +36,18 @@ GpuMaterial gpu_material(const Material& material);
 
 class GpuScene {
  public:
-  // Uploads the meshes and materials of a scene that passed validate_meshes
+  // Uploads the meshes, materials and texture maps (anisotropy: as
+  // GpuMaterialMaps takes it) of a scene that passed validate_meshes
   // (common/scene/mesh_check.h). Throws InputError past 2^32 vertices.
-  explicit GpuScene(const Scene& scene);
+  explicit GpuScene(const Scene& scene, float anisotropy = 1.0f);
 
   // Draws every triangle with the current program; binds the material buffer.
   void draw() const;
+  // The same with each material's texture maps bound for `program` (the
+  // G-buffer's): one draw per run of meshes with one material, in mesh order,
+  // so depth ties resolve as in draw(); a single draw() when no material has maps.
+  void draw_with_maps(const gl::Program& program) const;
+  const GpuMaterialMaps& maps() const { return maps_; }
   // The material table (GpuMaterial[]), for passes that read a pixel's
   // material by the G-buffer's material word.
   GLuint material_buffer() const { return materials_.get(); }
@@ -57,6 +67,11 @@ class GpuScene {
   GLsizei index_count_ = 0;
   std::uint64_t zero_area_triangles_ = 0;
   std::vector<glm::uvec2> vertex_ranges_;  // per mesh
+  struct IndexRun {
+    std::uint32_t material, first, count;  // [first, first + count) of the index buffer
+  };
+  std::vector<IndexRun> runs_;  // consecutive meshes of one material
+  GpuMaterialMaps maps_;
 };
 
 }  // namespace duo::raster

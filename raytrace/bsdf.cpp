@@ -16,7 +16,7 @@ Bsdf::Bsdf(Kind kind, glm::vec3 albedo, glm::vec3 specular, float exponent)
   }
 }
 
-Bsdf Bsdf::metallic_roughness(const Material& m) {
+Bsdf Bsdf::metallic_roughness(const SurfaceMaterial& m) {
   Bsdf b(Kind::MetallicRoughness, m.albedo, glm::vec3(0.0f), 0.0f);
   b.metallic_ = m.metallic;
   b.roughness_ = m.roughness;
@@ -24,7 +24,7 @@ Bsdf Bsdf::metallic_roughness(const Material& m) {
   return b;
 }
 
-Bsdf Bsdf::of(const Material& m) {
+Bsdf Bsdf::of(const SurfaceMaterial& m) {
   if (m.type == MaterialType::Phong) return phong(m);
   if (m.type == MaterialType::MetallicRoughness) return metallic_roughness(m);
   return lambertian(m.albedo);

@@ -41,12 +41,12 @@ class Bsdf {
  public:
   static Bsdf lambertian(glm::vec3 albedo) { return Bsdf(Kind::Lambertian, albedo, glm::vec3(0.0f), 0.0f); }
   // Material::albedo, specular, exponent of a phong material.
-  static Bsdf phong(const Material& m) { return Bsdf(Kind::Phong, m.albedo, m.specular, m.exponent); }
+  static Bsdf phong(const SurfaceMaterial& m) { return Bsdf(Kind::Phong, m.albedo, m.specular, m.exponent); }
   // Material::albedo (the base colour), metallic, roughness of a metallic_roughness material.
-  static Bsdf metallic_roughness(const Material& m);
+  static Bsdf metallic_roughness(const SurfaceMaterial& m);
   // The BSDF of a diffuse, phong or metallic_roughness material (an emitter's:
   // Lambertian of its albedo); mirrors are the integrators' own.
-  static Bsdf of(const Material& m);
+  static Bsdf of(const SurfaceMaterial& m);
 
   // Whether anything is reflected (the path may end at once otherwise).
   bool reflects() const;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/scene/texture_lookup.h"
+#include "common/shading/shading.h"
 #include "common/util/error.h"
 
 namespace duo::raytrace {
@@ -47,6 +49,26 @@ SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec
   s.n = length > 0.0f && std::isfinite(length) ? n / length : s.ng;  // opposing vertex normals can cancel
   if (glm::dot(s.n, direction) > 0.0f) s.n = -s.n;
   return s;
+}
+
+SurfaceMaterial material_at(const Scene& scene, const embree::Hit& hit, glm::vec3 direction, SurfacePoint& s) {
+  const TriangleMesh& mesh = scene.meshes[s.mesh];
+  const Material& material = scene.materials[mesh.material];
+  if (!material.textured()) return material;
+  const glm::uvec3 t = mesh.triangles[s.triangle];
+  const glm::vec3 b(1.0f - hit.u - hit.v, hit.u, hit.v);
+  const glm::vec2 uv = b.x * mesh.uvs[t.x] + b.y * mesh.uvs[t.y] + b.z * mesh.uvs[t.z];
+  if (material.normal_map) {
+    const glm::vec3 n = b.x * mesh.normals[t.x] + b.y * mesh.normals[t.y] + b.z * mesh.normals[t.z];
+    const glm::vec4 tangent = b.x * mesh.tangents[t.x] + b.y * mesh.tangents[t.y] + b.z * mesh.tangents[t.z];
+    const float length = glm::length(n);
+    if (length > 0.0f && std::isfinite(length)) {
+      const glm::vec3 texel(texture_lookup(material.normal_map, uv, false));
+      const glm::vec3 bent = shading::normal_from_map(n / length, tangent, texel, material.normal_map.scale);
+      s.n = glm::dot(bent, direction) > 0.0f ? -bent : bent;
+    }
+  }
+  return surface_material(material, uv);
 }
 
 }  // namespace duo::raytrace

@@ -64,6 +64,13 @@ inline glm::vec3 mirror_direction(glm::vec3 d, glm::vec3 n) { return glm::normal
 
 SurfacePoint surface_point(const SceneBvh& bvh, const embree::Hit& hit, glm::vec3 direction);
 
+// The material at s, the point of `hit` seen along `direction`, with its
+// texture maps applied at the hit's uv (common/scene/texture_lookup.h: level
+// 0, the sampler's magnification filter: the aa strata filter the rest). A
+// normal map bends s.n (before it is turned towards the ray, as the
+// rasterizer's G-buffer does).
+SurfaceMaterial material_at(const Scene& scene, const embree::Hit& hit, glm::vec3 direction, SurfacePoint& s);
+
 // Radiance from the environment along unit `dir` (common/scene/environment.h:
 // constant, equirect, sky), seen by rays that miss.
 inline glm::vec3 environment_radiance(const Scene& scene, glm::vec3 dir) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -13,6 +14,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
+#include "common/image/texture_image.h"
+#include "common/scene/shapes.h"
 #include "common/util/error.h"
 #include "common/util/regular_file.h"
 #include "common/util/resource_limits.h"
@@ -29,8 +32,9 @@ class Reader {
   Reader(const tinygltf::Model& model, const std::filesystem::path& file) : model_(model), file_(file) {}
 
   [[noreturn]] void fail(const std::string& where, const std::string& why) const {
-    throw InputError(file_.string() + ": " + where + ": " + why);
+    throw InputError(this->where(where) + ": " + why);
   }
+  std::string where(const std::string& json_path) const { return file_.string() + ": " + json_path; }
 
   // Accessor `index` as `components` floats per element (VEC3 positions and normals).
   std::vector<glm::vec3> vec3s(int index, const std::string& where) const {
@@ -43,6 +47,51 @@ class Reader {
       std::memcpy(&out[i], data + i * stride, sizeof(glm::vec3));
       if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z))
         fail(where, "element " + std::to_string(i) + " is not finite");
+    }
+    return out;
+  }
+
+  // Accessor `index` as VEC2 texture coordinates: floats, or unsigned bytes or
+  // shorts normalized to [0, 1] (glTF 2.0 §3.7.2.1, TEXCOORD_n).
+  std::vector<glm::vec2> uvs(int index, const std::string& where) const {
+    const tinygltf::Accessor& a = accessor(index, where);
+    const int type = a.componentType;
+    const std::size_t size = type == TINYGLTF_COMPONENT_TYPE_FLOAT                            ? 4
+                             : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && a.normalized ? 2
+                             : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && a.normalized  ? 1
+                                                                                              : 0;
+    if (a.type != TINYGLTF_TYPE_VEC2 || size == 0)
+      fail(where, "expected a VEC2 accessor of floats or normalized unsigned bytes or shorts");
+    const auto [data, stride] = elements(a, 2 * size, where);
+    std::vector<glm::vec2> out(a.count);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      for (int c = 0; c < 2; ++c) {
+        const unsigned char* at = data + i * stride + std::size_t(c) * size;
+        if (size == 4) {
+          std::memcpy(&out[i][c], at, 4);
+        } else {
+          std::uint16_t v = 0;
+          std::memcpy(&v, at, size);
+          out[i][c] = float(v) / (size == 1 ? 255.0f : 65535.0f);
+        }
+      }
+      if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
+        fail(where, "element " + std::to_string(i) + " is not finite");
+    }
+    return out;
+  }
+
+  // Accessor `index` as VEC4 floats (TANGENT: xyz and the handedness w).
+  std::vector<glm::vec4> vec4s(int index, const std::string& where) const {
+    const tinygltf::Accessor& a = accessor(index, where);
+    if (a.type != TINYGLTF_TYPE_VEC4 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(where, "expected a VEC4 accessor of floats");
+    const auto [data, stride] = elements(a, sizeof(glm::vec4), where);
+    std::vector<glm::vec4> out(a.count);
+    for (std::size_t i = 0; i < a.count; ++i) {
+      std::memcpy(&out[i], data + i * stride, sizeof(glm::vec4));
+      for (int c = 0; c < 4; ++c)
+        if (!std::isfinite(out[i][c])) fail(where, "element " + std::to_string(i) + " is not finite");
     }
     return out;
   }
@@ -185,6 +234,19 @@ class Importer {
       if (const auto normal = prim.attributes.find("NORMAL"); normal != prim.attributes.end())
         normals = read_.vec3s(normal->second, where + "/attributes/NORMAL");
       if (!normals.empty() && normals.size() != positions.size()) read_.fail(where, "NORMAL and POSITION counts differ");
+      const std::uint32_t material_index = material(prim.material);
+      const Material& mat = result.materials[material_index];
+      std::vector<glm::vec2> uvs;
+      std::vector<glm::vec4> tangents;
+      if (const auto uv = prim.attributes.find("TEXCOORD_0"); uv != prim.attributes.end() && mat.textured())
+        uvs = read_.uvs(uv->second, where + "/attributes/TEXCOORD_0");
+      if (mat.textured() && uvs.empty()) read_.fail(where, "textured material '" + mat.name + "' but no TEXCOORD_0");
+      if (!uvs.empty() && uvs.size() != positions.size()) read_.fail(where, "TEXCOORD_0 and POSITION counts differ");
+      // Tangents only with the file's normals: glTF asks for generated ones when normals are flat.
+      if (const auto tangent = prim.attributes.find("TANGENT");
+          tangent != prim.attributes.end() && mat.normal_map && !normals.empty())
+        tangents = read_.vec4s(tangent->second, where + "/attributes/TANGENT");
+      if (!tangents.empty() && tangents.size() != positions.size()) read_.fail(where, "TANGENT and POSITION counts differ");
       std::vector<std::uint32_t> index_list;
       if (prim.indices >= 0) {
         index_list = read_.indices(prim.indices, where + "/indices");
@@ -198,7 +260,7 @@ class Importer {
 
       TriangleMesh out;
       out.name = m.primitives.size() > 1 ? node_name + "." + std::to_string(p) : node_name;
-      out.material = material(prim.material);
+      out.material = material_index;
       for (glm::vec3& q : positions) q = glm::vec3(world * glm::vec4(q, 1.0f));
       if (normals.empty()) {  // glTF asks for flat normals: one vertex per corner
         for (std::size_t t = 0; t < index_list.size(); t += 3) {
@@ -207,6 +269,8 @@ class Importer {
           const glm::vec3 unit = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0);
           const auto base = std::uint32_t(out.positions.size());
           for (glm::vec3 v : {a, b, c}) out.positions.push_back(v), out.normals.push_back(unit);
+          if (!uvs.empty())
+            for (std::size_t k = 0; k < 3; ++k) out.uvs.push_back(uvs[index_list[t + k]]);
           out.triangles.push_back({base, base + 1, base + 2});
         }
       } else {
@@ -217,6 +281,9 @@ class Importer {
         }
         for (std::size_t t = 0; t < index_list.size(); t += 3)
           out.triangles.push_back({index_list[t], index_list[t + 1], index_list[t + 2]});
+        out.uvs = std::move(uvs);
+        out.tangents = std::move(tangents);
+        transform_tangents(out.tangents, glm::mat3(world));
       }
       result.meshes.push_back(std::move(out));
     }
@@ -249,13 +316,98 @@ class Importer {
         m.radiance = glm::max(emission, glm::vec3(0.0f));
       } else {
         const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
+        const std::string at = "/materials/" + std::to_string(index);
         m.albedo = glm::clamp(rgb(pbr.baseColorFactor, glm::vec3(1.0f)), 0.0f, 1.0f);
         m.metallic = std::clamp(float(pbr.metallicFactor), 0.0f, 1.0f);
         m.roughness = std::clamp(float(pbr.roughnessFactor), 0.0f, 1.0f);
+        m.base_color_map = texture_map(pbr.baseColorTexture, 1.0, at + "/pbrMetallicRoughness/baseColorTexture");
+        m.metallic_roughness_map =
+            texture_map(pbr.metallicRoughnessTexture, 1.0, at + "/pbrMetallicRoughness/metallicRoughnessTexture");
+        m.normal_map = texture_map(g.normalTexture, g.normalTexture.scale, at + "/normalTexture");
+        m.occlusion_map = texture_map(g.occlusionTexture, g.occlusionTexture.strength, at + "/occlusionTexture");
       }
     }
     result.materials.push_back(m);
     return materials_[index] = std::uint32_t(result.materials.size() - 1);
+  }
+
+  // The map a material's texture reference names (glTF 2.0 §3.9.x
+  // textureInfo), its sampler and KHR_texture_transform; none for no reference
+  // or one on a texture coordinate set other than TEXCOORD_0 (noted unmodelled).
+  template <typename Info>
+  TextureMap texture_map(const Info& info, double scale, const std::string& where) {
+    TextureMap map;
+    if (info.index < 0) return map;
+    if (std::size_t(info.index) >= model_.textures.size()) read_.fail(where, "texture index out of range");
+    int tex_coord = info.texCoord;
+    if (const auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end()) {
+      map.transform = texture_transform(it->second, where + "/extensions/KHR_texture_transform");
+      if (it->second.Has("texCoord")) tex_coord = it->second.Get("texCoord").GetNumberAsInt();
+    }
+    if (tex_coord != 0) {
+      unmodelled("textures on TEXCOORD_" + std::to_string(tex_coord));
+      return {};
+    }
+    const tinygltf::Texture& texture = model_.textures[std::size_t(info.index)];
+    if (texture.source < 0 || std::size_t(texture.source) >= model_.images.size())
+      read_.fail("/textures/" + std::to_string(info.index), "no image source (or one out of range)");
+    if (texture.sampler >= 0) {
+      if (std::size_t(texture.sampler) >= model_.samplers.size())
+        read_.fail("/textures/" + std::to_string(info.index), "sampler index out of range");
+      map.sampler = sampler(model_.samplers[std::size_t(texture.sampler)]);
+    }
+    if (!std::isfinite(scale)) read_.fail(where, "scale or strength must be finite");
+    map.scale = float(scale);
+    map.image = image(texture.source);
+    return map;
+  }
+
+  static TextureSampler sampler(const tinygltf::Sampler& g) {
+    const auto wrap = [](int mode) {
+      return mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? TextureWrap::ClampToEdge
+             : mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::MirroredRepeat
+                                                             : TextureWrap::Repeat;
+    };
+    TextureSampler s;  // an undefined filter is the implementation's choice: linear, trilinear
+    s.wrap_s = wrap(g.wrapS);
+    s.wrap_t = wrap(g.wrapT);
+    s.mag_linear = g.magFilter != TINYGLTF_TEXTURE_FILTER_NEAREST;
+    switch (g.minFilter) {
+      case TINYGLTF_TEXTURE_FILTER_NEAREST: s.min_linear = false, s.mipmaps = false; break;
+      case TINYGLTF_TEXTURE_FILTER_LINEAR: s.mipmaps = false; break;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: s.min_linear = false, s.mip_linear = false; break;
+      case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: s.mip_linear = false; break;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: s.min_linear = false; break;
+      default: break;
+    }
+    return s;
+  }
+
+  TextureTransform texture_transform(const tinygltf::Value& v, const std::string& where) const {
+    TextureTransform t;
+    const auto pair = [&](const char* key, glm::vec2 fallback) {
+      if (!v.Has(key)) return fallback;
+      const tinygltf::Value& a = v.Get(key);
+      if (!a.IsArray() || a.ArrayLen() != 2) read_.fail(where, std::string(key) + " must be an array of 2 numbers");
+      const glm::vec2 out(float(a.Get(0).GetNumberAsDouble()), float(a.Get(1).GetNumberAsDouble()));
+      if (!std::isfinite(out.x) || !std::isfinite(out.y)) read_.fail(where, std::string(key) + " must be finite");
+      return out;
+    };
+    t.offset = pair("offset", glm::vec2(0.0f));
+    t.scale = pair("scale", glm::vec2(1.0f));
+    if (v.Has("rotation")) t.rotation = float(v.Get("rotation").GetNumberAsDouble());
+    if (!std::isfinite(t.rotation)) read_.fail(where, "rotation must be finite");
+    return t;
+  }
+
+  // Image `index` decoded once, however many maps read it.
+  std::shared_ptr<const TextureImage> image(int index) {
+    if (const auto it = images_.find(index); it != images_.end()) return it->second;
+    const tinygltf::Image& g = model_.images[std::size_t(index)];
+    const std::string name = read_.where("/images/" + std::to_string(index));
+    if (g.image.empty()) read_.fail("/images/" + std::to_string(index), "no image data");
+    auto decoded = std::make_shared<const TextureImage>(decode_texture(g.image, name));
+    return images_[index] = decoded;
   }
 
   void light(int index, const glm::mat4& world, const std::string& where) {
@@ -310,11 +462,8 @@ class Importer {
   // A material's parts the import does not render.
   void note_unmodelled(const tinygltf::Material& g) {
     const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
-    int textures = 0;
-    for (int texture : {pbr.baseColorTexture.index, pbr.metallicRoughnessTexture.index, g.normalTexture.index,
-                        g.occlusionTexture.index, g.emissiveTexture.index})
-      textures += texture >= 0;
-    unmodelled("material textures", textures);
+    if (g.emissiveTexture.index >= 0) unmodelled("emissive textures");
+    if (pbr.baseColorFactor.size() == 4 && pbr.baseColorFactor[3] < 1.0) unmodelled("base colour alpha below 1");
     if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) unmodelled("alpha modes " + g.alphaMode);
     for (const auto& [name, value] : g.extensions)
       if (name != "KHR_materials_emissive_strength") unmodelled("material extension " + name);
@@ -324,6 +473,7 @@ class Importer {
   Reader read_;
   std::map<std::string, int> unmodelled_;
   std::map<int, std::uint32_t> materials_;
+  std::map<int, std::shared_ptr<const TextureImage>> images_;
   std::set<int> visited_;  // nodes walked so far
   std::uint64_t triangles_ = 0;  // in the primitives met so far
 };
@@ -364,11 +514,12 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
   return false;
 }
 
-// Textures are not read (gltf_import.h), so no image is decoded: an 8192²
-// texture costs the read of its file, not 256 MiB of pixels and the decode.
-bool keep_image_undecoded(tinygltf::Image* image, int, std::string*, std::string*, int, int, const unsigned char*,
-                          int, void*) {
-  image->as_is = true;  // its `image` bytes stay empty
+// An image's file bytes are kept as they are: the importer decodes those a
+// material reads (decode_texture, with its limits and errors), once each.
+bool keep_image_undecoded(tinygltf::Image* image, int, std::string*, std::string*, int, int,
+                          const unsigned char* bytes, int size, void*) {
+  image->as_is = true;
+  image->image.assign(bytes, bytes + std::max(size, 0));
   return true;
 }
 
@@ -419,7 +570,8 @@ GltfImport import_gltf(const std::filesystem::path& file) {
   if (importer.result.meshes.empty()) throw InputError(file.string() + ": no triangle primitives");
   importer.unmodelled("animations", int(model.animations.size()));
   for (const std::string& extension : model.extensionsUsed)
-    if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength")
+    if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength" &&
+        extension != "KHR_texture_transform")
       importer.unmodelled("extension " + extension);
   importer.result.unmodelled = importer.unmodelled_list();
   return std::move(importer.result);

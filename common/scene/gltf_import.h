@@ -6,10 +6,13 @@
 //     node (or node<i>), node transforms baked into world positions and
 //     normals (normals by the inverse transpose; a primitive without normals
 //     gets its faces' normals);
-//   - its material's pbrMetallicRoughness.baseColorFactor as a diffuse albedo
-//     (clamped to [0, 1]), or its emissiveFactor times
-//     KHR_materials_emissive_strength as an emitter when that is non-zero; a
-//     primitive without a material is diffuse white, glTF's default;
+//   - its material as metallic-roughness (base colour, metallic and roughness
+//     factors clamped to [0, 1]; a primitive without one takes glTF's default,
+//     white, metallic 1, roughness 1) with its base-colour, metallic-roughness,
+//     normal and occlusion textures on TEXCOORD_0 (each with its sampler and
+//     KHR_texture_transform, TANGENT kept where the file has it, images
+//     decoded once each), or its emissiveFactor times
+//     KHR_materials_emissive_strength as an emitter when that is non-zero;
 //   - KHR_lights_punctual lights at their nodes, from the photometric units
 //     the extension defines to radiometric ones at 683 lm/W (the luminous
 //     efficacy of 555 nm light, as Blender's importer converts): point and
@@ -18,10 +21,10 @@
 //     shines down its node's −Z;
 //   - perspective cameras at their nodes (looking down −Z, +Y up; yfov to
 //     degrees, aspectRatio kept).
-// What is present but not modelled (textures, metallic and roughness,
-// orthographic cameras, skins, morph targets, animation, vertex colours,
-// alpha modes, points and lines, other extensions) is listed in `unmodelled`,
-// once each, for a warning. Images are not decoded. The files the glTF
+// What is present but not modelled (emissive textures, textures on other
+// texture coordinate sets, orthographic cameras, skins, morph targets,
+// animation, vertex colours, alpha, points and lines, other extensions) is
+// listed in `unmodelled`, once each, for a warning. The files the glTF
 // names (buffers, images) are read only when regular, within
 // DUO_MAX_MEMORY_MIB all together (regular_file.h), and DUO_MAX_TRIANGLES is
 // checked from the accessor counts before a primitive is read. Errors are
@@ -54,7 +57,7 @@ struct GltfImport {
   std::vector<Material> materials;   // one per glTF material used, named as in the file (or material<i>)
   std::vector<Light> lights;         // named as in the file (or light<i>)
   std::vector<GltfCamera> cameras;   // at the nodes that carry one, in node order
-  std::vector<std::string> unmodelled;  // "textures (3)", "animation (1)": present, not rendered
+  std::vector<std::string> unmodelled;  // "emissive textures (3)", "animations (1)": present, not rendered
 };
 
 GltfImport import_gltf(const std::filesystem::path& file);

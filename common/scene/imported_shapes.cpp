@@ -1,5 +1,6 @@
 #include "common/scene/imported_shapes.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <optional>
@@ -93,6 +94,14 @@ void add_obj_with_materials(Scene& scene, JsonObject& o, const std::string& name
   TriangleMesh whole = std::move(imported.mesh);
   if (o.has("transform")) transform_mesh(whole, parse_transform(o.object("transform")));
   o.reject_unknown_keys();
+  const std::string kNoVt = "map_Kd without vt texture coordinates";
+  if (whole.uvs.empty())  // no vt on some face: nothing to map by
+    for (Material& m : imported.materials)
+      if (m.base_color_map) {
+        m.base_color_map = {};
+        if (std::find(imported.unmodelled.begin(), imported.unmodelled.end(), kNoVt) == imported.unmodelled.end())
+          imported.unmodelled.push_back(kNoVt);
+      }
   Material plain;
   plain.name = "default";
   plain.albedo = glm::vec3(1.0f);
@@ -106,6 +115,7 @@ void add_obj_with_materials(Scene& scene, JsonObject& o, const std::string& name
     for (std::uint32_t corner : {whole.triangles[t].x, whole.triangles[t].y, whole.triangles[t].z}) {
       part.positions.push_back(whole.positions[corner]);
       part.normals.push_back(whole.normals[corner]);
+      if (!whole.uvs.empty()) part.uvs.push_back(whole.uvs[corner]);
     }
     part.triangles.push_back({base, base + 1, base + 2});
   }

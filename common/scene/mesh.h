@@ -27,6 +27,13 @@ struct TriangleMesh {
   std::vector<glm::vec3> positions;  // world space
   std::vector<glm::vec3> normals;    // world space, unit, one per position
   std::vector<glm::uvec3> triangles; // counter-clockwise seen from the normal's side
+  // Texture coordinates, one per position, v = 0 at the image's top (glTF's
+  // TEXCOORD_0); empty when the mesh has none.
+  std::vector<glm::vec2> uvs;
+  // Tangents, one per position when the material has a normal map: xyz unit and
+  // orthogonal to the normal, w = ±1 the bitangent's sign, b = w · n × t (glTF's
+  // TANGENT, or generated: common/scene/tangents.h).
+  std::vector<glm::vec4> tangents;
   // Index into Scene::lights when this mesh is an emitter: an area light's quad
   // or an emissive shape (common/scene/area_light.h); -1 otherwise.
   std::int32_t area_light = -1;

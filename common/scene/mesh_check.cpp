@@ -31,6 +31,24 @@ void validate_meshes(const Scene& scene) {
     if (mesh.material >= scene.materials.size())
       throw InputError(where + "uses material " + std::to_string(mesh.material) + " of " +
                        std::to_string(scene.materials.size()));
+    if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+      throw InputError(where + "has " + std::to_string(mesh.uvs.size()) + " texture coordinates for " +
+                       std::to_string(mesh.positions.size()) + " positions");
+    if (!mesh.tangents.empty() && mesh.tangents.size() != mesh.positions.size())
+      throw InputError(where + "has " + std::to_string(mesh.tangents.size()) + " tangents for " +
+                       std::to_string(mesh.positions.size()) + " positions");
+    const Material& material = scene.materials[mesh.material];
+    if (material.textured() && mesh.uvs.empty())
+      throw InputError(where + "has no texture coordinates for the texture maps of material '" + material.name + "'");
+    if (material.normal_map && mesh.tangents.empty())
+      throw InputError(where + "has no tangents for the normal map of material '" + material.name +
+                       "' (add_missing_tangents makes them)");
+    for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
+      if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
+        throw InputError(where + "vertex " + std::to_string(i) + " has a texture coordinate that is not finite");
+    for (std::size_t i = 0; i < mesh.tangents.size(); ++i)
+      if (!finite(glm::vec3(mesh.tangents[i])) || !std::isfinite(mesh.tangents[i].w))
+        throw InputError(where + "vertex " + std::to_string(i) + " has a tangent that is not finite");
     // Every emitter is a light (common/scene/area_light.h), so every backend lights the scene with it.
     const bool emissive = scene.materials[mesh.material].type == MaterialType::Emissive;
     const bool light = mesh.area_light >= 0 && std::size_t(mesh.area_light) < scene.lights.size() &&

@@ -14,7 +14,8 @@ namespace duo {
 // range, a position or normal that is not a finite number (NaN or ±inf, say
 // from a mesh built in code or a glTF buffer), an emissive mesh that is not
 // an area light's (common/scene/area_light.h) or an emitter link that does
-// not hold.
+// not hold; texture coordinates or tangents of the wrong count or not finite,
+// or missing where the material's maps need them.
 void validate_meshes(const Scene& scene);
 
 // Zero area in float, as both backends compute it: such a triangle cannot be

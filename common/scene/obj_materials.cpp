@@ -27,7 +27,29 @@ bool RegularMtlReader::operator()(const std::string& name, std::vector<tinyobj::
   }
 }
 
-Material obj_material(const tinyobj::material_t& m, std::set<std::string>& unmodelled) {
+namespace {
+
+// map_Kd as the base-colour map: its file beside the MTL (read once per
+// file), -clamp as clamp-to-edge, -o and -s as the transform. MTL's v points
+// up the image, duorender's down (uv imported as (u, 1 − v)), so the lookup
+// v' = s·v + o in MTL's frame is s·v + (1 − s − o) in duorender's.
+TextureMap obj_texture_map(const std::string& file, const tinyobj::texture_option_t& options,
+                           const std::filesystem::path& dir, ObjTextureFiles& files) {
+  TextureMap map;
+  const std::filesystem::path path = dir / file;
+  auto& image = files[path];
+  if (!image) image = std::make_shared<const TextureImage>(read_texture(path));
+  map.image = image;
+  if (options.clamp) map.sampler.wrap_s = map.sampler.wrap_t = TextureWrap::ClampToEdge;
+  map.transform.scale = glm::vec2(options.scale[0], options.scale[1]);
+  map.transform.offset = glm::vec2(options.origin_offset[0], 1.0f - options.scale[1] - options.origin_offset[1]);
+  return map;
+}
+
+}  // namespace
+
+Material obj_material(const tinyobj::material_t& m, const std::filesystem::path& dir, ObjTextureFiles& files,
+                      std::set<std::string>& unmodelled) {
   const auto rgb = [](const tinyobj::real_t* v) { return glm::clamp(glm::vec3(v[0], v[1], v[2]), 0.0f, 1.0f); };
   Material out;
   out.name = m.name;
@@ -47,7 +69,8 @@ Material obj_material(const tinyobj::material_t& m, std::set<std::string>& unmod
   } else {
     out.albedo = diffuse;
   }
-  if (!m.diffuse_texname.empty()) unmodelled.insert("map_Kd textures");
+  if (!m.diffuse_texname.empty() && out.type != MaterialType::Emissive)
+    out.base_color_map = obj_texture_map(m.diffuse_texname, m.diffuse_texopt, dir, files);
   for (const std::string* map : {&m.specular_texname, &m.specular_highlight_texname, &m.bump_texname,
                                  &m.displacement_texname, &m.alpha_texname, &m.emissive_texname, &m.normal_texname,
                                  &m.ambient_texname})

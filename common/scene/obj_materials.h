@@ -3,10 +3,12 @@
 // duorender's: Ke > 0 an emitter of radiance Ke; else Ks > 0 a normalized
 // Blinn-Phong with albedo Kd, specular Ks and exponent Ns (both scaled down
 // where Kd + Ks > 1, to conserve energy); else diffuse with albedo Kd. Colours
-// are clamped to [0, 1]. Texture maps and transparency are not rendered, and
-// are named for a warning.
+// are clamped to [0, 1]. map_Kd is the base-colour map (its -o, -s and
+// -clamp options kept). Other maps and transparency are not rendered, and are
+// named for a warning.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -32,7 +34,13 @@ class RegularMtlReader : public tinyobj::MaterialReader {
   std::string refusal_;
 };
 
-// `m` as a duorender material, adding what it holds but cannot render to `unmodelled`.
-Material obj_material(const tinyobj::material_t& m, std::set<std::string>& unmodelled);
+// Texture files read so far, by path, so each is decoded once.
+using ObjTextureFiles = std::map<std::filesystem::path, std::shared_ptr<const TextureImage>>;
+
+// `m` as a duorender material, its maps' files found in `dir`, adding what it
+// holds but cannot render to `unmodelled`. Throws InputError naming a map's
+// file that cannot be read.
+Material obj_material(const tinyobj::material_t& m, const std::filesystem::path& dir, ObjTextureFiles& files,
+                      std::set<std::string>& unmodelled);
 
 }  // namespace duo

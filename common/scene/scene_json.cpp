@@ -14,9 +14,12 @@
 #include "common/scene/environment.h"
 #include "common/scene/gltf_import.h"
 #include "common/scene/json_reader.h"
+#include "common/scene/mesh_check.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/imported_shapes.h"
 #include "common/scene/shapes.h"
+#include "common/scene/tangents.h"
+#include "common/scene/texture_json.h"
 #include "common/scene/translate.h"
 #include "common/util/error.h"
 #include "common/util/resource_limits.h"
@@ -201,7 +204,7 @@ Light parse_light(JsonObject o) {
 
 namespace {
 
-Material parse_material(JsonObject o, const std::string& name) {
+Material parse_material(JsonObject o, const std::string& name, const Path& scene_dir, TextureFiles& files) {
   Material m;
   m.name = name;
   const std::string type = o.string("type");
@@ -228,6 +231,15 @@ Material parse_material(JsonObject o, const std::string& name) {
     m.roughness = unit_number(o, "roughness", 1.0f);
   } else {
     o.fail("type", "unknown material type '" + type + "' (diffuse, mirror, emissive, phong, metallic_roughness)");
+  }
+  // Texture maps (common/scene/texture_json.h) where the type has the factor they multiply.
+  if (type == "diffuse" || type == "phong" || type == "metallic_roughness") {
+    m.base_color_map = parse_texture_map(o, "base_color_map", scene_dir, files);
+    m.normal_map = parse_texture_map(o, "normal_map", scene_dir, files);
+  }
+  if (type == "metallic_roughness") {
+    m.metallic_roughness_map = parse_texture_map(o, "metallic_roughness_map", scene_dir, files);
+    m.occlusion_map = parse_texture_map(o, "occlusion_map", scene_dir, files);
   }
   o.reject_unknown_keys();
   return m;
@@ -350,9 +362,11 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
   std::map<std::string, std::uint32_t> material_index;
   if (root.has("materials")) {  // optional: glTF shapes bring their own
     JsonObject materials = root.object("materials");
+    TextureFiles texture_files;
     for (const auto& item : materials.value().items()) {
       material_index[item.key()] = std::uint32_t(scene.materials.size());
-      scene.materials.push_back(parse_material(materials.object(item.key()), item.key()));
+      scene.materials.push_back(
+          parse_material(materials.object(item.key()), item.key(), source.parent_path(), texture_files));
     }
   }
 
@@ -406,11 +420,13 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
   // Every emitter is a light and every area light an emitting mesh after the
   // shapes (common/scene/area_light.h).
   add_emitter_lights(scene);
+  add_missing_tangents(scene);
 
   if (root.has("environment")) scene.environment = parse_environment(root.object("environment"), source.parent_path());
   apply_offset(scene, root);
   root.reject_unknown_keys();
   require_triangles(source.string(), scene.triangle_count());
+  validate_meshes(scene);  // e.g. a textured material on a shape without uvs: an error of the file, not of a render
   return scene;
 }
 

@@ -33,6 +33,7 @@ TriangleMesh make_quad(const std::array<glm::vec3, 4>& c) {
   mesh.positions.assign(c.begin(), c.end());
   mesh.normals.assign(4, n);
   mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.uvs = {{0.0f, 1.0f}, {1.0f, 1.0f}, {1.0f, 0.0f}, {0.0f, 0.0f}};
   return mesh;
 }
 
@@ -247,13 +248,16 @@ ObjImport import_obj(const std::filesystem::path& path, bool with_materials) {
   }
   ObjImport result;
   std::set<std::string> unmodelled;
-  for (const tinyobj::material_t& m : materials) result.materials.push_back(obj_material(m, unmodelled));
+  ObjTextureFiles texture_files;
+  for (const tinyobj::material_t& m : materials)
+    result.materials.push_back(obj_material(m, path.parent_path(), texture_files, unmodelled));
   result.unmodelled.assign(unmodelled.begin(), unmodelled.end());
   TriangleMesh& mesh = result.mesh;
   mesh.positions.reserve(3 * triangles);
   mesh.normals.reserve(3 * triangles);
   mesh.triangles.reserve(triangles);
-  bool all_normals = true;
+  bool all_normals = true, all_uvs = true;
+  mesh.uvs.reserve(3 * triangles);
   for (const tinyobj::shape_t& shape : shapes) {
     for (std::size_t f = 0; f < shape.mesh.indices.size() / 3; ++f) {  // triangulated: 3 corners a face
       const int m = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
@@ -272,9 +276,18 @@ ObjImport import_obj(const std::filesystem::path& path, bool with_materials) {
         all_normals = false;
         mesh.normals.emplace_back(0.0f);
       }
+      if (idx.texcoord_index >= 0 && 2 * std::size_t(idx.texcoord_index) + 1 < attrib.texcoords.size()) {
+        const float* t = &attrib.texcoords[2 * std::size_t(idx.texcoord_index)];
+        mesh.uvs.emplace_back(t[0], 1.0f - t[1]);  // OBJ's v points up the image
+      } else {
+        all_uvs = false;
+      }
     }
   }
   if (mesh.positions.empty()) throw InputError(path.string() + ": OBJ has no faces");
+  if (!all_uvs) mesh.uvs.clear();  // a map needs them everywhere (validate_meshes says so)
+  for (glm::vec2 uv : mesh.uvs)
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) throw InputError(path.string() + ": OBJ has a non-finite vt");
   for (std::uint32_t i = 0; i < mesh.positions.size(); i += 3) mesh.triangles.push_back({i, i + 1, i + 2});
   for (glm::vec3 p : mesh.positions)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
@@ -299,6 +312,18 @@ void transform_mesh(TriangleMesh& mesh, const glm::mat4& object_to_world) {
   const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(object_to_world));
   for (glm::vec3& p : mesh.positions) p = glm::vec3(object_to_world * glm::vec4(p, 1.0f));
   for (glm::vec3& n : mesh.normals) n = glm::normalize(normal_matrix * n);
+  transform_tangents(mesh.tangents, glm::mat3(object_to_world));
+}
+
+void transform_tangents(std::vector<glm::vec4>& tangents, const glm::mat3& linear) {
+  // A tangent lies in the surface: it moves with the points. A mirroring
+  // transform turns the bitangent's handedness.
+  const float handedness = glm::determinant(linear) < 0.0f ? -1.0f : 1.0f;
+  for (glm::vec4& t : tangents) {
+    const glm::vec3 moved = linear * glm::vec3(t);
+    const float length = glm::length(moved);
+    t = glm::vec4(length > 0.0f ? moved / length : glm::vec3(t), t.w * handedness);
+  }
 }
 
 }  // namespace duo

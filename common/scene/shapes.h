@@ -16,6 +16,9 @@ namespace duo {
 
 // Two triangles (c0, c1, c2) and (c0, c2, c3); every vertex carries the quad's
 // Newell normal, so a slightly non-planar measured quad shades as one plane.
+// Its uvs span the unit square: c0 (0, 1), c1 (1, 1), c2 (1, 0), c3 (0, 0),
+// so corners counter-clockwise from the front, c0 at the bottom left, show an
+// image upright and unmirrored (v = 0 is the image's top).
 TriangleMesh make_quad(const std::array<glm::vec3, 4>& corners);
 
 // Area of the two triangles make_quad splits the corners into, world units².
@@ -50,7 +53,10 @@ ObjImport import_obj(const std::filesystem::path& path, bool with_materials);
 // The mesh alone, `mtllib` not followed (materials come from the scene).
 TriangleMesh load_obj(const std::filesystem::path& path);
 
-// Applies an affine transform to positions, and its inverse transpose to normals.
+// Applies an affine transform to positions and tangents, and its inverse
+// transpose to normals.
 void transform_mesh(TriangleMesh& mesh, const glm::mat4& object_to_world);
+// Tangents (TriangleMesh::tangents) moved by `linear`, a transform's 3 × 3 part.
+void transform_tangents(std::vector<glm::vec4>& tangents, const glm::mat3& linear);
 
 }  // namespace duo

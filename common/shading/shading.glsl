@@ -304,6 +304,32 @@ DUO_SHARED vec3 sh9_radiance(const vec3 c[9], vec3 n) {
   return max(sum, vec3(0.0f));
 }
 
+// Texture maps (glTF 2.0 §3.9), applied to a material's factors at a surface
+// point; the texels are the maps' filtered lookups (sRGB decoded for base
+// colour), each the same in both backends but for the filter.
+//   base colour  = factor · texel.rgb                       (§3.9.2)
+//   metallic     = factor · texel.b, roughness = factor · texel.g
+//   occlusion    = 1 + strength·(texel.r − 1)               (§3.9.4)
+//   normal       = normalize(T·x + B·y + N·z), (x, y, z) = (2·texel − 1)·(scale, scale, 1),
+//                  T the tangent made orthogonal to N, B = w·N × T    (§3.9.3)
+// N is the interpolated vertex normal on the mesh's own side: both backends
+// bend it before they turn it towards the viewer.
+DUO_SHARED vec3 normal_from_map(vec3 n, vec4 tangent, vec3 texel, float scale) {
+  vec3 t = vec3(tangent) - n * dot(n, vec3(tangent));
+  float t_length = length(t);
+  if (!(t_length > 0.0f)) return n;  // a tangent along the normal: no frame to bend in
+  t = t * (1.0f / t_length);
+  vec3 b = cross(n, t) * tangent.w;
+  vec3 m = (2.0f * texel - vec3(1.0f)) * vec3(scale, scale, 1.0f);
+  vec3 bent = t * m.x + b * m.y + n * m.z;
+  float bent_length = length(bent);
+  return bent_length > 0.0f ? bent * (1.0f / bent_length) : n;
+}
+
+DUO_SHARED float occlusion_from_map(float texel_r, float strength) {
+  return 1.0f + strength * (texel_r - 1.0f);
+}
+
 // Equirectangular (latitude-longitude) maps, one convention for both backends,
 // for a unit world direction d and the map's rotation about +y (radians):
 //   d' = d rotated by -rotation about +y (the map turns with +rotation),

@@ -48,6 +48,7 @@ inline void delete_buffer(GLuint n) { glDeleteBuffers(1, &n); }
 inline void delete_vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
 inline void delete_query(GLuint n) { glDeleteQueries(1, &n); }
 inline void delete_program(GLuint n) { glDeleteProgram(n); }
+inline void delete_sampler(GLuint n) { glDeleteSamplers(1, &n); }
 }  // namespace detail
 
 using Texture = Object<detail::delete_texture>;
@@ -56,6 +57,7 @@ using Buffer = Object<detail::delete_buffer>;
 using VertexArray = Object<detail::delete_vertex_array>;
 using Query = Object<detail::delete_query>;
 using ProgramName = Object<detail::delete_program>;
+using Sampler = Object<detail::delete_sampler>;
 
 // target: GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, ...
 inline Texture create_texture(GLenum target) {
@@ -63,6 +65,12 @@ inline Texture create_texture(GLenum target) {
   glCreateTextures(target, 1, &n);
   return Texture(n);
 }
+inline Sampler create_sampler() {
+  GLuint n = 0;
+  glCreateSamplers(1, &n);
+  return Sampler(n);
+}
+
 inline Framebuffer create_framebuffer() {
   GLuint n = 0;
   glCreateFramebuffers(1, &n);

@@ -11,7 +11,8 @@ GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
                                               shader_stage(GL_FRAGMENT_SHADER, {{"materials.glsl", glsl::materials},
                                                                                   {"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
-                                                                                  {"gbuffer_fs.glsl", glsl::gbuffer_fs}})})),
+                                                                                  {"gbuffer_fs.glsl", glsl::gbuffer_fs}},
+                                                                  WithShading::Yes)})),
       unpack_program_(gl::Program::build(
           "gbuffer unpack", {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
                              shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
@@ -20,7 +21,7 @@ GBufferPass::GBufferPass()
 
 const std::array<GLenum, shared::DUO_GBUFFER_COUNT>& gbuffer_formats() {
   static constexpr std::array<GLenum, shared::DUO_GBUFFER_COUNT> formats = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
-                                                                           GL_RG32UI};
+                                                                           GL_RGBA32UI};
   return formats;
 }
 
@@ -103,7 +104,7 @@ GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const 
   program_.set("u_view_projection", g.view_projection);
   program_.set("u_camera_position", camera.position);
   glUseProgram(program_.get());
-  scene.draw();
+  scene.draw_with_maps(program_);
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!msaa) return g;

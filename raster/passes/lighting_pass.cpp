@@ -145,9 +145,8 @@ const gl::Program& LightingPass::program(const std::string& configuration, const
 LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
   // The default variant now, so a shader that does not build fails at startup.
   program(variant_configuration(ShadowOptions{}, false), ShadowOptions{});
-  GLuint sampler = 0;
-  glCreateSamplers(1, &sampler);
-  compare_sampler_ = Sampler(sampler);
+  compare_sampler_ = gl::create_sampler();
+  const GLuint sampler = compare_sampler_.get();
   glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -296,7 +295,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
   glSamplerParameteri(compare_sampler_.get(), GL_TEXTURE_COMPARE_FUNC, shadows.reversed_z ? GL_GEQUAL : GL_LEQUAL);
 
   gl::bind_fullscreen_target(out.framebuffer.get(), gbuffer.width, gbuffer.height);
-  for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_OBJECT_ID})
+  for (int i : {DUO_GBUFFER_POSITION, DUO_GBUFFER_NORMAL, DUO_GBUFFER_ALBEDO, DUO_GBUFFER_OBJECT_ID})
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(DUO_BINDING_MATERIALS), extras.materials);
   // Planar shadows: the masks take the depth maps' unit (the variant reads no map).

@@ -43,11 +43,6 @@
 
 namespace duo::raster {
 
-// A GL sampler object (the gl/ layer owns textures, buffers and the like;
-// only this pass needs samplers).
-inline void delete_sampler(GLuint n) { glDeleteSamplers(1, &n); }
-using Sampler = gl::Object<delete_sampler>;
-
 struct Lighting {
   gl::Texture beauty;                   // rgb: radiance, W/(m²·sr)
   std::vector<gl::Texture> visibility;  // target k holds lights 4k … 4k+3 in r, g, b, a
@@ -118,7 +113,7 @@ class LightingPass {
   GLuint dfg_texture() const;
   mutable gl::Texture dfg_;
   mutable gl::Buffer cascade_block_;  // the CascadeBlock uniform buffer of cascaded variants
-  Sampler compare_sampler_;  // the shadow maps read through GL_COMPARE_REF_TO_TEXTURE, bilinear
+  gl::Sampler compare_sampler_;  // the shadow maps read through GL_COMPARE_REF_TO_TEXTURE, bilinear
   gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
 };
 

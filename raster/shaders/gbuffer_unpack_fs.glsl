@@ -21,6 +21,6 @@ void main() {
   o_position = texelFetch(u_position, pixel, s);
   o_normal = texelFetch(u_normal, pixel, s);
   o_albedo = texelFetch(u_albedo, pixel, s);
-  o_ids = texelFetch(u_ids, pixel, s).rg;
+  o_ids = texelFetch(u_ids, pixel, s);
   gl_FragDepth = texelFetch(u_depth, pixel, s).r;
 }

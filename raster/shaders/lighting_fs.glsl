@@ -19,6 +19,7 @@
 //     projection covers the receiver, 1 everywhere else.
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
+layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_OBJECT_ID) uniform usampler2D u_ids;
 // The material of each pixel by its material word: materials.glsl, prepended.
 layout(binding = DUO_UNIT_AMBIENT_OCCLUSION) uniform sampler2D u_ambient_occlusion;
@@ -181,12 +182,17 @@ void main() {
     return;
   }
   vec3 p = position.xyz;
-  vec3 n = texelFetch(u_normal, pixel, 0).xyz;
-  uint word = texelFetch(u_ids, pixel, 0).g;
+  vec4 normal_occlusion = texelFetch(u_normal, pixel, 0);
+  vec3 n = normal_occlusion.xyz;
+  uvec4 ids = texelFetch(u_ids, pixel, 0);
+  uint word = ids.g;
   GpuMaterial m = u_materials[word & ~uint(DUO_MATERIAL_DARK_BACK)];
-  vec3 albedo = m.albedo_type.rgb;
+  vec3 albedo = texelFetch(u_albedo, pixel, 0).rgb;  // the material's, its base-colour map applied
   int material = int(m.albedo_type.a + 0.5);
   vec4 specular = m.specular;  // phong: rgb specular, a exponent
+  specular.xy = DUO_FRAME_METALLIC_ROUGHNESS && material == DUO_MATERIAL_METALLIC_ROUGHNESS
+                    ? uintBitsToFloat(ids.ba)  // metallic, roughness at the texel
+                    : specular.xy;
   vec3 wo = normalize(u_camera_position - p);
 
   float visibility[DUO_MAX_LIGHTS] = float[](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -219,7 +225,7 @@ void main() {
   else if (DUO_FRAME_PHONG && material == DUO_MATERIAL_PHONG)
     radiance = direct + ao * phong_ambient(albedo, specular.rgb, u_ambient);
   else if (DUO_FRAME_METALLIC_ROUGHNESS && material == DUO_MATERIAL_METALLIC_ROUGHNESS)
-    radiance = direct + metallic_roughness_environment(albedo, specular.xy, n, wo, ao);
+    radiance = direct + metallic_roughness_environment(albedo, specular.xy, n, wo, ao * normal_occlusion.a);
   else if (DUO_FRAME_MIRROR && material == DUO_MATERIAL_MIRROR)  // the reflection technique's radiance, else the environment along the reflected ray
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
                                : mirror_ambient(albedo, frame_environment(reflect(-wo, n)));

@@ -8,6 +8,8 @@ const int DUO_ATTRIBUTE_POSITION = 0;   // vec3, world units
 const int DUO_ATTRIBUTE_NORMAL = 1;     // vec3, unit shading normal
 const int DUO_ATTRIBUTE_OBJECT_ID = 2;  // uint, TriangleMesh::object_id
 const int DUO_ATTRIBUTE_MATERIAL = 3;   // uint, index into the material buffer
+const int DUO_ATTRIBUTE_UV = 4;         // vec2, texture coordinate (TriangleMesh::uvs; 0 without)
+const int DUO_ATTRIBUTE_TANGENT = 5;    // vec4, xyz tangent, w handedness (TriangleMesh::tangents; 0 without)
 
 // Shader storage binding of the material table (GpuMaterial[]).
 const int DUO_BINDING_MATERIALS = 0;
@@ -16,9 +18,10 @@ const int DUO_BINDING_MATERIALS = 0;
 // What a material holds is not stored per pixel: the lighting pass reads it
 // from the material buffer by the index the ids attachment keeps.
 const int DUO_GBUFFER_POSITION = 0;   // RGBA32F: world position, distance to the camera (0: background)
-const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera
+const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera, a the occlusion map's value (1: none)
 const int DUO_GBUFFER_ALBEDO = 2;     // RGBA32F: albedo channel (diffuse albedo, mirror reflectance), DUO_MATERIAL_*
-const int DUO_GBUFFER_OBJECT_ID = 3;  // RG32UI: r the object id (0: background), g the material word
+const int DUO_GBUFFER_OBJECT_ID = 3;  // RGBA32UI: r the object id (0: background), g the material word, b and a the
+                                      // metallic-roughness's metallic and roughness at the texel (float bits)
 const int DUO_GBUFFER_COUNT = 4;
 // The material word: the index into the material buffer, plus this bit
 // where a one-sided emitter is seen from behind (it is dark there).
@@ -33,6 +36,14 @@ const int DUO_MATERIAL_DARK_BACK = 1073741824;  // 2^30
 // The image-based lighting of metallic-roughness surfaces (raster/ibl/ibl_technique.h).
 const int DUO_IBL_MEAN = 0;       // the environment's mean radiance for diffuse and specular
 const int DUO_IBL_SPLIT_SUM = 1;  // the prefiltered cube (specular) and SH9 irradiance (diffuse)
+
+// A material's texture maps (common/scene/material.h) as the G-buffer pass binds
+// them, each a bit of u_maps and a unit after DUO_UNIT_MAPS.
+const int DUO_MAP_BASE_COLOR = 0;          // sRGB
+const int DUO_MAP_METALLIC_ROUGHNESS = 1;  // linear: b metallic, g roughness
+const int DUO_MAP_NORMAL = 2;              // linear: tangent-space normal
+const int DUO_MAP_OCCLUSION = 3;           // linear: r
+const int DUO_MAP_COUNT = 4;
 
 const int DUO_UNIT_GBUFFER = 0;              // 0-3, + DUO_GBUFFER_*; 4: the msaa unpack's depth
 const int DUO_UNIT_SHADOW_2D = 6;            // sampler2DArray: one layer per directional or spot light
@@ -53,7 +64,9 @@ const int DUO_UNIT_AO_BAKE_SUMS = 21;        // AO bake: sampler2D RGBA32F, (Σ 
 const int DUO_UNIT_AO_BAKE_LIGHTMAP = 22;    // AO bake: sampler2D R32F, the dilated lightmap, bilinear
 const int DUO_UNIT_DFG = 23;                 // sampler2D: RGB32F, the environment-BRDF table (common/shading/dfg_table.h), bilinear
 const int DUO_UNIT_IBL_CUBE = 24;            // samplerCube: RGB32F, the split-sum's prefiltered environment, a roughness per mip
-const int DUO_UNIT_COUNT = 25;               // one past the highest unit
+const int DUO_UNIT_MAPS = 25;                // sampler2D: the drawn material's texture maps, + DUO_MAP_*; then
+                                             // the same without anisotropy, + DUO_MAP_COUNT + DUO_MAP_*
+const int DUO_UNIT_COUNT = 33;               // one past the highest unit
 
 // Outputs of the resolve pass, in draw-buffer order: the image-size targets
 // readback copies (raster/passes/readback.h), each the block mean of its

@@ -67,9 +67,9 @@ class AoIntegrator final : public Integrator {
               RayCount& rays) const override {
     float ao = 1.0f;
     if (hit.found()) {
-      const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
+      SurfacePoint s = surface_point(bvh_, hit, ray.direction);
       const TriangleMesh& mesh = scene_.meshes[s.mesh];
-      write_visible_point(out, layout_, hit.t, s, albedo_channel(scene_.materials[mesh.material]), mesh);
+      write_visible_point(out, layout_, hit.t, s, albedo_channel(material_at(scene_, hit, ray.direction, s)), mesh);
       // s.spawn(offset_, d, radius_) with its two possible origins (the side of
       // the geometric normal the ray leaves through) computed once, not per ray.
       const glm::vec3 front = offset_.origin(s.p, s.ng, s.lift), back = offset_.origin(s.p, -s.ng, s.lift);

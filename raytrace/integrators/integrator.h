@@ -71,7 +71,7 @@ inline void write3(std::span<float> out, std::span<const int, 3> index, glm::vec
 }
 
 // A material's albedo channel (common/render/channels.h): mirror: reflectance; emitter: 0.
-inline glm::vec3 albedo_channel(const Material& m) {
+inline glm::vec3 albedo_channel(const SurfaceMaterial& m) {
   return m.type == MaterialType::Mirror ? m.reflectance : m.type == MaterialType::Emissive ? glm::vec3(0.0f) : m.albedo;
 }
 

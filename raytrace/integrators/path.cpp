@@ -104,9 +104,9 @@ class PathIntegrator final : public Integrator {
         radiance += throughput * environment_radiance(scene_, ray.direction) * w;
         break;
       }
-      const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
+      SurfacePoint s = surface_point(bvh_, hit, ray.direction);
       const TriangleMesh& mesh = scene_.meshes[s.mesh];
-      const Material& material = scene_.materials[mesh.material];
+      const SurfaceMaterial material = material_at(scene_, hit, ray.direction, s);
       const bool mirror = material.type == MaterialType::Mirror;
       const glm::vec3 albedo = mirror ? material.reflectance : material.albedo;  // phong: its diffuse part
       const Bsdf bsdf = Bsdf::of(material);

@@ -107,9 +107,9 @@ class WhittedIntegrator final : public Integrator {
                   RayCount& rays) const {
     if (!hit.found()) return environment_radiance(scene_, ray.direction);
 
-    const SurfacePoint s = surface_point(bvh_, hit, ray.direction);
+    SurfacePoint s = surface_point(bvh_, hit, ray.direction);
     const TriangleMesh& mesh = scene_.meshes[s.mesh];
-    const Material& material = scene_.materials[mesh.material];
+    const SurfaceMaterial material = material_at(scene_, hit, ray.direction, s);
     if (out) write_visible_point(*out, layout_, hit.t, s, albedo_channel(material), mesh);
     glm::vec3 beauty(0.0f);
     switch (material.type) {
@@ -165,7 +165,7 @@ class WhittedIntegrator final : public Integrator {
 
   // Visibility of light i at s and its direct contribution to a diffuse, phong
   // or metallic-roughness surface seen from unit direction wo.
-  void light(std::size_t i, const SurfacePoint& s, const Material& material, glm::vec3 wo, Rng& rng, RayCount& rays,
+  void light(std::size_t i, const SurfacePoint& s, const SurfaceMaterial& material, glm::vec3 wo, Rng& rng, RayCount& rays,
              float& visibility, glm::vec3& direct) const {
     const bool diffuse = material.type == MaterialType::Diffuse;
     const bool phong = material.type == MaterialType::Phong;

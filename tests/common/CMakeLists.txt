@@ -1,5 +1,6 @@
 add_executable(common_tests
   gltf_import_test.cpp
+  gltf_textures_test.cpp
   scene_loader_test.cpp
   scene_kinds_test.cpp
   scene_parameters_test.cpp
@@ -7,6 +8,7 @@ add_executable(common_tests
   shapes_test.cpp
   side_files_test.cpp
   shading_test.cpp
+  textures_test.cpp
   metallic_roughness_test.cpp
   image_io_test.cpp
   output_safety_test.cpp

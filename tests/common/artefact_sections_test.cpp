@@ -14,6 +14,13 @@
 namespace duo {
 namespace {
 
+Material diffuse(const std::string& name, float albedo) {
+  Material m;
+  m.name = name;
+  m.albedo = glm::vec3(albedo);
+  return m;
+}
+
 // 10×1, beauty 0.5, object id 1 on pixels 0–4 and 2 on 5–9, and the given ao.
 Image with_ao(const std::vector<float>& ao) {
   Image img(10, 1, {"R", "G", "B", "objectid", "ao"});
@@ -118,7 +125,7 @@ TEST(ReflectionSection, OnlyReflectivePixelsCount) {
 
 TEST(Masks, ByMaterialNeedsTheSceneDescriptionAndSelectsItsObjects) {
   Scene scene;
-  scene.materials = {{"red", MaterialType::Diffuse, glm::vec3(0.5f)}, {"blue", MaterialType::Diffuse, glm::vec3(0.2f)}};
+  scene.materials = {diffuse("red", 0.5f), diffuse("blue", 0.2f)};
   for (std::uint32_t id : {1u, 2u}) {
     TriangleMesh m;
     m.name = "object" + std::to_string(id);
@@ -139,7 +146,7 @@ TEST(MaterialsSection, EachMaterialsErrorIsOverItsOwnPixels) {
   // So metal's mae is 0.1 over its 6 pixels' 3 off (0.05), rmse √(3·0.01/6),
   // glass's 0.3; and every number stays within the mask.
   Scene scene;
-  scene.materials = {{"metal", MaterialType::Diffuse, glm::vec3(0.5f)}, {"glass", MaterialType::Diffuse, glm::vec3(0.2f)}};
+  scene.materials = {diffuse("metal", 0.5f), diffuse("glass", 0.2f)};
   for (std::uint32_t id : {1u, 2u, 3u}) {
     TriangleMesh m;
     m.name = "object" + std::to_string(id);

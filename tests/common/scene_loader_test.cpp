@@ -7,12 +7,18 @@
 
 #include <gtest/gtest.h>
 
+#include "common/report/png_codec.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
+
+void write_test_png(const std::filesystem::path& path) {
+  const std::vector<std::uint8_t> png = encode_png(Rgb8Image{1, 1, {200, 30, 30}});
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+}
 
 namespace fs = std::filesystem;
 
@@ -209,9 +215,10 @@ TEST_F(SceneFile, ObjMeshesResolveRelativeToTheSceneFile) {
 // A `mesh` shape without `material` takes its OBJ's mtllib: one object per
 // material, named <shape>.<material>, Kd diffuse, Ks + Ns Blinn-Phong (scaled
 // to Kd + Ks ≤ 1), Ke an emitter; faces without usemtl <shape>.default; a
-// texture map is named in a warning.
+// texture map it cannot render (map_Ks; map_Kd without vt) is named in a warning.
 TEST_F(SceneFile, ObjMeshesWithoutAMaterialTakeTheirMtllib) {
-  std::ofstream(dir / "parts.mtl") << "newmtl red\nKd 0.8 0.1 0.1\nmap_Kd red.png\n"
+  write_test_png(dir / "red.png");
+  std::ofstream(dir / "parts.mtl") << "newmtl red\nKd 0.8 0.1 0.1\nmap_Ks red.png\nmap_Kd red.png\n"
                                       "newmtl shiny\nKd 0.6 0.6 0.6\nKs 0.6 0.6 0.6\nNs 64\n"
                                       "newmtl glow\nKd 0 0 0\nKe 2 2 1\n";
   std::ofstream(dir / "parts.obj") << "mtllib parts.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
@@ -238,7 +245,9 @@ TEST_F(SceneFile, ObjMeshesWithoutAMaterialTakeTheirMtllib) {
   EXPECT_NEAR(s.materials[by_name["parts.glow"]->material].radiance.r, 2.0f, 1e-6f);
   EXPECT_EQ(s.materials[by_name["parts.default"]->material].albedo, glm::vec3(1.0f));
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("map_Kd textures"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("other texture maps"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("map_Kd without vt texture coordinates"), std::string::npos) << s.warnings[0];
+  EXPECT_FALSE(red.base_color_map) << "no vt: nothing to map by";
 
   std::ofstream(dir / "bare.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   doc["shapes"][0]["obj"] = "bare.obj";

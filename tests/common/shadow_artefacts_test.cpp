@@ -18,7 +18,10 @@ namespace {
 Image floor_image(int w, int h, const std::function<float(int, int)>& vis) {
   Scene scene;
   scene.camera = {{0, 10, 0}, {0, 0, 0}, {0, 0, -1}, 40.0f, w, h};
-  scene.materials.push_back({"white", MaterialType::Diffuse, glm::vec3(0.5f)});
+  Material white;
+  white.name = "white";
+  white.albedo = glm::vec3(0.5f);
+  scene.materials.push_back(white);
   scene.lights.push_back({"sun", LightType::Directional, {}, {0, -1, 0}, glm::vec3(1.0f)});
   TriangleMesh floor;
   floor.name = "floor";

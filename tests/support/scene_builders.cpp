@@ -20,11 +20,18 @@ std::uint32_t add_mesh(Scene& scene, TriangleMesh mesh, std::uint32_t material, 
 }
 
 Material diffuse(glm::vec3 albedo) {
-  return {.name = "diffuse", .type = MaterialType::Diffuse, .albedo = albedo};
+  Material m;
+  m.name = "diffuse";
+  m.albedo = albedo;
+  return m;
 }
 
 Material mirror(glm::vec3 reflectance) {
-  return {.name = "mirror", .type = MaterialType::Mirror, .reflectance = reflectance};
+  Material m;
+  m.name = "mirror";
+  m.type = MaterialType::Mirror;
+  m.reflectance = reflectance;
+  return m;
 }
 
 std::uint32_t add_emitter(Scene& scene, TriangleMesh mesh, glm::vec3 radiance, const std::string& name) {
@@ -40,12 +47,21 @@ Scene spot_lit_cornell_box(Scene cornell) {
 }
 
 Material emissive(glm::vec3 radiance) {
-  return {.name = "emissive", .type = MaterialType::Emissive, .radiance = radiance};
+  Material m;
+  m.name = "emissive";
+  m.type = MaterialType::Emissive;
+  m.radiance = radiance;
+  return m;
 }
 
 Material metallic_roughness(glm::vec3 base_color, float metallic, float roughness) {
-  return {.name = "metallic_roughness", .type = MaterialType::MetallicRoughness, .albedo = base_color,
-          .metallic = metallic, .roughness = roughness};
+  Material m;
+  m.name = "metallic_roughness";
+  m.type = MaterialType::MetallicRoughness;
+  m.albedo = base_color;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  return m;
 }
 
 Light directional(const std::string& name, glm::vec3 direction, glm::vec3 irradiance) {

@@ -1,0 +1,40 @@
+#pragma once
+// Texture images: 8-bit RGBA texels decoded from PNG or JPEG (OpenImageIO),
+// as a material's texture maps hold them (common/scene/texture.h).
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace duo {
+
+// The texels as the file stores them (sRGB or not: the map that reads them
+// knows), row 0 the image's top: texture coordinate v = 0 (glTF's convention;
+// OBJ's v is flipped on import). Grey is replicated to rgb, a missing alpha is
+// 255, 16-bit channels are rounded to 8 bits.
+struct TextureImage {
+  std::string name;  // the file, or "<file>: /images/<i>", for messages
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // width · height · 4
+
+  glm::u8vec4 texel(int x, int y) const {
+    const std::uint8_t* t = &rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
+    return {t[0], t[1], t[2], t[3]};
+  }
+};
+
+// The largest side a texture may have (the GL 4.5 minimum of
+// GL_MAX_TEXTURE_SIZE is 1024; 16384 is what the drivers in use offer).
+inline constexpr int kMaxTextureSide = 16384;
+
+// Decodes an image file's bytes; `name` names it in errors. Throws InputError
+// for bytes that are no readable image, a side above kMaxTextureSide or
+// texels past the memory cap (common/util/resource_limits.h).
+TextureImage decode_texture(std::span<const std::uint8_t> bytes, const std::string& name);
+// The same for a file, read as a regular file.
+TextureImage read_texture(const std::filesystem::path& path);
+
+}  // namespace duo
