@@ -2,8 +2,9 @@
 # blender 3.4, default photometric lighting mode): the "bring your own asset"
 # example of the README. Suzanne in red metal (metallic 1, roughness 0.3), a
 # glossy green sphere (metallic 0, roughness 0.2), an emissive cylinder
-# (strength 5, exported with KHR_materials_emissive_strength), a grey ground
-# (roughness 0.8), a 3 W/m² sun 50° up and a camera ("view", 35° vertical
+# (strength 5, exported with KHR_materials_emissive_strength), a ground of
+# roughness 0.8 with scenes/textures/checker.png as its base colour, tiled 4 × 4
+# by a Mapping node (exported as KHR_texture_transform), a 3 W/m² sun 50° up and a camera ("view", 35° vertical
 # field of view, 16:9). Run from the project root:
 #   blender -b --factory-startup --python scenes/assets/make_suzanne_gltf.py
 import math
@@ -35,7 +36,17 @@ def smooth(obj):
 bpy.ops.mesh.primitive_plane_add(size=8.0, location=(0.0, 0.0, 0.0))
 ground = bpy.context.active_object
 ground.name = "ground"
-ground.data.materials.append(material("ground", (0.5, 0.5, 0.5), 0.0, 0.8))
+checker = material("ground", (1.0, 1.0, 1.0), 0.0, 0.8)
+nodes, links = checker.node_tree.nodes, checker.node_tree.links
+image = nodes.new("ShaderNodeTexImage")
+image.image = bpy.data.images.load(os.path.join(os.getcwd(), "scenes", "textures", "checker.png"))
+mapping = nodes.new("ShaderNodeMapping")
+mapping.inputs["Scale"].default_value = (4.0, 4.0, 1.0)
+uv = nodes.new("ShaderNodeTexCoord")
+links.new(uv.outputs["UV"], mapping.inputs["Vector"])
+links.new(mapping.outputs["Vector"], image.inputs["Vector"])
+links.new(image.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+ground.data.materials.append(checker)
 
 bpy.ops.mesh.primitive_monkey_add(size=1.4, location=(0.0, 0.0, 0.9))
 suzanne = bpy.context.active_object
