@@ -36,13 +36,14 @@ GpuMaterialMaps::GpuMaterialMaps(const Scene& scene, float anisotropy) {
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
     const Material& material = scene.materials[m];
     const std::array<const TextureMap*, shared::DUO_MAP_COUNT> source = {
-        &material.base_color_map, &material.metallic_roughness_map, &material.normal_map, &material.occlusion_map};
+        &material.base_color_map, &material.metallic_roughness_map, &material.normal_map, &material.occlusion_map,
+        &material.emissive_map};
     for (int k = 0; k < shared::DUO_MAP_COUNT; ++k) {
       const TextureMap& from = *source[std::size_t(k)];
       if (!from) continue;
       any_ = true;
       Map& to = maps_[m][std::size_t(k)];
-      to.texture = texture(*from.image, k == shared::DUO_MAP_BASE_COLOR);
+      to.texture = texture(*from.image, k == shared::DUO_MAP_BASE_COLOR || k == shared::DUO_MAP_EMISSIVE);
       to.sampler = gl::create_sampler();
       to.magnified = gl::create_sampler();
       for (const GLuint s : {to.sampler.get(), to.magnified.get()}) {

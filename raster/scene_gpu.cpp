@@ -28,7 +28,7 @@ GpuMaterial gpu_material(const Material& material) {
       break;
   }
   return {glm::vec4(glm::vec3(0.0f), float(shading::DUO_MATERIAL_EMISSIVE)), glm::vec4(material.radiance, 0.0f),
-          glm::vec4(0.0f)};
+          glm::vec4(0.0f, 0.0f, material.emissive_map ? 1.0f : 0.0f, 0.0f)};
 }
 
 GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotropy) {

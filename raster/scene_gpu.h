@@ -29,7 +29,7 @@ struct GpuMaterial {
   glm::vec4 albedo_type;  // rgb: the albedo channel (diffuse and phong albedo, mirror reflectance, emitter 0); a: DUO_MATERIAL_*
   glm::vec4 emission;     // rgb: emitted radiance (emitters only), W/(m²·sr); a: 1 = only towards the vertex normals
   glm::vec4 specular;     // phong: rgb specular reflectance, a Blinn-Phong exponent; metallic_roughness: x metallic,
-                          // y roughness; else 0
+                          // y roughness; emissive: z 1 with an emissive map; else 0
 };
 
 GpuMaterial gpu_material(const Material& material);

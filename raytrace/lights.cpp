@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/scene/texture_lookup.h"
 #include "raytrace/float_mode.h"
 #include "raytrace/sampling/sampling.h"
 
@@ -17,6 +18,9 @@ SceneLights::SceneLights(const Scene& scene) : scene_(scene) {
     Emitter e;
     if (light.type == LightType::Area && light.mesh >= 0 && std::size_t(light.mesh) < scene.meshes.size()) {
       const TriangleMesh& mesh = scene.meshes[std::size_t(light.mesh)];
+      const Material& material = scene.materials[mesh.material];
+      const bool mapped = material.emissive_map && mesh.uvs.size() == mesh.positions.size();
+      if (mapped) e.material = &material;
       double total = 0.0;
       for (const glm::uvec3& t : mesh.triangles) {
         const glm::vec3 v0 = mesh.positions[t.x], v1 = mesh.positions[t.y], v2 = mesh.positions[t.z];
@@ -24,6 +28,10 @@ SceneLights::SceneLights(const Scene& scene) : scene_(scene) {
         const float twice = glm::length(cross);
         if (!(twice > 0.0f)) continue;
         e.triangles.push_back({v0, v1, v2, cross / twice});
+        if (mapped) {
+          EmitterTriangle& added = e.triangles.back();
+          added.uv0 = mesh.uvs[t.x], added.uv1 = mesh.uvs[t.y], added.uv2 = mesh.uvs[t.z];
+        }
         total += 0.5 * double(twice);
         e.cdf.push_back(float(total));
       }
@@ -79,7 +87,14 @@ LightArrival SceneLights::sample(std::size_t i, glm::vec3 p, glm::vec2 u) const 
     a.valid = true;
     a.target = y;
     a.pdf = d2 / (cos_light * e.area);
-    a.weight = light.radiance / a.pdf;
+    // A mapped emitter's radiance at the sampled point; uniform sampling by
+    // area stays unbiased for it (the light's own radiance is the map's mean).
+    const glm::vec3 radiance =
+        e.material ? e.material->radiance *
+                         glm::vec3(texture_lookup(e.material->emissive_map,
+                                                  (1.0f - b.x - b.y) * tri.uv0 + b.x * tri.uv1 + b.y * tri.uv2, true))
+                   : light.radiance;
+    a.weight = radiance / a.pdf;
     return a;
   }
   const shading::LightSample centre = shading::sample_light(lights_[i], p);
@@ -126,13 +141,13 @@ LightArrival SceneLights::sample(std::size_t i, glm::vec3 p, glm::vec2 u) const 
   return a;
 }
 
-AreaHit SceneLights::area_hit(std::size_t i, const embree::Ray& ray, float t, glm::vec3 ng) const {
+AreaHit SceneLights::area_hit(std::size_t i, const embree::Ray& ray, float t, glm::vec3 ng, glm::vec3 radiance) const {
   AreaHit hit;
   const float cos_light = emission_cosine(i, ng, -ray.direction);
   if (!(emitters_[i].area > 0.0f) || !(cos_light > 0.0f)) return hit;  // the back of a one-sided light
   hit.light = int(i);
   hit.t = t;
-  hit.radiance = scene_.lights[i].radiance;
+  hit.radiance = radiance;
   hit.pdf = t * t / (cos_light * emitters_[i].area);  // the direction is unit: t is the distance
   return hit;
 }

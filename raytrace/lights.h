@@ -54,16 +54,19 @@ class SceneLights {
 
   // What area light `light` sends back along `ray` (unit direction), whose BVH hit
   // on the light's mesh is at distance t with unit geometric normal ng (either
-  // orientation): its radiance on the emitting side(s), and the pdf with which
+  // orientation): `radiance`, the emitter's at the hit (material_at's, its
+  // emissive map applied), on the emitting side(s), and the pdf with which
   // NEE would have sampled that point.
-  AreaHit area_hit(std::size_t light, const embree::Ray& ray, float t, glm::vec3 ng) const;
+  AreaHit area_hit(std::size_t light, const embree::Ray& ray, float t, glm::vec3 ng, glm::vec3 radiance) const;
 
  private:
   struct EmitterTriangle {
     glm::vec3 v0, v1, v2;
     glm::vec3 ng;  // unit, cross(v1 − v0, v2 − v0)
+    glm::vec2 uv0{0.0f}, uv1{0.0f}, uv2{0.0f};  // with an emissive map
   };
   struct Emitter {  // an area light's mesh
+    const Material* material = nullptr;      // its emissive map and radiance factor, when it has a map
     std::vector<EmitterTriangle> triangles;  // those of non-zero area
     std::vector<float> cdf;                  // by area, normalized: cdf.back() == 1
     float area = 0.0f;                       // world units²

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "common/scene/shapes.h"
+#include "common/scene/texture_lookup.h"
 #include "common/util/error.h"
 
 namespace duo {
@@ -40,6 +41,32 @@ void summarize_emitter(Light& light, const TriangleMesh& mesh) {
     light.direction = make_quad(light.corners).normals[0];  // the quad's Newell normal (shapes.cpp)
   else
     light.direction = light.flat ? glm::vec3(weighted_normal / aligned) : glm::vec3(0.0f);
+}
+
+glm::vec3 mean_emission(const TriangleMesh& mesh, const TextureMap& map) {
+  // Each triangle split 4 × 4 into 16 similar ones, the map read at their
+  // centroids, weighted by area: exact for a map linear over a sixteenth.
+  glm::dvec3 sum(0.0);
+  double area = 0.0;
+  for (const glm::uvec3& t : mesh.triangles) {
+    const double a = 0.5 * double(glm::length(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                                          mesh.positions[t.z] - mesh.positions[t.x])));
+    if (!(a > 0.0)) continue;
+    glm::dvec3 texels(0.0);
+    int count = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; i + j < 4; ++j)
+        for (int flip = 0; flip < (i + j < 3 ? 2 : 1); ++flip) {
+          // Sub-triangle centroid in barycentrics (b1, b2): up (flip 0) or down (flip 1).
+          const double b1 = (i + (flip ? 2.0 : 1.0) / 3.0) / 4.0, b2 = (j + (flip ? 2.0 : 1.0) / 3.0) / 4.0;
+          const glm::vec2 uv = float(1.0 - b1 - b2) * mesh.uvs[t.x] + float(b1) * mesh.uvs[t.y] + float(b2) * mesh.uvs[t.z];
+          texels += glm::dvec3(texture_lookup(map, uv, true));
+          ++count;
+        }
+    sum += a * texels / double(count);
+    area += a;
+  }
+  return area > 0.0 ? glm::vec3(sum / area) : glm::vec3(0.0f);
 }
 
 void add_emitter_lights(Scene& scene) {
@@ -84,6 +111,8 @@ void add_emitter_lights(Scene& scene) {
     light.name = base;
     for (int k = 2; taken(light.name); ++k) light.name = base + "_" + std::to_string(k);
     light.radiance = material.radiance;
+    if (material.emissive_map && mesh.uvs.size() == mesh.positions.size())
+      light.radiance *= mean_emission(mesh, material.emissive_map);
     light.two_sided = true;
     light.mesh = std::int32_t(i);
     mesh.area_light = std::int32_t(scene.lights.size());

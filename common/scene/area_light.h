@@ -1,6 +1,7 @@
 #pragma once
 // Area lights (LightType::Area): every emitter of a scene is one. An emitter is
-// a triangle mesh of uniform radiance, either
+// a triangle mesh of uniform radiance (or of its material's emissive map times
+// it, whose light then has the map's area mean: mean_emission), either
 // - an `area` light of the scene file, a quad given by four corners wound like
 //   a `quad` shape, emitting on its Newell normal's side (or both): the loader
 //   appends area_light_mesh() after the shapes (object ids shapes + 1, …, in
@@ -35,11 +36,17 @@ TriangleMesh area_light_mesh(const Light& light);
 // the light's Newell normal for a quad light, else the triangles' common one).
 void summarize_emitter(Light& light, const TriangleMesh& mesh);
 
+// The area-weighted mean of emissive map `map` (sRGB decoded) over `mesh`
+// (uvs required): what its light's radiance is scaled by, so the light has
+// the power the map gives the mesh.
+glm::vec3 mean_emission(const TriangleMesh& mesh, const TextureMap& map);
+
 // Makes every emitter a light and every area light an emitter: an area light
 // given by corners and without a mesh gets its quad (area_light_mesh, after
 // the meshes, with its emissive material); every other mesh with an emissive
 // material that is not yet a light becomes an area light (name = the mesh's
-// name with '.' made '_', radiance = the material's, two-sided); then every
+// name with '.' made '_', radiance = the material's, times mean_emission
+// with an emissive map; two-sided); then every
 // area light is summarized from its mesh. Throws InputError naming the scene
 // when a new light's name is taken. The scene loader calls it after the
 // shapes; scenes built in code call it before rendering (validate_meshes

@@ -314,6 +314,7 @@ class Importer {
         m.type = MaterialType::Emissive;
         m.albedo = glm::vec3(0.0f);
         m.radiance = glm::max(emission, glm::vec3(0.0f));
+        m.emissive_map = texture_map(g.emissiveTexture, 1.0, "/materials/" + std::to_string(index) + "/emissiveTexture");
       } else {
         const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
         const std::string at = "/materials/" + std::to_string(index);
@@ -462,7 +463,6 @@ class Importer {
   // A material's parts the import does not render.
   void note_unmodelled(const tinygltf::Material& g) {
     const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
-    if (g.emissiveTexture.index >= 0) unmodelled("emissive textures");
     if (pbr.baseColorFactor.size() == 4 && pbr.baseColorFactor[3] < 1.0) unmodelled("base colour alpha below 1");
     if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty()) unmodelled("alpha modes " + g.alphaMode);
     for (const auto& [name, value] : g.extensions)

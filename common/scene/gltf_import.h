@@ -12,7 +12,8 @@
 //     normal and occlusion textures on TEXCOORD_0 (each with its sampler and
 //     KHR_texture_transform, TANGENT kept where the file has it, images
 //     decoded once each), or its emissiveFactor times
-//     KHR_materials_emissive_strength as an emitter when that is non-zero;
+//     KHR_materials_emissive_strength as an emitter when that is non-zero,
+//     with its emissive texture;
 //   - KHR_lights_punctual lights at their nodes, from the photometric units
 //     the extension defines to radiometric ones at 683 lm/W (the luminous
 //     efficacy of 555 nm light, as Blender's importer converts): point and
@@ -21,7 +22,7 @@
 //     shines down its node's −Z;
 //   - perspective cameras at their nodes (looking down −Z, +Y up; yfov to
 //     degrees, aspectRatio kept).
-// What is present but not modelled (emissive textures, textures on other
+// What is present but not modelled (textures on other
 // texture coordinate sets, orthographic cameras, skins, morph targets,
 // animation, vertex colours, alpha, points and lines, other extensions) is
 // listed in `unmodelled`, once each, for a warning. The files the glTF
@@ -57,7 +58,7 @@ struct GltfImport {
   std::vector<Material> materials;   // one per glTF material used, named as in the file (or material<i>)
   std::vector<Light> lights;         // named as in the file (or light<i>)
   std::vector<GltfCamera> cameras;   // at the nodes that carry one, in node order
-  std::vector<std::string> unmodelled;  // "emissive textures (3)", "animations (1)": present, not rendered
+  std::vector<std::string> unmodelled;  // "textures on TEXCOORD_1 (3)", "animations (1)": present, not rendered
 };
 
 GltfImport import_gltf(const std::filesystem::path& file);

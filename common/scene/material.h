@@ -35,9 +35,10 @@ struct Material : SurfaceMaterial {
   TextureMap metallic_roughness_map;  // metallic_roughness: linear; b × metallic, g × roughness
   TextureMap normal_map;              // diffuse, phong, metallic_roughness: tangent-space normal, linear, × scale in x, y
   TextureMap occlusion_map;           // metallic_roughness: linear r, 1 + strength·(r − 1) on the ambient term (raster)
+  TextureMap emissive_map;            // emissive: sRGB rgb × radiance (its light: common/scene/area_light.h)
 
   bool textured() const {
-    return base_color_map || metallic_roughness_map || normal_map || occlusion_map;
+    return base_color_map || metallic_roughness_map || normal_map || occlusion_map || emissive_map;
   }
 };
 

@@ -237,6 +237,7 @@ Material parse_material(JsonObject o, const std::string& name, const Path& scene
     m.base_color_map = parse_texture_map(o, "base_color_map", scene_dir, files);
     m.normal_map = parse_texture_map(o, "normal_map", scene_dir, files);
   }
+  if (type == "emissive") m.emissive_map = parse_texture_map(o, "emissive_map", scene_dir, files);
   if (type == "metallic_roughness") {
     m.metallic_roughness_map = parse_texture_map(o, "metallic_roughness_map", scene_dir, files);
     m.occlusion_map = parse_texture_map(o, "occlusion_map", scene_dir, files);

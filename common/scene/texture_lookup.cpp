@@ -81,6 +81,8 @@ SurfaceMaterial surface_material(const Material& m, glm::vec2 uv) {
     out.metallic *= t.b;
     out.roughness *= t.g;
   }
+  if (m.emissive_map && m.type == MaterialType::Emissive)
+    out.radiance *= glm::vec3(texture_lookup(m.emissive_map, uv, true));
   return out;
 }
 

@@ -18,7 +18,7 @@ int wrap_texel(int i, int size, TextureWrap wrap);
 // from sRGB when `srgb`, alpha always linear. Values in [0, 1].
 glm::vec4 texture_lookup(const TextureMap& map, glm::vec2 uv, bool srgb);
 
-// m's factors with its base-colour and metallic-roughness maps applied at uv
+// m's factors with its base-colour, metallic-roughness and emissive maps applied at uv
 // (common/shading/shading.glsl, "Texture maps").
 SurfaceMaterial surface_material(const Material& m, glm::vec2 uv);
 

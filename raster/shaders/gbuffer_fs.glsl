@@ -15,12 +15,14 @@ layout(binding = DUO_UNIT_MAPS + DUO_MAP_BASE_COLOR) uniform sampler2D u_base_co
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_METALLIC_ROUGHNESS) uniform sampler2D u_metallic_roughness_map;
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_NORMAL) uniform sampler2D u_normal_map;
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_OCCLUSION) uniform sampler2D u_occlusion_map;
+layout(binding = DUO_UNIT_MAPS + DUO_MAP_EMISSIVE) uniform sampler2D u_emissive_map;
 // The same maps through samplers without anisotropy, for magnification (below).
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_BASE_COLOR) uniform sampler2D u_base_color_map_magnified;
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_METALLIC_ROUGHNESS)
     uniform sampler2D u_metallic_roughness_map_magnified;
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_NORMAL) uniform sampler2D u_normal_map_magnified;
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_OCCLUSION) uniform sampler2D u_occlusion_map_magnified;
+layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_EMISSIVE) uniform sampler2D u_emissive_map_magnified;
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -67,6 +69,13 @@ void main() {
   float occlusion = has_map(DUO_MAP_OCCLUSION)
                         ? occlusion_from_map(map_lookup(u_occlusion_map, u_occlusion_map_magnified, DUO_MAP_OCCLUSION).r, u_occlusion_strength)
                         : 1.0;
+  // An emitter's map value where a metallic-roughness surface keeps its
+  // metallic, roughness and occlusion (the lighting pass reads it by type).
+  if (has_map(DUO_MAP_EMISSIVE)) {
+    vec3 emission = map_lookup(u_emissive_map, u_emissive_map_magnified, DUO_MAP_EMISSIVE).rgb;
+    metallic_roughness = emission.rg;
+    occlusion = emission.b;
+  }
   o_position = vec4(v_position, length(to_camera));
   o_normal = vec4(n, occlusion);
   o_albedo = albedo;

@@ -230,7 +230,9 @@ void main() {
     radiance = u_reflection_on ? texelFetch(u_reflection, pixel, 0).rgb
                                : mirror_ambient(albedo, frame_environment(reflect(-wo, n)));
   else
-    radiance = (word & uint(DUO_MATERIAL_DARK_BACK)) != 0u ? vec3(0.0) : m.emission.rgb;
+    radiance = (word & uint(DUO_MATERIAL_DARK_BACK)) != 0u ? vec3(0.0)
+               : m.specular.z > 0.5 ? m.emission.rgb * vec3(uintBitsToFloat(ids.ba), normal_occlusion.a)  // its emissive map
+                                    : m.emission.rgb;
   // alpha: the occlusion, box-filtered with the beauty by the resolve pass and read back as `ao`.
   o_beauty = vec4(radiance, ao);
 }

@@ -18,10 +18,12 @@ const int DUO_BINDING_MATERIALS = 0;
 // What a material holds is not stored per pixel: the lighting pass reads it
 // from the material buffer by the index the ids attachment keeps.
 const int DUO_GBUFFER_POSITION = 0;   // RGBA32F: world position, distance to the camera (0: background)
-const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera, a the occlusion map's value (1: none)
+const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera, a the occlusion map's value (1: none;
+                                      // an emitter: its emissive map's b)
 const int DUO_GBUFFER_ALBEDO = 2;     // RGBA32F: albedo channel (diffuse albedo, mirror reflectance), DUO_MATERIAL_*
 const int DUO_GBUFFER_OBJECT_ID = 3;  // RGBA32UI: r the object id (0: background), g the material word, b and a the
-                                      // metallic-roughness's metallic and roughness at the texel (float bits)
+                                      // metallic-roughness's metallic and roughness at the texel (float bits; an
+                                      // emitter: its emissive map's r and g)
 const int DUO_GBUFFER_COUNT = 4;
 // The material word: the index into the material buffer, plus this bit
 // where a one-sided emitter is seen from behind (it is dark there).
@@ -43,7 +45,8 @@ const int DUO_MAP_BASE_COLOR = 0;          // sRGB
 const int DUO_MAP_METALLIC_ROUGHNESS = 1;  // linear: b metallic, g roughness
 const int DUO_MAP_NORMAL = 2;              // linear: tangent-space normal
 const int DUO_MAP_OCCLUSION = 3;           // linear: r
-const int DUO_MAP_COUNT = 4;
+const int DUO_MAP_EMISSIVE = 4;            // sRGB
+const int DUO_MAP_COUNT = 5;
 
 const int DUO_UNIT_GBUFFER = 0;              // 0-3, + DUO_GBUFFER_*; 4: the msaa unpack's depth
 const int DUO_UNIT_SHADOW_2D = 6;            // sampler2DArray: one layer per directional or spot light
@@ -66,7 +69,7 @@ const int DUO_UNIT_DFG = 23;                 // sampler2D: RGB32F, the environme
 const int DUO_UNIT_IBL_CUBE = 24;            // samplerCube: RGB32F, the split-sum's prefiltered environment, a roughness per mip
 const int DUO_UNIT_MAPS = 25;                // sampler2D: the drawn material's texture maps, + DUO_MAP_*; then
                                              // the same without anisotropy, + DUO_MAP_COUNT + DUO_MAP_*
-const int DUO_UNIT_COUNT = 33;               // one past the highest unit
+const int DUO_UNIT_COUNT = 35;               // one past the highest unit
 
 // Outputs of the resolve pass, in draw-buffer order: the image-size targets
 // readback copies (raster/passes/readback.h), each the block mean of its

@@ -112,7 +112,7 @@ class PathIntegrator final : public Integrator {
       const Bsdf bsdf = Bsdf::of(material);
       if (vertex == 0) write_visible_point(out, layout_, hit.t, s, albedo_channel(material), mesh);
       if (mesh.area_light >= 0) {  // an emitter: NEE samples it too
-        const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng);
+        const AreaHit area = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng, material.radiance);
         radiance += throughput * area.radiance * (full_weight ? 1.0f : power_heuristic(bsdf_pdf, area.pdf));
         break;  // emitters reflect nothing
       }

@@ -139,7 +139,7 @@ class WhittedIntegrator final : public Integrator {
         break;
       }
       case MaterialType::Emissive:  // every emitter is an area light's mesh (validate_meshes)
-        beauty = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng).radiance;
+        beauty = lights_.area_hit(std::size_t(mesh.area_light), ray, hit.t, s.ng, material.radiance).radiance;
         break;
     }
 

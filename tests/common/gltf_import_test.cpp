@@ -348,7 +348,6 @@ TEST_F(GltfImport, CamerasAreTheScenesWhenNamedOrWhenItHasNone) {
 // What the file holds but the scene cannot render is one warning naming each.
 TEST_F(GltfImport, UnrenderedFeaturesAreNamedInAWarning) {
   tinygltf::Model model = quad_model(true);
-  model.materials[0].emissiveTexture.index = 0;  // not read: emissive textures are only named
   model.materials[0].pbrMetallicRoughness.metallicFactor = 1.0;
   tinygltf::Animation spin;  // its sampler's data is never read, only counted
   tinygltf::AnimationSampler sampler;
@@ -374,7 +373,7 @@ TEST_F(GltfImport, UnrenderedFeaturesAreNamedInAWarning) {
   ASSERT_EQ(scene.warnings.size(), 1u);
   const std::string& w = scene.warnings[0];
   EXPECT_NE(w.find("rich.gltf: present but not rendered: "), std::string::npos) << w;
-  for (const char* feature : {"animations (1)", "emissive textures (1)",
+  for (const char* feature : {"animations (1)",
                               "orthographic cameras (1)", "extension KHR_materials_clearcoat (1)"})
     EXPECT_NE(w.find(feature), std::string::npos) << feature << " in " << w;
   model = quad_model(true);

@@ -139,6 +139,23 @@ TEST_F(GltfTextures, MapsSamplersTransformsUvsAndTangentsArrive) {
   EXPECT_FLOAT_EQ(at.albedo.g, 1.0f);
 }
 
+// An emitter's emissiveTexture: its light's radiance is the factor times the
+// map's mean over the quad (the 2 × 2 texels' mean, 0.5 per channel, for a
+// repeating bilinear map; 2e-2: the centroid rule on a bilinear, not linear, map).
+TEST_F(GltfTextures, EmissiveTexturesScaleTheEmitterAndItsLight) {
+  Json asset = textured_asset();
+  asset["materials"][0]["emissiveFactor"] = {4, 4, 4};
+  asset["materials"][0]["emissiveTexture"] = {{"index", 1}};
+  const Scene scene = load_scene(write(asset));
+  const Material& m = scene.materials[scene.meshes[0].material];
+  ASSERT_EQ(m.type, MaterialType::Emissive);
+  ASSERT_TRUE(m.emissive_map);
+  EXPECT_FLOAT_EQ(surface_material(m, {0.25f, 0.25f}).radiance.r, 4.0f) << "the red texel's centre";
+  EXPECT_FLOAT_EQ(surface_material(m, {0.25f, 0.25f}).radiance.g, 0.0f);
+  ASSERT_EQ(scene.lights.size(), 2u) << "both primitives emit";
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(scene.lights[0].radiance[c], 2.0f, 2e-2f) << c;
+}
+
 TEST_F(GltfTextures, OtherTextureCoordinateSetsAreNamedNotRendered) {
   Json asset = textured_asset();
   asset["materials"][0]["normalTexture"]["texCoord"] = 1;

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/scene/area_light.h"
 #include "common/scene/shapes.h"
 #include "common/scene/tangents.h"
 #include "render_both.h"
@@ -104,6 +105,23 @@ TEST(Textures, MagnifiedBaseColourAgreesTexelForTexel) {
   const RenderResult trace = test::render_raytrace(scene);
   const Difference d = difference(raster.image, trace.image, {"albedo.R", "albedo.G", "albedo.B"});
   std::printf("base colour: largest %.2e, mean %.2e\n", d.max, d.mean);
+  EXPECT_LT(d.max, 4e-3);
+  EXPECT_LT(d.mean, 5e-4);
+}
+
+// An emissive map: the emitter's pixels are its radiance times the map in
+// both (the rasterizer through the G-buffer, the ray tracers through
+// material_at). Bounds as the base colour's, the same sRGB lookups; measured
+// 1.1e-3 largest, 3.0e-4 mean.
+TEST(Textures, MagnifiedEmissiveMapAgreesTexelForTexel) {
+  Material m = test::emissive(glm::vec3(1.0f));
+  m.emissive_map.image = pattern(8);
+  Scene scene = magnified(m);
+  add_emitter_lights(scene);
+  const RenderResult raster = test::render_raster(scene);
+  const RenderResult trace = test::render_raytrace(scene);
+  const Difference d = difference(raster.image, trace.image, {"R", "G", "B"});
+  std::printf("emission: largest %.2e, mean %.2e\n", d.max, d.mean);
   EXPECT_LT(d.max, 4e-3);
   EXPECT_LT(d.mean, 5e-4);
 }

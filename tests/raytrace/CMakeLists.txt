@@ -14,6 +14,7 @@ add_executable(raytrace_tests
   phong_environment_test.cpp
   metallic_roughness_test.cpp
   sky_sampling_test.cpp
+  emissive_map_test.cpp
 )
 # TBB directly: render_loop_test sizes its own task_arena.
 target_link_libraries(raytrace_tests PRIVATE raytrace test_support TBB::tbb GTest::gtest_main)
