@@ -1,5 +1,6 @@
 #include "common/scene/tangents.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace duo {
@@ -22,11 +23,23 @@ void generate_tangents(TriangleMesh& mesh) {
     const glm::vec2 d1 = mesh.uvs[t.y] - mesh.uvs[t.x], d2 = mesh.uvs[t.z] - mesh.uvs[t.x];
     const float det = d1.x * d2.y - d2.x * d1.y;
     if (!(std::abs(det) > 0.0f) || !std::isfinite(det)) continue;
-    // ∂p/∂u and ∂p/∂v as directions, each weighted by the triangle's area.
     const glm::vec3 pu = (e1 * d2.y - e2 * d1.y) / det, pv = (e2 * d1.x - e1 * d2.x) / det;
-    const float area = 0.5f * glm::length(glm::cross(e1, e2)), lu = glm::length(pu), lv = glm::length(pv);
-    if (!(lu > 0.0f && lv > 0.0f && std::isfinite(lu) && std::isfinite(lv))) continue;
-    for (const std::uint32_t v : {t.x, t.y, t.z}) du[v] += area / lu * pu, dv[v] += area / lv * pv;
+    // Per corner, as MikkTSpace: ∂p/∂u and ∂p/∂v in the plane of the
+    // corner's normal, unit, weighted by the corner's angle.
+    const std::uint32_t corner[3] = {t.x, t.y, t.z};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = corner[k];
+      const glm::vec3 a = mesh.positions[corner[(k + 1) % 3]] - mesh.positions[v];
+      const glm::vec3 b = mesh.positions[corner[(k + 2) % 3]] - mesh.positions[v];
+      const float la = glm::length(a), lb = glm::length(b);
+      if (!(la > 0.0f && lb > 0.0f)) continue;
+      const float angle = std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f));
+      const glm::vec3 n = mesh.normals[v];
+      const glm::vec3 tu = pu - n * glm::dot(n, pu), tv = pv - n * glm::dot(n, pv);
+      const float lu = glm::length(tu), lv = glm::length(tv);
+      if (lu > 0.0f && std::isfinite(lu)) du[v] += angle / lu * tu;
+      if (lv > 0.0f && std::isfinite(lv)) dv[v] += angle / lv * tv;
+    }
   }
   mesh.tangents.resize(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {

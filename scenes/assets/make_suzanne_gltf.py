@@ -87,6 +87,9 @@ bpy.context.scene.render.resolution_x = 640
 bpy.context.scene.render.resolution_y = 360
 
 out = os.path.join(os.getcwd(), "scenes", "assets", "suzanne.glb")
+# Tangents too: Blender computes them with MikkTSpace, which glTF 2.0 names for
+# generated ones, so tests/common/tangents_mikktspace_test.cpp can hold
+# duorender's generation against them.
 bpy.ops.export_scene.gltf(filepath=out, export_format="GLB", export_lights=True, export_cameras=True,
-                          export_apply=True)
+                          export_apply=True, export_tangents=True)
 print("wrote", out)
