@@ -131,6 +131,40 @@ TEST(NormalMap, FlatTexelsKeepTheNormalAndTiltedOnesLeanAlongTheFrame) {
   EXPECT_FLOAT_EQ(shading::occlusion_from_map(0.2f, 0.5f), 0.6f);
 }
 
+// A PNG whose header declares width × height, its data a token: a
+// decompression bomb's first bytes (CRC-32 of ISO 3309, as PNG checks it).
+std::vector<std::uint8_t> png_declaring(std::uint32_t width, std::uint32_t height) {
+  std::vector<std::uint8_t> png = encode_png(Rgb8Image{1, 1, {1, 2, 3}});
+  const auto put = [&](std::size_t at, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) png[at + std::size_t(k)] = std::uint8_t(v >> (24 - 8 * k));
+  };
+  put(16, width), put(20, height);  // IHDR's data starts at byte 16
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t i = 12; i < 29; ++i) {  // "IHDR" and its 13 bytes
+    crc ^= png[i];
+    for (int b = 0; b < 8; ++b) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  put(29, ~crc);
+  return png;
+}
+
+TEST(TextureImages, DeclaredSizesAreCheckedBeforeAnyTexelIsRead) {
+  try {
+    decode_texture(png_declaring(100000, 100000), "vast.png");
+    ADD_FAILURE() << "a 100000² texture decoded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vast.png: 100000 x 100000 texels, above the largest texture side 16384"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    decode_texture(std::vector<std::uint8_t>{'n', 'o'}, "junk");
+    ADD_FAILURE() << "two bytes decoded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("junk: not a readable PNG or JPEG image"), std::string::npos) << e.what();
+  }
+}
+
 class TexturedScene : public test::TempDirTest {
  protected:
   // A 2 × 2 PNG: red, green / blue, white (top row first).
