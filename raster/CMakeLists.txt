@@ -49,6 +49,7 @@ add_library(raster STATIC
   ibl/ibl_techniques.cpp
   ibl/mean_ibl.cpp
   ibl/split_sum_ibl.cpp
+  ibl/dfg_texture.cpp
   ibl/prefiltered_environment.cpp
   reflection/mirror_geometry.cpp
   reflection/reflection_frame.cpp
@@ -104,6 +105,7 @@ duo_embed_glsl(raster raster_shaders
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_sky_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/materials.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/material_maps.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve_fs.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_shared.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ao_bake_depth_vs.glsl

@@ -10,6 +10,7 @@ namespace duo::raster {
 GBufferPass::GBufferPass()
     : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
                                               shader_stage(GL_FRAGMENT_SHADER, {{"materials.glsl", glsl::materials},
+                                                                                  {"material_maps.glsl", glsl::material_maps},
                                                                                   {"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
                                                                                   {"gbuffer_fs.glsl", glsl::gbuffer_fs}},
                                                                   WithShading::Yes)})),

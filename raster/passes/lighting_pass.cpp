@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "common/scene/environment.h"
-#include "common/shading/dfg_table.h"
 #include "common/shading/shading.h"
 #include "raster/gl/framebuffer.h"
+#include "raster/ibl/dfg_texture.h"
 #include "raster/reflection/reflection_shared.h"
 #include "raster/shaders/shader_sources.h"
 #include "raster/shaders/shadow_shared.h"
@@ -156,17 +156,7 @@ LightingPass::LightingPass() : no_vertices_(gl::create_vertex_array()) {
 }
 
 GLuint LightingPass::dfg_texture() const {
-  if (dfg_) return dfg_.get();
-  const std::vector<glm::vec3>& texels = shading::DfgTable::get().texels();
-  constexpr int size = shading::DfgTable::kSize;
-  dfg_ = gl::create_texture(GL_TEXTURE_2D);
-  glTextureStorage2D(dfg_.get(), 1, GL_RGB32F, size, size);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTextureSubImage2D(dfg_.get(), 0, 0, 0, size, size, GL_RGB, GL_FLOAT, texels.data());
-  glTextureParameteri(dfg_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(dfg_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(dfg_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(dfg_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (!dfg_) dfg_ = upload_dfg_table();
   return dfg_.get();
 }
 

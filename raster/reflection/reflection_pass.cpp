@@ -10,6 +10,7 @@
 #include "common/shading/shading.h"
 #include "common/util/error.h"
 #include "raster/gl/framebuffer.h"
+#include "raster/ibl/dfg_texture.h"
 #include "raster/passes/lighting_pass.h"
 #include "raster/reflection/reflection_shared.h"
 #include "raster/shaders/shader_sources.h"
@@ -54,6 +55,7 @@ void bind_gbuffer(const GBuffer& gbuffer) {
 void unbind_units() {
   for (int unit = 0; unit <= shared::DUO_UNIT_ENVIRONMENT; ++unit) glBindTextureUnit(GLuint(unit), 0);
   glBindTextureUnit(GLuint(shared::DUO_UNIT_REFLECTION_CUBE), 0);
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_DFG), 0);
 }
 
 void check_complete(GLuint fbo, const char* what) {
@@ -124,7 +126,7 @@ ReflectionPass::ReflectionPass() : no_vertices_(gl::create_vertex_array()) {
       "reflection forward",
       {shader_stage(GL_VERTEX_SHADER, {{"reflection_forward_vs.glsl", glsl::reflection_forward_vs}}),
        shader_stage(GL_FRAGMENT_SHADER,
-                    {environment, {"materials.glsl", glsl::materials},
+                    {environment, {"materials.glsl", glsl::materials}, {"material_maps.glsl", glsl::material_maps},
                      {"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
                     WithShading::Yes)});
   sky_ = gl::Program::build(
@@ -189,6 +191,12 @@ void ReflectionPass::apply_cube(const GBuffer& gbuffer, const Scene& scene, cons
   draw_apply();
 }
 
+void ReflectionPass::bind_dfg(const Scene& scene) const {
+  if (!scene.has_material(MaterialType::MetallicRoughness)) return;
+  if (!dfg_) dfg_ = upload_dfg_table();
+  glBindTextureUnit(GLuint(shared::DUO_UNIT_DFG), dfg_.get());
+}
+
 void ReflectionPass::set_lights(const Scene& scene) const {
   forward_.set("u_light_count", int(scene.lights.size()));
   forward_.set("u_ambient", environment_mean_radiance(scene.environment));
@@ -215,6 +223,7 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
   const gl::Texture equirect = bind_environment(sky_, scene.environment);
   set_environment(forward_, scene.environment);  // the same map stays bound for the mirrors' lookups
   set_lights(scene);
+  bind_dfg(scene);
   forward_.set("u_own_object", own_object);
   forward_.set("u_mirror", glm::mat4(1.0f));
   forward_.set("u_clip_plane", glm::vec4(0, 0, 0, 1));
@@ -242,7 +251,7 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
     forward_state();
     forward_.set("u_view_projection", projection * glm::lookAt(probe, probe + f.forward, f.up));
     glUseProgram(forward_.get());
-    gpu.draw();
+    gpu.draw_with_maps(forward_);
   }
   glBindVertexArray(0);
   glUseProgram(0);
@@ -289,6 +298,7 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
     glEnable(GL_CLIP_DISTANCE0);
     const gl::Texture equirect = bind_environment(forward_, scene.environment);  // other mirrors' lookups
     set_lights(scene);
+    bind_dfg(scene);
     forward_.set("u_own_object", mirror.object_id);
     forward_.set("u_view_projection", view_projection);
     forward_.set("u_mirror", reflect);
@@ -296,7 +306,7 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
     forward_.set("u_eye", glm::vec3(reflect * glm::vec4(scene.camera.position, 1.0f)));
     forward_.set("u_tint", mirror.reflectance);
     glUseProgram(forward_.get());
-    gpu.draw();
+    gpu.draw_with_maps(forward_);
     glUseProgram(0);
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_DEPTH_TEST);

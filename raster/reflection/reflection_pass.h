@@ -59,8 +59,12 @@ class ReflectionPass {
 
  private:
   void set_lights(const Scene& scene) const;
+  // The DFG table on DUO_UNIT_DFG for the forward pass's metallic-roughness
+  // surfaces, uploaded on first use.
+  void bind_dfg(const Scene& scene) const;
   void draw_apply() const;  // the apply program over the bound target, then every unit and the target unbound
   gl::Program apply_, forward_, sky_;
+  mutable gl::Texture dfg_;
   gl::VertexArray no_vertices_;
 };
 

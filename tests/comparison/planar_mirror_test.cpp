@@ -4,7 +4,9 @@
 // on anything the mirror shows (reflections are unshadowed: a point light
 // between the boxes and the mirror lights the sides the mirror sees), so
 // away from outlines both backends evaluate the same formulas at the same points.
+#include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +60,51 @@ TEST(PlanarMirror, StencilReflectionsMatchTheRayTracerAwayFromEdges) {
     for (int x = 0; x < image.width(); ++x)
       if (image.at(x, y, id) == 1.0f) differ += image.at(x, y, r) != image.at(x, y, rr);
   EXPECT_EQ(differ, 0);
+}
+
+// A textured metallic-roughness panel before the mirror (an 8 × 8 base-colour
+// and metallic-roughness map, magnified in the reflection): the forward pass
+// applies the maps and the metallic-roughness BRDF as the G-buffer and
+// Whitted do, with the DFG table's ambient of the environment's mean (what
+// Whitted's metallic-roughness ambient is). Bounds: the base colour's of
+// tests/comparison/textures_test.cpp (GL's fixed-point filter weights on
+// llvmpipe), 1e-2 largest and 2e-3 RMSE over the mirror's interior (steps
+// between texels kept); measured 2.5e-4 largest, 2.0e-5 RMSE over 1894 px, of
+// which the panel changes 391 (the bound: 300).
+TEST(PlanarMirror, TexturedMetallicRoughnessReflectsAsWhittedShadesIt) {
+  const Scene bare = mirror_quad_scene();
+  Scene scene = bare;
+  auto image = std::make_shared<TextureImage>();
+  image->width = image->height = 8;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
+      image->rgba.insert(image->rgba.end(), {std::uint8_t(40 + 25 * x), std::uint8_t(60 + 20 * y),
+                                             std::uint8_t(200 - 10 * (x + y)), 255});
+  Material panel = test::metallic_roughness({0.9f, 0.8f, 0.7f}, 0.5f, 0.6f);
+  panel.base_color_map.image = image;
+  panel.metallic_roughness_map.image = image;
+  // Between the boxes and the mirror, facing it (−z), lit by the bulb in front of it.
+  test::add_mesh(scene, make_quad({glm::vec3(0.6f, -0.9f, -0.6f), {-0.6f, -0.9f, -0.6f}, {-0.6f, 0.1f, -0.6f},
+                                   {0.6f, 0.1f, -0.6f}}),
+                 test::add_material(scene, panel), "panel");
+  const RenderResult reference = test::render_raytrace(scene);
+  const RenderResult planar = test::render_raster(scene, {{"reflection.technique", "planar"}});
+  // Steps of up to 35 % between neighbours kept (the texels'), outlines left out.
+  const test::ReflectionError interior = test::reflection_error(reference.image, planar.image, 1.0f, 1, 0.35f);
+  std::printf("textured panel in the mirror: interior %zu px max %.3g RMSE %.3g\n", interior.pixels,
+              interior.max_abs, interior.rmse);
+  ASSERT_GT(interior.pixels, 500u);
+  EXPECT_LT(interior.max_abs, 1e-2);
+  EXPECT_LT(interior.rmse, 2e-3);
+  // The panel is what the mirror shows there: its reflection differs from the bare scene's.
+  const Image without = test::render_raster(bare, {{"reflection.technique", "planar"}}).image;
+  const int rr = without.channel("reflection.R"), id = without.channel("objectid");
+  int shown = 0;
+  for (int y = 0; y < without.height(); ++y)
+    for (int x = 0; x < without.width(); ++x)
+      shown += without.at(x, y, id) == 1.0f && std::abs(planar.image.at(x, y, rr) - without.at(x, y, rr)) > 0.05f;
+  std::printf("mirror pixels the panel changes: %d\n", shown);
+  EXPECT_GT(shown, 300);
 }
 
 // With aa=2 on both backends the reflection channel is resolved like every
