@@ -107,8 +107,10 @@ void GpuScene::draw_with_maps(const gl::Program& program) const {
   for (const IndexRun& run : runs_) {
     if (run.count == 0) continue;
     maps_.bind(run.material, program);
+    // GL takes the bound index buffer's byte offset in a pointer (GL 4.5 §10.3.9).
+    const auto offset = std::uintptr_t(run.first) * sizeof(std::uint32_t);
     glDrawElements(GL_TRIANGLES, GLsizei(run.count), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(std::uintptr_t(run.first) * sizeof(std::uint32_t)));
+                   reinterpret_cast<const void*>(offset));  // NOLINT(performance-no-int-to-ptr): GL's offset-as-pointer
   }
   glBindVertexArray(0);
   GpuMaterialMaps::unbind();

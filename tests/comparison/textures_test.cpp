@@ -93,6 +93,11 @@ Difference difference(const Image& raster, const Image& trace, const std::vector
   return d;
 }
 
+// Both backends' renders of `scene`, their difference in `channels`.
+Difference raster_against_trace(const Scene& scene, const std::vector<std::string>& channels) {
+  return difference(test::render_raster(scene).image, test::render_raytrace(scene).image, channels);
+}
+
 // Base colour, sRGB, bilinear. Bounds 4e-3 on the largest albedo difference
 // and 5e-4 on the mean: GL's bilinear weights are fixed point on llvmpipe (a
 // weight off by up to 1/512 of a texel step, up to 0.5 here) and it decodes
@@ -100,10 +105,7 @@ Difference difference(const Image& raster, const Image& trace, const std::vector
 TEST(Textures, MagnifiedBaseColourAgreesTexelForTexel) {
   Material m = test::diffuse(glm::vec3(1.0f));
   m.base_color_map.image = pattern(8);
-  const Scene scene = magnified(m);
-  const RenderResult raster = test::render_raster(scene);
-  const RenderResult trace = test::render_raytrace(scene);
-  const Difference d = difference(raster.image, trace.image, {"albedo.R", "albedo.G", "albedo.B"});
+  const Difference d = raster_against_trace(magnified(m), {"albedo.R", "albedo.G", "albedo.B"});
   std::printf("base colour: largest %.2e, mean %.2e\n", d.max, d.mean);
   EXPECT_LT(d.max, 4e-3);
   EXPECT_LT(d.mean, 5e-4);
@@ -118,9 +120,7 @@ TEST(Textures, MagnifiedEmissiveMapAgreesTexelForTexel) {
   m.emissive_map.image = pattern(8);
   Scene scene = magnified(m);
   add_emitter_lights(scene);
-  const RenderResult raster = test::render_raster(scene);
-  const RenderResult trace = test::render_raytrace(scene);
-  const Difference d = difference(raster.image, trace.image, {"R", "G", "B"});
+  const Difference d = raster_against_trace(scene, {"R", "G", "B"});
   std::printf("emission: largest %.2e, mean %.2e\n", d.max, d.mean);
   EXPECT_LT(d.max, 4e-3);
   EXPECT_LT(d.mean, 5e-4);

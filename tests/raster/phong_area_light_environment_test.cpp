@@ -24,15 +24,6 @@ RenderResult render_scene(const Scene& scene) {
   return render(scene, settings);
 }
 
-Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent) {
-  Material m;
-  m.type = MaterialType::Phong;
-  m.albedo = albedo;
-  m.specular = specular;
-  m.exponent = exponent;
-  return m;
-}
-
 Light panel(const std::string& name, glm::vec3 centre, float half, glm::vec3 radiance) {
   Light l;
   l.name = name;
@@ -70,7 +61,7 @@ Scene phong_ground(const Light& light) {
   Scene scene;
   scene.camera = test::camera({0, 4, 0}, {0, 0, 0}, 96, 96, 60.0f, {0, 0, -1});
   test::add_mesh(scene, test::ground(glm::vec3(0), 2.0f),
-                 test::add_material(scene, phong({0.4f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 32.0f)), "ground");
+                 test::add_material(scene, test::phong({0.4f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 32.0f)), "ground");
   scene.lights.push_back(light);
   scene.environment.radiance = glm::vec3(0.05f, 0.1f, 0.2f);
   return scene;

@@ -64,16 +64,6 @@ bool bit_identical(const Image& a, const Image& b) {
          std::memcmp(a.data().data(), b.data().data(), a.data().size() * sizeof(float)) == 0;
 }
 
-Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent) {
-  Material m;
-  m.name = "phong";
-  m.type = MaterialType::Phong;
-  m.albedo = albedo;
-  m.specular = specular;
-  m.exponent = exponent;
-  return m;
-}
-
 Environment equirect_environment(int width, int height, const std::function<glm::vec3(int, int)>& texel,
                                  float rotation_deg) {
   auto map = std::make_shared<Image>(width, height, std::vector<std::string>{"R", "G", "B"});

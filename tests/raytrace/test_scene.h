@@ -34,8 +34,6 @@ RenderResult render_with(const Scene& scene, const std::string& integrator,
 // Same channels and every float's bits equal.
 bool bit_identical(const Image& a, const Image& b);
 
-// A phong material (common/scene/material.h; albedo + specular <= 1).
-Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent);
 // An equirect environment: a width × height RGB map whose texel (x, y) is
 // texel(x, y) (row 0 at the top, v = 0), turned by rotation_deg about +y.
 Environment equirect_environment(int width, int height, const std::function<glm::vec3(int, int)>& texel,

@@ -54,6 +54,16 @@ Material emissive(glm::vec3 radiance) {
   return m;
 }
 
+Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent) {
+  Material m;
+  m.name = "phong";
+  m.type = MaterialType::Phong;
+  m.albedo = albedo;
+  m.specular = specular;
+  m.exponent = exponent;
+  return m;
+}
+
 Material metallic_roughness(glm::vec3 base_color, float metallic, float roughness) {
   Material m;
   m.name = "metallic_roughness";

@@ -26,6 +26,7 @@ Material diffuse(glm::vec3 albedo);
 Material mirror(glm::vec3 reflectance);
 Material emissive(glm::vec3 radiance);
 // glTF's metallic-roughness (base colour, metallic and roughness in [0, 1]).
+Material phong(glm::vec3 albedo, glm::vec3 specular, float exponent);  // albedo + specular <= 1
 Material metallic_roughness(glm::vec3 base_color, float metallic, float roughness);
 
 // Directions need not be unit: they are normalized, as the scene loader does.
