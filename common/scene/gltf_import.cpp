@@ -170,6 +170,14 @@ glm::mat4 local_transform(const tinygltf::Node& node) {
   return m;
 }
 
+// An index an extension gives as a JSON number: −1 for anything that is not a
+// whole number in [0, 2^31) (tinygltf's GetNumberAsInt casts 1e30 to int, undefined).
+int extension_index(const tinygltf::Value& v) {
+  if (!v.IsNumber()) return -1;
+  const double d = v.GetNumberAsDouble();
+  return d >= 0.0 && d < 2147483648.0 && d == std::floor(d) ? int(d) : -1;
+}
+
 glm::vec3 rgb(const std::vector<double>& v, glm::vec3 fallback) {
   return v.size() >= 3 ? glm::vec3(float(v[0]), float(v[1]), float(v[2])) : fallback;
 }
@@ -193,7 +201,7 @@ class Importer {
     if (n.skin >= 0) unmodelled("skins");
     if (n.camera >= 0) camera(n.camera, world, where);
     if (const auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light"))
-      light(it->second.Get("light").GetNumberAsInt(), world, where);
+      light(extension_index(it->second.Get("light")), world, where);
     for (int child : n.children) node(child, world, depth + 1);
   }
 
@@ -343,8 +351,9 @@ class Importer {
     int tex_coord = info.texCoord;
     if (const auto it = info.extensions.find("KHR_texture_transform"); it != info.extensions.end()) {
       map.transform = texture_transform(it->second, where + "/extensions/KHR_texture_transform");
-      if (it->second.Has("texCoord")) tex_coord = it->second.Get("texCoord").GetNumberAsInt();
+      if (it->second.Has("texCoord")) tex_coord = extension_index(it->second.Get("texCoord"));
     }
+    if (tex_coord < 0) read_.fail(where, "texCoord must be a whole number >= 0");
     if (tex_coord != 0) {
       unmodelled("textures on TEXCOORD_" + std::to_string(tex_coord));
       return {};

@@ -64,6 +64,18 @@ TEST(FuzzRegression, GltfAccessorCountWhoseByteSizeWrapsIsRefused) {
   EXPECT_THROW(import_gltf(regression("gltf-wrapping-accessor-count.gltf")), InputError);
 }
 
+// A KHR_lights_punctual light index of 3e30 (found by fuzz_gltf under
+// UBSan): tinygltf's GetNumberAsInt cast it to int, undefined behaviour; an
+// index that is no whole number in [0, 2^31) is now out of range.
+TEST(FuzzRegression, GltfLightIndexPastIntIsRefused) {
+  try {
+    import_gltf(regression("gltf-light-index-1e30.gltf"));
+    FAIL() << "a light index of 3e30 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("light out of range"), std::string::npos) << e.what();
+  }
+}
+
 // A 921-byte truncated EXR whose header makes OpenEXR's C++ reader (the
 // default in OpenImageIO 2.4) allocate 2 GB while opening it. read_image opens
 // EXR files with OpenEXR's core reader (OIIO attribute "openexr:core" = 1),
