@@ -56,7 +56,10 @@ GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotro
     }
   }
   std::vector<GpuMaterial> materials;
-  for (const Material& m : scene.materials) materials.push_back(gpu_material(m));
+  for (const Material& m : scene.materials) {
+    materials.push_back(gpu_material(m));
+    surface_words_ = surface_words_ || m.type == MaterialType::MetallicRoughness || m.emissive_map;
+  }
   // A one-sided area light's quad emits only on its normals' side (the quad's
   // material is its own: common/scene/area_light.h).
   for (const Light& light : scene.lights)

@@ -48,6 +48,9 @@ class GpuScene {
   // so depth ties resolve as in draw(); a single draw() when no material has maps.
   void draw_with_maps(const gl::Program& program) const;
   const GpuMaterialMaps& maps() const { return maps_; }
+  // Whether the G-buffer keeps per-texel metallic, roughness or emission
+  // words (a metallic-roughness material or an emissive map).
+  bool surface_words() const { return surface_words_; }
   // The material table (GpuMaterial[]), for passes that read a pixel's
   // material by the G-buffer's material word.
   GLuint material_buffer() const { return materials_.get(); }
@@ -72,6 +75,7 @@ class GpuScene {
   };
   std::vector<IndexRun> runs_;  // consecutive meshes of one material
   GpuMaterialMaps maps_;
+  bool surface_words_ = false;
 };
 
 }  // namespace duo::raster

@@ -7,22 +7,42 @@
 #include "raster/shaders/shader_sources.h"
 
 namespace duo::raster {
+namespace {
+
+// The G-buffer program, with the texture-map lookups (`maps`) or without:
+// llvmpipe runs both sides of a uniform branch under a mask, so a scene
+// without maps gets a program where DUO_MAPS folds them away.
+gl::Program gbuffer_program(bool maps) {
+  const std::string variant = std::string("const bool DUO_MAPS = ") + (maps ? "true" : "false") + ";\n";
+  return gl::Program::build(maps ? "gbuffer (texture maps)" : "gbuffer",
+                            {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
+                             shader_stage(GL_FRAGMENT_SHADER,
+                                          {{"variant configuration", variant},
+                                           {"materials.glsl", glsl::materials},
+                                           {"material_maps.glsl", glsl::material_maps},
+                                           {"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
+                                           {"gbuffer_fs.glsl", glsl::gbuffer_fs}},
+                                          WithShading::Yes)});
+}
+
+}  // namespace
+
 GBufferPass::GBufferPass()
-    : program_(gl::Program::build("gbuffer", {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
-                                              shader_stage(GL_FRAGMENT_SHADER, {{"materials.glsl", glsl::materials},
-                                                                                  {"material_maps.glsl", glsl::material_maps},
-                                                                                  {"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
-                                                                                  {"gbuffer_fs.glsl", glsl::gbuffer_fs}},
-                                                                  WithShading::Yes)})),
+    : program_(gbuffer_program(false)),
       unpack_program_(gl::Program::build(
           "gbuffer unpack", {shader_stage(GL_VERTEX_SHADER, {{"fullscreen_vs.glsl", glsl::fullscreen_vs}}),
                              shader_stage(GL_FRAGMENT_SHADER, {{"gbuffer_outputs.glsl", glsl::gbuffer_outputs},
                                                 {"gbuffer_unpack_fs.glsl", glsl::gbuffer_unpack_fs}})})),
       no_vertices_(gl::create_vertex_array()) {}
 
+const gl::Program& GBufferPass::mapped_program() const {
+  if (!mapped_program_.get()) mapped_program_ = gbuffer_program(true);
+  return mapped_program_;
+}
+
 const std::array<GLenum, shared::DUO_GBUFFER_COUNT>& gbuffer_formats() {
   static constexpr std::array<GLenum, shared::DUO_GBUFFER_COUNT> formats = {GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
-                                                                           GL_RGBA32UI};
+                                                                           GL_RG32UI};
   return formats;
 }
 
@@ -42,8 +62,10 @@ void require_sample_limits(int samples) {
   }
 }
 
-// Targets of width × height, multisampled when samples > 1.
-GBuffer create_targets(int width, int height, int samples, const CameraDepth& depth) {
+// Targets of width × height, multisampled when samples > 1; the ids target
+// RGBA32UI when `surface_words` (metallic, roughness or emission per texel,
+// raster_shared.glsl's DUO_GBUFFER_OBJECT_ID), else RG32UI.
+GBuffer create_targets(int width, int height, int samples, const CameraDepth& depth, bool surface_words) {
   using namespace shared;
   if (samples > 1) require_sample_limits(samples);
   GBuffer g;
@@ -55,7 +77,8 @@ GBuffer create_targets(int width, int height, int samples, const CameraDepth& de
   };
   std::vector<GLuint> colors;
   for (int i = 0; i < DUO_GBUFFER_COUNT; ++i) {
-    g.targets[std::size_t(i)] = target(gbuffer_formats()[std::size_t(i)]);
+    const bool wide = i == DUO_GBUFFER_OBJECT_ID && surface_words;
+    g.targets[std::size_t(i)] = target(wide ? GLenum(GL_RGBA32UI) : gbuffer_formats()[std::size_t(i)]);
     colors.push_back(g.targets[std::size_t(i)].get());
   }
   g.depth = target(depth.internal_format());
@@ -73,7 +96,8 @@ GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const 
   // finer frame samples the same film at aa × aa points per pixel.
   const bool msaa = supersampling.msaa > 1;
   const int scale = msaa ? 1 : supersampling.aa;
-  GBuffer g = create_targets(scale * camera.width, scale * camera.height, supersampling.msaa, depth);
+  GBuffer g = create_targets(scale * camera.width, scale * camera.height, supersampling.msaa, depth,
+                             scene.surface_words());
   g.view_projection = depth.view_projection(camera, bounds);
 
   // State this pass relies on, set in full: passes assume nothing of each other.
@@ -102,14 +126,15 @@ GBuffer GBufferPass::execute(const GpuScene& scene, const Camera& camera, const 
   const float far_depth = depth.far_value();
   glClearNamedFramebufferfv(g.framebuffer.get(), GL_DEPTH, 0, &far_depth);
 
-  program_.set("u_view_projection", g.view_projection);
-  program_.set("u_camera_position", camera.position);
-  glUseProgram(program_.get());
-  scene.draw_with_maps(program_);
+  const gl::Program& program = scene.maps().any() ? mapped_program() : program_;
+  program.set("u_view_projection", g.view_projection);
+  program.set("u_camera_position", camera.position);
+  glUseProgram(program.get());
+  scene.draw_with_maps(program);
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (!msaa) return g;
-  GBuffer out = create_targets(2 * camera.width, 2 * camera.height, 1, depth);
+  GBuffer out = create_targets(2 * camera.width, 2 * camera.height, 1, depth, scene.surface_words());
   out.view_projection = g.view_projection;
   unpack(g, out);
   return out;

@@ -54,7 +54,10 @@ class GBufferPass {
   // msaa = 4: the multisampled targets, unpacked into `out` (2× the camera's size).
   void unpack(const GBuffer& multisampled, GBuffer& out) const;
 
-  gl::Program program_;
+  const gl::Program& mapped_program() const;  // built on first use
+
+  gl::Program program_;                 // scenes without texture maps
+  mutable gl::Program mapped_program_;  // with them
   gl::Program unpack_program_;
   gl::VertexArray no_vertices_;  // core profile draws need a vertex array, even an empty one
 };

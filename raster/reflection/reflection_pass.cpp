@@ -90,7 +90,24 @@ struct Face {
 constexpr Face kFaces[6] = {{{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
                             {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}}};
 
+// The forward program with the texture-map lookups or without (as the
+// G-buffer's: a scene without maps gets them folded away).
+gl::Program forward_program(bool maps) {
+  const std::string variant = std::string("const bool DUO_MAPS = ") + (maps ? "true" : "false") + ";\n";
+  return gl::Program::build(
+      maps ? "reflection forward (texture maps)" : "reflection forward",
+      {shader_stage(GL_VERTEX_SHADER, {{"reflection_forward_vs.glsl", glsl::reflection_forward_vs}}),
+       shader_stage(GL_FRAGMENT_SHADER,
+                    {{"variant configuration", variant},
+                     {"reflection_environment.glsl", glsl::reflection_environment},
+                     {"materials.glsl", glsl::materials},
+                     {"material_maps.glsl", glsl::material_maps},
+                     {"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
+                    WithShading::Yes)});
+}
+
 }  // namespace
+
 
 void require_cube_size(int size) {
   GLint limit = 0;
@@ -122,13 +139,7 @@ ReflectionPass::ReflectionPass() : no_vertices_(gl::create_vertex_array()) {
       {fullscreen, shader_stage(GL_FRAGMENT_SHADER,
                                 {shared_part, environment, {"reflection_apply_fs.glsl", glsl::reflection_apply_fs}},
                                 WithShading::Yes)});
-  forward_ = gl::Program::build(
-      "reflection forward",
-      {shader_stage(GL_VERTEX_SHADER, {{"reflection_forward_vs.glsl", glsl::reflection_forward_vs}}),
-       shader_stage(GL_FRAGMENT_SHADER,
-                    {environment, {"materials.glsl", glsl::materials}, {"material_maps.glsl", glsl::material_maps},
-                     {"reflection_forward_fs.glsl", glsl::reflection_forward_fs}},
-                    WithShading::Yes)});
+  forward_ = forward_program(false);
   sky_ = gl::Program::build(
       "reflection sky",
       {fullscreen, shader_stage(GL_FRAGMENT_SHADER, {environment, {"reflection_sky_fs.glsl", glsl::reflection_sky_fs}},
@@ -191,20 +202,27 @@ void ReflectionPass::apply_cube(const GBuffer& gbuffer, const Scene& scene, cons
   draw_apply();
 }
 
+const gl::Program& ReflectionPass::forward(const GpuScene& gpu) const {
+  if (!gpu.maps().any()) return forward_;
+  if (!forward_mapped_.get()) forward_mapped_ = forward_program(true);
+  return forward_mapped_;
+}
+
 void ReflectionPass::bind_dfg(const Scene& scene) const {
   if (!scene.has_material(MaterialType::MetallicRoughness)) return;
   if (!dfg_) dfg_ = upload_dfg_table();
   glBindTextureUnit(GLuint(shared::DUO_UNIT_DFG), dfg_.get());
 }
 
-void ReflectionPass::set_lights(const Scene& scene) const {
-  forward_.set("u_light_count", int(scene.lights.size()));
-  forward_.set("u_ambient", environment_mean_radiance(scene.environment));
-  set_light_uniforms(forward_, scene.lights);
+void ReflectionPass::set_lights(const Scene& scene, const gl::Program& forward) const {
+  forward.set("u_light_count", int(scene.lights.size()));
+  forward.set("u_ambient", environment_mean_radiance(scene.environment));
+  set_light_uniforms(forward, scene.lights);
 }
 
 gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size,
                                          std::uint32_t own_object) const {
+  const gl::Program& scene_program = forward(gpu);
   require_cube_size(size);
   gl::Texture cube = gl::create_texture(GL_TEXTURE_CUBE_MAP);
   glTextureStorage2D(cube.get(), 1, GL_RGBA32F, size, size);
@@ -221,14 +239,14 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
   }
   const glm::mat4 projection = reversed_perspective(glm::radians(90.0f), 1.0f, far * 1e-5f, far);
   const gl::Texture equirect = bind_environment(sky_, scene.environment);
-  set_environment(forward_, scene.environment);  // the same map stays bound for the mirrors' lookups
-  set_lights(scene);
+  set_environment(scene_program, scene.environment);  // the same map stays bound for the mirrors' lookups
+  set_lights(scene, scene_program);
   bind_dfg(scene);
-  forward_.set("u_own_object", own_object);
-  forward_.set("u_mirror", glm::mat4(1.0f));
-  forward_.set("u_clip_plane", glm::vec4(0, 0, 0, 1));
-  forward_.set("u_eye", probe);
-  forward_.set("u_tint", glm::vec3(1.0f));
+  scene_program.set("u_own_object", own_object);
+  scene_program.set("u_mirror", glm::mat4(1.0f));
+  scene_program.set("u_clip_plane", glm::vec4(0, 0, 0, 1));
+  scene_program.set("u_eye", probe);
+  scene_program.set("u_tint", glm::vec3(1.0f));
   sky_.set("u_size", glm::vec2(float(size)));
   for (int face = 0; face < 6; ++face) {
     const Face& f = kFaces[face];
@@ -249,9 +267,9 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
     glDrawArrays(GL_TRIANGLES, 0, 3);
     if (gpu.empty()) continue;
     forward_state();
-    forward_.set("u_view_projection", projection * glm::lookAt(probe, probe + f.forward, f.up));
-    glUseProgram(forward_.get());
-    gpu.draw_with_maps(forward_);
+    scene_program.set("u_view_projection", projection * glm::lookAt(probe, probe + f.forward, f.up));
+    glUseProgram(scene_program.get());
+    gpu.draw_with_maps(scene_program);
   }
   glBindVertexArray(0);
   glUseProgram(0);
@@ -263,6 +281,7 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
 
 void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const Scene& scene, const Mirror& mirror,
                             Reflection& out) const {
+  const gl::Program& scene_program = forward(gpu);
   // The plane faces the camera, so the clip keeps what lies in front of the mirror.
   glm::vec4 plane = mirror.plane;
   if (glm::dot(glm::vec3(plane), scene.camera.position) + plane.w < 0.0f) plane = -plane;
@@ -296,17 +315,17 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
     glViewport(0, 0, out.width, out.height);
     forward_state();
     glEnable(GL_CLIP_DISTANCE0);
-    const gl::Texture equirect = bind_environment(forward_, scene.environment);  // other mirrors' lookups
-    set_lights(scene);
+    const gl::Texture equirect = bind_environment(scene_program, scene.environment);  // other mirrors' lookups
+    set_lights(scene, scene_program);
     bind_dfg(scene);
-    forward_.set("u_own_object", mirror.object_id);
-    forward_.set("u_view_projection", view_projection);
-    forward_.set("u_mirror", reflect);
-    forward_.set("u_clip_plane", plane);
-    forward_.set("u_eye", glm::vec3(reflect * glm::vec4(scene.camera.position, 1.0f)));
-    forward_.set("u_tint", mirror.reflectance);
-    glUseProgram(forward_.get());
-    gpu.draw_with_maps(forward_);
+    scene_program.set("u_own_object", mirror.object_id);
+    scene_program.set("u_view_projection", view_projection);
+    scene_program.set("u_mirror", reflect);
+    scene_program.set("u_clip_plane", plane);
+    scene_program.set("u_eye", glm::vec3(reflect * glm::vec4(scene.camera.position, 1.0f)));
+    scene_program.set("u_tint", mirror.reflectance);
+    glUseProgram(scene_program.get());
+    gpu.draw_with_maps(scene_program);
     glUseProgram(0);
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_DEPTH_TEST);

@@ -20,7 +20,8 @@ layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_NORMAL) uniform sampler
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_OCCLUSION) uniform sampler2D u_occlusion_map_magnified;
 layout(binding = DUO_UNIT_MAPS + DUO_MAP_COUNT + DUO_MAP_EMISSIVE) uniform sampler2D u_emissive_map_magnified;
 
-bool has_map(int map) { return (u_maps & (1 << map)) != 0; }
+// DUO_MAPS (the program's variant): false folds every lookup away.
+bool has_map(int map) { return DUO_MAPS && (u_maps & (1 << map)) != 0; }
 // Magnified (λ ≤ 0, GL 4.5 §8.14.2), a lookup is level 0 through the
 // magnification filter, anisotropy or not. llvmpipe (Mesa 22.3) still takes
 // its anisotropic probes there, even through textureLod, scattering a

@@ -21,7 +21,8 @@ const int DUO_GBUFFER_POSITION = 0;   // RGBA32F: world position, distance to th
 const int DUO_GBUFFER_NORMAL = 1;     // RGBA32F: unit shading normal facing the camera, a the occlusion map's value (1: none;
                                       // an emitter: its emissive map's b)
 const int DUO_GBUFFER_ALBEDO = 2;     // RGBA32F: albedo channel (diffuse albedo, mirror reflectance), DUO_MATERIAL_*
-const int DUO_GBUFFER_OBJECT_ID = 3;  // RGBA32UI: r the object id (0: background), g the material word, b and a the
+const int DUO_GBUFFER_OBJECT_ID = 3;  // RG32UI: r the object id (0: background), g the material word; RGBA32UI when
+                                      // the scene has metallic-roughness or emissive maps (GpuScene::surface_words): b and a the
                                       // metallic-roughness's metallic and roughness at the texel (float bits; an
                                       // emitter: its emissive map's r and g)
 const int DUO_GBUFFER_COUNT = 4;
