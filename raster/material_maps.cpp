@@ -70,7 +70,8 @@ GLuint GpuMaterialMaps::texture(const TextureImage& image, bool srgb) {
   // Row 0 is the image's top and texture coordinate t = 0, as glTF's v = 0.
   glTextureSubImage2D(t.get(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  // The box-filtered chain; for sRGB formats Mesa filters decoded (linear) values.
+  // The chain by the driver's box filter (GL 4.5 §8.14.4 leaves the filter, and for
+  // sRGB formats whether it averages decoded values, to the implementation).
   if (levels > 1) glGenerateTextureMipmap(t.get());
   return t.get();
 }

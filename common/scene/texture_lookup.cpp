@@ -7,7 +7,7 @@ namespace duo {
 namespace {
 
 // 8-bit sRGB to linear by IEC 61966-2-1's formula, a table of its 256 values
-// (GL §8.24 allows any conversion within its stated precision; Mesa's is this table).
+// (GL 4.5 §8.24 allows any conversion within its stated precision).
 const std::array<float, 256>& srgb_table() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> t{};

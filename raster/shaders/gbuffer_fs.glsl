@@ -22,19 +22,25 @@ void main() {
   if (dot(n, n) < 1e-12) n = cross(dFdx(v_position), dFdy(v_position));
   n = normalize(n);
   // u_maps is uniform over the draw, so every lookup below has its derivatives.
-  if (has_map(DUO_MAP_NORMAL))
-    n = normal_from_map(n, v_tangent, map_lookup(u_normal_map, u_normal_map_magnified, DUO_MAP_NORMAL, v_uv).rgb, u_normal_scale);
+  if (has_map(DUO_MAP_NORMAL)) {
+    vec3 texel = map_lookup(u_normal_map, u_normal_map_magnified, DUO_MAP_NORMAL, v_uv).rgb;
+    n = normal_from_map(n, v_tangent, texel, u_normal_scale);
+  }
   if (dot(n, to_camera) < 0.0) n = -n;  // the channel's normal faces the camera
 
   GpuMaterial material = u_materials[v_material];
   vec4 albedo = material.albedo_type;
-  if (has_map(DUO_MAP_BASE_COLOR)) albedo.rgb *= map_lookup(u_base_color_map, u_base_color_map_magnified, DUO_MAP_BASE_COLOR, v_uv).rgb;
+  if (has_map(DUO_MAP_BASE_COLOR))
+    albedo.rgb *= map_lookup(u_base_color_map, u_base_color_map_magnified, DUO_MAP_BASE_COLOR, v_uv).rgb;
   vec2 metallic_roughness = material.specular.xy;
   if (has_map(DUO_MAP_METALLIC_ROUGHNESS))
-    metallic_roughness *= map_lookup(u_metallic_roughness_map, u_metallic_roughness_map_magnified, DUO_MAP_METALLIC_ROUGHNESS, v_uv).bg;
-  float occlusion = has_map(DUO_MAP_OCCLUSION)
-                        ? occlusion_from_map(map_lookup(u_occlusion_map, u_occlusion_map_magnified, DUO_MAP_OCCLUSION, v_uv).r, u_occlusion_strength)
-                        : 1.0;
+    metallic_roughness *=
+        map_lookup(u_metallic_roughness_map, u_metallic_roughness_map_magnified, DUO_MAP_METALLIC_ROUGHNESS, v_uv).bg;
+  float occlusion = 1.0;
+  if (has_map(DUO_MAP_OCCLUSION)) {
+    float texel = map_lookup(u_occlusion_map, u_occlusion_map_magnified, DUO_MAP_OCCLUSION, v_uv).r;
+    occlusion = occlusion_from_map(texel, u_occlusion_strength);
+  }
   // An emitter's map value where a metallic-roughness surface keeps its
   // metallic, roughness and occlusion (the lighting pass reads it by type).
   if (has_map(DUO_MAP_EMISSIVE)) {

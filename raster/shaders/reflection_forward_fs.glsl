@@ -39,15 +39,14 @@ void main() {
   GpuMaterial m = u_materials[v_material];
   int type = int(m.albedo_type.a + 0.5);
   // Every lookup before any discard or branch: implicit derivatives need uniform control flow.
-  vec3 base = has_map(DUO_MAP_BASE_COLOR) ? map_lookup(u_base_color_map, u_base_color_map_magnified, DUO_MAP_BASE_COLOR, v_uv).rgb
-                                          : vec3(1.0);
-  vec2 mr = has_map(DUO_MAP_METALLIC_ROUGHNESS)
-                ? map_lookup(u_metallic_roughness_map, u_metallic_roughness_map_magnified, DUO_MAP_METALLIC_ROUGHNESS, v_uv).bg
-                : vec2(1.0);
-  vec3 bump = has_map(DUO_MAP_NORMAL) ? map_lookup(u_normal_map, u_normal_map_magnified, DUO_MAP_NORMAL, v_uv).rgb
-                                      : vec3(0.5, 0.5, 1.0);
-  vec3 glow = has_map(DUO_MAP_EMISSIVE) ? map_lookup(u_emissive_map, u_emissive_map_magnified, DUO_MAP_EMISSIVE, v_uv).rgb
-                                        : vec3(1.0);
+  vec3 base = vec3(1.0), bump = vec3(0.5, 0.5, 1.0), glow = vec3(1.0);
+  vec2 mr = vec2(1.0);
+  if (has_map(DUO_MAP_BASE_COLOR))
+    base = map_lookup(u_base_color_map, u_base_color_map_magnified, DUO_MAP_BASE_COLOR, v_uv).rgb;
+  if (has_map(DUO_MAP_METALLIC_ROUGHNESS))
+    mr = map_lookup(u_metallic_roughness_map, u_metallic_roughness_map_magnified, DUO_MAP_METALLIC_ROUGHNESS, v_uv).bg;
+  if (has_map(DUO_MAP_NORMAL)) bump = map_lookup(u_normal_map, u_normal_map_magnified, DUO_MAP_NORMAL, v_uv).rgb;
+  if (has_map(DUO_MAP_EMISSIVE)) glow = map_lookup(u_emissive_map, u_emissive_map_magnified, DUO_MAP_EMISSIVE, v_uv).rgb;
   if (type == DUO_MATERIAL_MIRROR && v_object_id == u_own_object) discard;
   vec3 p = v_position;
   vec3 wo = normalize(u_eye - p);
