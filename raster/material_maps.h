@@ -5,6 +5,7 @@
 // map's wrap and filters and the frame's anisotropy.
 #include <cstdint>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,13 @@
 #include "raster/shaders/raster_shared.h"
 
 namespace duo::raster {
+
+// The source line that makes a program with material_maps.glsl look its maps
+// up (`maps`) or fold every lookup away: llvmpipe runs both sides of a uniform
+// branch under a mask, so a scene without maps gets programs without them.
+inline std::string maps_variant(bool maps) {
+  return std::string("const bool DUO_MAPS = ") + (maps ? "true" : "false") + ";\n";
+}
 
 class GpuMaterialMaps {
  public:

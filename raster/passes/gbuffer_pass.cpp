@@ -9,15 +9,12 @@
 namespace duo::raster {
 namespace {
 
-// The G-buffer program, with the texture-map lookups (`maps`) or without:
-// llvmpipe runs both sides of a uniform branch under a mask, so a scene
-// without maps gets a program where DUO_MAPS folds them away.
+// The G-buffer program, with the texture-map lookups or without (maps_variant).
 gl::Program gbuffer_program(bool maps) {
-  const std::string variant = std::string("const bool DUO_MAPS = ") + (maps ? "true" : "false") + ";\n";
   return gl::Program::build(maps ? "gbuffer (texture maps)" : "gbuffer",
                             {shader_stage(GL_VERTEX_SHADER, {{"gbuffer_vs.glsl", glsl::gbuffer_vs}}),
                              shader_stage(GL_FRAGMENT_SHADER,
-                                          {{"variant configuration", variant},
+                                          {{"variant configuration", maps_variant(maps)},
                                            {"materials.glsl", glsl::materials},
                                            {"material_maps.glsl", glsl::material_maps},
                                            {"gbuffer_outputs.glsl", glsl::gbuffer_outputs},

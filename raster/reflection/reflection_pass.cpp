@@ -90,15 +90,13 @@ struct Face {
 constexpr Face kFaces[6] = {{{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
                             {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}}};
 
-// The forward program with the texture-map lookups or without (as the
-// G-buffer's: a scene without maps gets them folded away).
+// The forward program with the texture-map lookups or without (maps_variant).
 gl::Program forward_program(bool maps) {
-  const std::string variant = std::string("const bool DUO_MAPS = ") + (maps ? "true" : "false") + ";\n";
   return gl::Program::build(
       maps ? "reflection forward (texture maps)" : "reflection forward",
       {shader_stage(GL_VERTEX_SHADER, {{"reflection_forward_vs.glsl", glsl::reflection_forward_vs}}),
        shader_stage(GL_FRAGMENT_SHADER,
-                    {{"variant configuration", variant},
+                    {{"variant configuration", maps_variant(maps)},
                      {"reflection_environment.glsl", glsl::reflection_environment},
                      {"materials.glsl", glsl::materials},
                      {"material_maps.glsl", glsl::material_maps},
