@@ -1,4 +1,6 @@
-// duorender render SCENE --backend raster|INTEGRATOR [--spp N] -o OUT.exr [-o OUT.png] [--json T.json] ...
+// duorender render SCENE --backend raster|INTEGRATOR [--spp N] -o OUT.exr [-o OUT.png] [--json T.json]
+//                  [--frames A..B -o OUT_%04d.exr] ...
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -27,6 +29,7 @@ struct RenderArgs {
   int spp = 0;  // 0: the integrator's default
   std::vector<std::string> sets;
   bool warmup = false;
+  std::string frames;  // "A..B", "N" or "all": the animation's frames, -o a printf pattern
 };
 
 // Splits KEY=VALUE pairs into scene overrides and renderer settings.
@@ -41,6 +44,43 @@ void split_sets(const std::vector<std::string>& sets, std::vector<SceneOverride>
       settings.set(o.key, Settings::parse_value(o.value));
     }
   }
+}
+
+// --frames: "all", "N" or "A..B" (inclusive) of a scene with `count` frames.
+std::pair<int, int> frame_range(const std::string& text, int count) {
+  const auto number = [&](const std::string& s) {
+    std::size_t used = 0;
+    int v = -1;
+    try {
+      v = std::stoi(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || s.empty() || v < 0)
+      throw InputError("--frames " + text + ": expected all, N or A..B (whole numbers >= 0)");
+    return v;
+  };
+  if (text == "all") return {0, count - 1};
+  const auto dots = text.find("..");
+  const int first = number(text.substr(0, dots)), last = dots == std::string::npos ? first : number(text.substr(dots + 2));
+  if (first > last || last >= count)
+    throw InputError("--frames " + text + ": the scene has frames 0.." + std::to_string(count - 1));
+  return {first, last};
+}
+
+// An output pattern's path for `frame`: its one %d, %Nd or %0Nd replaced
+// (printf's rule); InputError for a pattern with none, two, or another %.
+std::string frame_path(const std::string& pattern, int frame) {
+  const auto percent = pattern.find('%');
+  std::size_t end = percent == std::string::npos ? percent : percent + 1;
+  while (end != std::string::npos && end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end]))) ++end;
+  if (percent == std::string::npos || end >= pattern.size() || pattern[end] != 'd' ||
+      pattern.find('%', end) != std::string::npos || end - percent > 4)
+    throw InputError(pattern + ": with --frames an output is a pattern with one %d or %04d (the frame number)");
+  const std::string spec = pattern.substr(percent, end + 1 - percent);
+  char number[32];
+  std::snprintf(number, sizeof number, spec.c_str(), frame);
+  return pattern.substr(0, percent) + number + pattern.substr(end + 1);
 }
 
 std::string milliseconds(double ms) {
@@ -83,34 +123,55 @@ int run_render(const RenderArgs& args) {
     const std::string ext = std::filesystem::path(out).extension().string();
     if (ext != ".exr" && ext != ".png") throw InputError(out + ": output must end in .exr or .png");
   }
+  // --frames: the animation's frames, each written to its outputs' patterns;
+  // else one frame, unposed.
+  std::pair<int, int> frames{-1, -1};
+  if (!args.frames.empty()) frames = frame_range(args.frames, scene_frame_count(args.scene));
+  const auto outputs_of = [&](int frame) {
+    std::vector<std::string> paths;
+    for (const std::string& out : args.outputs) paths.push_back(frame < 0 ? out : frame_path(out, frame));
+    return paths;
+  };
   // Before the render: a bad output path (the scene itself, a directory, a
   // folder that cannot be made) costs nothing and names the path as given.
   const std::filesystem::path inputs[] = {args.scene};
-  for (const std::string& out : args.outputs) prepare_output(out, inputs);
+  for (int frame = frames.first; frame <= frames.second; ++frame)
+    for (const std::string& out : outputs_of(frame)) prepare_output(out, inputs);
   if (!args.json.empty() && args.json != "-") prepare_output(args.json, inputs);
-  const Scene scene = load_scene(args.scene, overrides);
-  for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
 
   // llvmpipe reads its thread count when the context is made.
   if (args.backend == "raster" && args.threads > 0) ::setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
-  auto render_frame = [&](Settings s) { return suite::render_with(args.backend, scene, s, {.threads = args.threads}); };
-  if (args.warmup) render_frame(settings);  // first-use costs (shader JIT at first draw, thread pools) not timed
-  RenderResult result = render_frame(settings);
-  Image& image = result.image;
-  image.metadata["backend"] = args.backend;
-  image.metadata["device"] = result.device;
-  image.metadata["scene"] = args.scene;
-  image.metadata["total_ms"] = milliseconds(result.total_ms);
-  const std::string passes = pass_list(result);
-  image.metadata["passes_ms"] = passes;
-  describe_scene(scene, image);
-  for (const std::string& out : args.outputs) write_image(image, out);
-  if (args.json == "-") std::printf("%s\n", timing_json(args, result).dump(2).c_str());
-  else if (!args.json.empty()) write_text_atomically(args.json, timing_json(args, result).dump(2) + "\n");
-
-  if (args.json == "-") return 0;  // stdout is the JSON
-  std::printf("%s: %s %dx%d in %.1f ms (%s) on %s\n", args.backend.c_str(), args.scene.c_str(), image.width(),
-              image.height(), result.total_ms, passes.c_str(), result.device.c_str());
+  nlohmann::json timings = nlohmann::json::array();
+  for (int frame = frames.first; frame <= frames.second; ++frame) {
+    // Each frame is its own scene, posed by the tracks; the ray tracers' seed
+    // is the same for every frame, so what does not move stays the same.
+    const Scene scene = load_scene(args.scene, overrides, frame);
+    if (frame <= frames.first)
+      for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    auto render_frame = [&](Settings s) { return suite::render_with(args.backend, scene, s, {.threads = args.threads}); };
+    if (args.warmup && frame <= frames.first) render_frame(settings);  // first-use costs (shader JIT, thread pools) not timed
+    RenderResult result = render_frame(settings);
+    Image& image = result.image;
+    image.metadata["backend"] = args.backend;
+    image.metadata["device"] = result.device;
+    image.metadata["scene"] = args.scene;
+    if (frame >= 0) image.metadata["frame"] = std::to_string(frame);
+    image.metadata["total_ms"] = milliseconds(result.total_ms);
+    const std::string passes = pass_list(result);
+    image.metadata["passes_ms"] = passes;
+    describe_scene(scene, image);
+    for (const std::string& out : outputs_of(frame)) write_image(image, out);
+    nlohmann::json timing = timing_json(args, result);
+    if (frame >= 0) timing["frame"] = frame;
+    timings.push_back(timing);
+    if (args.json == "-") continue;  // stdout is the JSON
+    std::printf("%s: %s%s %dx%d in %.1f ms (%s) on %s\n", args.backend.c_str(), args.scene.c_str(),
+                frame < 0 ? "" : (" frame " + std::to_string(frame)).c_str(), image.width(), image.height(),
+                result.total_ms, passes.c_str(), result.device.c_str());
+  }
+  const nlohmann::json report = frames.first < 0 ? timings[0] : timings;
+  if (args.json == "-") std::printf("%s\n", report.dump(2).c_str());
+  else if (!args.json.empty()) write_text_atomically(args.json, report.dump(2) + "\n");
   return 0;
 }
 
@@ -135,6 +196,9 @@ Subcommand add_render_command(CLI::App& app) {
   cmd->add_option("--height", args->height, "Image height in pixels (overrides camera.height)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "Worker threads, 0 = all cores; the image does not depend on it")
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--frames", args->frames,
+                  "all, N or A..B: render the scene's animation frames (scenes/README.md: animation), each to its "
+                  "outputs' printf pattern, e.g. -o out/f_%04d.exr");
   cmd->add_flag("--warmup", args->warmup,
                 "Render the frame once untimed first, so the reported times are of a warm frame (no shader JIT)");
   cmd->add_option("--set", args->sets,

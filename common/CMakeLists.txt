@@ -26,6 +26,7 @@ add_library(common_scene STATIC
   scene/gltf_import.cpp
   scene/imported_shapes.cpp
   scene/scene_json.cpp
+  scene/animation.cpp
   scene/texture_json.cpp
   scene/overrides.cpp
   scene/obj_materials.cpp

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "common/image/image_io.h"
+#include "common/scene/animation.h"
 #include "common/scene/area_light.h"
 #include "common/scene/environment.h"
 #include "common/scene/gltf_import.h"
@@ -424,6 +425,10 @@ Scene parse_scene(const Json& document, const Path& source, const std::vector<Sc
   add_missing_tangents(scene);
 
   if (root.has("environment")) scene.environment = parse_environment(root.object("environment"), source.parent_path());
+  if (root.has("animation")) {  // its tracks pose load_scene's frames; checked here as every key is
+    root.required("animation");
+    parse_animation(document, source);
+  }
   apply_offset(scene, root);
   root.reject_unknown_keys();
   require_triangles(source.string(), scene.triangle_count());
@@ -452,26 +457,39 @@ bool is_gltf(const Path& path) {
   return extension == ".gltf" || extension == ".glb";
 }
 
-}  // namespace
-
-Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides) {
+// The scene file's JSON document (a glTF file's: gltf_scene_document).
+Json scene_document(const Path& path) {
   if (!std::filesystem::is_regular_file(path))
     throw InputError(path.string() + ": " + (std::filesystem::exists(path) ? "not a regular file" : "no such file"));
-  Json document;
-  if (is_gltf(path)) {
-    document = gltf_scene_document(path);
-  } else {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string() + ": cannot be read");
-    try {
-      document = Json::parse(in);
-    } catch (const Json::exception& e) {  // syntax errors, and numbers such as 1e999 that overflow
-      throw InputError(path.string() + ": invalid JSON: " + e.what());
-    }
+  if (is_gltf(path)) return gltf_scene_document(path);
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot be read");
+  try {
+    return Json::parse(in);
+  } catch (const Json::exception& e) {  // syntax errors, and numbers such as 1e999 that overflow
+    throw InputError(path.string() + ": invalid JSON: " + e.what());
   }
+}
+
+}  // namespace
+
+int scene_frame_count(const Path& path) { return std::max(1, parse_animation(scene_document(path), path).frames()); }
+
+Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides, int frame) {
+  Json document = scene_document(path);
+  std::vector<SceneOverride> posed;
+  if (frame >= 0) {
+    const Animation animation = parse_animation(document, path);
+    const int frames = std::max(1, animation.frames());
+    if (frame >= frames)
+      throw InputError(path.string() + ": frame " + std::to_string(frame) + " of a scene with " +
+                       std::to_string(frames) + " frame(s)");
+    if (animation) posed = frame_overrides(animation, frame);
+  }
+  posed.insert(posed.end(), overrides.begin(), overrides.end());  // --set after the tracks: it wins
   std::vector<SceneOverride> light_overrides;
   try {
-    light_overrides = apply_overrides(document, overrides);
+    light_overrides = apply_overrides(document, posed);
   } catch (const InputError& e) {
     throw InputError(path.string() + ": " + e.what());
   }

@@ -42,7 +42,12 @@ Scene parse_scene(const nlohmann::json& document, const std::filesystem::path& s
 // Reads, overrides and parses a scene file. A .gltf or .glb file is a scene
 // of its own: one gltf shape named after the file's stem, with the file's
 // camera, lights and materials (and the default black environment: --set
-// environment.… gives it one).
-Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {});
+// environment.… gives it one). `frame` ≥ 0: the scene posed by its
+// animation's tracks at that frame (common/scene/animation.h; a scene
+// without animation has the one frame 0), the overrides applied after them.
+Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {},
+                 int frame = -1);
+// How many frames the scene file's animation has (1 without one).
+int scene_frame_count(const std::filesystem::path& path);
 
 }  // namespace duo

@@ -1,6 +1,7 @@
 // The duorender CLI end to end: exit codes (0 ok, 1 threshold failed, 2 bad input
 // or usage, 3 runtime failure), errors that name the file and place, and outputs
 // that are complete or absent.
+#include <algorithm>
 #include <fstream>
 #include <tuple>
 
@@ -75,6 +76,37 @@ TEST_F(Cli, UnknownSettingsAndSceneKeysExitTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("nothing named 'moon'"), std::string::npos) << r.output;
   EXPECT_TRUE(files().empty());
+}
+
+// render --frames: each frame of the scene's animation to its outputs'
+// printf pattern; what the tracks do not move stays bit for bit the same
+// (the ray tracer's seed is the same for every frame), what they move does
+// not; a pattern without its %d, or a frame past the last, is exit 2 and
+// writes nothing.
+TEST_F(Cli, RenderFramesWritesEachFrameOfTheAnimation) {
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(cornell));
+  scene["animation"] = {{"fps", 2}, {"duration_s", 1.5},
+                        {"tracks", {{"camera.vfov_deg", {{0, 39.3}, {0.5, 39.3}, {1.5, 30.0}}}}}};
+  std::ofstream(at("anim.json")) << scene.dump();
+  Outcome r = run("render " + at("anim.json") + " --backend raytrace --width 32 --height 32 --frames all -o " +
+                  at("f_%03d.exr"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(files(), (std::vector<std::string>{"anim.json", "f_000.exr", "f_001.exr", "f_002.exr"}));
+  const Image f0 = read_image(at("f_000.exr")), f1 = read_image(at("f_001.exr")), f2 = read_image(at("f_002.exr"));
+  EXPECT_EQ(f1.metadata.at("frame"), "1");
+  const auto same = [](const Image& a, const Image& b) {
+    return a.data().size() == b.data().size() &&
+           std::equal(a.data().begin(), a.data().end(), b.data().begin());
+  };
+  EXPECT_TRUE(same(f0, f1)) << "the field of view is keyed 39.3 at both: a static pair";
+  EXPECT_FALSE(same(f1, f2)) << "zoomed in by frame 2";
+  r = run("render " + at("anim.json") + " --backend raytrace --width 32 --height 32 --frames 1..3 -o " + at("g_%d.exr"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("the scene has frames 0..2"), std::string::npos) << r.output;
+  r = run("render " + at("anim.json") + " --backend raytrace --frames 1 -o " + at("plain.exr"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("one %d or %04d"), std::string::npos) << r.output;
+  EXPECT_EQ(files().size(), 4u) << "nothing written by the refused commands";
 }
 
 TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {
