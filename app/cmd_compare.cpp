@@ -1,11 +1,18 @@
 // duorender compare REF TEST [--json OUT.json] [--heatmap OUT.png] [--html OUT.html]
 //                  [--mask M] [--metrics LIST] [--ppd P] [--fail METRIC>VALUE ...]
+//                  [--frames A..B: REF and TEST printf patterns of two sequences]
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
+#include "app/frames.h"
 #include "common/image/image_io.h"
 #include "common/metrics/comparison.h"
+#include "common/metrics/temporal.h"
+#include "common/report/colormap.h"
+#include "common/report/png_codec.h"
 #include "common/report/comparison_page.h"
 #include "common/report/comparison_report.h"
 #include "common/report/thresholds.h"
@@ -19,12 +26,68 @@ struct CompareArgs {
   std::string reference, test, json, heatmap, html, mask = "auto", metrics = "all";
   double ppd = 67.02;
   std::vector<std::string> fail;
+  std::string frames;  // REF and TEST printf patterns, these frames of them
 };
+
+// compare --frames: each frame pair's comparison (compare.json's keys, under
+// "frames"), and the sequence's temporal metrics (common/metrics/temporal.h)
+// under "temporal" and "shadow.<light>.flip_rate"; --heatmap the instability
+// map. "all" runs from frame 0 while the reference pattern names a file.
+int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& thresholds, const CompareOptions& options) {
+  if (!args.html.empty()) throw InputError("--html: one pair of images only, not with --frames");
+  int count = 0;
+  if (args.frames == "all")
+    while (std::filesystem::exists(frame_path(args.reference, count))) ++count;
+  else
+    count = 1 << 30;
+  const auto [first, last] = frame_range(args.frames, std::max(count, 1));
+  if (count == 0) throw InputError(frame_path(args.reference, 0) + ": no such file (the sequence's frame 0)");
+  const std::filesystem::path inputs[] = {args.reference, args.test, args.mask};
+  for (const std::string& out : {args.json, args.heatmap})
+    if (!out.empty()) prepare_output(out, inputs);
+  TemporalAccumulator temporal;
+  nlohmann::json json = {{"frames", nlohmann::json::array()}};
+  for (int frame = first; frame <= last; ++frame) {
+    const std::string ref_path = frame_path(args.reference, frame), test_path = frame_path(args.test, frame);
+    const Image reference = read_image(ref_path), test = read_image(test_path);
+    Comparison c;
+    try {
+      c = compare_images(reference, test, options);
+      temporal.add(reference, test);
+    } catch (const InputError& e) {
+      throw InputError(ref_path + " vs " + test_path + ": " + e.what());
+    }
+    nlohmann::json frame_json = comparison_json(c, reference, test);
+    frame_json["frame"] = frame;
+    json["frames"].push_back(frame_json);
+    std::printf("frame %d: beauty flip %s\n", frame,
+                frame_json["beauty"].contains("flip") ? frame_json["beauty"]["flip"].dump().c_str() : "-");
+  }
+  const TemporalResult t = temporal.result();
+  json["temporal"] = {{"instability", t.instability}, {"steps", t.steps}};
+  for (const auto& [light, rate] : t.flip_rate) json["shadow"][light]["flip_rate"] = rate;
+  std::vector<std::string> failures;
+  for (const Threshold& th : thresholds)
+    if (std::string failure = th.check(json); !failure.empty()) failures.push_back(std::move(failure));
+  if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
+  if (!args.heatmap.empty()) {
+    float most = 0.0f;
+    for (float v : t.instability_map) most = std::max(most, v);
+    const std::vector<std::uint8_t> png = encode_png(magma_image(t.instability_map, t.width, t.height, std::max(most, 1e-6f)));
+    write_text_atomically(args.heatmap, {reinterpret_cast<const char*>(png.data()), png.size()});
+  }
+  std::printf("temporal: instability %.6g over %d frame steps", t.instability, t.steps);
+  for (const auto& [light, rate] : t.flip_rate) std::printf(", shadow %s flip rate %.4f %%", light.c_str(), 100.0 * rate);
+  std::printf("\n");
+  for (const std::string& failure : failures) std::cout << failure << "\n";
+  return failures.empty() ? 0 : 1;
+}
 
 int run_compare(const CompareArgs& args) {
   std::vector<Threshold> thresholds;
   for (const std::string& f : args.fail) thresholds.push_back(Threshold::parse(f));
   const CompareOptions options{MaskSpec::parse(args.mask), args.ppd, MetricSelection::parse(args.metrics)};
+  if (!args.frames.empty()) return run_compare_frames(args, thresholds, options);
   if (!args.heatmap.empty() && !options.metrics.wants("flip"))
     throw InputError("--heatmap " + args.heatmap + ": the heat map is LDR-FLIP's; add flip to --metrics " + args.metrics);
   const std::filesystem::path inputs[] = {args.reference, args.test, args.mask};
@@ -81,6 +144,10 @@ Subcommand add_compare_command(CLI::App& app) {
   cmd->add_option("--ppd", args->ppd, "FLIP's pixels per degree of visual angle")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
+  cmd->add_option("--frames", args->frames,
+                  "all, N or A..B: REF and TEST are printf patterns (f_%04d.exr) of two sequences: each frame's "
+                  "metrics, and temporal.instability and shadow.<light>.flip_rate over them (--heatmap: the "
+                  "instability map)");
   cmd->add_option("--fail", args->fail,
                   "METRIC>VALUE or METRIC<VALUE on a compare.json key (beauty.flip>0.05, shadow.sun.acne_rate>0.01): "
                   "exit 1 when it holds (repeatable)");

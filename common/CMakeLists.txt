@@ -85,6 +85,7 @@ add_library(common_metrics STATIC
   metrics/metric_table.cpp
   metrics/distance_transform.cpp
   metrics/shadow_artefacts.cpp
+  metrics/temporal.cpp
   metrics/ao_artefacts.cpp
   metrics/comparison.cpp
 )

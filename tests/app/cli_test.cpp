@@ -102,11 +102,27 @@ TEST_F(Cli, RenderFramesWritesEachFrameOfTheAnimation) {
   EXPECT_FALSE(same(f1, f2)) << "zoomed in by frame 2";
   r = run("render " + at("anim.json") + " --backend raytrace --width 32 --height 32 --frames 1..3 -o " + at("g_%d.exr"));
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("the scene has frames 0..2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("has frames 0..2"), std::string::npos) << r.output;
   r = run("render " + at("anim.json") + " --backend raytrace --frames 1 -o " + at("plain.exr"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("one %d or %04d"), std::string::npos) << r.output;
   EXPECT_EQ(files().size(), 4u) << "nothing written by the refused commands";
+
+  // compare --frames over the sequence against itself: every frame's metrics,
+  // and no temporal difference (common/metrics/temporal.h; its values on
+  // constructed sequences: tests/common/temporal_test.cpp).
+  r = run("compare " + at("f_%03d.exr") + " " + at("f_%03d.exr") + " --frames all --json " + at("seq.json") +
+          " --fail 'temporal.instability>0' --fail 'shadow.ceiling.flip_rate>0'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json seq = nlohmann::json::parse(std::ifstream(at("seq.json")));
+  EXPECT_EQ(seq["frames"].size(), 3u);
+  EXPECT_EQ(seq["frames"][2]["frame"], 2);
+  EXPECT_EQ(seq["temporal"]["steps"], 2);
+  EXPECT_EQ(seq["temporal"]["instability"], 0.0);
+  EXPECT_EQ(seq["shadow"]["ceiling"]["flip_rate"], 0.0);
+  r = run("compare " + at("f_%03d.exr") + " " + at("f_%03d.exr") + " --frames 0..5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("f_003.exr"), std::string::npos) << "the missing frame is named: " << r.output;
 }
 
 TEST_F(Cli, RenderWritesEveryOutputAndCompareReportsThem) {

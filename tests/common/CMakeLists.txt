@@ -2,6 +2,7 @@ add_executable(common_tests
   gltf_import_test.cpp
   gltf_textures_test.cpp
   animation_test.cpp
+  temporal_test.cpp
   tangents_mikktspace_test.cpp
   scene_loader_test.cpp
   scene_kinds_test.cpp

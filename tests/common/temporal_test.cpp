@@ -1,0 +1,70 @@
+// Temporal metrics on constructed sequences whose answers are known: a
+// static pair gives 0, a one-pixel toggle its known rate and instability, an
+// edge that both sequences follow 0, and one only the test moves its count.
+#include <gtest/gtest.h>
+
+#include "common/metrics/temporal.h"
+#include "common/util/error.h"
+
+namespace duo {
+namespace {
+
+// A w × h frame: beauty `grey` everywhere, visibility.sun lit left of `edge`,
+// objectid 1; `toggle`: pixel (0, 0) with visibility 0 and beauty 1.
+Image frame(int w, int h, float grey, int edge, bool toggle = false) {
+  Image image(w, h, {"R", "G", "B", "visibility.sun", "objectid"});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) image.at(x, y, c) = grey;
+      image.at(x, y, 3) = x < edge ? 1.0f : 0.0f;
+      image.at(x, y, 4) = 1.0f;
+    }
+  if (toggle) {
+    for (int c = 0; c < 3; ++c) image.at(0, 0, c) = 1.0f;
+    image.at(0, 0, 3) = 0.0f;
+  }
+  return image;
+}
+
+TEST(Temporal, AStaticPairIsStable) {
+  TemporalAccumulator a;
+  for (int t = 0; t < 4; ++t) a.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.5f, 2));
+  const TemporalResult r = a.result();
+  EXPECT_EQ(r.steps, 3);
+  EXPECT_EQ(r.instability, 0.0) << "different images, but neither changes";
+  EXPECT_EQ(r.flip_rate.at("sun"), 0.0);
+}
+
+TEST(Temporal, AOnePixelToggleHasItsKnownRate) {
+  // The test's pixel (0, 0) of 32 toggles every frame (lit 1 → 0, beauty
+  // 0.2 → 1); the reference holds still. Each of 3 steps flips 1 of 32
+  // pixels, and moves its luminance by 0.8: instability 0.8 / 32.
+  TemporalAccumulator a;
+  for (int t = 0; t < 4; ++t) a.add(frame(8, 4, 0.2f, 8), frame(8, 4, 0.2f, 8, t % 2 == 1));
+  const TemporalResult r = a.result();
+  EXPECT_DOUBLE_EQ(r.flip_rate.at("sun"), 1.0 / 32.0);
+  EXPECT_NEAR(r.instability, 0.8 / 32.0, 1e-7);
+  EXPECT_NEAR(r.instability_map[0], 0.8, 1e-6) << "the pixel that toggles";
+  EXPECT_EQ(r.instability_map[1], 0.0f);
+}
+
+TEST(Temporal, AnEdgeBothFollowIsStableAndOneOnlyTheTestMovesIsNot) {
+  TemporalAccumulator followed, lagging;
+  for (int t = 0; t < 5; ++t) {
+    followed.add(frame(10, 2, 0.4f, 2 + t), frame(10, 2, 0.4f, 2 + t));
+    lagging.add(frame(10, 2, 0.4f, 4), frame(10, 2, 0.4f, 2 + t));  // the reference's edge stays
+  }
+  EXPECT_EQ(followed.result().flip_rate.at("sun"), 0.0);
+  // The test's edge moves a column (2 of 20 pixels) a step the reference does not.
+  EXPECT_DOUBLE_EQ(lagging.result().flip_rate.at("sun"), 2.0 / 20.0);
+}
+
+TEST(Temporal, FramesOfAnotherSizeAreAnError) {
+  TemporalAccumulator a;
+  a.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.3f, 4));
+  EXPECT_THROW(a.add(frame(4, 4, 0.3f, 4), frame(4, 4, 0.3f, 4)), InputError);
+  EXPECT_THROW(a.add(frame(8, 4, 0.3f, 4), frame(4, 4, 0.3f, 4)), InputError);
+}
+
+}  // namespace
+}  // namespace duo
