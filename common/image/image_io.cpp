@@ -84,6 +84,12 @@ Image read_image(const fs::path& path) {
   require_memory(path.string() + ": a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image of " +
                      std::to_string(spec.nchannels) + " channels",
                  std::uint64_t(spec.width) * std::uint64_t(spec.height) * std::uint64_t(spec.nchannels) * 8);
+  // Nor a side past kMaxImageSide, whatever the pixels' size: the readers'
+  // own buffers grow with it (a 5.8M × 3 EXR of 208 MB took 2.1 GB to read,
+  // found by fuzz_image).
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
+    throw InputError(path.string() + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                     " pixels, above the largest image side " + std::to_string(kMaxImageSide));
   std::vector<std::string> names = spec.channelnames;
   if (spec.get_int_attribute(kLayerAttribute) == 1)
     for (std::string& name : names) name = channel_name_from_exr(name);

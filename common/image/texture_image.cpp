@@ -27,9 +27,9 @@ TextureImage decode_texture(std::span<const std::uint8_t> bytes, const std::stri
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 || spec.depth > 1)
     throw InputError(name + ": the image has no pixels");
-  if (spec.width > kMaxTextureSide || spec.height > kMaxTextureSide)
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide)
     throw InputError(name + ": " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                     " texels, above the largest texture side " + std::to_string(kMaxTextureSide));
+                     " texels, above the largest texture side " + std::to_string(kMaxImageSide));
   const std::uint64_t texels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
   const int channels = std::min(spec.nchannels, 4);
   require_memory(name, texels * (4 + std::uint64_t(channels)));

@@ -26,12 +26,9 @@ struct TextureImage {
   }
 };
 
-// The largest side a texture may have (the GL 4.5 minimum of
-// GL_MAX_TEXTURE_SIZE is 1024; 16384 is what the drivers in use offer).
-inline constexpr int kMaxTextureSide = 16384;
-
 // Decodes an image file's bytes; `name` names it in errors. Throws InputError
-// for bytes that are no readable image, a side above kMaxTextureSide or
+// for bytes that are no readable image, a side above kMaxImageSide (16384, what
+// the GL drivers in use offer as GL_MAX_TEXTURE_SIZE) or
 // texels past the memory cap (common/util/resource_limits.h).
 TextureImage decode_texture(std::span<const std::uint8_t> bytes, const std::string& name);
 // The same for a file, read as a regular file.

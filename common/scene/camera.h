@@ -6,9 +6,9 @@
 // silhouettes.
 #include <glm/glm.hpp>
 
-namespace duo {
+#include "common/util/resource_limits.h"  // kMaxImageSide
 
-inline constexpr int kMaxImageSide = 16384;  // pixels a side; larger requests are almost surely mistakes
+namespace duo {
 
 struct Camera {
   glm::vec3 position{0.0f};

@@ -12,6 +12,10 @@
 
 namespace duo {
 
+// Pixels (or texels) an image may have a side: renders, images read and
+// texture maps; larger requests are almost surely mistakes.
+inline constexpr int kMaxImageSide = 16384;
+
 std::uint64_t max_memory_bytes();
 std::uint64_t max_triangles();
 

@@ -76,6 +76,21 @@ TEST(FuzzRegression, GltfLightIndexPastIntIsRefused) {
   }
 }
 
+// A 902-byte EXR whose data window is 5778946 × 3 (found by fuzz_image):
+// its 208 MB of floats were within the memory cap, but opening and reading it
+// took 2.1 GB of RSS. Images wider or taller than kMaxImageSide are refused.
+TEST(FuzzRegression, ExrWiderThanTheLargestImageSideIsRefused) {
+  const long before = peak_rss_mb();
+  try {
+    read_image(regression("image-exr-5.8m-wide.exr"));
+    FAIL() << "a 5778946-wide image was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("5778946x3 pixels, above the largest image side 16384"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(peak_rss_mb() - before, 64) << "refused from the header";
+}
+
 // A 921-byte truncated EXR whose header makes OpenEXR's C++ reader (the
 // default in OpenImageIO 2.4) allocate 2 GB while opening it. read_image opens
 // EXR files with OpenEXR's core reader (OIIO attribute "openexr:core" = 1),
