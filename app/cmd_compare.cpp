@@ -12,6 +12,7 @@
 #include "common/metrics/comparison.h"
 #include "common/metrics/temporal.h"
 #include "common/report/colormap.h"
+#include "common/report/html_report.h"
 #include "common/report/png_codec.h"
 #include "common/report/comparison_page.h"
 #include "common/report/comparison_report.h"
@@ -32,9 +33,10 @@ struct CompareArgs {
 // compare --frames: each frame pair's comparison (compare.json's keys, under
 // "frames"), and the sequence's temporal metrics (common/metrics/temporal.h)
 // under "temporal" and "shadow.<light>.flip_rate"; --heatmap the instability
-// map. "all" runs from frame 0 while the reference pattern names a file.
+// map; --html a page with the last pair, a strip of up to 8 frames of each
+// sequence, the per-frame FLIP and the instability map. "all" runs from
+// frame 0 while the reference pattern names a file.
 int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& thresholds, const CompareOptions& options) {
-  if (!args.html.empty()) throw InputError("--html: one pair of images only, not with --frames");
   int count = 0;
   if (args.frames == "all")
     while (std::filesystem::exists(frame_path(args.reference, count))) ++count;
@@ -43,13 +45,18 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   const auto [first, last] = frame_range(args.frames, std::max(count, 1));
   if (count == 0) throw InputError(frame_path(args.reference, 0) + ": no such file (the sequence's frame 0)");
   const std::filesystem::path inputs[] = {args.reference, args.test, args.mask};
-  for (const std::string& out : {args.json, args.heatmap})
+  for (const std::string& out : {args.json, args.heatmap, args.html})
     if (!out.empty()) prepare_output(out, inputs);
   TemporalAccumulator temporal;
   nlohmann::json json = {{"frames", nlohmann::json::array()}};
+  // The page's strip: up to 8 frames, evenly spread, kept with the last pair.
+  const int strip_step = std::max(1, (last - first + 8) / 8);
+  std::vector<std::pair<Image, Image>> kept;
+  ReportSequence sequence;
+  sequence.series_name = "beauty.flip";
   for (int frame = first; frame <= last; ++frame) {
     const std::string ref_path = frame_path(args.reference, frame), test_path = frame_path(args.test, frame);
-    const Image reference = read_image(ref_path), test = read_image(test_path);
+    Image reference = read_image(ref_path), test = read_image(test_path);
     Comparison c;
     try {
       c = compare_images(reference, test, options);
@@ -59,7 +66,13 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     }
     nlohmann::json frame_json = comparison_json(c, reference, test);
     frame_json["frame"] = frame;
+    if (frame_json["beauty"].contains("flip"))
+      sequence.series.emplace_back(frame, frame_json["beauty"]["flip"].get<double>());
     json["frames"].push_back(frame_json);
+    if (!args.html.empty() && ((frame - first) % strip_step == 0 || frame == last)) {
+      sequence.frames.push_back(frame);
+      kept.emplace_back(std::move(reference), std::move(test));
+    }
     std::printf("frame %d: beauty flip %s\n", frame,
                 frame_json["beauty"].contains("flip") ? frame_json["beauty"]["flip"].dump().c_str() : "-");
   }
@@ -70,11 +83,28 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   for (const Threshold& th : thresholds)
     if (std::string failure = th.check(json); !failure.empty()) failures.push_back(std::move(failure));
   if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
+  float most = 0.0f;
+  for (float v : t.instability_map) most = std::max(most, v);
   if (!args.heatmap.empty()) {
-    float most = 0.0f;
-    for (float v : t.instability_map) most = std::max(most, v);
     const std::vector<std::uint8_t> png = encode_png(magma_image(t.instability_map, t.width, t.height, std::max(most, 1e-6f)));
     write_text_atomically(args.heatmap, {reinterpret_cast<const char*>(png.data()), png.size()});
+  }
+  if (!args.html.empty()) {
+    ReportPage page;
+    page.title = "sequence: " + args.test + " against " + args.reference;
+    page.comparison = {{"temporal", json["temporal"]}};
+    if (json.contains("shadow")) page.comparison["shadow"] = json["shadow"];
+    for (const auto& [reference, test] : kept) sequence.reference.push_back(&reference), sequence.test.push_back(&test);
+    page.reference = {"reference, frame " + std::to_string(last), sequence.reference.back()};
+    page.test = {"test, frame " + std::to_string(last), sequence.test.back()};
+    page.sequence = sequence;
+    page.heatmaps.push_back({"temporal instability (|Δ test − Δ reference| per pixel, its mean over the steps)",
+                             t.instability_map, t.width, t.height, std::max(most, 1e-6f)});
+    page.definitions = {{"temporal.instability", "the mean over pixels and frame steps of |Δ test − Δ reference|, "
+                                                 "Δ the change of the beauty's luminance from one frame to the next"},
+                        {"flip_rate", "the fraction of pixel steps whose test visibility crosses 0.5 where the "
+                                      "reference's does not"}};
+    write_text_atomically(args.html, html_report(page));
   }
   std::printf("temporal: instability %.6g over %d frame steps", t.instability, t.steps);
   for (const auto& [light, rate] : t.flip_rate) std::printf(", shadow %s flip rate %.4f %%", light.c_str(), 100.0 * rate);

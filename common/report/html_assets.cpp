@@ -55,6 +55,8 @@ figure.single { max-width: 900px; }
 
 /* Heat maps and overlays. */
 .grid { display: grid; grid-template-columns: repeat(auto-fit, minmax(340px, 1fr)); gap: 18px; }
+.strip { display: flex; gap: 6px; overflow-x: auto; } .strip figure { margin: 0; flex: none; } .strip img { width: 160px; height: auto; }
+svg.series { width: 100%; max-width: 640px; } svg.series text { fill: var(--text); }
 .grid figure { max-width: 760px; }
 .grid figcaption.title { color: var(--text); margin: 0 0 4px; font-weight: 600; }
 .cbar { height: 12px; margin-top: 6px; border-radius: 2px; }

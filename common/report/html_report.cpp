@@ -161,6 +161,27 @@ std::string plot(const ReportPage& page) {
   return s;
 }
 
+// A sequence's strip (the reference's sampled frames over the test's) and its
+// per-frame error; "" without frames.
+std::string motion(const ReportSequence& s) {
+  if (s.frames.empty() || s.reference.size() != s.frames.size() || s.test.size() != s.frames.size()) return "";
+  std::string rows[2];
+  for (std::size_t i = 0; i < s.frames.size(); ++i) {
+    const std::string label = "frame " + std::to_string(s.frames[i]);
+    for (int r = 0; r < 2; ++r) {
+      const Image* image = r == 0 ? s.reference[i] : s.test[i];
+      if (!image) continue;
+      rows[r] += "<figure>" + img_tag(tonemapped_beauty(*image), label) + "<figcaption>" + html_escape(label) +
+                 "</figcaption></figure>";
+    }
+  }
+  std::string out = "<h3>Reference</h3>\n<div class=\"strip\">" + rows[0] + "</div>\n<h3>Test</h3>\n<div class=\"strip\">" +
+                    rows[1] + "</div>\n";
+  const std::string plot = series_svg(s.series, "frame", s.series_name);
+  if (!plot.empty()) out += "<h3>" + html_escape(s.series_name) + " per frame</h3>\n" + plot;
+  return out;
+}
+
 // The colour bar's gradient, from the same table as the heat maps.
 std::string colour_bar_css() {
   std::string s = ".cbar { background: linear-gradient(to right";
@@ -202,6 +223,7 @@ std::string html_report(const ReportPage& page) {
     body += std::string("<section id=\"") + id + "\"><h2>" + name + "</h2>\n" + content + "</section>\n";
   };
   section("images", "Images", page.test.image || page.reference.image ? viewer(page.test, page.reference) : "");
+  section("motion", "Motion", motion(page.sequence));
   const std::vector<std::pair<std::string, std::string>> definitions = all_definitions(page);
   std::string maps, overlays, defs;
   for (const ReportHeatmap& h : page.heatmaps) maps += heatmap(h);

@@ -46,12 +46,22 @@ struct ReportOverlay {
   std::size_t edge_pixels{0};      // edge error
 };
 
+// Two sequences compared frame by frame (compare --frames): a strip of
+// sampled frames of each, and a per-frame error plotted against the frame.
+struct ReportSequence {
+  std::vector<int> frames;                                  // the strip's frame numbers
+  std::vector<const Image*> reference, test;                // not owned; one per strip frame
+  std::string series_name;                                  // the plotted error, e.g. "beauty.flip"
+  std::vector<std::pair<double, double>> series;            // (frame, error), every frame
+};
+
 struct ReportPage {
   std::string title;                  // the page heading, e.g. the scene name
   nlohmann::json comparison;          // compare.json; tables follow its shape
   ReportImage reference, test;
   std::vector<ReportHeatmap> heatmaps;
   std::vector<ReportOverlay> overlays;
+  ReportSequence sequence;                      // a "Motion" section when it has frames
   std::vector<SpeedErrorPoint> speed_vs_error;  // a plot per group of two or more points; none otherwise
   std::string error_metric;                     // the y axis of the plot, e.g. "beauty.flip"
   // (term, definition) pairs for the definitions section, followed there by

@@ -245,4 +245,46 @@ std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const st
   return s + "</svg>\n";
 }
 
+std::string series_svg(const std::vector<std::pair<double, double>>& points, const std::string& x_label,
+                       const std::string& y_label) {
+  double x_max = 0.0, y_max = 0.0;
+  std::size_t finite = 0;
+  for (const auto& [x, y] : points)
+    if (std::isfinite(x) && std::isfinite(y)) x_max = std::max(x_max, x), y_max = std::max(y_max, y), ++finite;
+  if (finite == 0) return "";
+  x_max = x_max > 0.0 ? x_max : 1.0;
+  y_max = y_max > 0.0 ? y_max : 1.0;
+  const double w = 640, h = 220, left = 70, right = 20, top = 15, bottom = 40;
+  const auto px = [&](double x) { return left + (w - left - right) * x / x_max; };
+  const auto py = [&](double y) { return h - bottom - (h - top - bottom) * y / y_max; };
+  char buf[160];
+  std::string line;
+  for (const auto& [x, y] : points)
+    if (std::isfinite(x) && std::isfinite(y)) {
+      std::snprintf(buf, sizeof buf, "%s%.1f,%.1f", line.empty() ? "" : " ", px(x), py(y));
+      line += buf;
+    }
+  std::string s = "<svg class=\"series\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 640 220\" role=\"img\" "
+                  "aria-label=\"" + html_escape(y_label) + " per " + html_escape(x_label) + "\">\n";
+  std::snprintf(buf, sizeof buf, "<path d=\"M%.0f %.0f V%.0f H%.0f\" fill=\"none\" stroke=\"#888\"/>\n", left, top,
+                h - bottom, w - right);
+  s += buf;
+  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"end\" font-size=\"11\">%.3g</text>\n",
+                left - 6, top + 4, y_max);
+  s += buf;
+  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"end\" font-size=\"11\">0</text>\n",
+                left - 6, h - bottom + 4);
+  s += buf;
+  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"%.0f\" text-anchor=\"end\" font-size=\"11\">%.0f</text>\n",
+                w - right, h - bottom + 16, x_max);
+  s += buf;
+  s += "<text x=\"" + std::to_string(int((w + left) / 2)) + "\" y=\"" + std::to_string(int(h - 6)) +
+       "\" text-anchor=\"middle\" font-size=\"12\">" + html_escape(x_label) + "</text>\n";
+  s += "<text x=\"14\" y=\"" + std::to_string(int(top + (h - top - bottom) / 2)) +
+       "\" text-anchor=\"middle\" font-size=\"12\" transform=\"rotate(-90 14 " +
+       std::to_string(int(top + (h - top - bottom) / 2)) + ")\">" + html_escape(y_label) + "</text>\n";
+  s += "<polyline points=\"" + line + "\" fill=\"none\" stroke=\"#1f6fb4\" stroke-width=\"2\"/>\n</svg>\n";
+  return s;
+}
+
 }  // namespace duo

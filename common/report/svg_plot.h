@@ -21,4 +21,9 @@ bool plottable(const SpeedErrorPoint& p);
 std::string speed_error_svg(const std::vector<SpeedErrorPoint>& points, const std::string& error_metric,
                             const std::vector<std::string>& line_families = {});
 
+// A series (x, y) as one line on linear axes from 0 to its largest x and y
+// (a sequence's error per frame), "" without a finite point. Labels escaped.
+std::string series_svg(const std::vector<std::pair<double, double>>& points, const std::string& x_label,
+                       const std::string& y_label);
+
 }  // namespace duo

@@ -120,6 +120,11 @@ TEST_F(Cli, RenderFramesWritesEachFrameOfTheAnimation) {
   EXPECT_EQ(seq["temporal"]["steps"], 2);
   EXPECT_EQ(seq["temporal"]["instability"], 0.0);
   EXPECT_EQ(seq["shadow"]["ceiling"]["flip_rate"], 0.0);
+  r = run("compare " + at("f_%03d.exr") + " " + at("f_%03d.exr") + " --frames all --html " + at("seq.html"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string page = read_text(at("seq.html"));
+  EXPECT_NE(page.find("id=\"motion\""), std::string::npos) << "the sequence page's strips and plot";
+  std::filesystem::remove(at("seq.html"));
   r = run("compare " + at("f_%03d.exr") + " " + at("f_%03d.exr") + " --frames 0..5");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("f_003.exr"), std::string::npos) << "the missing frame is named: " << r.output;

@@ -351,6 +351,31 @@ TEST(HtmlReport, SpeedPlotOnlyWithPoints) {
   EXPECT_EQ(count(svg, "<title>"), many.size());
 }
 
+// A sequence's Motion section: a strip row per sequence (an <img> per strip
+// frame), and the per-frame series as one polyline through every point.
+TEST(HtmlReport, MotionShowsTheStripsAndThePerFrameError) {
+  const Synthetic s;
+  ReportPage p = s.page();
+  EXPECT_EQ(html_report(p).find("id=\"motion\""), std::string::npos) << "no sequence, no section";
+  const std::size_t images = count(html_report(p), "<img");
+  p.sequence.frames = {0, 3, 6};
+  p.sequence.reference = {&s.reference, &s.reference, &s.reference};
+  p.sequence.test = {&s.raster, &s.raster, &s.raster};
+  p.sequence.series_name = "beauty.flip";
+  for (int f = 0; f < 7; ++f) p.sequence.series.emplace_back(f, 0.1 * f);
+  const std::string html = html_report(p);
+  ASSERT_NE(html.find("id=\"motion\""), std::string::npos);
+  EXPECT_EQ(count(html, "<img"), images + 6) << "three frames of each sequence";
+  EXPECT_NE(html.find(">frame 3</figcaption>"), std::string::npos);
+  const std::string svg = series_svg(p.sequence.series, "frame", "beauty.flip");
+  const auto points = svg.find("<polyline points=\"");
+  ASSERT_NE(points, std::string::npos);
+  const std::string list = svg.substr(points + 18, svg.find('"', points + 18) - points - 18);
+  EXPECT_EQ(count(list, ","), 7u) << list;
+  EXPECT_NE(html.find(svg), std::string::npos);
+  EXPECT_EQ(series_svg({}, "frame", "e"), "");
+}
+
 // --- A real browser -----------------------------------------------------------
 
 TEST(HtmlReport, LoadsInChromiumWithoutErrors) {
