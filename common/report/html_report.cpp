@@ -177,8 +177,8 @@ std::string motion(const ReportSequence& s) {
   }
   std::string out = "<h3>Reference</h3>\n<div class=\"strip\">" + rows[0] + "</div>\n<h3>Test</h3>\n<div class=\"strip\">" +
                     rows[1] + "</div>\n";
-  const std::string plot = series_svg(s.series, "frame", s.series_name);
-  if (!plot.empty()) out += "<h3>" + html_escape(s.series_name) + " per frame</h3>\n" + plot;
+  const std::string series = series_svg(s.series, "frame", s.series_name);
+  if (!series.empty()) out += "<h3>" + html_escape(s.series_name) + " per frame</h3>\n" + series;
   return out;
 }
 
