@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "app/commands.h"
@@ -30,6 +31,19 @@ struct CompareArgs {
   std::string frames;  // REF and TEST printf patterns, these frames of them
 };
 
+// compare_images with both files named in its errors, a size mismatch kept
+// apart (its own exit code).
+Comparison compare_files(const Image& reference, const Image& test, const std::string& reference_path,
+                         const std::string& test_path, const CompareOptions& options) {
+  try {
+    return compare_images(reference, test, options);
+  } catch (const SizeMismatchError& e) {
+    throw SizeMismatchError(reference_path + " vs " + test_path + ": " + e.what());
+  } catch (const InputError& e) {
+    throw InputError(reference_path + " vs " + test_path + ": " + e.what());
+  }
+}
+
 // compare --frames: each frame pair's comparison (compare.json's keys, under
 // "frames"), and the sequence's temporal metrics (common/metrics/temporal.h)
 // under "temporal" and "shadow.<light>.flip_rate"; --heatmap the instability
@@ -37,13 +51,14 @@ struct CompareArgs {
 // sequence, the per-frame FLIP and the instability map. "all" runs from
 // frame 0 while the reference pattern names a file.
 int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& thresholds, const CompareOptions& options) {
-  int count = 0;
-  if (args.frames == "all")
+  // An explicit range is unbounded here: its files say whether they exist.
+  int count = std::numeric_limits<int>::max();
+  if (args.frames == "all") {
+    count = 0;
     while (std::filesystem::exists(frame_path(args.reference, count))) ++count;
-  else
-    count = 1 << 30;
-  const auto [first, last] = frame_range(args.frames, std::max(count, 1));
-  if (count == 0) throw InputError(frame_path(args.reference, 0) + ": no such file (the sequence's frame 0)");
+    if (count == 0) throw InputError(frame_path(args.reference, 0) + ": no such file (the sequence's frame 0)");
+  }
+  const auto [first, last] = frame_range(args.frames, count);
   const std::filesystem::path inputs[] = {args.reference, args.test, args.mask};
   for (const std::string& out : {args.json, args.heatmap, args.html})
     if (!out.empty()) prepare_output(out, inputs);
@@ -57,24 +72,22 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   for (int frame = first; frame <= last; ++frame) {
     const std::string ref_path = frame_path(args.reference, frame), test_path = frame_path(args.test, frame);
     Image reference = read_image(ref_path), test = read_image(test_path);
-    Comparison c;
+    const Comparison c = compare_files(reference, test, ref_path, test_path, options);
     try {
-      c = compare_images(reference, test, options);
       temporal.add(reference, test);
     } catch (const InputError& e) {
       throw InputError(ref_path + " vs " + test_path + ": " + e.what());
     }
     nlohmann::json frame_json = comparison_json(c, reference, test);
     frame_json["frame"] = frame;
-    if (frame_json["beauty"].contains("flip"))
-      sequence.series.emplace_back(frame, frame_json["beauty"]["flip"].get<double>());
+    const bool flip = frame_json["beauty"].contains("flip");
+    if (flip) sequence.series.emplace_back(frame, frame_json["beauty"]["flip"].get<double>());
     json["frames"].push_back(frame_json);
     if (!args.html.empty() && ((frame - first) % strip_step == 0 || frame == last)) {
       sequence.frames.push_back(frame);
       kept.emplace_back(std::move(reference), std::move(test));
     }
-    std::printf("frame %d: beauty flip %s\n", frame,
-                frame_json["beauty"].contains("flip") ? frame_json["beauty"]["flip"].dump().c_str() : "-");
+    std::printf("frame %d: beauty flip %s\n", frame, flip ? frame_json["beauty"]["flip"].dump().c_str() : "-");
   }
   const TemporalResult t = temporal.result();
   json["temporal"] = {{"instability", t.instability}, {"steps", t.steps}};
@@ -125,14 +138,7 @@ int run_compare(const CompareArgs& args) {
     if (!out.empty()) prepare_output(out, inputs);
   const Image reference = read_image(args.reference);
   const Image test = read_image(args.test);
-  Comparison c;
-  try {
-    c = compare_images(reference, test, options);
-  } catch (const SizeMismatchError& e) {
-    throw SizeMismatchError(args.reference + " vs " + args.test + ": " + e.what());
-  } catch (const InputError& e) {
-    throw InputError(args.reference + " vs " + args.test + ": " + e.what());
-  }
+  const Comparison c = compare_files(reference, test, args.reference, args.test, options);
   nlohmann::json json = comparison_json(c, reference, test);
   // Where the images are, so `duorender report` can rebuild the pictures.
   json["files"] = {{"reference", std::filesystem::absolute(args.reference).string()},

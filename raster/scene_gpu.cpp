@@ -33,6 +33,7 @@ GpuMaterial gpu_material(const Material& material) {
 
 GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotropy) {
   std::vector<GpuVertex> vertices;
+  std::vector<GpuTextureFrame> frames;  // with maps only
   std::vector<std::uint32_t> indices;
   vertices.reserve(scene.triangle_count() * 3);
   indices.reserve(scene.triangle_count() * 3);
@@ -40,10 +41,12 @@ GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotro
     if (vertices.size() + mesh.positions.size() > std::numeric_limits<std::uint32_t>::max())
       throw InputError(scene.source.string() + ": more than 2^32 vertices");
     const auto base = std::uint32_t(vertices.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-      vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material,
-                          mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i],
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      vertices.push_back({mesh.positions[i], mesh.normals[i], mesh.object_id, mesh.material});
+      if (maps_.any())
+        frames.push_back({mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[i],
                           mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i]});
+    }
     vertex_ranges_.emplace_back(base, std::uint32_t(vertices.size()));
     const auto first = std::uint32_t(indices.size()), count = std::uint32_t(3 * mesh.triangles.size());
     if (!runs_.empty() && runs_.back().material == mesh.material)
@@ -83,25 +86,28 @@ GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotro
   const GLuint vao = vertex_array_.get();
   glVertexArrayVertexBuffer(vao, 0, vertices_.get(), 0, sizeof(GpuVertex));
   glVertexArrayElementBuffer(vao, indices_.get());
-  auto attribute = [&](int location, GLint size, GLenum type, std::size_t offset, bool integer) {
+  auto attribute = [&](int location, GLint size, GLenum type, std::size_t offset, bool integer, GLuint binding = 0) {
     glEnableVertexArrayAttrib(vao, GLuint(location));
     if (integer)
       glVertexArrayAttribIFormat(vao, GLuint(location), size, type, GLuint(offset));
     else
       glVertexArrayAttribFormat(vao, GLuint(location), size, type, GL_FALSE, GLuint(offset));
-    glVertexArrayAttribBinding(vao, GLuint(location), 0);
+    glVertexArrayAttribBinding(vao, GLuint(location), binding);
   };
   attribute(DUO_ATTRIBUTE_POSITION, 3, GL_FLOAT, offsetof(GpuVertex, position), false);
   attribute(DUO_ATTRIBUTE_NORMAL, 3, GL_FLOAT, offsetof(GpuVertex, normal), false);
   attribute(DUO_ATTRIBUTE_OBJECT_ID, 1, GL_UNSIGNED_INT, offsetof(GpuVertex, object_id), true);
   attribute(DUO_ATTRIBUTE_MATERIAL, 1, GL_UNSIGNED_INT, offsetof(GpuVertex, material), true);
-  attribute(DUO_ATTRIBUTE_UV, 2, GL_FLOAT, offsetof(GpuVertex, uv), false);
-  attribute(DUO_ATTRIBUTE_TANGENT, 4, GL_FLOAT, offsetof(GpuVertex, tangent), false);
+  if (frames.empty()) return;
+  texture_frames_ = gl::create_buffer();
+  glNamedBufferStorage(texture_frames_.get(), GLsizeiptr(frames.size() * sizeof(GpuTextureFrame)), frames.data(), 0);
+  glVertexArrayVertexBuffer(vao, 1, texture_frames_.get(), 0, sizeof(GpuTextureFrame));
+  attribute(DUO_ATTRIBUTE_UV, 2, GL_FLOAT, offsetof(GpuTextureFrame, uv), false, 1);
+  attribute(DUO_ATTRIBUTE_TANGENT, 4, GL_FLOAT, offsetof(GpuTextureFrame, tangent), false, 1);
 }
 
 void GpuScene::draw_with_maps(const gl::Program& program) const {
-  if (!maps_.any()) {
-    program.set("u_maps", 0);
+  if (!maps_.any()) {  // the program's DUO_MAPS is false (maps_variant): no map uniforms
     draw();
     return;
   }

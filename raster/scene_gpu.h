@@ -20,8 +20,13 @@ struct GpuVertex {
   glm::vec3 normal;          // unit shading normal
   std::uint32_t object_id;   // TriangleMesh::object_id
   std::uint32_t material;    // index into the material buffer
-  glm::vec2 uv;              // TriangleMesh::uvs, 0 without
-  glm::vec4 tangent;         // TriangleMesh::tangents, 0 without
+};
+
+// A vertex's texture frame, a second vertex stream uploaded only for scenes
+// with texture maps (without it the attributes read GL's default, 0).
+struct GpuTextureFrame {
+  glm::vec2 uv;       // TriangleMesh::uvs, 0 without
+  glm::vec4 tangent;  // TriangleMesh::tangents, 0 without
 };
 
 // One material as gbuffer_fs.glsl reads it (std430: three vec4).
@@ -66,7 +71,7 @@ class GpuScene {
 
  private:
   gl::VertexArray vertex_array_;
-  gl::Buffer vertices_, indices_, materials_;
+  gl::Buffer vertices_, texture_frames_, indices_, materials_;
   GLsizei index_count_ = 0;
   std::uint64_t zero_area_triangles_ = 0;
   std::vector<glm::uvec2> vertex_ranges_;  // per mesh

@@ -47,6 +47,12 @@ TextureImage decode_texture(std::span<const std::uint8_t> bytes, const std::stri
   return out;
 }
 
+std::shared_ptr<const TextureImage> read_texture_once(const std::filesystem::path& path, TextureFiles& files) {
+  std::shared_ptr<const TextureImage>& image = files[path];
+  if (!image) image = std::make_shared<const TextureImage>(read_texture(path));
+  return image;
+}
+
 TextureImage read_texture(const std::filesystem::path& path) {
   const std::vector<unsigned char> bytes =
       read_regular_file(path, [&](std::uint64_t size) { require_memory(path.string(), size); });

@@ -3,6 +3,8 @@
 // as a material's texture maps hold them (common/scene/texture.h).
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,5 +35,10 @@ struct TextureImage {
 TextureImage decode_texture(std::span<const std::uint8_t> bytes, const std::string& name);
 // The same for a file, read as a regular file.
 TextureImage read_texture(const std::filesystem::path& path);
+
+// Texture files read so far, by path: a file several maps name is decoded once.
+using TextureFiles = std::map<std::filesystem::path, std::shared_ptr<const TextureImage>>;
+// The file at `path`, read (read_texture) unless `files` holds it.
+std::shared_ptr<const TextureImage> read_texture_once(const std::filesystem::path& path, TextureFiles& files);
 
 }  // namespace duo

@@ -32,9 +32,10 @@ class Reader {
   Reader(const tinygltf::Model& model, const std::filesystem::path& file) : model_(model), file_(file) {}
 
   [[noreturn]] void fail(const std::string& where, const std::string& why) const {
-    throw InputError(this->where(where) + ": " + why);
+    throw InputError(located(where) + ": " + why);
   }
-  std::string where(const std::string& json_path) const { return file_.string() + ": " + json_path; }
+  // "FILE: JSON_PATH", as the errors name a place.
+  std::string located(const std::string& json_path) const { return file_.string() + ": " + json_path; }
 
   // Accessor `index` as `components` floats per element (VEC3 positions and normals).
   std::vector<glm::vec3> vec3s(int index, const std::string& where) const {
@@ -414,7 +415,7 @@ class Importer {
   std::shared_ptr<const TextureImage> image(int index) {
     if (const auto it = images_.find(index); it != images_.end()) return it->second;
     const tinygltf::Image& g = model_.images[std::size_t(index)];
-    const std::string name = read_.where("/images/" + std::to_string(index));
+    const std::string name = read_.located("/images/" + std::to_string(index));
     if (g.image.empty()) read_.fail("/images/" + std::to_string(index), "no image data");
     auto decoded = std::make_shared<const TextureImage>(decode_texture(g.image, name));
     return images_[index] = decoded;

@@ -34,12 +34,9 @@ namespace {
 // up the image, duorender's down (uv imported as (u, 1 − v)), so the lookup
 // v' = s·v + o in MTL's frame is s·v + (1 − s − o) in duorender's.
 TextureMap obj_texture_map(const std::string& file, const tinyobj::texture_option_t& options,
-                           const std::filesystem::path& dir, ObjTextureFiles& files) {
+                           const std::filesystem::path& dir, TextureFiles& files) {
   TextureMap map;
-  const std::filesystem::path path = dir / file;
-  auto& image = files[path];
-  if (!image) image = std::make_shared<const TextureImage>(read_texture(path));
-  map.image = image;
+  map.image = read_texture_once(dir / file, files);
   if (options.clamp) map.sampler.wrap_s = map.sampler.wrap_t = TextureWrap::ClampToEdge;
   map.transform.scale = glm::vec2(options.scale[0], options.scale[1]);
   map.transform.offset = glm::vec2(options.origin_offset[0], 1.0f - options.scale[1] - options.origin_offset[1]);
@@ -48,7 +45,7 @@ TextureMap obj_texture_map(const std::string& file, const tinyobj::texture_optio
 
 }  // namespace
 
-Material obj_material(const tinyobj::material_t& m, const std::filesystem::path& dir, ObjTextureFiles& files,
+Material obj_material(const tinyobj::material_t& m, const std::filesystem::path& dir, TextureFiles& files,
                       std::set<std::string>& unmodelled) {
   const auto rgb = [](const tinyobj::real_t* v) { return glm::clamp(glm::vec3(v[0], v[1], v[2]), 0.0f, 1.0f); };
   Material out;

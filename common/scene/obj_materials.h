@@ -34,13 +34,10 @@ class RegularMtlReader : public tinyobj::MaterialReader {
   std::string refusal_;
 };
 
-// Texture files read so far, by path, so each is decoded once.
-using ObjTextureFiles = std::map<std::filesystem::path, std::shared_ptr<const TextureImage>>;
-
 // `m` as a duorender material, its maps' files found in `dir`, adding what it
 // holds but cannot render to `unmodelled`. Throws InputError naming a map's
 // file that cannot be read.
-Material obj_material(const tinyobj::material_t& m, const std::filesystem::path& dir, ObjTextureFiles& files,
+Material obj_material(const tinyobj::material_t& m, const std::filesystem::path& dir, TextureFiles& files,
                       std::set<std::string>& unmodelled);
 
 }  // namespace duo

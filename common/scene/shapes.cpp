@@ -248,7 +248,7 @@ ObjImport import_obj(const std::filesystem::path& path, bool with_materials) {
   }
   ObjImport result;
   std::set<std::string> unmodelled;
-  ObjTextureFiles texture_files;
+  TextureFiles texture_files;
   for (const tinyobj::material_t& m : materials)
     result.materials.push_back(obj_material(m, path.parent_path(), texture_files, unmodelled));
   result.unmodelled.assign(unmodelled.begin(), unmodelled.end());
@@ -257,7 +257,6 @@ ObjImport import_obj(const std::filesystem::path& path, bool with_materials) {
   mesh.normals.reserve(3 * triangles);
   mesh.triangles.reserve(triangles);
   bool all_normals = true, all_uvs = true;
-  mesh.uvs.reserve(3 * triangles);
   for (const tinyobj::shape_t& shape : shapes) {
     for (std::size_t f = 0; f < shape.mesh.indices.size() / 3; ++f) {  // triangulated: 3 corners a face
       const int m = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
@@ -285,7 +284,7 @@ ObjImport import_obj(const std::filesystem::path& path, bool with_materials) {
     }
   }
   if (mesh.positions.empty()) throw InputError(path.string() + ": OBJ has no faces");
-  if (!all_uvs) mesh.uvs.clear();  // a map needs them everywhere (validate_meshes says so)
+  if (!all_uvs) mesh.uvs = std::vector<glm::vec2>();  // a map needs them everywhere (validate_meshes says so); freed
   for (glm::vec2 uv : mesh.uvs)
     if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) throw InputError(path.string() + ": OBJ has a non-finite vt");
   for (std::uint32_t i = 0; i < mesh.positions.size(); i += 3) mesh.triangles.push_back({i, i + 1, i + 2});

@@ -7,10 +7,8 @@ namespace {
 
 std::shared_ptr<const TextureImage> texture_file(JsonObject& o, const std::string& key,
                                                  const std::filesystem::path& scene_dir, TextureFiles& files) {
-  const std::filesystem::path file = scene_dir / o.string(key);
-  if (const auto it = files.find(file); it != files.end()) return it->second;
   try {
-    return files[file] = std::make_shared<const TextureImage>(read_texture(file));
+    return read_texture_once(scene_dir / o.string(key), files);
   } catch (const InputError& e) {
     o.fail(key, e.what());
   }

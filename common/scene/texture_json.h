@@ -9,16 +9,11 @@
 //                      "transform": {"offset": [u, v], "rotation": radians, "scale": [su, sv]},
 //                      "scale": number}                         (normal_map: x, y scale; occlusion_map: strength)
 #include <filesystem>
-#include <map>
-#include <memory>
 
 #include "common/scene/json_reader.h"
 #include "common/scene/texture.h"
 
 namespace duo {
-
-// Images read so far, by path: a file several maps name is decoded once.
-using TextureFiles = std::map<std::filesystem::path, std::shared_ptr<const TextureImage>>;
 
 // The map under `key` of material object `o`, none when the key is absent.
 TextureMap parse_texture_map(JsonObject& o, const std::string& key, const std::filesystem::path& scene_dir,

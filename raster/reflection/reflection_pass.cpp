@@ -206,16 +206,14 @@ const gl::Program& ReflectionPass::forward(const GpuScene& gpu) const {
   return forward_mapped_;
 }
 
-void ReflectionPass::bind_dfg(const Scene& scene) const {
-  if (!scene.has_material(MaterialType::MetallicRoughness)) return;
-  if (!dfg_) dfg_ = upload_dfg_table();
-  glBindTextureUnit(GLuint(shared::DUO_UNIT_DFG), dfg_.get());
-}
-
-void ReflectionPass::set_lights(const Scene& scene, const gl::Program& forward) const {
-  forward.set("u_light_count", int(scene.lights.size()));
-  forward.set("u_ambient", environment_mean_radiance(scene.environment));
-  set_light_uniforms(forward, scene.lights);
+void ReflectionPass::set_shading(const Scene& scene, const gl::Program& program) const {
+  program.set("u_light_count", int(scene.lights.size()));
+  program.set("u_ambient", environment_mean_radiance(scene.environment));
+  set_light_uniforms(program, scene.lights);
+  if (scene.has_material(MaterialType::MetallicRoughness)) {  // the DFG table, uploaded on first use
+    if (!dfg_) dfg_ = upload_dfg_table();
+    glBindTextureUnit(GLuint(shared::DUO_UNIT_DFG), dfg_.get());
+  }
 }
 
 gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene, glm::vec3 probe, int size,
@@ -238,8 +236,7 @@ gl::Texture ReflectionPass::capture_cube(const GpuScene& gpu, const Scene& scene
   const glm::mat4 projection = reversed_perspective(glm::radians(90.0f), 1.0f, far * 1e-5f, far);
   const gl::Texture equirect = bind_environment(sky_, scene.environment);
   set_environment(scene_program, scene.environment);  // the same map stays bound for the mirrors' lookups
-  set_lights(scene, scene_program);
-  bind_dfg(scene);
+  set_shading(scene, scene_program);
   scene_program.set("u_own_object", own_object);
   scene_program.set("u_mirror", glm::mat4(1.0f));
   scene_program.set("u_clip_plane", glm::vec4(0, 0, 0, 1));
@@ -314,8 +311,7 @@ void ReflectionPass::planar(const GpuScene& gpu, const GBuffer& gbuffer, const S
     forward_state();
     glEnable(GL_CLIP_DISTANCE0);
     const gl::Texture equirect = bind_environment(scene_program, scene.environment);  // other mirrors' lookups
-    set_lights(scene, scene_program);
-    bind_dfg(scene);
+    set_shading(scene, scene_program);
     scene_program.set("u_own_object", mirror.object_id);
     scene_program.set("u_view_projection", view_projection);
     scene_program.set("u_mirror", reflect);

@@ -58,12 +58,11 @@ class ReflectionPass {
               Reflection& out) const;
 
  private:
-  void set_lights(const Scene& scene, const gl::Program& forward) const;
+  // The forward program's lights, ambient and (for metallic-roughness
+  // surfaces) the DFG table on DUO_UNIT_DFG.
+  void set_shading(const Scene& scene, const gl::Program& program) const;
   // The forward program for the scene: with its texture maps' lookups when it has any (built on first use).
   const gl::Program& forward(const GpuScene& gpu) const;
-  // The DFG table on DUO_UNIT_DFG for the forward pass's metallic-roughness
-  // surfaces, uploaded on first use.
-  void bind_dfg(const Scene& scene) const;
   void draw_apply() const;  // the apply program over the bound target, then every unit and the target unbound
   gl::Program apply_, forward_, sky_;
   mutable gl::Program forward_mapped_;
