@@ -1,4 +1,4 @@
-add_executable(duorender main.cpp cmd_render.cpp frames.cpp cmd_compare.cpp cmd_report.cpp cmd_bench.cpp cmd_scenes.cpp cmd_suite.cpp cmd_info.cpp cmd_settings.cpp)
+add_executable(duorender main.cpp cmd_render.cpp cmd_compare.cpp cmd_report.cpp cmd_bench.cpp cmd_scenes.cpp cmd_suite.cpp cmd_info.cpp cmd_settings.cpp)
 target_link_libraries(duorender PRIVATE common raster raytrace suite duo_bench CLI11::CLI11)
 # duorender scenes lists the bundled scenes when given no folder.
 target_compile_definitions(duorender PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"

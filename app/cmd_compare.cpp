@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/frames.h"
+#include "common/util/frame_range.h"
 #include "common/image/image_io.h"
 #include "common/metrics/comparison.h"
-#include "common/metrics/temporal.h"
+#include "common/report/sequence_comparison.h"
 #include "common/report/colormap.h"
 #include "common/report/html_report.h"
 #include "common/report/png_codec.h"
@@ -62,8 +62,7 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   const std::filesystem::path inputs[] = {args.reference, args.test, args.mask};
   for (const std::string& out : {args.json, args.heatmap, args.html})
     if (!out.empty()) prepare_output(out, inputs);
-  TemporalAccumulator temporal;
-  nlohmann::json json = {{"frames", nlohmann::json::array()}};
+  SequenceComparison sequence_json;
   // The page's strip: up to 8 frames, evenly spread, kept with the last pair.
   const int strip_step = std::max(1, (last - first + 8) / 8);
   std::vector<std::pair<Image, Image>> kept;
@@ -73,25 +72,22 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     const std::string ref_path = frame_path(args.reference, frame), test_path = frame_path(args.test, frame);
     Image reference = read_image(ref_path), test = read_image(test_path);
     const Comparison c = compare_files(reference, test, ref_path, test_path, options);
+    const nlohmann::json* frame_json = nullptr;
     try {
-      temporal.add(reference, test);
+      frame_json = &sequence_json.add(frame, c, reference, test);
     } catch (const InputError& e) {
       throw InputError(ref_path + " vs " + test_path + ": " + e.what());
     }
-    nlohmann::json frame_json = comparison_json(c, reference, test);
-    frame_json["frame"] = frame;
-    const bool flip = frame_json["beauty"].contains("flip");
-    if (flip) sequence.series.emplace_back(frame, frame_json["beauty"]["flip"].get<double>());
-    json["frames"].push_back(frame_json);
+    const bool flip = (*frame_json)["beauty"].contains("flip");
+    if (flip) sequence.series.emplace_back(frame, (*frame_json)["beauty"]["flip"].get<double>());
     if (!args.html.empty() && ((frame - first) % strip_step == 0 || frame == last)) {
       sequence.frames.push_back(frame);
       kept.emplace_back(std::move(reference), std::move(test));
     }
-    std::printf("frame %d: beauty flip %s\n", frame, flip ? frame_json["beauty"]["flip"].dump().c_str() : "-");
+    std::printf("frame %d: beauty flip %s\n", frame, flip ? (*frame_json)["beauty"]["flip"].dump().c_str() : "-");
   }
-  const TemporalResult t = temporal.result();
-  json["temporal"] = {{"instability", t.instability}, {"steps", t.steps}};
-  for (const auto& [light, rate] : t.flip_rate) json["shadow"][light]["flip_rate"] = rate;
+  const TemporalResult t = sequence_json.temporal();
+  const nlohmann::json json = sequence_json.json();
   std::vector<std::string> failures;
   for (const Threshold& th : thresholds)
     if (std::string failure = th.check(json); !failure.empty()) failures.push_back(std::move(failure));
@@ -113,13 +109,11 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     page.sequence = sequence;
     page.heatmaps.push_back({"temporal instability (|Δ test − Δ reference| per pixel, its mean over the steps)",
                              t.instability_map, t.width, t.height, std::max(most, 1e-6f)});
-    page.definitions = {{"temporal.instability", "the mean over pixels and frame steps of |Δ test − Δ reference|, "
-                                                 "Δ the change of the beauty's luminance from one frame to the next"},
-                        {"flip_rate", "the fraction of pixel steps whose test visibility crosses 0.5 where the "
-                                      "reference's does not"}};
+    page.definitions = temporal_definitions();
     write_text_atomically(args.html, html_report(page));
   }
   std::printf("temporal: instability %.6g over %d frame steps", t.instability, t.steps);
+  if (t.ao_instability) std::printf(", ao instability %.6g", *t.ao_instability);
   for (const auto& [light, rate] : t.flip_rate) std::printf(", shadow %s flip rate %.4f %%", light.c_str(), 100.0 * rate);
   std::printf("\n");
   for (const std::string& failure : failures) std::cout << failure << "\n";

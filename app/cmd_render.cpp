@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/frames.h"
+#include "common/util/frame_range.h"
 #include "common/image/image_io.h"
 #include "common/render/scene_description.h"
 #include "common/scene/scene_loader.h"

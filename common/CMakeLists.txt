@@ -5,6 +5,7 @@
 # `common` is all of them, for the backends and the app.
 add_library(common_util STATIC
   util/atomic_file.cpp
+  util/frame_range.cpp
   util/interrupt_cleanup.cpp
   util/regular_file.cpp
   util/resource_limits.cpp
@@ -104,6 +105,8 @@ add_library(common_report STATIC
   report/svg_plot.cpp
   report/thresholds.cpp
   report/comparison_page.cpp
+  report/sequence_comparison.cpp
+  report/animated_png.cpp
   report/folder_report.cpp
 )
 target_include_directories(common_report PUBLIC ${PROJECT_SOURCE_DIR})
@@ -112,7 +115,7 @@ target_link_libraries(common_util PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_link_libraries(common_image PRIVATE OpenImageIO::OpenImageIO)
 target_link_libraries(common_scene PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF TBB::tbb)
 target_link_libraries(common_metrics PRIVATE TBB::tbb)
-target_link_libraries(common_report PRIVATE OpenImageIO::OpenImageIO TBB::tbb)
+target_link_libraries(common_report PRIVATE OpenImageIO::OpenImageIO TBB::tbb ZLIB::ZLIB)
 add_library(common INTERFACE)
 target_link_libraries(common INTERFACE common_report)
 

@@ -1,6 +1,7 @@
 #include "suite/job_runner.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <regex>
 
@@ -9,7 +10,11 @@
 #include "common/util/atomic_file.h"
 #include "common/metrics/comparison.h"
 #include "common/render/scene_description.h"
+#include "common/report/animated_png.h"
+#include "common/report/colormap.h"
 #include "common/report/comparison_report.h"
+#include "common/report/png_codec.h"
+#include "common/report/sequence_comparison.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "common/util/settings.h"
@@ -23,13 +28,21 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-Scene load_job_scene(const Job& job) {
+// The frames a job renders: -1 (the scene unposed) for a still frame.
+std::vector<int> frames_of(const Job& job) {
+  if (!job.sequence()) return {-1};
+  std::vector<int> frames;
+  for (int f = job.first_frame; f <= job.last_frame; ++f) frames.push_back(f);
+  return frames;
+}
+
+Scene load_job_scene(const Job& job, int frame) {
   std::vector<SceneOverride> overrides;
   for (const auto& [k, v] : job.settings.items())
     if (is_scene_key(k)) overrides.push_back({k, v.dump()});
   overrides.push_back({"camera.width", std::to_string(job.width)});
   overrides.push_back({"camera.height", std::to_string(job.height)});
-  return load_scene(job.scene_file, overrides);
+  return load_scene(job.scene_file, overrides, frame);
 }
 
 RenderResult render_once(const Job& job, const Scene& scene) {
@@ -39,7 +52,19 @@ RenderResult render_once(const Job& job, const Scene& scene) {
   return render_with(job.backend, scene, settings, {.progress = false});
 }
 
-fs::path reference_image(const RunDirectory& dir, const std::string& id) { return dir.cache / (id + ".exr"); }
+// A reference's EXR: <id>.exr, or a sequence's frame f: <id>.<ffff>.exr.
+fs::path reference_image(const RunDirectory& dir, const std::string& id, int frame) {
+  char suffix[24];
+  std::snprintf(suffix, sizeof suffix, ".%04d.exr", frame);
+  return dir.cache / (id + (frame < 0 ? std::string(".exr") : suffix));
+}
+
+// A sequence's preview: the animated PNG of its frames at the scene's rate.
+void write_preview(const std::vector<Rgb8Image>& frames, const Job& job, const fs::path& png) {
+  const double fps = scene_frame_rate(job.scene_file);
+  const std::vector<std::uint8_t> bytes = encode_animated_png(frames, fps > 0.0 ? std::min(fps, 1000.0) : 24.0);
+  write_text_atomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
 
 SuiteRecord base_record(const Manifest& m, const Job& job) {
   SuiteRecord r;
@@ -58,6 +83,7 @@ SuiteRecord base_record(const Manifest& m, const Job& job) {
   r.height = job.height;
   r.error_metric = job.error_metric;
   r.error = std::nan("");
+  r.frames = job.sequence() ? job.frame_count() : 0;
   return r;
 }
 
@@ -92,26 +118,44 @@ bool within(const fs::path& file, const fs::path& root) {
 SuiteRecord run_reference(const Manifest& m, const Job& job, const RunDirectory& dir) {
   SuiteRecord r = base_record(m, job);
   r.repeats = 1;
-  const fs::path exr = reference_image(dir, job.id);
+  const std::vector<int> frames = frames_of(job);
   const fs::path png = dir.cache / (job.id + ".png");
-  if (fs::is_regular_file(exr) && fs::is_regular_file(png)) {
-    r.device = "cached: " + exr.string();  // rendered before, by this or another run sharing the cache
+  const bool cached = fs::is_regular_file(png) && std::all_of(frames.begin(), frames.end(), [&](int f) {
+                        return fs::is_regular_file(reference_image(dir, job.id, f));
+                      });
+  if (cached) {
+    r.device = "cached: " + reference_image(dir, job.id, frames.front()).string();  // rendered before, by this or another run sharing the cache
   } else {
-    const Scene scene = load_job_scene(job);
-    RenderResult result = render_once(job, scene);
-    describe_scene(scene, result.image);  // the shadow metrics read the lights from the reference
     fs::create_directories(dir.cache);
-    write_image(result.image, exr);
-    write_image(result.image, png);
-    r.total_ms = r.cost_ms = {result.total_ms, result.total_ms, result.total_ms};
-    for (const PassTime& p : result.passes) r.passes.push_back({p.name, {p.ms, p.ms, p.ms}});
-    r.device = result.device;
+    // A sequence's time is its mean frame's, as its tests' costs are.
+    double total = 0.0;
+    std::map<std::string, double> pass_sums;
+    std::vector<std::string> pass_order;
+    std::vector<Rgb8Image> preview;
+    for (int frame : frames) {
+      const Scene scene = load_job_scene(job, frame);
+      RenderResult result = render_once(job, scene);
+      describe_scene(scene, result.image);  // the shadow metrics read the lights from the reference
+      write_image(result.image, reference_image(dir, job.id, frame));
+      if (job.sequence()) preview.push_back(tonemapped_beauty(result.image));
+      else write_image(result.image, png);
+      total += result.total_ms;
+      for (const PassTime& p : result.passes) {
+        if (!pass_sums.count(p.name)) pass_order.push_back(p.name);
+        pass_sums[p.name] += p.ms;
+      }
+      r.device = result.device;
+    }
+    if (job.sequence()) write_preview(preview, job, png);
+    const double n = double(frames.size());
+    r.total_ms = r.cost_ms = {total / n, total / n, total / n};
+    for (const std::string& name : pass_order) r.passes.push_back({name, {pass_sums[name] / n, pass_sums[name] / n, pass_sums[name] / n}});
   }
   // Records name files inside their run directory only (run_files.h): a shared
   // cache elsewhere lends the run a copy of the PNG, which the report shows.
   fs::path shown = png;
-  if (within(exr, dir.root)) {
-    record_output(r, dir, exr);
+  if (within(png, dir.root)) {
+    for (int frame : frames) record_output(r, dir, reference_image(dir, job.id, frame));
   } else {
     shown = dir.root / "references" / png.filename();
     fs::create_directories(shown.parent_path());
@@ -124,51 +168,94 @@ SuiteRecord run_reference(const Manifest& m, const Job& job, const RunDirectory&
   return r;
 }
 
+// A test's frame(s) judged against its reference's: a still frame by its
+// comparison, a sequence by the pair of sequences (sequence_comparison.h),
+// the temporal metrics and every frame metric's mean.
+struct Judged {
+  Json comparison;
+  std::vector<std::uint8_t> heatmap;  // the still's FLIP heat map, a sequence's instability map
+};
+
 SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir) {
   SuiteRecord r = base_record(m, job);
   r.reference = job.reference_id;
-  const fs::path ref_path = reference_image(dir, job.reference_id);
-  if (!fs::exists(ref_path)) {
-    const Job* ref = m.reference(job.reference_id);
-    throw InputError("job " + std::to_string(job.index) + " (" + job.label + "): its reference " +
-                     (ref ? "(job " + std::to_string(ref->index) + ") " : "") + "is not in " + dir.cache.string() +
-                     ": run the reference jobs first");
-  }
-  const Scene scene = load_job_scene(job);
+  const std::vector<int> frames = frames_of(job);
+  for (int frame : frames)
+    if (!fs::exists(reference_image(dir, job.reference_id, frame))) {
+      const Job* ref = m.reference(job.reference_id);
+      throw InputError("job " + std::to_string(job.index) + " (" + job.label + "): its reference " +
+                       (ref ? "(job " + std::to_string(ref->index) + ") " : "") + "is not in " + dir.cache.string() +
+                       ": run the reference jobs first");
+    }
   std::vector<std::regex> excluded;
   for (const std::string& e : job.cost_excludes) excluded.emplace_back(e);
+  const auto counted = [&](const std::string& pass) {
+    return std::none_of(excluded.begin(), excluded.end(), [&](const std::regex& e) { return std::regex_search(pass, e); });
+  };
   std::vector<double> costs, totals;
   std::map<std::string, std::vector<double>> pass_times;
   std::vector<std::string> pass_order;
-  Image image;
+  // The last run's images, judged as they come: a sequence holds one frame pair at a time.
+  Image still;
+  SequenceComparison sequence;
+  std::vector<Rgb8Image> preview;
   // The rasterizer's first frame of a configuration builds and JIT-compiles
   // its shader variants (llvmpipe compiles at first draw): one untimed frame
   // first, so the repeats time the frame itself.
-  if (job.backend == "raster") render_once(job, scene);
+  if (job.backend == "raster") render_once(job, load_job_scene(job, frames.front()));
   for (int run = 0; run < job.repeats; ++run) {
-    RenderResult result = render_once(job, scene);
-    double cost = 0.0;
-    for (const PassTime& p : result.passes) {
-      if (!pass_times.count(p.name)) pass_order.push_back(p.name);
-      pass_times[p.name].push_back(p.ms);
-      if (std::none_of(excluded.begin(), excluded.end(), [&](const std::regex& e) { return std::regex_search(p.name, e); }))
-        cost += p.ms;
+    // Each run renders every frame; its times are the mean frame's.
+    double cost = 0.0, total = 0.0;
+    std::map<std::string, double> run_passes;
+    for (int frame : frames) {
+      RenderResult result = render_once(job, load_job_scene(job, frame));
+      for (const PassTime& p : result.passes) {
+        if (!pass_times.count(p.name)) pass_order.push_back(p.name);
+        run_passes[p.name] += p.ms;
+        if (counted(p.name)) cost += p.ms;
+      }
+      total += result.total_ms;
+      r.device = result.device;
+      if (const auto clock = result.image.metadata.find("raster.pass_clock"); clock != result.image.metadata.end())
+        r.pass_clock = clock->second;
+      if (run + 1 < job.repeats) continue;
+      if (!job.sequence()) {
+        still = std::move(result.image);
+        continue;
+      }
+      const fs::path ref_path = reference_image(dir, job.reference_id, frame);
+      const Image reference = read_image(ref_path);
+      try {
+        sequence.add(frame, compare_images(reference, result.image), reference, result.image);
+      } catch (const InputError& e) {
+        throw InputError(ref_path.string() + " vs job " + std::to_string(job.index) + "'s frame " + std::to_string(frame) + ": " + e.what());
+      }
+      preview.push_back(tonemapped_beauty(result.image));
     }
-    costs.push_back(cost);
-    totals.push_back(result.total_ms);
-    r.device = result.device;
-    if (const auto clock = result.image.metadata.find("raster.pass_clock"); clock != result.image.metadata.end())
-      r.pass_clock = clock->second;
-    image = std::move(result.image);
+    const double n = double(frames.size());
+    costs.push_back(cost / n);
+    totals.push_back(total / n);
+    for (const auto& [name, ms] : run_passes) pass_times[name].push_back(ms / n);
   }
   r.repeats = job.repeats;
   r.cost_ms = spread_of(costs);
   r.total_ms = spread_of(totals);
   for (const std::string& name : pass_order) r.passes.push_back({name, spread_of(pass_times[name])});
 
-  const Image reference = read_image(ref_path);
-  const Comparison c = compare_images(reference, image);
-  r.metrics = flatten_metrics(comparison_json(c, reference, image));
+  Judged judged;
+  if (job.sequence()) {
+    judged.comparison = sequence.json();
+    const TemporalResult t = sequence.temporal();
+    float most = 1e-6f;
+    for (float v : t.instability_map) most = std::max(most, v);
+    judged.heatmap = encode_png(magma_image(t.instability_map, t.width, t.height, most));
+  } else {
+    const Image reference = read_image(reference_image(dir, job.reference_id, -1));
+    const Comparison c = compare_images(reference, still);
+    judged.comparison = comparison_json(c, reference, still);
+    judged.heatmap = flip_heatmap_png(c);
+  }
+  r.metrics = flatten_metrics(judged.comparison);
   r.error = metric_value(r.metrics, job.error_metric);
   if (!std::isfinite(r.error)) {
     std::string keys;
@@ -179,10 +266,11 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   }
   const fs::path png = dir.root / "images" / (job.id + ".png");
   fs::create_directories(png.parent_path());
-  write_image(image, png);
-  // The FLIP heat map against the reference, which the report shows beside the image.
-  const std::vector<std::uint8_t> heatmap = flip_heatmap_png(c);
-  write_text_atomically(flip_heatmap_path(png), std::string_view(reinterpret_cast<const char*>(heatmap.data()), heatmap.size()));
+  if (job.sequence()) write_preview(preview, job, png);
+  else write_image(still, png);
+  // The heat map against the reference, which the report shows beside the image.
+  write_text_atomically(flip_heatmap_path(png),
+                        std::string_view(reinterpret_cast<const char*>(judged.heatmap.data()), judged.heatmap.size()));
   record_output(r, dir, png);
   record_output(r, dir, flip_heatmap_path(png));
   r.image = fs::relative(png, dir.root).generic_string();

@@ -3,10 +3,12 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "common/scene/scene_loader.h"
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
+#include "common/util/frame_range.h"
 #include "suite/content_hash.h"
 #include "suite/run_files.h"
 #include "suite/scene_hash.h"
@@ -70,15 +72,17 @@ class Planner {
   }
 
   // The reference job for these settings (added on first use), its id.
-  std::string reference(const SuiteScene& scene, const RenderSpec& spec, const Json& test_settings) {
+  std::string reference(const Study& study, const SuiteScene& scene, const RenderSpec& spec, const Json& test_settings) {
     Job j;
     j.reference = true;
+    frames_of(study, scene, j);
     j.scene = scene.name;
     j.family = "reference";
     j.backend = spec.backend;
     j.settings = merged(merged(scene.set, scene_keys(test_settings, true)), spec.set);
     finish(j, scene, nullptr);
     j.label = "reference · " + spec.backend + (spec.set.empty() ? "" : " " + spec.set.dump());
+    if (j.sequence()) j.label += " · frames " + std::to_string(j.first_frame) + ".." + std::to_string(j.last_frame);
     std::string id = j.id;
     if (seen_.insert(id).second) references_.push_back(std::move(j));
     return id;
@@ -91,7 +95,8 @@ class Planner {
     j.repeats = repeats ? repeats : suite_.repeats;
     j.error_metric = study.error;
     j.cost_excludes = study.cost_excludes;
-    j.reference_id = reference(scene, reference_spec, j.settings);
+    j.reference_id = reference(study, scene, reference_spec, j.settings);
+    frames_of(study, scene, j);
     finish(j, scene, &study);
     tests_.push_back(std::move(j));
   }
@@ -108,12 +113,23 @@ class Planner {
   }
 
  private:
-  // Size, scene content hash and id.
+  // A sequence study's frames of the scene's animation.
+  void frames_of(const Study& study, const SuiteScene& scene, Job& j) {
+    if (study.frames.empty()) return;
+    try {
+      std::tie(j.first_frame, j.last_frame) = frame_range(study.frames, scene_frame_count(scene.file));
+    } catch (const InputError& e) {
+      throw InputError(suite_.source.string() + ": study '" + study.name + "': scene '" + scene.name + "': " + e.what());
+    }
+  }
+
+  // Size, scene content hash (of every frame, for a sequence) and id.
   void finish(Job& j, const SuiteScene& scene, const Study* study) {
     j.scene_file = scene.file;
     const Json overrides = scene_keys(j.settings, true);
     const std::string key = scene.file.string() + "\n" + overrides.dump() + "\n" + std::to_string(scene.width) + "x" +
-                            std::to_string(scene.height);
+                            std::to_string(scene.height) + "\n" + std::to_string(j.first_frame) + ".." +
+                            std::to_string(j.last_frame);
     auto it = scenes_.find(key);
     if (it == scenes_.end()) {
       std::vector<SceneOverride> list;
@@ -121,8 +137,17 @@ class Planner {
       if (scene.width) list.push_back({"camera.width", std::to_string(scene.width)});
       if (scene.height) list.push_back({"camera.height", std::to_string(scene.height)});
       try {
-        const Scene loaded = load_scene(scene.file, list);
-        it = scenes_.emplace(key, LoadedScene{scene_hash(loaded), loaded.camera.width, loaded.camera.height}).first;
+        // A still frame is the scene unposed; a sequence, each of its frames posed.
+        ContentHash frames;
+        frames.text("frames").integer(j.first_frame).integer(j.last_frame);
+        LoadedScene loaded;
+        for (int f = j.first_frame; f <= j.last_frame; ++f) {
+          const Scene frame = load_scene(scene.file, list, f);
+          loaded = {scene_hash(frame), frame.camera.width, frame.camera.height};
+          frames.text(loaded.hash);
+        }
+        if (j.sequence()) loaded.hash = frames.hex();
+        it = scenes_.emplace(key, loaded).first;
       } catch (const InputError& e) {
         throw InputError(suite_.source.string() + ": scene '" + scene.name + "'" +
                          (study ? " in study '" + study->name + "'" : "") + ": " + e.what());
@@ -192,7 +217,7 @@ Manifest plan(const Suite& input, bool quick) {
 
 Json to_json(const Manifest& m) {
   Json jobs = Json::array();
-  for (const Job& j : m.jobs)
+  for (const Job& j : m.jobs) {
     jobs.push_back({{"index", j.index},         {"id", j.id},
                     {"reference", j.reference}, {"study", j.study},
                     {"effect", j.effect},       {"scene", j.scene},
@@ -202,6 +227,8 @@ Json to_json(const Manifest& m) {
                     {"width", j.width},         {"height", j.height},
                     {"repeats", j.repeats},     {"error_metric", j.error_metric},
                     {"cost_excludes", j.cost_excludes}, {"reference_id", j.reference_id}});
+    if (j.sequence()) jobs.back()["frames"] = Json::array({j.first_frame, j.last_frame});
+  }
   return {{"format", "duorender-suite-manifest"}, {"version", 1}, {"suite", m.suite},
           {"description", m.description},         {"source", m.source.string()},
           {"quick", m.quick},                     {"hash", m.hash},
@@ -238,6 +265,11 @@ Manifest manifest_from_json(const Json& j, const std::string& where) {
       job.error_metric = e.at("error_metric").get<std::string>();
       job.cost_excludes = e.at("cost_excludes").get<std::vector<std::string>>();
       job.reference_id = e.at("reference_id").get<std::string>();
+      if (e.contains("frames")) {
+        job.first_frame = e.at("frames").at(0).get<int>(), job.last_frame = e.at("frames").at(1).get<int>();
+        if (job.first_frame < 0 || job.last_frame < job.first_frame)
+          throw InputError(where + ": /jobs/" + std::to_string(m.jobs.size()) + "/frames: expected [first, last], 0 <= first <= last");
+      }
       // Ids name files (images/<id>.png, references/<id>.exr): no path may hide in one.
       const std::string at = where + ": /jobs/" + std::to_string(m.jobs.size());
       check_job_id(job.id, at + "/id");

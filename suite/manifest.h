@@ -29,6 +29,11 @@ struct Job {
   std::string error_metric;
   std::vector<std::string> cost_excludes;
   std::string reference_id;  // test jobs: the reference job's id
+  // A sequence study's job: the animation's frames first_frame..last_frame,
+  // both inclusive; -1: one still frame (the scene unposed).
+  int first_frame = -1, last_frame = -1;
+  bool sequence() const { return first_frame >= 0; }
+  int frame_count() const { return sequence() ? last_frame - first_frame + 1 : 1; }
 };
 
 struct Manifest {

@@ -51,7 +51,8 @@ Json to_json(const SuiteRecord& r) {
           {"files", files_json(r.files)},
           {"reference", r.reference},
           {"device", r.device},
-          {"pass_clock", r.pass_clock}};
+          {"pass_clock", r.pass_clock},
+          {"frames", r.frames}};
 }
 
 SuiteRecord record_from_json(const Json& j, const std::string& where) {
@@ -83,7 +84,8 @@ SuiteRecord record_from_json(const Json& j, const std::string& where) {
       r.files[path] = {d.at("bytes").get<std::uintmax_t>(), d.at("xxh3").get<std::string>()};
     r.reference = j.at("reference").get<std::string>();
     r.device = j.at("device").get<std::string>();
-    r.pass_clock = j.value("pass_clock", std::string("gpu_query"));  // records from before the key timed by queries
+    r.pass_clock = j.value("pass_clock", std::string("gpu_query"));
+    r.frames = j.value("frames", 0);  // records from before sequence studies are still frames  // records from before the key timed by queries
     return r;
   } catch (const Json::exception& e) {
     throw InputError(where + ": not a suite result record (" + e.what() + ")");

@@ -49,6 +49,8 @@ struct SuiteRecord {
   // their image is then only checked to be a regular file.
   std::map<std::string, FileDigest> files;
   std::string reference;     // the reference job's id
+  int frames = 0;            // a sequence study's frames (its image an animated PNG, its heat map the
+                             // temporal instability's, its times the mean frame's); 0: a still frame
   std::string device;        // the renderer's device string
   // How the passes were timed: "wall" (the steady clock, closed by glFinish on
   // the rasterizer: raster/gl/timer.h) or "gpu_query" (GL timer queries).

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <set>
 
 #include "common/scene/json_reader.h"
 #include "common/util/error.h"
+#include "common/util/frame_range.h"
 #include "suite/backend.h"
 
 namespace duo::suite {
@@ -72,6 +74,9 @@ const SettingSpec kFamilyReference{.key = "reference", .type = Type::Custom, .ac
                                    .doc = "absent: the study's; replaces it for this family"};
 const SettingSpec kSpp{.key = "spp", .type = Type::Custom, .accepts = "a non-empty list of sample counts",
                        .doc = "a job per count", .required = true};
+const SettingSpec kFrames{.key = "frames", .type = Type::Text, .fallback = "", .accepts = "all, N or A..B of the animation",
+                          .doc = "a sequence study: every job renders these frames of its scene's animation and is "
+                                 "judged on the pair of sequences; absent: one still frame"};
 const SettingSpec kSampleCount{.key = "spp", .type = Type::Integer, .lo = 1, .hi = 1 << 20,
                                .unit = "samples per pixel"};  // each of kSpp's counts
 
@@ -179,6 +184,14 @@ Study study(const Json& v, const std::string& path, const fs::path& file, const 
     if (!names.insert(s.families.back().name).second)
       json_fail(file, o.child_path("families") + "/" + std::to_string(i), "two families are called '" + s.families.back().name + "'");
   }
+  s.frames = o.setting(kFrames).get<std::string>();
+  if (!s.frames.empty()) {
+    try {
+      frame_range(s.frames, std::numeric_limits<int>::max());  // the scenes' frame counts are checked by the plan
+    } catch (const InputError&) {
+      o.fail(kFrames.key, "expected " + kFrames.accepts + " (whole numbers, A <= B), got " + s.frames);
+    }
+  }
   if (o.has(kCurve.key)) {
     JsonObject c = o.object(kCurve.key);
     s.has_curve = true;
@@ -250,7 +263,7 @@ std::vector<SettingGroup> suite_fields() {
   return {{"/", "a suite file", {kFormat, kVersion, kName, kDescription, kRepeats, kScenes, kStudies}},
           {"/scenes/NAME", "a scene the studies render", {kFile, kWidth, kHeight, kSet}},
           {"/studies/I", "a study: what is judged, where, and against what",
-           {kName, kEffect, kStudyScenes, kError, kCostExcludes, kReference, kFamilies, kCurve}},
+           {kName, kEffect, kStudyScenes, kError, kCostExcludes, kReference, kFamilies, kCurve, kFrames}},
           {"/studies/I/reference", "the study's reference", {kReferenceBackend, kSet}},
           {"/studies/I/families/J", "a technique and its sweep",
            {kName, kFamilyBackend, kSet, kSweep, kFamilyReference, kOwnRepeats}},

@@ -18,7 +18,15 @@
 //                    "sweep": {"shadow.pcf_size": [3, 5], "shadow.resolution": [512, 2048]},
 //                    "reference": {…},           optional, replaces the study's
 //                    "repeats": 1}],              optional, replaces the suite's (long renders)
-//      "curve": {"name": "pathtrace", "backend": "pathtrace", "set": {…}, "spp": [1, 4, 16], "repeats": 1}}]}
+//      "curve": {"name": "pathtrace", "backend": "pathtrace", "set": {…}, "spp": [1, 4, 16], "repeats": 1},
+//      "frames": "all"}]}                            optional: a sequence study (below)
+//
+// A sequence study ("frames": all, N or A..B of its scenes' animation) renders
+// every job as those frames, reference and test alike, and judges the pair of
+// sequences (common/report/sequence_comparison.h): its error may be
+// temporal.instability, temporal.ao_instability, shadow.*.flip_rate or a
+// frame metric's mean over the frames (mean.beauty.flip); its cost is the
+// mean frame's; a curve's points are sequences too.
 //
 // A curve renders with seed 1 unless its `set` names one, so its samples are
 // independent of its reference's (seed 0). A shadow study takes no curve: every
@@ -79,6 +87,7 @@ struct Study {
   std::vector<Family> families;
   bool has_curve = false;
   Curve curve;
+  std::string frames;  // a sequence study's frames (all, N or A..B); empty: one still frame
 };
 
 struct Suite {

@@ -98,13 +98,23 @@ std::string pictures(const GroupAnalysis& a, const SuiteReportInput& in) {
     const SuiteRecord& r = in.records[p.record];
     s += "<figure class=\"pareto\">" + image_html(r, in.run_dir) + "<figcaption>" + name(p) + "<br>" + ms(p.ms) +
          " &middot; error " + num(p.error) + "</figcaption></figure>\n";
-    if (!r.image.empty()) {
-      const auto flip = r.metrics.find("beauty.flip");
+    if (r.image.empty()) continue;
+    if (r.frames > 0) {
+      // A sequence's image is its animated preview, its heat map the instability's.
+      const auto instability = r.metrics.find("temporal.instability");
       s += "<figure class=\"heatmap\">" +
-           png_html(r, flip_heatmap_path(r.image).generic_string(), "FLIP of " + r.label, in.run_dir) +
-           "<figcaption>its LDR-FLIP against the reference (0 black … 1 white, magma)" +
-           (flip == r.metrics.end() ? std::string() : ": mean " + num(flip->second)) + "</figcaption></figure>\n";
+           png_html(r, flip_heatmap_path(r.image).generic_string(), "temporal instability of " + r.label, in.run_dir) +
+           "<figcaption>its temporal instability over " + std::to_string(r.frames) +
+           " frames, |&Delta; test &minus; &Delta; reference| per pixel (0 black &hellip; the most white, magma)" +
+           (instability == r.metrics.end() ? std::string() : ": mean " + num(instability->second)) +
+           "</figcaption></figure>\n";
+      continue;
     }
+    const auto flip = r.metrics.find("beauty.flip");
+    s += "<figure class=\"heatmap\">" +
+         png_html(r, flip_heatmap_path(r.image).generic_string(), "FLIP of " + r.label, in.run_dir) +
+         "<figcaption>its LDR-FLIP against the reference (0 black &hellip; 1 white, magma)" +
+         (flip == r.metrics.end() ? std::string() : ": mean " + num(flip->second)) + "</figcaption></figure>\n";
   }
   return "<div class=\"figs\">\n" + s + "</div>\n";
 }

@@ -6,7 +6,7 @@
 
 namespace duo {
 
-TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image, const std::vector<std::string>& lights) {
+TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image) const {
   const std::size_t n = std::size_t(image.width()) * std::size_t(image.height());
   Frame f;
   f.luminance.resize(n);
@@ -19,7 +19,13 @@ TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image, con
       f.luminance[p] = 0.2126f * image.at(x, y, r) + 0.7152f * image.at(x, y, g) + 0.0722f * image.at(x, y, b);
       if (id >= 0) f.geometry[p] = image.at(x, y, id) > 0.0f;
     }
-  for (const std::string& light : lights) {
+  if (ao_) {
+    const int ao = image.channel("ao");
+    f.ao.resize(n);
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) f.ao[std::size_t(y) * std::size_t(image.width()) + std::size_t(x)] = image.at(x, y, ao);
+  }
+  for (const std::string& light : lights_) {
     const int v = image.channel("visibility." + light);
     std::vector<char>& lit = f.lit[light];
     lit.resize(n);
@@ -37,22 +43,32 @@ void TemporalAccumulator::add(const Image& reference, const Image& test) {
     width_ = reference.width(), height_ = reference.height();
     for (const std::string& c : reference.channels())
       if (c.rfind("visibility.", 0) == 0 && test.has_channel(c)) lights_.push_back(c.substr(11));
+    ao_ = reference.has_channel("ao") && test.has_channel("ao");
     instability_.assign(std::size_t(width_) * std::size_t(height_), 0.0);
   } else if (reference.width() != width_ || reference.height() != height_) {
     throw InputError("a frame of " + std::to_string(reference.width()) + "x" + std::to_string(reference.height()) +
                      " in a sequence of " + std::to_string(width_) + "x" + std::to_string(height_));
   }
-  Frame ref = frame_of(reference, lights_), tst = frame_of(test, lights_);
+  Frame ref = frame_of(reference), tst = frame_of(test);
   if (started_) {
     for (std::size_t p = 0; p < instability_.size(); ++p)
       instability_[p] += std::abs(double(tst.luminance[p] - test_.luminance[p]) -
                                   double(ref.luminance[p] - reference_.luminance[p]));
+    const auto seen = [&](std::size_t p) {
+      return ref.geometry[p] && reference_.geometry[p] && tst.geometry[p] && test_.geometry[p];
+    };
+    if (ao_)
+      for (std::size_t p = 0; p < instability_.size(); ++p) {
+        if (!seen(p)) continue;
+        ao_change_.first += std::abs(double(tst.ao[p] - test_.ao[p]) - double(ref.ao[p] - reference_.ao[p]));
+        ao_change_.second += 1.0;
+      }
     for (const std::string& light : lights_) {
       auto& [flipped, judged] = flips_[light];
       const std::vector<char>&ra = reference_.lit[light], &rb = ref.lit[light], &ta = test_.lit[light],
                            &tb = tst.lit[light];
       for (std::size_t p = 0; p < instability_.size(); ++p) {
-        if (!(ref.geometry[p] && reference_.geometry[p] && tst.geometry[p] && test_.geometry[p])) continue;
+        if (!seen(p)) continue;
         judged += 1.0;
         flipped += ta[p] != tb[p] && ra[p] == rb[p];
       }
@@ -75,6 +91,7 @@ TemporalResult TemporalAccumulator::result() const {
     if (steps_ > 0) r.instability_map[p] = float(instability_[p] / steps_);
   }
   if (steps_ > 0 && !instability_.empty()) r.instability = sum / (double(steps_) * double(instability_.size()));
+  if (ao_) r.ao_instability = ao_change_.second > 0.0 ? ao_change_.first / ao_change_.second : 0.0;
   for (const auto& [light, counts] : flips_) r.flip_rate[light] = counts.second > 0.0 ? counts.first / counts.second : 0.0;
   return r;
 }

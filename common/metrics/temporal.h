@@ -8,11 +8,15 @@
 //     (Rec. 709 weights, linear) from frame t − 1 to t: flicker and swimming
 //     the reference does not have, in radiance units; 0 when the test changes
 //     exactly as the reference does (a static pair, an edge both follow).
+//   temporal.ao_instability: the same of the `ao` channel (1 = unoccluded),
+//     when both sequences have one, over the pixels that show geometry in
+//     both at t − 1 and t: screen-space AO's flicker at silhouettes.
 //   shadow.<light>.flip_rate: over the frame steps and the pixels that show
 //     geometry in both sequences at t − 1 and t, the fraction whose test
 //     visibility crosses 0.5 (lit to shadowed or back) where the
 //     reference's does not: shadow-edge shimmer and crawling acne.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +27,7 @@ namespace duo {
 struct TemporalResult {
   int steps = 0;              // frame pairs (t − 1, t) accumulated
   double instability = 0.0;   // radiance units (W/(m²·sr) of luminance)
+  std::optional<double> ao_instability;     // AO units; absent unless both have `ao`
   std::map<std::string, double> flip_rate;  // by light name, in [0, 1]
   int width = 0, height = 0;
   std::vector<float> instability_map;  // per pixel, its mean over the steps, row 0 at the top
@@ -38,17 +43,20 @@ class TemporalAccumulator {
  private:
   struct Frame {
     std::vector<float> luminance;                          // per pixel
+    std::vector<float> ao;                                 // per pixel, when both sequences have `ao`
     std::vector<char> geometry;                            // objectid > 0, or all 1 without the channel
     std::map<std::string, std::vector<char>> lit;          // visibility.<light> ≥ 0.5, per pixel
   };
-  static Frame frame_of(const Image& image, const std::vector<std::string>& lights);
+  Frame frame_of(const Image& image) const;
 
   std::vector<std::string> lights_;  // in both sequences' first frames
+  bool ao_ = false;                  // both sequences' first frames have `ao`
   int width_ = 0, height_ = 0;
   bool started_ = false;
   Frame reference_, test_;            // the previous frame of each
   std::vector<double> instability_;   // per pixel, summed over the steps
   std::map<std::string, std::pair<double, double>> flips_;  // by light: (flipped, judged) pixel steps
+  std::pair<double, double> ao_change_;  // (Σ |Δ test − Δ reference|, judged pixel steps)
   int steps_ = 0;
 };
 

@@ -474,6 +474,7 @@ Json scene_document(const Path& path) {
 }  // namespace
 
 int scene_frame_count(const Path& path) { return std::max(1, parse_animation(scene_document(path), path).frames()); }
+double scene_frame_rate(const Path& path) { return parse_animation(scene_document(path), path).fps; }
 
 Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides, int frame) {
   Json document = scene_document(path);

@@ -49,5 +49,7 @@ Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverr
                  int frame = -1);
 // How many frames the scene file's animation has (1 without one).
 int scene_frame_count(const std::filesystem::path& path);
+// Its animation's frame rate (frames/s); 0 without one.
+double scene_frame_rate(const std::filesystem::path& path);
 
 }  // namespace duo

@@ -3,6 +3,7 @@ add_executable(common_tests
   gltf_textures_test.cpp
   animation_test.cpp
   temporal_test.cpp
+  animated_png_test.cpp
   tangents_mikktspace_test.cpp
   scene_loader_test.cpp
   scene_kinds_test.cpp
@@ -23,7 +24,7 @@ add_executable(common_tests
   fuzz_regression_test.cpp
   setting_spec_test.cpp
 )
-target_link_libraries(common_tests PRIVATE common test_support OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb TinyGLTF::TinyGLTF)
+target_link_libraries(common_tests PRIVATE common test_support OpenImageIO::OpenImageIO GTest::gtest_main TBB::tbb TinyGLTF::TinyGLTF ZLIB::ZLIB)
 target_compile_definitions(common_tests PRIVATE DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
                            DUO_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 gtest_discover_tests(common_tests)

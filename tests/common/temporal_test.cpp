@@ -59,6 +59,36 @@ TEST(Temporal, AnEdgeBothFollowIsStableAndOneOnlyTheTestMovesIsNot) {
   EXPECT_DOUBLE_EQ(lagging.result().flip_rate.at("sun"), 2.0 / 20.0);
 }
 
+// A 4 × 2 frame with `ao` `base` everywhere but pixel (1, 0), which is
+// `flicker`; pixel (3, 1) is background (objectid 0).
+Image ao_frame(float base, float flicker) {
+  Image image(4, 2, {"R", "G", "B", "ao", "objectid"});
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      image.at(x, y, 3) = x == 1 && y == 0 ? flicker : base;
+      image.at(x, y, 4) = x == 3 && y == 1 ? 0.0f : 1.0f;
+    }
+  return image;
+}
+
+TEST(Temporal, AoFlickerOnlyTheTestHasIsItsMeanChange) {
+  // The reference's AO darkens everywhere by 0.1 a step, and the test's
+  // follows; the test's pixel (1, 0) also alternates 0.9 / 0.5 on top. Of 7
+  // geometry pixels (the background one is not judged, though its AO jumps),
+  // one departs by 0.4 a step: 0.4 / 7.
+  TemporalAccumulator a, plain;
+  for (int t = 0; t < 4; ++t) {
+    const float base = 1.0f - 0.1f * float(t);
+    Image test = ao_frame(base, base - (t % 2 ? 0.4f : 0.0f));
+    test.at(3, 1, 3) = t % 2 ? 0.0f : 1.0f;
+    a.add(ao_frame(base, base), test);
+  }
+  ASSERT_TRUE(a.result().ao_instability.has_value());
+  EXPECT_NEAR(*a.result().ao_instability, 0.4 / 7.0, 1e-6);
+  for (int t = 0; t < 2; ++t) plain.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.3f, 4));
+  EXPECT_FALSE(plain.result().ao_instability.has_value()) << "no ao channel, no AO instability";
+}
+
 TEST(Temporal, FramesOfAnotherSizeAreAnError) {
   TemporalAccumulator a;
   a.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.3f, 4));

@@ -28,7 +28,8 @@ Json full_suite() {
       "cost_excludes": ["setup"], "reference": {"backend": "raytrace", "set": {"spp": 1}},
       "families": [{"name": "f", "backend": "raster", "set": {}, "sweep": {"aa": [1, 2]},
                     "reference": {"backend": "ao", "set": {}}, "repeats": 1}],
-      "curve": {"name": "c", "backend": "pathtrace", "set": {}, "spp": [1, 2], "repeats": 1}}]})");
+      "curve": {"name": "c", "backend": "pathtrace", "set": {}, "spp": [1, 2], "repeats": 1},
+      "frames": "all"}]})");
 }
 
 // "/studies/I/families/J" → the JSON pointer of that object in full_suite().
@@ -105,6 +106,7 @@ TEST_F(SuiteFields, BadValuesAreRefusedInTheWordsOfSet) {
       {"/studies/0/curve/backend", "raster", "/studies/0/curve/backend: must be one of raytrace, ao, pathtrace"},
       {"/studies/0/curve/spp/1", 0, "/studies/0/curve/spp/1: must be from 1 to 1048576 (samples per pixel), got 0"},
       {"/studies/0/curve/spp/1", 1.5, "/studies/0/curve/spp/1: expected a whole number from 1 to 1048576"},
+      {"/studies/0/frames", "2..1", "/studies/0/frames: expected all, N or A..B of the animation (whole numbers, A <= B), got 2..1"},
       {"/studies/0/name", "a/b", "/studies/0/name: expected a non-empty name without / \\ or control characters"},
   };
   for (const auto& c : cases) {

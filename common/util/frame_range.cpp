@@ -1,4 +1,4 @@
-#include "app/frames.h"
+#include "common/util/frame_range.h"
 
 #include <cctype>
 #include <cstdio>
@@ -6,7 +6,7 @@
 
 #include "common/util/error.h"
 
-namespace duo::app {
+namespace duo {
 
 std::pair<int, int> frame_range(const std::string& text, int count) {
   const auto number = [&](const std::string& s) {
@@ -42,4 +42,4 @@ std::string frame_path(const std::string& pattern, int frame) {
   return pattern.substr(0, percent) + number + pattern.substr(end + 1);
 }
 
-}  // namespace duo::app
+}  // namespace duo
