@@ -62,7 +62,8 @@ struct Frame {
   GBuffer gbuffer = {};                // gbuffer
   ShadowMaps shadows = {};             // shadows: the maps (or, planar, only their views) …
   MomentMaps moment_maps = {};         // … a moment filter's maps …
-  PlanarMasks planar_masks = {};       // … or the planar technique's masks
+  PlanarMasks planar_masks = {};       // … or the planar technique's masks …
+  gl::Texture lightmap_masks = {};     // … or the lightmap technique's (layer i: light i's baked visibility)
   LightingExtras extras = {};          // what the lighting pass reads besides the G-buffer and maps
   gl::Texture ambient_occlusion = {};  // ambient_occlusion
   gl::Texture ibl_cube = {};           // ibl: the split-sum's prefiltered environment (extras.ibl reads it)

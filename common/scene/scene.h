@@ -40,6 +40,12 @@ struct Scene {
   // What the loader met but does not render ("FILE: present but not
   // rendered: …"), for the CLI to print as warnings.
   std::vector<std::string> warnings;
+  // A frame of an animation past its first: the scene at frame 0 (the same
+  // file and overrides), which a baked technique (ao.technique=baked,
+  // shadow.technique=lightmap) bakes from, as an engine bakes once for the
+  // scene at rest. Null: bake from this scene itself. Its meshes have this
+  // scene's topology (tracks move shapes; they do not remesh them).
+  std::shared_ptr<const Scene> bake_pose;
 
   Bounds3 bounds() const {
     Bounds3 b;

@@ -487,6 +487,7 @@ Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides, 
                        std::to_string(frames) + " frame(s)");
     if (animation) posed = frame_overrides(animation, frame);
   }
+  const bool posed_by_tracks = !posed.empty();
   posed.insert(posed.end(), overrides.begin(), overrides.end());  // --set after the tracks: it wins
   std::vector<SceneOverride> light_overrides;
   try {
@@ -494,7 +495,9 @@ Scene load_scene(const Path& path, const std::vector<SceneOverride>& overrides, 
   } catch (const InputError& e) {
     throw InputError(path.string() + ": " + e.what());
   }
-  return parse_scene(document, path, light_overrides);
+  Scene scene = parse_scene(document, path, light_overrides);
+  if (frame > 0 && posed_by_tracks) scene.bake_pose = std::make_shared<const Scene>(load_scene(path, overrides, 0));
+  return scene;
 }
 
 }  // namespace duo

@@ -44,7 +44,8 @@ Scene parse_scene(const nlohmann::json& document, const std::filesystem::path& s
 // camera, lights and materials (and the default black environment: --set
 // environment.… gives it one). `frame` ≥ 0: the scene posed by its
 // animation's tracks at that frame (common/scene/animation.h; a scene
-// without animation has the one frame 0), the overrides applied after them.
+// without animation has the one frame 0), the overrides applied after them;
+// past frame 0, with frame 0 as its bake_pose (scene.h).
 Scene load_scene(const std::filesystem::path& path, const std::vector<SceneOverride>& overrides = {},
                  int frame = -1);
 // How many frames the scene file's animation has (1 without one).

@@ -16,6 +16,11 @@ void translate(Scene& scene, glm::dvec3 offset) {
   }
   move(scene.camera.position);
   move(scene.camera.look_at);
+  if (scene.bake_pose) {  // shared with other copies: moved in a copy of its own
+    Scene pose = *scene.bake_pose;
+    translate(pose, offset);
+    scene.bake_pose = std::make_shared<const Scene>(std::move(pose));
+  }
 }
 
 glm::dvec3 camera_frame_origin(const Scene& scene) {

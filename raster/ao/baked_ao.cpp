@@ -77,18 +77,24 @@ struct BakeMesh {
 // ao.lightmap_texels_per_unit's default: this many texels across the scene's diagonal.
 constexpr float kAutoLightmapTexels = 256.0f;
 
-BakeMesh build_mesh(const Scene& scene, const Bounds3& bounds, const BakedAoOptions& options) {
+LightmapAtlas lightmap_atlas(const Scene& scene, const Bounds3& bounds, const BakedAoOptions& options) {
+  if (options.storage != AoStorage::Lightmap) return {};
+  const float diagonal = bounds.empty() ? 1.0f : std::max(glm::length(bounds.extent()), 1e-6f);
+  const float density = options.lightmap_texels_per_unit > 0.0f ? options.lightmap_texels_per_unit
+                                                                 : kAutoLightmapTexels / diagonal;
+  return pack_lightmap_atlas(scene.meshes, density, kLightmapPadding);
+}
+
+// `scene`'s triangles with `atlas`'s corners (lightmap storage), or its
+// vertices in order (vertex storage): the bake pose's to bake, the frame's
+// (the same topology, posed) to apply.
+BakeMesh build_mesh(const Scene& scene, const LightmapAtlas& atlas, AoStorage storage) {
   BakeMesh mesh;
-  if (options.storage == AoStorage::Lightmap) {
-    const float diagonal = bounds.empty() ? 1.0f : std::max(glm::length(bounds.extent()), 1e-6f);
-    const float density = options.lightmap_texels_per_unit > 0.0f ? options.lightmap_texels_per_unit
-                                                                   : kAutoLightmapTexels / diagonal;
-    mesh.atlas = pack_lightmap_atlas(scene.meshes, density, kLightmapPadding);
-  }
+  mesh.atlas = atlas;
   std::size_t triangle = 0;
   for (const TriangleMesh& m : scene.meshes) {
     const auto base = std::uint32_t(mesh.vertices.size());
-    if (options.storage == AoStorage::Vertex) {
+    if (storage == AoStorage::Vertex) {
       for (std::size_t i = 0; i < m.positions.size(); ++i)
         mesh.vertices.push_back({m.positions[i], glm::normalize(m.normals[i]), glm::vec2(0.0f)});
       for (glm::uvec3 t : m.triangles) mesh.indices.insert(mesh.indices.end(), {base + t.x, base + t.y, base + t.z});
@@ -103,6 +109,18 @@ BakeMesh build_mesh(const Scene& scene, const Bounds3& bounds, const BakedAoOpti
     }
   }
   return mesh;
+}
+
+// The bake pose must be the frame's meshes moved, not remeshed: the bake's
+// vertices and atlas are addressed by the frame's vertex and triangle order.
+void require_same_topology(const Scene& frame, const Scene& pose) {
+  bool same = frame.meshes.size() == pose.meshes.size();
+  for (std::size_t i = 0; same && i < frame.meshes.size(); ++i)
+    same = frame.meshes[i].positions.size() == pose.meshes[i].positions.size() &&
+           frame.meshes[i].triangles.size() == pose.meshes[i].triangles.size();
+  if (!same)
+    throw InputError(frame.source.string() + ": a baked technique bakes at frame 0, whose meshes differ from this "
+                     "frame's: an animation may move shapes, not remesh them");
 }
 
 // Every map spans the scene's bounding sphere (2% larger, and larger by the
@@ -179,17 +197,36 @@ BakedAoPass::BakedAoPass()
 }
 
 gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, const Scene& scene, const GBuffer& gbuffer,
-                                const Bounds3& bounds, const BakedAoOptions& options, glm::dvec3 world_origin) const {
+                                const BakedAoOptions& options, glm::dvec3 world_origin) const {
+  const VisibilityBake bake{.directions = bake_directions(options.direction_set, options.directions),
+                            .setup = "ao_bake_setup", .bake = "ao_bake", .dilate = "ao_bake_dilate", .apply = "ao_apply",
+                            .what = "ao.technique=baked"};
+  return bake_and_apply(errors, timer, scene, gbuffer, bake, options, world_origin);
+}
+
+gl::Texture BakedAoPass::bake_and_apply(gl::ErrorLog& errors, gl::PassTimer& timer, const Scene& scene,
+                                        const GBuffer& gbuffer, const VisibilityBake& bake,
+                                        const BakedAoOptions& options, glm::dvec3 world_origin) const {
   const bool lightmap = options.storage == AoStorage::Lightmap;
-  // ao_bake_setup: everything the GPU passes need, made on the CPU.
+  // setup: everything the GPU passes need, made on the CPU.
   errors.check();
-  errors.set_pass("ao_bake_setup");
+  errors.set_pass(bake.setup);
   const Clock::time_point setup_start = Clock::now();
   gl::require_render_target_size("--set ao.map_resolution", options.map_resolution, options.map_resolution);
-  const std::vector<glm::vec3> directions = bake_directions(options.direction_set, options.directions);
+  const Scene& pose = scene.bake_pose ? *scene.bake_pose : scene;
+  require_same_topology(scene, pose);
+  const std::vector<glm::vec3>& directions = bake.directions;
+  const Bounds3 bounds = pose.bounds();
   const MapFrame frame = map_frame(bounds, options);
-  BakeMesh mesh = build_mesh(scene, bounds, options);
+  BakeMesh mesh = build_mesh(pose, lightmap_atlas(pose, bounds, options), options.storage);
   mesh.upload();
+  // The frame's surfaces, drawn by the apply step: the baked mesh itself when the frame is the pose.
+  BakeMesh posed;
+  if (&pose != &scene) {
+    posed = build_mesh(scene, mesh.atlas, options.storage);
+    posed.upload();
+  }
+  const BakeMesh& frame_mesh = &pose != &scene ? posed : mesh;
 
   const int batch = std::min(DUO_AO_BAKE_BATCH, int(query(GL_MAX_ARRAY_TEXTURE_LAYERS)));
   const gl::Texture maps = gl::create_target_layers(GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, options.map_resolution, batch);
@@ -207,7 +244,7 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
     const int count = std::max<int>(1, int(mesh.vertices.size()));
     const int width = std::min(count, int(query(GL_MAX_TEXTURE_SIZE)));
     sums_size = {width, (count + width - 1) / width};
-    gl::require_render_target_size("ao.technique=baked: " + std::to_string(count) + " vertices as texels", sums_size.x,
+    gl::require_render_target_size(bake.what + ": " + std::to_string(count) + " vertices as texels", sums_size.x,
                                    sums_size.y);
   }
   const gl::Texture sums = gl::create_target_2d(GL_RGBA32F, sums_size.x, sums_size.y);
@@ -227,10 +264,10 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
   glProgramUniform2i(accumulate.get(), glGetUniformLocation(accumulate.get(), "u_sums_size"), sums_size.x, sums_size.y);
   accumulate.set("u_atlas_size", glm::vec2(sums_size));
   errors.check();
-  timer.add("ao_bake_setup", std::chrono::duration<double, std::milli>(Clock::now() - setup_start).count());
+  timer.add(bake.setup, std::chrono::duration<double, std::milli>(Clock::now() - setup_start).count());
 
-  // ao_bake: batches of depth maps, each followed by one accumulation draw.
-  run_pass(errors, timer, "ao_bake", [&] {
+  // bake: batches of depth maps, each followed by one accumulation draw.
+  run_pass(errors, timer, bake.bake, [&] {
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glDisable(GL_CULL_FACE);  // scene quads are one-sided surfaces that occlude from either side
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -278,10 +315,10 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   });
 
-  // ao_bake_dilate: the lightmap AO, gutters filled.
+  // dilate: the lightmap's values, gutters filled.
   gl::Texture lightmap_ao;
   if (lightmap)
-    run_pass(errors, timer, "ao_bake_dilate", [&] {
+    run_pass(errors, timer, bake.dilate, [&] {
       lightmap_ao = gl::create_target_2d(GL_R32F, sums_size.x, sums_size.y);
       glTextureParameteri(lightmap_ao.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
       glTextureParameteri(lightmap_ao.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -319,9 +356,9 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
     timer.add("ao_bake_export", std::chrono::duration<double, std::milli>(Clock::now() - export_start).count());
   }
 
-  // ao_apply: the frame's AO, the G-buffer's surfaces drawn again from its camera.
+  // apply: the frame's values, the G-buffer's surfaces drawn again from its camera.
   gl::Texture ao;
-  run_pass(errors, timer, "ao_apply", [&] {
+  run_pass(errors, timer, bake.apply, [&] {
     ao = gl::create_target_2d(GL_R32F, gbuffer.width, gbuffer.height);
     const CameraDepth& camera_depth = gbuffer.camera_depth;
     const gl::Texture depth = gl::create_target_2d(camera_depth.internal_format(), gbuffer.width, gbuffer.height);
@@ -345,7 +382,7 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
     glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_SUMS), sums.get());
     if (lightmap) glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_LIGHTMAP), lightmap_ao.get());
     glUseProgram(apply_.get());
-    mesh.draw_triangles();
+    frame_mesh.draw_triangles();
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   });

@@ -41,6 +41,16 @@ struct BakedAoPoint {
   float ao;            // [0, 1], 1 = unoccluded
 };
 
+// One bake of visibility along `directions` (unit, from the surface
+// towards the sky or a light): (Σ V·cos θ) / (Σ cos θ) over those above a
+// point's horizon, infinite radius. Its passes' names, and the setting named
+// in its errors.
+struct VisibilityBake {
+  std::vector<glm::vec3> directions;
+  std::string setup, bake, dilate, apply;
+  std::string what;
+};
+
 class BakedAoPass {
  public:
   BakedAoPass();  // compiles the programs; needs a current context; checks the GL limits they rely on
@@ -50,7 +60,15 @@ class BakedAoPass {
   // `world_origin`: where the frame's origin is in world coordinates (the
   // camera-relative frame's), added back to exported points.
   gl::Texture render(gl::ErrorLog& errors, gl::PassTimer& timer, const Scene& scene, const GBuffer& gbuffer,
-                     const Bounds3& bounds, const BakedAoOptions& options, glm::dvec3 world_origin) const;
+                     const BakedAoOptions& options, glm::dvec3 world_origin) const;
+
+  // The same for any bake: the bake is of scene.bake_pose where it has one
+  // (frame 0 of an animation: the bake is made once, for the scene at rest)
+  // and is applied to `scene`'s surfaces as they are posed now, each vertex
+  // or lightmap texel carrying its baked value with it. InputError when the
+  // pose's meshes are not the frame's moved.
+  gl::Texture bake_and_apply(gl::ErrorLog& errors, gl::PassTimer& timer, const Scene& scene, const GBuffer& gbuffer,
+                             const VisibilityBake& bake, const BakedAoOptions& options, glm::dvec3 world_origin) const;
 
  private:
   gl::Program depth_, vertex_, lightmap_, dilate_, apply_;

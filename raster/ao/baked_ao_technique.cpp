@@ -20,8 +20,8 @@ AoTechniqueType baked_ao_technique() {
                          f.errors.check();
                          f.errors.set_pass("ao_bake_setup");
                          const BakedAoPass& baked = f.device.pass<BakedAoPass>();
-                         f.ambient_occlusion = baked.render(f.errors, f.timer, f.scene, f.gbuffer, f.bounds,
-                                                            f.ao_options.baked, f.world_origin);
+                         f.ambient_occlusion =
+                             baked.render(f.errors, f.timer, f.scene, f.gbuffer, f.ao_options.baked, f.world_origin);
                        }});
           }};
 }

@@ -95,7 +95,7 @@ std::string variant_configuration(const ShadowOptions& options, bool reversed_z,
          "const bool DUO_SHADOW_BIAS_NORMAL = " + flag(options.bias.normal_offset && options.receiver_moves()) + ";\n" +
          "const bool DUO_SHADOW_BIAS_PLANE = " + flag(options.bias.receiver_plane) + ";\n" +
          "const bool DUO_VSM_MIPMAPS = " + flag(options.moments() && options.vsm.mipmaps) + ";\n" +
-         "const bool DUO_SHADOW_PLANAR = " + flag(!options.technique->renders_maps) + ";\n" +
+         "const bool DUO_SHADOW_MASKS = " + flag(!options.technique->renders_maps) + ";\n" +
          "const bool DUO_SHADOW_CASCADES = " + flag(options.cascades.count > 1) + ";\n" +
          "const bool DUO_SHADOW_MAPS_2D = " + flag(content.maps_2d) + ";\n" +
          "const bool DUO_SHADOW_MAPS_CUBE = " + flag(content.maps_cube) + ";\n" +
@@ -289,7 +289,7 @@ Lighting LightingPass::draw(const GBuffer& gbuffer, const ShadowMaps& shadows, c
     glBindTextureUnit(GLuint(DUO_UNIT_GBUFFER + i), gbuffer.targets[std::size_t(i)].get());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(DUO_BINDING_MATERIALS), extras.materials);
   // Planar shadows: the masks take the depth maps' unit (the variant reads no map).
-  glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), extras.planar_masks != 0 ? extras.planar_masks : shadows.maps_2d.get());
+  glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_2D), extras.visibility_masks != 0 ? extras.visibility_masks : shadows.maps_2d.get());
   const auto moment_unit = GLuint(shared::DUO_UNIT_MOMENT_MAPS);
   glBindTextureUnit(moment_unit, extras.moments != nullptr ? extras.moments->moments.get() : 0);
   glBindTextureUnit(GLuint(DUO_UNIT_SHADOW_CUBE), shadows.cubes.get());

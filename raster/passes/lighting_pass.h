@@ -57,7 +57,7 @@ struct LightingExtras {
   GLuint materials = 0;  // the scene's material buffer (GpuScene::material_buffer), read by the material word
   const MomentMaps* moments = nullptr;     // moment filters: every light's moment map (layer ShadowMaps::layers[i])
   std::vector<glm::mat4> moment_matrices;  // moment filters: per light, moment_matrix() of its standard-depth view
-  GLuint planar_masks = 0;                 // planar: GL_TEXTURE_2D_ARRAY at the G-buffer's size, layer i = light i
+  GLuint visibility_masks = 0;  // planar, lightmap: GL_TEXTURE_2D_ARRAY at the G-buffer's size, layer i = light i's visibility
   // ao.technique ≠ none (raster/ao/ao_options.h): R32F at the G-buffer's size,
   // the occlusion that scales each pixel's ambient term; also written to the
   // beauty's alpha (1 without it), which readback turns into the `ao` channel.

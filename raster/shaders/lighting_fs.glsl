@@ -13,10 +13,10 @@
 // Techniques other than the depth-map filters (constants of the variant):
 //   DUO_SHADOW_MOMENTS: the filter reads the light's moment map
 //     (moment_lookup.glsl), no bias;
-//   DUO_SHADOW_PLANAR: planar projected shadows (raster/passes/planar_pass.h):
-//     the light's visibility mask, at this pixel, is bound in place of the
-//     depth maps on DUO_UNIT_SHADOW_2D (layer i): 0 where a caster's
-//     projection covers the receiver, 1 everywhere else.
+//   DUO_SHADOW_MASKS: a technique without maps (planar projected shadows,
+//     raster/passes/planar_pass.h; a baked lightmap, shadow/techniques/lightmap.cpp):
+//     the light's visibility at this pixel is bound in place of the depth
+//     maps on DUO_UNIT_SHADOW_2D (layer i).
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_POSITION) uniform sampler2D u_position;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_NORMAL) uniform sampler2D u_normal;
 layout(binding = DUO_UNIT_GBUFFER + DUO_GBUFFER_ALBEDO) uniform sampler2D u_albedo;
@@ -153,7 +153,7 @@ float cascade_channel(int i, vec3 p) {
 // light) in [0, 1], by the configured filter; a cascaded light reads the
 // cascade of p's view depth and blends into the next in the blend band.
 float light_visibility(int i, vec3 p, vec3 n, vec3 wi, float camera_distance) {
-  if (DUO_SHADOW_PLANAR) return texelFetch(u_shadow_maps, ivec3(ivec2(gl_FragCoord.xy), i), 0).r;
+  if (DUO_SHADOW_MASKS) return texelFetch(u_shadow_maps, ivec3(ivec2(gl_FragCoord.xy), i), 0).r;
   ShadowParams s = u_shadows[i];
   if (s.kind == DUO_SHADOW_NONE) return 1.0;
   int count = cascade_count(i);

@@ -81,6 +81,15 @@ struct ShadowOptions {
   // largest area (InputError when none is planar).
   std::string planar_receiver;
 
+  // shadow.technique=lightmap (raster/shadow/techniques/lightmap.cpp): each
+  // directional light's visibility baked once into a lightmap.
+  struct Lightmap {
+    int samples = 16;              // [shadow.lightmap_samples] directions over the sun's disc
+    int map_resolution = 2048;     // [shadow.lightmap_map_resolution] texels per side of each direction's depth map
+    float texels_per_unit = 0.0f;  // [shadow.lightmap_texels_per_unit] the atlas's density; 0: auto
+    float bias = 1.0f;             // [shadow.lightmap_bias] depth-map texels along the normal
+  } lightmap;
+
   // [shadow.preset] "" (none) or an engine's name: filament, unity-urp,
   // unity-hdrp, godot, unreal, falcor. Sets the defaults of every setting
   // below; settings given explicitly override them.

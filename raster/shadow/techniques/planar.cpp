@@ -17,19 +17,8 @@ const SettingSpec kReceiver{.key = "shadow.planar_receiver", .type = SettingSpec
 
 std::vector<SettingSpec> settings() { return {kReceiver}; }
 
-void refuse(const Settings& settings, const std::string& key) {
-  if (settings.contains(key))
-    throw InputError("--set " + key +
-                     " contradicts --set shadow.technique=planar: planar projected shadows render no shadow map");
-}
-
 void read(Settings& settings, const ShadowOptions& d, ShadowOptions& o) {
-  for (const ShadowTechniqueType& t : shadow_techniques())
-    if (t.renders_maps)
-      for (const SettingSpec& s : t.settings()) refuse(settings, s.key);
-  for (const ShadowFilterType& f : shadow_filters())
-    for (const FilterSetting& s : f.settings) refuse(settings, s.spec.key);
-  for (const SettingSpec& s : moment_map_settings()) refuse(settings, s.key);
+  refuse_map_settings(settings, "planar", "planar projected shadows render no shadow map");
   o = ShadowOptions{};  // the plain defaults, so reports and program variants show no map settings
   o.preset = d.preset;
   o.technique = &shadow_technique("planar");
@@ -49,7 +38,7 @@ void render(Frame& f) {
   for (std::size_t i = 0; i < f.scene.lights.size(); ++i)
     run_pass(f.errors, f.timer, "planar." + f.scene.lights[i].name,
              [&] { planar.execute(f.gpu_scene, receiver, f.scene.lights[i], int(i), f.planar_masks); });
-  f.extras.planar_masks = f.planar_masks.masks.get();
+  f.extras.visibility_masks = f.planar_masks.masks.get();
 }
 
 }  // namespace

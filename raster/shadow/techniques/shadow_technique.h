@@ -7,7 +7,8 @@
 //   shadow_map  one depth or moment map per light (Williams 1978);
 //   cascades    shadow maps, with a directional light's split into cascades
 //               over the camera's depth range (Zhang et al. 2006);
-//   planar      casters flattened onto one receiving plane (Blinn 1988).
+//   planar      casters flattened onto one receiving plane (Blinn 1988);
+//   lightmap    directional lights' visibility baked once, at rest.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,11 @@ struct ShadowTechniqueType {
 const std::vector<ShadowTechniqueType>& shadow_techniques();
 // The technique named `name`, or nullptr.
 const ShadowTechniqueType* find_shadow_technique(std::string_view name);
+// For a technique without maps: InputError for any map technique's, filter's
+// or moment map's setting given explicitly ("--set K contradicts --set
+// shadow.technique=<technique>: <why>").
+void refuse_map_settings(const Settings& settings, const std::string& technique, const std::string& why);
+
 // The technique named `name`; it must be registered (a programming error otherwise).
 const ShadowTechniqueType& shadow_technique(std::string_view name);
 

@@ -2,7 +2,10 @@
 
 #include <stdexcept>
 
+#include "common/util/error.h"
 #include "raster/registry.h"
+#include "raster/shadow/filters/shadow_filter.h"
+#include "raster/shadow/vsm_options.h"
 
 namespace duo::raster {
 
@@ -10,7 +13,8 @@ namespace duo::raster {
 #define DUO_SHADOW_TECHNIQUES(X) \
   X(shadow_map)                  \
   X(cascades)                    \
-  X(planar)
+  X(planar)                      \
+  X(lightmap)
 
 #define DUO_DECLARE(name) ShadowTechniqueType name##_shadow_technique();
 DUO_SHADOW_TECHNIQUES(DUO_DECLARE)
@@ -25,6 +29,19 @@ const std::vector<ShadowTechniqueType>& shadow_techniques() {
 
 const ShadowTechniqueType* find_shadow_technique(std::string_view name) {
   return find_named(shadow_techniques(), name);
+}
+
+void refuse_map_settings(const Settings& settings, const std::string& technique, const std::string& why) {
+  const auto refuse = [&](const std::string& key) {
+    if (settings.contains(key))
+      throw InputError("--set " + key + " contradicts --set shadow.technique=" + technique + ": " + why);
+  };
+  for (const ShadowTechniqueType& t : shadow_techniques())
+    if (t.renders_maps)
+      for (const SettingSpec& s : t.settings()) refuse(s.key);
+  for (const ShadowFilterType& f : shadow_filters())
+    for (const FilterSetting& s : f.settings) refuse(s.spec.key);
+  for (const SettingSpec& s : moment_map_settings()) refuse(s.key);
 }
 
 const ShadowTechniqueType& shadow_technique(std::string_view name) {
