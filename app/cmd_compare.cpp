@@ -2,6 +2,7 @@
 //                  [--mask M] [--metrics LIST] [--ppd P] [--fail METRIC>VALUE ...]
 //                  [--frames A..B: REF and TEST printf patterns of two sequences]
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -10,7 +11,9 @@
 #include "app/commands.h"
 #include "common/util/frame_range.h"
 #include "common/image/image_io.h"
+#include "common/image/rgb8_image.h"
 #include "common/metrics/comparison.h"
+#include "common/report/animated_png.h"
 #include "common/report/sequence_comparison.h"
 #include "common/report/colormap.h"
 #include "common/report/html_report.h"
@@ -66,6 +69,8 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   // The page's strip: up to 8 frames, evenly spread, kept with the last pair.
   const int strip_step = std::max(1, (last - first + 8) / 8);
   std::vector<std::pair<Image, Image>> kept;
+  std::vector<Rgb8Image> played_reference, played_test;  // --html: every frame, for the animated previews
+  double frame_rate = 0.0;                               // the render's, from the EXR metadata
   ReportSequence sequence;
   sequence.series_name = "beauty.flip";
   for (int frame = first; frame <= last; ++frame) {
@@ -80,6 +85,12 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     }
     const bool flip = (*frame_json)["beauty"].contains("flip");
     if (flip) sequence.series.emplace_back(frame, (*frame_json)["beauty"]["flip"].get<double>());
+    if (!args.html.empty()) {
+      played_reference.push_back(tonemapped_beauty(reference));
+      played_test.push_back(tonemapped_beauty(test));
+      if (const auto rate = reference.metadata.find("frame_rate"); rate != reference.metadata.end() && frame_rate <= 0.0)
+        frame_rate = std::atof(rate->second.c_str());
+    }
     if (!args.html.empty() && ((frame - first) % strip_step == 0 || frame == last)) {
       sequence.frames.push_back(frame);
       kept.emplace_back(std::move(reference), std::move(test));
@@ -106,6 +117,10 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     for (const auto& [reference, test] : kept) sequence.reference.push_back(&reference), sequence.test.push_back(&test);
     page.reference = {"reference, frame " + std::to_string(last), sequence.reference.back()};
     page.test = {"test, frame " + std::to_string(last), sequence.test.back()};
+    // Played at the animation's rate (render --frames records it), else 8 frames/s.
+    const double fps = frame_rate > 0.0 && frame_rate <= 1000.0 ? frame_rate : 8.0;
+    sequence.reference_preview = encode_animated_png(played_reference, fps);
+    sequence.test_preview = encode_animated_png(played_test, fps);
     page.sequence = sequence;
     page.heatmaps.push_back({"temporal instability (|Δ test − Δ reference| per pixel, its mean over the steps)",
                              t.instability_map, t.width, t.height, std::max(most, 1e-6f)});

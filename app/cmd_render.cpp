@@ -89,7 +89,11 @@ int run_render(const RenderArgs& args) {
   // --frames: the animation's frames, each written to its outputs' patterns;
   // else one frame, unposed.
   std::pair<int, int> frames{-1, -1};
-  if (!args.frames.empty()) frames = frame_range(args.frames, scene_frame_count(args.scene));
+  double frame_rate = 0.0;
+  if (!args.frames.empty()) {
+    frames = frame_range(args.frames, scene_frame_count(args.scene));
+    frame_rate = scene_frame_rate(args.scene);
+  }
   const auto outputs_of = [&](int frame) {
     std::vector<std::string> paths;
     for (const std::string& out : args.outputs) paths.push_back(frame < 0 ? out : frame_path(out, frame));
@@ -118,7 +122,10 @@ int run_render(const RenderArgs& args) {
     image.metadata["backend"] = args.backend;
     image.metadata["device"] = result.device;
     image.metadata["scene"] = args.scene;
-    if (frame >= 0) image.metadata["frame"] = std::to_string(frame);
+    if (frame >= 0) {
+      image.metadata["frame"] = std::to_string(frame);
+      image.metadata["frame_rate"] = std::to_string(frame_rate);  // frames/s: what a preview plays them at
+    }
     image.metadata["total_ms"] = milliseconds(result.total_ms);
     const std::string passes = pass_list(result);
     image.metadata["passes_ms"] = passes;

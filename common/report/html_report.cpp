@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "common/report/base64.h"
 #include "common/report/colormap.h"
 #include "common/report/html_assets.h"
 #include "common/report/html_escape.h"
@@ -175,8 +176,17 @@ std::string motion(const ReportSequence& s) {
                  "</figcaption></figure>";
     }
   }
-  std::string out = "<h3>Reference</h3>\n<div class=\"strip\">" + rows[0] + "</div>\n<h3>Test</h3>\n<div class=\"strip\">" +
-                    rows[1] + "</div>\n";
+  std::string out;
+  if (!s.reference_preview.empty() && !s.test_preview.empty()) {
+    const auto played = [](const std::vector<std::uint8_t>& png, const std::string& what) {
+      return "<figure><img src=\"data:image/png;base64," + base64_encode(png) + "\" alt=\"" + what +
+             ", played\"><figcaption>" + what + "</figcaption></figure>";
+    };
+    out += "<h3>Played</h3>\n<div class=\"strip\">" + played(s.reference_preview, "reference") +
+           played(s.test_preview, "test") + "</div>\n";
+  }
+  out += "<h3>Reference</h3>\n<div class=\"strip\">" + rows[0] + "</div>\n<h3>Test</h3>\n<div class=\"strip\">" +
+         rows[1] + "</div>\n";
   const std::string series = series_svg(s.series, "frame", s.series_name);
   if (!series.empty()) out += "<h3>" + html_escape(s.series_name) + " per frame</h3>\n" + series;
   return out;

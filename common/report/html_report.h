@@ -53,6 +53,8 @@ struct ReportSequence {
   std::vector<const Image*> reference, test;                // not owned; one per strip frame
   std::string series_name;                                  // the plotted error, e.g. "beauty.flip"
   std::vector<std::pair<double, double>> series;            // (frame, error), every frame
+  // Each sequence played, every frame: animated PNGs (common/report/animated_png.h); empty: none.
+  std::vector<std::uint8_t> reference_preview, test_preview;
 };
 
 struct ReportPage {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "common/report/base64.h"
 #include "common/util/subprocess.h"
 #include "common/util/text_file.h"
 #include "tests/app/run_cli.h"
@@ -124,6 +125,18 @@ TEST_F(Cli, RenderFramesWritesEachFrameOfTheAnimation) {
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string page = read_text(at("seq.html"));
   EXPECT_NE(page.find("id=\"motion\""), std::string::npos) << "the sequence page's strips and plot";
+  EXPECT_NE(page.find("<h3>Played</h3>"), std::string::npos) << "both sequences played";
+  {  // as animated PNGs of every frame: acTL's num_frames is 3
+    const std::string uri = "data:image/png;base64,";
+    const std::size_t at = page.find(uri, page.find("<h3>Played</h3>")) + uri.size();
+    const std::vector<std::uint8_t> png = base64_decode(page.substr(at, page.find('"', at) - at));
+    const std::string bytes(png.begin(), png.end());
+    const std::size_t actl = bytes.find("acTL");
+    ASSERT_NE(actl, std::string::npos) << "an animated PNG";
+    EXPECT_EQ(png[actl + 7], 3u);
+  }
+  EXPECT_EQ(seq["definitions"].count("temporal.instability"), 1u) << "compare.json defines its temporal metrics";
+  EXPECT_TRUE(seq["mean"]["beauty"].contains("flip")) << "and averages each frame's";
   std::filesystem::remove(at("seq.html"));
   r = run("compare " + at("f_%03d.exr") + " " + at("f_%03d.exr") + " --frames 0..5");
   EXPECT_EQ(r.status, 2) << r.output;

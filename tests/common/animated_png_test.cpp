@@ -4,6 +4,7 @@
 // image, and each later frame's fdAT data, put back into a PNG of its own,
 // decodes to that frame.
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,11 +12,15 @@
 
 #include "common/report/animated_png.h"
 #include "common/report/png_codec.h"
+#include "common/report/base64.h"
 #include "common/util/error.h"
+#include "tests/support/chromium.h"
+#include "tests/support/temp_dir.h"
 
 namespace duo {
 namespace {
 
+namespace fs = std::filesystem;
 using Bytes = std::vector<std::uint8_t>;
 
 Rgb8Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
@@ -101,6 +106,50 @@ TEST(AnimatedPng, FollowsTheChunkRulesAndEachFrameDecodesToItself) {
     put_chunk(alone, "IEND", {});
     EXPECT_EQ(decode_png(alone).rgb, frames[i].rgb) << "frame " << i;
   }
+}
+
+class AnimatedPngInChromium : public test::TempDirTest {};
+
+// An independent decoder: Chromium's (WebCodecs ImageDecoder) must see every
+// frame, animated, each with its pixels and its 1/fps duration. A frame's
+// signature is the sum of red over every 97th pixel, computed alike here.
+TEST_F(AnimatedPngInChromium, DecodesEveryFrameWithItsPixelsAndDuration) {
+  const fs::path chromium = test::find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "no chromium (scripts/install-deps installs it)";
+  std::vector<Rgb8Image> frames;
+  std::string expected;
+  for (int f = 0; f < 3; ++f) {
+    Rgb8Image image = solid(40, 30, std::uint8_t(60 * f + 20), 90, 200);
+    for (int x = 0; x < 40; ++x) image.pixel(x, (10 * f) % 30)[0] = 255;  // a bright line that moves
+    long sum = 0;
+    for (std::size_t p = 0; p < std::size_t(40 * 30); p += 97) sum += image.rgb[p * 3];
+    expected += (f ? "," : "") + std::to_string(sum) + "@250000";
+    frames.push_back(std::move(image));
+  }
+  const Bytes apng = encode_animated_png(frames, 4.0);
+  const std::string page = R"(<html><body><script>
+(async () => { try {
+  const bytes = Uint8Array.from(atob(")" + base64_encode(apng) + R"("), c => c.charCodeAt(0));
+  const decoder = new ImageDecoder({data: bytes, type: "image/png"});
+  await decoder.tracks.ready;
+  const track = decoder.tracks.selectedTrack;
+  const sums = [];
+  for (let f = 0; f < track.frameCount; ++f) {
+    const {image} = await decoder.decode({frameIndex: f});
+    const canvas = new OffscreenCanvas(image.displayWidth, image.displayHeight);
+    const g = canvas.getContext("2d");
+    g.drawImage(image, 0, 0);
+    const px = g.getImageData(0, 0, canvas.width, canvas.height).data;
+    let sum = 0;
+    for (let k = 0; k < px.length; k += 4 * 97) sum += px[k];
+    sums.push(sum + "@" + image.duration);
+  }
+  document.body.setAttribute("data-decoded", track.frameCount + " " + track.animated + " " + sums.join(","));
+} catch (e) { document.body.setAttribute("data-decoded", "error " + e); } })();
+</script></body></html>)";
+  std::ofstream(dir / "apng.html") << page;
+  const std::string dom = test::dump_dom_in_chromium(chromium, dir / "apng.html");
+  EXPECT_NE(dom.find("data-decoded=\"3 true " + expected + "\""), std::string::npos) << dom.substr(0, 300);
 }
 
 TEST(AnimatedPng, AFractionalRateIsInMilliseconds) {

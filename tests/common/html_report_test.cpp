@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "common/image/image_io.h"
+#include "common/report/animated_png.h"
 #include "common/report/base64.h"
 #include "common/report/colormap.h"
 #include "common/report/html_report.h"
@@ -374,6 +375,15 @@ TEST(HtmlReport, MotionShowsTheStripsAndThePerFrameError) {
   EXPECT_EQ(count(list, ","), 7u) << list;
   EXPECT_NE(html.find(svg), std::string::npos);
   EXPECT_EQ(series_svg({}, "frame", "e"), "");
+  EXPECT_EQ(html.find("<h3>Played</h3>"), std::string::npos) << "no previews, none played";
+  // With both previews: each played in an <img> of its own, before the strips.
+  p.sequence.reference_preview = encode_animated_png({tonemapped_beauty(s.reference), tonemapped_beauty(s.reference)}, 4.0);
+  p.sequence.test_preview = encode_animated_png({tonemapped_beauty(s.raster), tonemapped_beauty(s.raster)}, 4.0);
+  const std::string played = html_report(p);
+  EXPECT_EQ(count(played, "<img"), images + 8);
+  ASSERT_NE(played.find("<h3>Played</h3>"), std::string::npos);
+  EXPECT_LT(played.find("<h3>Played</h3>"), played.find("<h3>Reference</h3>"));
+  EXPECT_NE(played.find(base64_encode(p.sequence.test_preview)), std::string::npos);
 }
 
 // --- A real browser -----------------------------------------------------------

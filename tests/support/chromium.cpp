@@ -33,6 +33,20 @@ std::string load_in_chromium(const fs::path& chromium, const fs::path& page, con
   return read_text(log);
 }
 
+std::string dump_dom_in_chromium(const fs::path& chromium, const fs::path& page) {
+  const fs::path profile = page.parent_path() / ("profile_" + page.stem().string());
+  const fs::path dom = page.parent_path() / (page.stem().string() + ".dom");
+  fs::create_directories(profile);
+  const std::string command = "timeout 30 '" + chromium.string() +
+                              "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                              " --disable-background-networking --disable-component-update --disable-sync"
+                              " --user-data-dir='" + profile.string() + "' --virtual-time-budget=10000 --dump-dom 'file://" +
+                              page.string() + "' >'" + dom.string() + "' 2>/dev/null";
+  const int rc = std::system(command.c_str());
+  EXPECT_EQ(rc, 0) << command;
+  return read_text(dom);
+}
+
 std::string console_lines(const std::string& log) {
   std::string lines, line;
   std::stringstream in(log);

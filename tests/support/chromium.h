@@ -16,6 +16,9 @@ std::filesystem::path find_chromium();
 std::string load_in_chromium(const std::filesystem::path& chromium, const std::filesystem::path& page,
                              const std::filesystem::path& screenshot);
 
+// Loads `page` headless, runs its scripts for up to 10 s of virtual time,
+// and returns the DOM as it then stands (what the scripts wrote into it).
+std::string dump_dom_in_chromium(const std::filesystem::path& chromium, const std::filesystem::path& page);
 // The ":CONSOLE" lines of such a log; "" for a clean load.
 std::string console_lines(const std::string& log);
 
