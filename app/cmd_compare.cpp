@@ -129,7 +129,9 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   }
   std::printf("temporal: instability %.6g over %d frame steps", t.instability, t.steps);
   if (t.ao_instability) std::printf(", ao instability %.6g", *t.ao_instability);
-  for (const auto& [light, rate] : t.flip_rate) std::printf(", shadow %s flip rate %.4f %%", light.c_str(), 100.0 * rate);
+  for (const auto& [light, rate] : t.flip_rate)
+    std::printf(", shadow %s flip rate %.4f %% (missed %.4f %%)", light.c_str(), 100.0 * rate,
+                100.0 * t.missed_flip_rate.at(light));
   std::printf("\n");
   for (const std::string& failure : failures) std::cout << failure << "\n";
   return failures.empty() ? 0 : 1;

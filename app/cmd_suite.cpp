@@ -40,11 +40,14 @@ struct SuiteArgs {
   std::string slurm, status;
   suite::SlurmOptions slurm_options;
   bool submit = false;
+  std::vector<std::string> studies;  // --studies: only these
 };
 
 suite::Manifest planned(const SuiteArgs& a) {
   const fs::path file = a.suite.empty() ? fs::path(DUO_SUITES_DIR) / "default.json" : fs::path(a.suite);
-  return suite::plan(suite::load_suite(file), a.quick);
+  suite::Suite suite = suite::load_suite(file);
+  if (!a.studies.empty()) suite = suite::only_studies(std::move(suite), a.studies);
+  return suite::plan(suite, a.quick);
 }
 
 int run_suite_command(const SuiteArgs& a) {
@@ -118,6 +121,7 @@ Subcommand add_suite_command(CLI::App& app) {
                                               "references; time, compare and report speed against error");
   cmd->add_option("suite", a->suite, "Suite file (duorender-suite JSON; default: the bundled suites/default.json)");
   cmd->add_option("-o,--output", a->out, "Run directory: manifest, results.jsonl, results.csv, images, report.html");
+  cmd->add_option("--studies", a->studies, "Only these studies of the suite, by name (comma-separated)")->delimiter(',');
   cmd->add_flag("--quick", a->quick, "The quick variant: each sweep's first and last values, half-size images, one run per job");
   cmd->add_option("--workers", a->workers, "Worker processes (default 1: timings undisturbed by one another)")
       ->check(CLI::Range(1, 256));

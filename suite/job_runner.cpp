@@ -245,10 +245,12 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   Judged judged;
   if (job.sequence()) {
     judged.comparison = sequence.json();
+    // An AO study's map is the AO's instability, every other the beauty's.
     const TemporalResult t = sequence.temporal();
+    const std::vector<float>& map = job.effect == "ao" && !t.ao_instability_map.empty() ? t.ao_instability_map : t.instability_map;
     float most = 1e-6f;
-    for (float v : t.instability_map) most = std::max(most, v);
-    judged.heatmap = encode_png(magma_image(t.instability_map, t.width, t.height, most));
+    for (float v : map) most = std::max(most, v);
+    judged.heatmap = encode_png(magma_image(map, t.width, t.height, most));
   } else {
     const Image reference = read_image(reference_image(dir, job.reference_id, -1));
     const Comparison c = compare_images(reference, still);

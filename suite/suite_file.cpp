@@ -270,6 +270,16 @@ std::vector<SettingGroup> suite_fields() {
           {"/studies/I/curve", "a ray tracer at several sample counts", {kName, kCurveBackend, kSet, kSpp, kOwnRepeats}}};
 }
 
+Suite only_studies(Suite suite, const std::vector<std::string>& names) {
+  std::string all;
+  for (const Study& st : suite.studies) all += (all.empty() ? "" : ", ") + st.name;
+  for (const std::string& name : names)
+    if (std::none_of(suite.studies.begin(), suite.studies.end(), [&](const Study& st) { return st.name == name; }))
+      throw InputError(suite.source.string() + ": --studies " + name + ": no such study (the suite has " + all + ")");
+  std::erase_if(suite.studies, [&](const Study& st) { return std::find(names.begin(), names.end(), st.name) == names.end(); });
+  return suite;
+}
+
 Suite quick_variant(Suite suite) {
   auto ends = [](auto& list) {
     if (list.size() > 2) list = {list.front(), list.back()};

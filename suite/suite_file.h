@@ -24,8 +24,9 @@
 // A sequence study ("frames": all, N or A..B of its scenes' animation) renders
 // every job as those frames, reference and test alike, and judges the pair of
 // sequences (common/report/sequence_comparison.h): its error may be
-// temporal.instability, temporal.ao_instability, shadow.*.flip_rate or a
-// frame metric's mean over the frames (mean.beauty.flip); its cost is the
+// temporal.instability, temporal.ao_instability, shadow.*.flip_rate,
+// shadow.*.missed_flip_rate or a frame metric's mean over the frames
+// (mean.beauty.flip); its cost is the
 // mean frame's; a curve's points are sequences too.
 //
 // A curve renders with seed 1 unless its `set` names one, so its samples are
@@ -104,6 +105,10 @@ struct Suite {
 // unknown keys, a study naming a scene the suite lacks, an empty sweep list,
 // an unknown backend or effect, a repeat count outside 1…100.
 Suite load_suite(const std::filesystem::path& path);
+
+// The suite with only the studies named (in the suite's order): --studies.
+// Throws InputError naming an unknown study and listing the suite's.
+Suite only_studies(Suite suite, const std::vector<std::string>& names);
 
 // The --quick variant, as described above.
 Suite quick_variant(Suite suite);

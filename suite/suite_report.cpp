@@ -7,6 +7,7 @@
 #include <iterator>
 #include <optional>
 #include <set>
+#include <span>
 
 #include <nlohmann/json.hpp>
 
@@ -25,8 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // The metrics shown per job beside the error: the keys ending in one of these
-// (compare.json's headline numbers), at most kMaxKeyMetrics of them per group.
+// (compare.json's headline numbers), at most kMaxKeyMetrics of them per group;
+// a sequence's are its temporal ones, its frames' means (mean.…) left out.
 constexpr const char* kKeyMetricSuffixes[] = {".flip", ".rmse", ".ssim", ".acne_rate", ".leak_rate"};
+constexpr const char* kSequenceKeyMetricSuffixes[] = {".instability", ".ao_instability", ".flip_rate", ".missed_flip_rate"};
 constexpr std::size_t kMaxKeyMetrics = 6;
 
 // Additions to the single-comparison page's style sheet.
@@ -100,11 +103,12 @@ std::string pictures(const GroupAnalysis& a, const SuiteReportInput& in) {
          " &middot; error " + num(p.error) + "</figcaption></figure>\n";
     if (r.image.empty()) continue;
     if (r.frames > 0) {
-      // A sequence's image is its animated preview, its heat map the instability's.
-      const auto instability = r.metrics.find("temporal.instability");
+      // A sequence's image is its animated preview, its heat map the instability's (the AO's in an AO study).
+      const bool ao = r.effect == "ao" && r.metrics.count("temporal.ao_instability");
+      const auto instability = r.metrics.find(ao ? "temporal.ao_instability" : "temporal.instability");
       s += "<figure class=\"heatmap\">" +
            png_html(r, flip_heatmap_path(r.image).generic_string(), "temporal instability of " + r.label, in.run_dir) +
-           "<figcaption>its temporal instability over " + std::to_string(r.frames) +
+           "<figcaption>its " + (ao ? "AO's" : "beauty's") + " temporal instability over " + std::to_string(r.frames) +
            " frames, |&Delta; test &minus; &Delta; reference| per pixel (0 black &hellip; the most white, magma)" +
            (instability == r.metrics.end() ? std::string() : ": mean " + num(instability->second)) +
            "</figcaption></figure>\n";
@@ -209,10 +213,14 @@ std::string jobs_table(const GroupAnalysis& a, const std::vector<SuiteRecord>& r
   for (const AnalysisPoint& p : g.points) rows.push_back(p.record);
   std::sort(rows.begin(), rows.end());
   std::set<std::string> keys;
-  for (std::size_t i : rows)
+  for (std::size_t i : rows) {
+    const bool sequence = records[i].frames > 0;
     for (const auto& [key, value] : records[i].metrics)
-      for (const char* suffix : kKeyMetricSuffixes)
-        if (key.size() > std::string(suffix).size() && key.ends_with(suffix)) keys.insert(key);
+      for (const char* suffix : sequence ? std::span<const char* const>(kSequenceKeyMetricSuffixes)
+                                         : std::span<const char* const>(kKeyMetricSuffixes))
+        if (key.size() > std::string(suffix).size() && key.ends_with(suffix) && !key.starts_with("mean."))
+          keys.insert(key);
+  }
   while (keys.size() > kMaxKeyMetrics) keys.erase(std::prev(keys.end()));
   std::set<std::size_t> on_front;
   for (std::size_t i : a.front) on_front.insert(g.points[i].record);

@@ -44,6 +44,7 @@ void TemporalAccumulator::add(const Image& reference, const Image& test) {
     for (const std::string& c : reference.channels())
       if (c.rfind("visibility.", 0) == 0 && test.has_channel(c)) lights_.push_back(c.substr(11));
     ao_ = reference.has_channel("ao") && test.has_channel("ao");
+    if (ao_) ao_change_.assign(std::size_t(width_) * std::size_t(height_), 0.0);
     instability_.assign(std::size_t(width_) * std::size_t(height_), 0.0);
   } else if (reference.width() != width_ || reference.height() != height_) {
     throw InputError("a frame of " + std::to_string(reference.width()) + "x" + std::to_string(reference.height()) +
@@ -60,17 +61,18 @@ void TemporalAccumulator::add(const Image& reference, const Image& test) {
     if (ao_)
       for (std::size_t p = 0; p < instability_.size(); ++p) {
         if (!seen(p)) continue;
-        ao_change_.first += std::abs(double(tst.ao[p] - test_.ao[p]) - double(ref.ao[p] - reference_.ao[p]));
-        ao_change_.second += 1.0;
+        ao_change_[p] += std::abs(double(tst.ao[p] - test_.ao[p]) - double(ref.ao[p] - reference_.ao[p]));
+        ao_judged_ += 1.0;
       }
     for (const std::string& light : lights_) {
-      auto& [flipped, judged] = flips_[light];
+      Flips& f = flips_[light];
       const std::vector<char>&ra = reference_.lit[light], &rb = ref.lit[light], &ta = test_.lit[light],
                            &tb = tst.lit[light];
       for (std::size_t p = 0; p < instability_.size(); ++p) {
         if (!seen(p)) continue;
-        judged += 1.0;
-        flipped += ta[p] != tb[p] && ra[p] == rb[p];
+        f.judged += 1.0;
+        f.flipped += ta[p] != tb[p] && ra[p] == rb[p];
+        f.missed += ta[p] == tb[p] && ra[p] != rb[p];
       }
     }
     ++steps_;
@@ -91,8 +93,19 @@ TemporalResult TemporalAccumulator::result() const {
     if (steps_ > 0) r.instability_map[p] = float(instability_[p] / steps_);
   }
   if (steps_ > 0 && !instability_.empty()) r.instability = sum / (double(steps_) * double(instability_.size()));
-  if (ao_) r.ao_instability = ao_change_.second > 0.0 ? ao_change_.first / ao_change_.second : 0.0;
-  for (const auto& [light, counts] : flips_) r.flip_rate[light] = counts.second > 0.0 ? counts.first / counts.second : 0.0;
+  if (ao_) {
+    double ao_sum = 0.0;
+    r.ao_instability_map.resize(ao_change_.size(), 0.0f);
+    for (std::size_t p = 0; p < ao_change_.size(); ++p) {
+      ao_sum += ao_change_[p];
+      if (steps_ > 0) r.ao_instability_map[p] = float(ao_change_[p] / steps_);
+    }
+    r.ao_instability = ao_judged_ > 0.0 ? ao_sum / ao_judged_ : 0.0;
+  }
+  for (const auto& [light, f] : flips_) {
+    r.flip_rate[light] = f.judged > 0.0 ? f.flipped / f.judged : 0.0;
+    r.missed_flip_rate[light] = f.judged > 0.0 ? f.missed / f.judged : 0.0;
+  }
   return r;
 }
 

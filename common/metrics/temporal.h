@@ -15,6 +15,10 @@
 //     geometry in both sequences at t − 1 and t, the fraction whose test
 //     visibility crosses 0.5 (lit to shadowed or back) where the
 //     reference's does not: shadow-edge shimmer and crawling acne.
+//   shadow.<light>.missed_flip_rate: over the same pixel steps, the fraction
+//     whose reference visibility crosses 0.5 where the test's does not: a
+//     shadow that fails to follow what moves (a shadow baked once). Both
+//     rates are 0 exactly when every pixel changes state with the reference.
 #include <map>
 #include <optional>
 #include <string>
@@ -28,9 +32,11 @@ struct TemporalResult {
   int steps = 0;              // frame pairs (t − 1, t) accumulated
   double instability = 0.0;   // radiance units (W/(m²·sr) of luminance)
   std::optional<double> ao_instability;     // AO units; absent unless both have `ao`
-  std::map<std::string, double> flip_rate;  // by light name, in [0, 1]
+  std::map<std::string, double> flip_rate;         // by light name, in [0, 1]
+  std::map<std::string, double> missed_flip_rate;  // by light name, in [0, 1]
   int width = 0, height = 0;
   std::vector<float> instability_map;  // per pixel, its mean over the steps, row 0 at the top
+  std::vector<float> ao_instability_map;  // the same of `ao` (0 off geometry); empty without ao_instability
 };
 
 class TemporalAccumulator {
@@ -55,8 +61,12 @@ class TemporalAccumulator {
   bool started_ = false;
   Frame reference_, test_;            // the previous frame of each
   std::vector<double> instability_;   // per pixel, summed over the steps
-  std::map<std::string, std::pair<double, double>> flips_;  // by light: (flipped, judged) pixel steps
-  std::pair<double, double> ao_change_;  // (Σ |Δ test − Δ reference|, judged pixel steps)
+  struct Flips {
+    double flipped = 0, missed = 0, judged = 0;  // pixel steps
+  };
+  std::map<std::string, Flips> flips_;      // by light
+  std::vector<double> ao_change_;           // per pixel, Σ |Δ test − Δ reference| of ao over its judged steps
+  double ao_judged_ = 0;                    // judged pixel steps of ao
   int steps_ = 0;
 };
 

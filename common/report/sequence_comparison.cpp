@@ -49,6 +49,8 @@ const std::vector<std::pair<std::string, std::string>>& temporal_definitions() {
                                   "both frames of a step"},
       {"shadow.*.flip_rate", "the fraction of pixel steps (geometry in both, at both frames) whose test visibility "
                              "crosses 0.5 where the reference's does not"},
+      {"shadow.*.missed_flip_rate", "the fraction of the same pixel steps whose reference visibility crosses 0.5 "
+                                    "where the test's does not: a shadow that does not follow what moves"},
       {"mean", "each frame's number, averaged over the frames"},
   };
   return d;
@@ -73,6 +75,7 @@ Json SequenceComparison::json() const {
   j["temporal"] = {{"instability", t.instability}, {"steps", t.steps}};
   if (t.ao_instability) j["temporal"]["ao_instability"] = *t.ao_instability;
   for (const auto& [light, rate] : t.flip_rate) j["shadow"][light]["flip_rate"] = rate;
+  for (const auto& [light, rate] : t.missed_flip_rate) j["shadow"][light]["missed_flip_rate"] = rate;
   Json definitions = definitions_.is_object() ? definitions_ : Json::object();
   for (const auto& [key, text] : temporal_definitions()) definitions[key] = text;
   j["definitions"] = definitions;

@@ -33,6 +33,7 @@ TEST(Temporal, AStaticPairIsStable) {
   EXPECT_EQ(r.steps, 3);
   EXPECT_EQ(r.instability, 0.0) << "different images, but neither changes";
   EXPECT_EQ(r.flip_rate.at("sun"), 0.0);
+  EXPECT_EQ(r.missed_flip_rate.at("sun"), 0.0);
 }
 
 TEST(Temporal, AOnePixelToggleHasItsKnownRate) {
@@ -43,6 +44,7 @@ TEST(Temporal, AOnePixelToggleHasItsKnownRate) {
   for (int t = 0; t < 4; ++t) a.add(frame(8, 4, 0.2f, 8), frame(8, 4, 0.2f, 8, t % 2 == 1));
   const TemporalResult r = a.result();
   EXPECT_DOUBLE_EQ(r.flip_rate.at("sun"), 1.0 / 32.0);
+  EXPECT_EQ(r.missed_flip_rate.at("sun"), 0.0) << "the reference never flips";
   EXPECT_NEAR(r.instability, 0.8 / 32.0, 1e-7);
   EXPECT_NEAR(r.instability_map[0], 0.8, 1e-6) << "the pixel that toggles";
   EXPECT_EQ(r.instability_map[1], 0.0f);
@@ -55,8 +57,20 @@ TEST(Temporal, AnEdgeBothFollowIsStableAndOneOnlyTheTestMovesIsNot) {
     lagging.add(frame(10, 2, 0.4f, 4), frame(10, 2, 0.4f, 2 + t));  // the reference's edge stays
   }
   EXPECT_EQ(followed.result().flip_rate.at("sun"), 0.0);
+  EXPECT_EQ(followed.result().missed_flip_rate.at("sun"), 0.0);
   // The test's edge moves a column (2 of 20 pixels) a step the reference does not.
   EXPECT_DOUBLE_EQ(lagging.result().flip_rate.at("sun"), 2.0 / 20.0);
+}
+
+TEST(Temporal, AFrozenShadowMissesEveryFlipTheReferenceMakes) {
+  // The reference's edge moves a column a step (2 of 20 pixels flip); the
+  // test's is frozen where it started, as a shadow baked once: no spurious
+  // flip, every one of the reference's missed.
+  TemporalAccumulator frozen;
+  for (int t = 0; t < 5; ++t) frozen.add(frame(10, 2, 0.4f, 2 + t), frame(10, 2, 0.4f, 2));
+  const TemporalResult r = frozen.result();
+  EXPECT_EQ(r.flip_rate.at("sun"), 0.0);
+  EXPECT_DOUBLE_EQ(r.missed_flip_rate.at("sun"), 2.0 / 20.0);
 }
 
 // A 4 × 2 frame with `ao` `base` everywhere but pixel (1, 0), which is
@@ -85,8 +99,14 @@ TEST(Temporal, AoFlickerOnlyTheTestHasIsItsMeanChange) {
   }
   ASSERT_TRUE(a.result().ao_instability.has_value());
   EXPECT_NEAR(*a.result().ao_instability, 0.4 / 7.0, 1e-6);
+  const std::vector<float>& map = a.result().ao_instability_map;
+  ASSERT_EQ(map.size(), 8u);
+  EXPECT_NEAR(map[1], 0.4f, 1e-6f) << "the flickering pixel, every step";
+  EXPECT_EQ(map[7], 0.0f) << "the background pixel is not judged";
+  EXPECT_EQ(map[0], 0.0f);
   for (int t = 0; t < 2; ++t) plain.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.3f, 4));
   EXPECT_FALSE(plain.result().ao_instability.has_value()) << "no ao channel, no AO instability";
+  EXPECT_TRUE(plain.result().ao_instability_map.empty());
 }
 
 TEST(Temporal, FramesOfAnotherSizeAreAnError) {

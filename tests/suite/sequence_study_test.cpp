@@ -104,5 +104,22 @@ TEST_F(SequenceStudy, BadFramesAreRefusedNamingThePlace) {
   refused(suite_json("0..99"), "frames 0..7", true);  // the scene has 8
 }
 
+// --studies keeps the named studies in the suite's order and names an unknown one.
+TEST(SuiteStudies, OnlyTheNamedStudiesAreKept) {
+  const Suite tiny = load_suite(fs::path(DUO_SUITES_DIR) / "tiny.json");
+  ASSERT_EQ(tiny.studies.size(), 2u);
+  const Suite ao = only_studies(tiny, {"ao"});
+  ASSERT_EQ(ao.studies.size(), 1u);
+  EXPECT_EQ(ao.studies[0].name, "ao");
+  EXPECT_EQ(only_studies(tiny, {"ao", "shadow"}).studies[0].name, "shadow") << "the suite's order";
+  try {
+    only_studies(tiny, {"sadow"});
+    ADD_FAILURE() << "an unknown study was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sadow"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("shadow, ao"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace duo::suite
