@@ -104,9 +104,9 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     if (std::string failure = th.check(json); !failure.empty()) failures.push_back(std::move(failure));
   if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
   float most = 0.0f;
-  for (float v : t.instability_map) most = std::max(most, v);
+  for (float v : t.on_screen.instability_map) most = std::max(most, v);
   if (!args.heatmap.empty()) {
-    const std::vector<std::uint8_t> png = encode_png(magma_image(t.instability_map, t.width, t.height, std::max(most, 1e-6f)));
+    const std::vector<std::uint8_t> png = encode_png(magma_image(t.on_screen.instability_map, t.width, t.height, std::max(most, 1e-6f)));
     write_text_atomically(args.heatmap, {reinterpret_cast<const char*>(png.data()), png.size()});
   }
   if (!args.html.empty()) {
@@ -123,15 +123,23 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     sequence.test_preview = encode_animated_png(played_test, fps);
     page.sequence = sequence;
     page.heatmaps.push_back({"temporal instability (|Δ test − Δ reference| per pixel, its mean over the steps)",
-                             t.instability_map, t.width, t.height, std::max(most, 1e-6f)});
+                             t.on_screen.instability_map, t.width, t.height, std::max(most, 1e-6f)});
     page.definitions = temporal_definitions();
     write_text_atomically(args.html, html_report(page));
   }
-  std::printf("temporal: instability %.6g over %d frame steps", t.instability, t.steps);
-  if (t.ao_instability) std::printf(", ao instability %.6g", *t.ao_instability);
-  for (const auto& [light, rate] : t.flip_rate)
+  const TemporalMeasures& screen = t.on_screen;
+  std::printf("temporal: instability %.6g over %d frame steps", screen.instability, t.steps);
+  if (screen.ao_instability) std::printf(", ao instability %.6g", *screen.ao_instability);
+  for (const auto& [light, rate] : screen.flip_rate)
     std::printf(", shadow %s flip rate %.4f %% (missed %.4f %%)", light.c_str(), 100.0 * rate,
-                100.0 * t.missed_flip_rate.at(light));
+                100.0 * screen.missed_flip_rate.at(light));
+  if (t.reprojected) {
+    std::printf("; reprojected (%.1f %% judged): instability %.6g", 100.0 * t.reprojected->judged, t.reprojected->instability);
+    if (t.reprojected->ao_instability) std::printf(", ao instability %.6g", *t.reprojected->ao_instability);
+    for (const auto& [light, rate] : t.reprojected->flip_rate)
+      std::printf(", shadow %s flip rate %.4f %% (missed %.4f %%)", light.c_str(), 100.0 * rate,
+                  100.0 * t.reprojected->missed_flip_rate.at(light));
+  }
   std::printf("\n");
   for (const std::string& failure : failures) std::cout << failure << "\n";
   return failures.empty() ? 0 : 1;

@@ -245,9 +245,12 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   Judged judged;
   if (job.sequence()) {
     judged.comparison = sequence.json();
-    // An AO study's map is the AO's instability, every other the beauty's.
+    // The map of the study's error: the AO's or the beauty's instability, reprojected or on screen.
     const TemporalResult t = sequence.temporal();
-    const std::vector<float>& map = job.effect == "ao" && !t.ao_instability_map.empty() ? t.ao_instability_map : t.instability_map;
+    const bool reprojected = job.error_metric.find("reprojected") != std::string::npos && t.reprojected;
+    const TemporalMeasures& measures = reprojected ? *t.reprojected : t.on_screen;
+    const std::vector<float>& map = job.effect == "ao" && !measures.ao_instability_map.empty() ? measures.ao_instability_map
+                                                                                             : measures.instability_map;
     float most = 1e-6f;
     for (float v : map) most = std::max(most, v);
     judged.heatmap = encode_png(magma_image(map, t.width, t.height, most));

@@ -11,6 +11,12 @@
 //     counts) and of the wall clock, every compare.json number, and the
 //     study's error; its image goes to images/<id>.png, with its FLIP heat map
 //     against the reference beside it (flip_heatmap_path).
+//   a sequence study's job (Job::sequence): the same over its frames. A
+//     reference caches references/<id>.<ffff>.exr a frame and an animated
+//     PNG; a test's runs each render every frame and time the mean frame,
+//     the last run is judged on the pair of sequences
+//     (common/report/sequence_comparison.h), its image is the animated PNG
+//     and its heat map the temporal instability's (the AO's in an AO study).
 #include <filesystem>
 #include <map>
 #include <string>

@@ -25,8 +25,9 @@
 // every job as those frames, reference and test alike, and judges the pair of
 // sequences (common/report/sequence_comparison.h): its error may be
 // temporal.instability, temporal.ao_instability, shadow.*.flip_rate,
-// shadow.*.missed_flip_rate or a frame metric's mean over the frames
-// (mean.beauty.flip); its cost is the
+// shadow.*.missed_flip_rate, their reprojected forms (temporal.reprojected.…,
+// shadow.*.reprojected_flip_rate: common/metrics/temporal.h) or a frame
+// metric's mean over the frames (mean.beauty.flip); its cost is the
 // mean frame's; a curve's points are sequences too.
 //
 // A curve renders with seed 1 unless its `set` names one, so its samples are

@@ -2,20 +2,30 @@
 
 #include <cmath>
 
+#include "common/render/scene_description.h"
 #include "common/util/error.h"
 
 namespace duo {
+namespace {
 
-TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image) const {
+// The previous frame's bilinear depth must match the point's distance to this
+// relative tolerance: far above the interpolation error of a surface's depth
+// over one pixel, far below a jump between surfaces.
+constexpr float kDepthTolerance = 0.01f;
+
+}  // namespace
+
+TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image, bool reference) const {
   const std::size_t n = std::size_t(image.width()) * std::size_t(image.height());
   Frame f;
   f.luminance.resize(n);
   f.geometry.assign(n, 1);
   const int r = image.channel("R"), g = image.channel("G"), b = image.channel("B");
   const int id = image.find_channel("objectid");
+  const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(image.width()) + std::size_t(x); };
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
-      const std::size_t p = std::size_t(y) * std::size_t(image.width()) + std::size_t(x);
+      const std::size_t p = index(x, y);
       f.luminance[p] = 0.2126f * image.at(x, y, r) + 0.7152f * image.at(x, y, g) + 0.0722f * image.at(x, y, b);
       if (id >= 0) f.geometry[p] = image.at(x, y, id) > 0.0f;
     }
@@ -23,57 +33,112 @@ TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image) con
     const int ao = image.channel("ao");
     f.ao.resize(n);
     for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) f.ao[std::size_t(y) * std::size_t(image.width()) + std::size_t(x)] = image.at(x, y, ao);
+      for (int x = 0; x < image.width(); ++x) f.ao[index(x, y)] = image.at(x, y, ao);
   }
   for (const std::string& light : lights_) {
     const int v = image.channel("visibility." + light);
-    std::vector<char>& lit = f.lit[light];
-    lit.resize(n);
+    std::vector<float>& visibility = f.visibility[light];
+    visibility.resize(n);
     for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x)
-        lit[std::size_t(y) * std::size_t(image.width()) + std::size_t(x)] = image.at(x, y, v) >= 0.5f;
+      for (int x = 0; x < image.width(); ++x) visibility[index(x, y)] = image.at(x, y, v);
+  }
+  if (reference && reproject_) {
+    f.camera = read_scene_description(image)->camera;
+    const PrimaryRays rays(f.camera);
+    const int depth = image.channel("depth");
+    f.depth.resize(n);
+    f.position.resize(n);
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        f.depth[index(x, y)] = image.at(x, y, depth);
+        f.position[index(x, y)] = f.camera.position + f.depth[index(x, y)] * rays.direction(float(x) + 0.5f, float(y) + 0.5f);
+      }
   }
   return f;
+}
+
+void TemporalAccumulator::Sums::start(std::size_t pixels, bool with_ao, const std::vector<std::string>& lights) {
+  instability.assign(pixels, 0.0);
+  if (with_ao) ao.assign(pixels, 0.0);
+  for (const std::string& light : lights) flips[light] = {0.0, 0.0};
+}
+
+void TemporalAccumulator::accumulate(Sums& s, const Frame& ref, const Frame& tst, const std::vector<Tap>& previous,
+                                     bool on_screen) {
+  const auto w = std::size_t(width_);
+  for (std::size_t p = 0; p < previous.size(); ++p) {
+    const bool geometry = ref.geometry[p] && tst.geometry[p];
+    s.geometry += geometry;
+    const Tap& tap = previous[p];
+    if (tap.first < 0) continue;
+    const auto q = std::size_t(tap.first);
+    // A value of the previous frame where p was: bilinear over q's square (q alone on screen).
+    const auto at = [&](const std::vector<float>& v) {
+      if (tap.fx == 0.0f && tap.fy == 0.0f) return double(v[q]);
+      const double top = (1.0 - tap.fx) * v[q] + tap.fx * v[q + 1];
+      const double bottom = (1.0 - tap.fx) * v[q + w] + tap.fx * v[q + w + 1];
+      return (1.0 - tap.fy) * top + tap.fy * bottom;
+    };
+    const double change = std::abs((tst.luminance[p] - at(test_.luminance)) - (ref.luminance[p] - at(reference_.luminance)));
+    const bool judged = geometry && reference_.geometry[q] && test_.geometry[q];
+    if (on_screen || judged) s.instability[p] += change;  // on screen: every pixel, the background too
+    if (!judged) continue;
+    s.judged += 1.0;
+    if (ao_) s.ao[p] += std::abs((tst.ao[p] - at(test_.ao)) - (ref.ao[p] - at(reference_.ao)));
+    for (const std::string& light : lights_) {
+      const bool test_flips = (at(test_.visibility.at(light)) >= 0.5) != (tst.visibility.at(light)[p] >= 0.5f);
+      const bool reference_flips = (at(reference_.visibility.at(light)) >= 0.5) != (ref.visibility.at(light)[p] >= 0.5f);
+      std::array<double, 2>& f = s.flips[light];
+      f[0] += test_flips && !reference_flips;
+      f[1] += reference_flips && !test_flips;
+    }
+  }
 }
 
 void TemporalAccumulator::add(const Image& reference, const Image& test) {
   if (reference.width() != test.width() || reference.height() != test.height())
     throw InputError("the reference and test frames differ in size");
+  const std::size_t n = std::size_t(reference.width()) * std::size_t(reference.height());
   if (!started_) {
     width_ = reference.width(), height_ = reference.height();
     for (const std::string& c : reference.channels())
       if (c.rfind("visibility.", 0) == 0 && test.has_channel(c)) lights_.push_back(c.substr(11));
     ao_ = reference.has_channel("ao") && test.has_channel("ao");
-    if (ao_) ao_change_.assign(std::size_t(width_) * std::size_t(height_), 0.0);
-    instability_.assign(std::size_t(width_) * std::size_t(height_), 0.0);
+    const std::optional<SceneDescription> scene = read_scene_description(reference);
+    reproject_ = reference.has_channel("depth") && scene && scene->camera.width == width_ &&
+                 scene->camera.height == height_;
+    on_screen_.start(n, ao_, lights_);
+    if (reproject_) reprojected_.start(n, ao_, lights_);
   } else if (reference.width() != width_ || reference.height() != height_) {
     throw InputError("a frame of " + std::to_string(reference.width()) + "x" + std::to_string(reference.height()) +
                      " in a sequence of " + std::to_string(width_) + "x" + std::to_string(height_));
   }
-  Frame ref = frame_of(reference), tst = frame_of(test);
+  Frame ref = frame_of(reference, true), tst = frame_of(test, false);
   if (started_) {
-    for (std::size_t p = 0; p < instability_.size(); ++p)
-      instability_[p] += std::abs(double(tst.luminance[p] - test_.luminance[p]) -
-                                  double(ref.luminance[p] - reference_.luminance[p]));
-    const auto seen = [&](std::size_t p) {
-      return ref.geometry[p] && reference_.geometry[p] && tst.geometry[p] && test_.geometry[p];
-    };
-    if (ao_)
-      for (std::size_t p = 0; p < instability_.size(); ++p) {
-        if (!seen(p)) continue;
-        ao_change_[p] += std::abs(double(tst.ao[p] - test_.ao[p]) - double(ref.ao[p] - reference_.ao[p]));
-        ao_judged_ += 1.0;
+    std::vector<Tap> same(n);
+    for (std::size_t p = 0; p < n; ++p) same[p].first = long(p);
+    accumulate(on_screen_, ref, tst, same, true);
+    if (reproject_) {
+      std::vector<Tap> previous(n);
+      const auto w = std::size_t(width_);
+      for (std::size_t p = 0; p < n; ++p) {
+        if (!ref.geometry[p]) continue;
+        const std::optional<glm::vec2> film = film_position(reference_.camera, ref.position[p]);
+        if (!film) continue;
+        // The four pixel centres around the film position, all inside and all this surface point's.
+        const glm::vec2 corner = *film - 0.5f;
+        if (!(corner.x >= 0.0f && corner.y >= 0.0f && corner.x < float(width_ - 1) && corner.y < float(height_ - 1))) continue;
+        const std::size_t q = std::size_t(corner.y) * w + std::size_t(corner.x);
+        const Tap tap{long(q), corner.x - std::floor(corner.x), corner.y - std::floor(corner.y)};
+        bool seen = true;
+        for (const std::size_t k : {q, q + 1, q + w, q + w + 1}) seen = seen && reference_.geometry[k] && test_.geometry[k];
+        if (!seen) continue;
+        const float top = (1.0f - tap.fx) * reference_.depth[q] + tap.fx * reference_.depth[q + 1];
+        const float bottom = (1.0f - tap.fx) * reference_.depth[q + w] + tap.fx * reference_.depth[q + w + 1];
+        const float expected = glm::length(ref.position[p] - reference_.camera.position);
+        if (std::abs((1.0f - tap.fy) * top + tap.fy * bottom - expected) <= kDepthTolerance * expected) previous[p] = tap;
       }
-    for (const std::string& light : lights_) {
-      Flips& f = flips_[light];
-      const std::vector<char>&ra = reference_.lit[light], &rb = ref.lit[light], &ta = test_.lit[light],
-                           &tb = tst.lit[light];
-      for (std::size_t p = 0; p < instability_.size(); ++p) {
-        if (!seen(p)) continue;
-        f.judged += 1.0;
-        f.flipped += ta[p] != tb[p] && ra[p] == rb[p];
-        f.missed += ta[p] == tb[p] && ra[p] != rb[p];
-      }
+      accumulate(reprojected_, ref, tst, previous, false);
     }
     ++steps_;
   }
@@ -82,30 +147,39 @@ void TemporalAccumulator::add(const Image& reference, const Image& test) {
   started_ = true;
 }
 
+TemporalMeasures TemporalAccumulator::Sums::measures(int steps, std::size_t pixels, bool on_screen) const {
+  TemporalMeasures m;
+  m.judged = geometry > 0.0 ? judged / geometry : 0.0;
+  const auto mean_map = [&](const std::vector<double>& sums, std::vector<float>& map) {
+    map.resize(sums.size(), 0.0f);
+    double total = 0.0;
+    for (std::size_t p = 0; p < sums.size(); ++p) {
+      total += sums[p];
+      if (steps > 0) map[p] = float(sums[p] / steps);
+    }
+    return total;
+  };
+  const double change = mean_map(this->instability, m.instability_map);
+  const double over = on_screen ? double(steps) * double(pixels) : judged;
+  m.instability = over > 0.0 ? change / over : 0.0;
+  if (!ao.empty()) {
+    const double sum = mean_map(ao, m.ao_instability_map);
+    m.ao_instability = judged > 0.0 ? sum / judged : 0.0;
+  }
+  for (const auto& [light, f] : flips) {
+    m.flip_rate[light] = judged > 0.0 ? f[0] / judged : 0.0;
+    m.missed_flip_rate[light] = judged > 0.0 ? f[1] / judged : 0.0;
+  }
+  return m;
+}
+
 TemporalResult TemporalAccumulator::result() const {
   TemporalResult r;
   r.steps = steps_;
   r.width = width_, r.height = height_;
-  r.instability_map.resize(instability_.size(), 0.0f);
-  double sum = 0.0;
-  for (std::size_t p = 0; p < instability_.size(); ++p) {
-    sum += instability_[p];
-    if (steps_ > 0) r.instability_map[p] = float(instability_[p] / steps_);
-  }
-  if (steps_ > 0 && !instability_.empty()) r.instability = sum / (double(steps_) * double(instability_.size()));
-  if (ao_) {
-    double ao_sum = 0.0;
-    r.ao_instability_map.resize(ao_change_.size(), 0.0f);
-    for (std::size_t p = 0; p < ao_change_.size(); ++p) {
-      ao_sum += ao_change_[p];
-      if (steps_ > 0) r.ao_instability_map[p] = float(ao_change_[p] / steps_);
-    }
-    r.ao_instability = ao_judged_ > 0.0 ? ao_sum / ao_judged_ : 0.0;
-  }
-  for (const auto& [light, f] : flips_) {
-    r.flip_rate[light] = f.judged > 0.0 ? f.flipped / f.judged : 0.0;
-    r.missed_flip_rate[light] = f.judged > 0.0 ? f.missed / f.judged : 0.0;
-  }
+  const std::size_t n = std::size_t(width_) * std::size_t(height_);
+  r.on_screen = on_screen_.measures(steps_, n, true);
+  if (reproject_) r.reprojected = reprojected_.measures(steps_, n, false);
   return r;
 }
 

@@ -51,6 +51,12 @@ const std::vector<std::pair<std::string, std::string>>& temporal_definitions() {
                              "crosses 0.5 where the reference's does not"},
       {"shadow.*.missed_flip_rate", "the fraction of the same pixel steps whose reference visibility crosses 0.5 "
                                     "where the test's does not: a shadow that does not follow what moves"},
+      {"temporal.reprojected", "the same measures with each pixel paired with where its surface point was in the "
+                               "previous frame (the reference's depth and the frames' cameras; hidden, off-screen "
+                               "and moved points not judged; judged: the fraction of geometry pixel steps that are): "
+                               "an error fixed to the surfaces does not count as change when the camera moves"},
+      {"shadow.*.reprojected_flip_rate", "flip_rate over the reprojected pixel steps"},
+      {"shadow.*.reprojected_missed_flip_rate", "missed_flip_rate over the reprojected pixel steps"},
       {"mean", "each frame's number, averaged over the frames"},
   };
   return d;
@@ -72,10 +78,21 @@ Json SequenceComparison::json() const {
   Json j = {{"frames", frames_}};
   if (!frames_.empty()) j["mean"] = mean_of(frames_, frames_[0], {});
   const TemporalResult t = temporal_.result();
-  j["temporal"] = {{"instability", t.instability}, {"steps", t.steps}};
-  if (t.ao_instability) j["temporal"]["ao_instability"] = *t.ao_instability;
-  for (const auto& [light, rate] : t.flip_rate) j["shadow"][light]["flip_rate"] = rate;
-  for (const auto& [light, rate] : t.missed_flip_rate) j["shadow"][light]["missed_flip_rate"] = rate;
+  const TemporalMeasures& screen = t.on_screen;
+  j["temporal"] = {{"instability", screen.instability}, {"steps", t.steps}};
+  if (screen.ao_instability) j["temporal"]["ao_instability"] = *screen.ao_instability;
+  for (const auto& [light, rate] : screen.flip_rate) {
+    j["shadow"][light]["flip_rate"] = rate;
+    j["shadow"][light]["missed_flip_rate"] = screen.missed_flip_rate.at(light);
+  }
+  if (const std::optional<TemporalMeasures>& moved = t.reprojected) {
+    Json& r = j["temporal"]["reprojected"] = {{"instability", moved->instability}, {"judged", moved->judged}};
+    if (moved->ao_instability) r["ao_instability"] = *moved->ao_instability;
+    for (const auto& [light, rate] : moved->flip_rate) {
+      j["shadow"][light]["reprojected_flip_rate"] = rate;
+      j["shadow"][light]["reprojected_missed_flip_rate"] = moved->missed_flip_rate.at(light);
+    }
+  }
   Json definitions = definitions_.is_object() ? definitions_ : Json::object();
   for (const auto& [key, text] : temporal_definitions()) definitions[key] = text;
   j["definitions"] = definitions;

@@ -5,8 +5,10 @@
 //                  definitions once, at the top)
 //   "mean"         the mean over the frames of every number all frames have
 //                  (mean.beauty.flip, mean.shadow.sun.visibility_rmse, …)
-//   "temporal"     instability, ao_instability (when both have `ao`), steps
-//   "shadow"       <light>.flip_rate
+//   "temporal"     instability, ao_instability (when both have `ao`), steps,
+//                  and "reprojected": instability, ao_instability, judged
+//   "shadow"       <light>.flip_rate, missed_flip_rate, reprojected_flip_rate,
+//                  reprojected_missed_flip_rate
 //   "definitions"  the frames' and the temporal metrics' (common/metrics/temporal.h)
 #include <string>
 #include <utility>

@@ -4,6 +4,8 @@
 // uses view_matrix() and projection_matrix(), the ray tracer primary_ray(); the
 // two describe the same projection, so primary visibility agrees away from
 // silhouettes.
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "common/util/resource_limits.h"  // kMaxImageSide
@@ -43,6 +45,11 @@ class PrimaryRays {
   glm::vec3 corner_;          // forward − tan(vfov/2)·aspect·right + tan(vfov/2)·up
   glm::vec3 step_x_, step_y_; // film-plane offset of one pixel right, one pixel down
 };
+
+// The inverse of PrimaryRays: the film position (px, py) in pixels of world
+// point p, whose ray direction(px, py) passes through p; nullopt for a
+// point not in front of the camera (on or behind its film plane).
+std::optional<glm::vec2> film_position(const Camera& camera, glm::vec3 p);
 
 inline glm::vec3 primary_ray_direction(const Camera& camera, float px, float py) {
   return PrimaryRays(camera).direction(px, py);

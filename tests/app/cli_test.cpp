@@ -121,6 +121,9 @@ TEST_F(Cli, RenderFramesWritesEachFrameOfTheAnimation) {
   EXPECT_EQ(seq["temporal"]["steps"], 2);
   EXPECT_EQ(seq["temporal"]["instability"], 0.0);
   EXPECT_EQ(seq["shadow"]["ceiling"]["flip_rate"], 0.0);
+  EXPECT_EQ(seq["shadow"]["ceiling"]["missed_flip_rate"], 0.0);
+  EXPECT_EQ(seq["temporal"]["reprojected"]["instability"], 0.0) << "the renders carry depth and cameras";
+  EXPECT_GT(seq["temporal"]["reprojected"]["judged"], 0.5);
   r = run("compare " + at("f_%03d.exr") + " " + at("f_%03d.exr") + " --frames all --html " + at("seq.html"));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string page = read_text(at("seq.html"));

@@ -3,7 +3,10 @@
 // edge that both sequences follow 0, and one only the test moves its count.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/metrics/temporal.h"
+#include "common/render/scene_description.h"
 #include "common/util/error.h"
 
 namespace duo {
@@ -31,9 +34,9 @@ TEST(Temporal, AStaticPairIsStable) {
   for (int t = 0; t < 4; ++t) a.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.5f, 2));
   const TemporalResult r = a.result();
   EXPECT_EQ(r.steps, 3);
-  EXPECT_EQ(r.instability, 0.0) << "different images, but neither changes";
-  EXPECT_EQ(r.flip_rate.at("sun"), 0.0);
-  EXPECT_EQ(r.missed_flip_rate.at("sun"), 0.0);
+  EXPECT_EQ(r.on_screen.instability, 0.0) << "different images, but neither changes";
+  EXPECT_EQ(r.on_screen.flip_rate.at("sun"), 0.0);
+  EXPECT_EQ(r.on_screen.missed_flip_rate.at("sun"), 0.0);
 }
 
 TEST(Temporal, AOnePixelToggleHasItsKnownRate) {
@@ -43,11 +46,11 @@ TEST(Temporal, AOnePixelToggleHasItsKnownRate) {
   TemporalAccumulator a;
   for (int t = 0; t < 4; ++t) a.add(frame(8, 4, 0.2f, 8), frame(8, 4, 0.2f, 8, t % 2 == 1));
   const TemporalResult r = a.result();
-  EXPECT_DOUBLE_EQ(r.flip_rate.at("sun"), 1.0 / 32.0);
-  EXPECT_EQ(r.missed_flip_rate.at("sun"), 0.0) << "the reference never flips";
-  EXPECT_NEAR(r.instability, 0.8 / 32.0, 1e-7);
-  EXPECT_NEAR(r.instability_map[0], 0.8, 1e-6) << "the pixel that toggles";
-  EXPECT_EQ(r.instability_map[1], 0.0f);
+  EXPECT_DOUBLE_EQ(r.on_screen.flip_rate.at("sun"), 1.0 / 32.0);
+  EXPECT_EQ(r.on_screen.missed_flip_rate.at("sun"), 0.0) << "the reference never flips";
+  EXPECT_NEAR(r.on_screen.instability, 0.8 / 32.0, 1e-7);
+  EXPECT_NEAR(r.on_screen.instability_map[0], 0.8, 1e-6) << "the pixel that toggles";
+  EXPECT_EQ(r.on_screen.instability_map[1], 0.0f);
 }
 
 TEST(Temporal, AnEdgeBothFollowIsStableAndOneOnlyTheTestMovesIsNot) {
@@ -56,10 +59,10 @@ TEST(Temporal, AnEdgeBothFollowIsStableAndOneOnlyTheTestMovesIsNot) {
     followed.add(frame(10, 2, 0.4f, 2 + t), frame(10, 2, 0.4f, 2 + t));
     lagging.add(frame(10, 2, 0.4f, 4), frame(10, 2, 0.4f, 2 + t));  // the reference's edge stays
   }
-  EXPECT_EQ(followed.result().flip_rate.at("sun"), 0.0);
-  EXPECT_EQ(followed.result().missed_flip_rate.at("sun"), 0.0);
+  EXPECT_EQ(followed.result().on_screen.flip_rate.at("sun"), 0.0);
+  EXPECT_EQ(followed.result().on_screen.missed_flip_rate.at("sun"), 0.0);
   // The test's edge moves a column (2 of 20 pixels) a step the reference does not.
-  EXPECT_DOUBLE_EQ(lagging.result().flip_rate.at("sun"), 2.0 / 20.0);
+  EXPECT_DOUBLE_EQ(lagging.result().on_screen.flip_rate.at("sun"), 2.0 / 20.0);
 }
 
 TEST(Temporal, AFrozenShadowMissesEveryFlipTheReferenceMakes) {
@@ -69,8 +72,8 @@ TEST(Temporal, AFrozenShadowMissesEveryFlipTheReferenceMakes) {
   TemporalAccumulator frozen;
   for (int t = 0; t < 5; ++t) frozen.add(frame(10, 2, 0.4f, 2 + t), frame(10, 2, 0.4f, 2));
   const TemporalResult r = frozen.result();
-  EXPECT_EQ(r.flip_rate.at("sun"), 0.0);
-  EXPECT_DOUBLE_EQ(r.missed_flip_rate.at("sun"), 2.0 / 20.0);
+  EXPECT_EQ(r.on_screen.flip_rate.at("sun"), 0.0);
+  EXPECT_DOUBLE_EQ(r.on_screen.missed_flip_rate.at("sun"), 2.0 / 20.0);
 }
 
 // A 4 × 2 frame with `ao` `base` everywhere but pixel (1, 0), which is
@@ -97,16 +100,67 @@ TEST(Temporal, AoFlickerOnlyTheTestHasIsItsMeanChange) {
     test.at(3, 1, 3) = t % 2 ? 0.0f : 1.0f;
     a.add(ao_frame(base, base), test);
   }
-  ASSERT_TRUE(a.result().ao_instability.has_value());
-  EXPECT_NEAR(*a.result().ao_instability, 0.4 / 7.0, 1e-6);
-  const std::vector<float>& map = a.result().ao_instability_map;
+  ASSERT_TRUE(a.result().on_screen.ao_instability.has_value());
+  EXPECT_NEAR(*a.result().on_screen.ao_instability, 0.4 / 7.0, 1e-6);
+  const std::vector<float>& map = a.result().on_screen.ao_instability_map;
   ASSERT_EQ(map.size(), 8u);
   EXPECT_NEAR(map[1], 0.4f, 1e-6f) << "the flickering pixel, every step";
   EXPECT_EQ(map[7], 0.0f) << "the background pixel is not judged";
   EXPECT_EQ(map[0], 0.0f);
   for (int t = 0; t < 2; ++t) plain.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.3f, 4));
-  EXPECT_FALSE(plain.result().ao_instability.has_value()) << "no ao channel, no AO instability";
-  EXPECT_TRUE(plain.result().ao_instability_map.empty());
+  EXPECT_FALSE(plain.result().on_screen.ao_instability.has_value()) << "no ao channel, no AO instability";
+  EXPECT_TRUE(plain.result().on_screen.ao_instability_map.empty());
+}
+
+// A plane z = 0 seen square-on by a 32 × 16 camera at z = 5 (vfov 60°)
+// panned by `pan` pixels' width of the plane: each pixel carries its world
+// point's value, the reference's 0.5 + 0.1·x and the test's that plus an
+// error fixed to the plane (0.2 on every other half metre) plus `flicker`.
+Image plane_frame(float pan, bool test, float flicker) {
+  const float pixel = 5.0f * std::tan(glm::radians(30.0f)) / 8.0f;  // world x per pixel on the plane
+  Scene scene;
+  scene.camera.position = {pan * pixel, 0.0f, 5.0f};
+  scene.camera.look_at = {pan * pixel, 0.0f, 0.0f};
+  scene.camera.vfov_deg = 60.0f;
+  scene.camera.width = 32, scene.camera.height = 16;
+  Image image(32, 16, {"R", "G", "B", "depth", "objectid"});
+  const PrimaryRays rays(scene.camera);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const glm::vec3 d = rays.direction(float(x) + 0.5f, float(y) + 0.5f);
+      const float t = 5.0f / -d.z;
+      const glm::vec3 p = scene.camera.position + t * d;
+      float v = 0.5f + 0.1f * p.x;
+      if (test) v += (int(std::floor(p.x * 2.0f)) & 1 ? 0.2f : 0.0f) + flicker;
+      for (int c = 0; c < 3; ++c) image.at(x, y, c) = v;
+      image.at(x, y, 3) = t;
+      image.at(x, y, 4) = 1.0f;
+    }
+  describe_scene(scene, image);
+  return image;
+}
+
+TEST(Temporal, ReprojectedAnErrorFixedToTheSurfaceIsStableAndFlickerIsNot) {
+  TemporalAccumulator fixed, flickering;
+  for (int t = 0; t < 4; ++t) {
+    fixed.add(plane_frame(float(t), false, 0.0f), plane_frame(float(t), true, 0.0f));
+    flickering.add(plane_frame(float(t), false, 0.0f), plane_frame(float(t), true, t % 2 ? 0.3f : 0.0f));
+  }
+  const TemporalResult a = fixed.result(), b = flickering.result();
+  ASSERT_TRUE(a.reprojected.has_value()) << "depth and cameras: reprojected";
+  // The pan brings one new column a step (the right edge), and a pixel whose
+  // bilinear square at t − 1 leaves the image (the last row and column) is
+  // not judged: 30 × 15 of 32 × 16 pixels, or a row or column more where a
+  // centre lands a rounding error inside.
+  EXPECT_GE(a.reprojected->judged, 30.0 * 15.0 / 512.0);
+  EXPECT_LE(a.reprojected->judged, 31.0 * 16.0 / 512.0);
+  EXPECT_LT(a.reprojected->instability, 1e-6) << "the error moves with the plane";
+  EXPECT_GT(a.on_screen.instability, 0.01) << "on screen the same error swims across the pixels";
+  EXPECT_NEAR(b.reprojected->instability, 0.3, 1e-5) << "every judged pixel changes 0.3 a step that the reference does not";
+  EXPECT_FALSE(TemporalAccumulator().result().reprojected.has_value());
+  TemporalAccumulator plain;
+  plain.add(frame(8, 4, 0.3f, 4), frame(8, 4, 0.3f, 4));
+  EXPECT_FALSE(plain.result().reprojected.has_value()) << "no depth or camera, no reprojection";
 }
 
 TEST(Temporal, FramesOfAnotherSizeAreAnError) {
