@@ -86,8 +86,9 @@ Json SequenceComparison::json() const {
     j["shadow"][light]["missed_flip_rate"] = screen.missed_flip_rate.at(light);
   }
   if (const std::optional<TemporalMeasures>& moved = t.reprojected) {
-    Json& r = j["temporal"]["reprojected"] = {{"instability", moved->instability}, {"judged", moved->judged}};
-    if (moved->ao_instability) r["ao_instability"] = *moved->ao_instability;
+    Json reprojected = {{"instability", moved->instability}, {"judged", moved->judged}};
+    if (moved->ao_instability) reprojected["ao_instability"] = *moved->ao_instability;
+    j["temporal"]["reprojected"] = std::move(reprojected);
     for (const auto& [light, rate] : moved->flip_rate) {
       j["shadow"][light]["reprojected_flip_rate"] = rate;
       j["shadow"][light]["reprojected_missed_flip_rate"] = moved->missed_flip_rate.at(light);

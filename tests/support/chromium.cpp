@@ -17,30 +17,34 @@ fs::path find_chromium() {
   return find_program("chromium");
 }
 
-std::string load_in_chromium(const fs::path& chromium, const fs::path& page, const fs::path& screenshot) {
-  const fs::path profile = screenshot.parent_path() / ("profile_" + screenshot.stem().string());
-  const fs::path log = screenshot.parent_path() / (screenshot.stem().string() + ".log");
+namespace {
+
+// Headless, with a fresh profile beside `beside`, no network and no
+// background services (the page must stand on its own), for `seconds`.
+std::string headless(const fs::path& chromium, const fs::path& beside, int seconds) {
+  const fs::path profile = beside.parent_path() / ("profile_" + beside.stem().string());
   fs::create_directories(profile);
-  // No network, no background services: the page must stand on its own.
-  const std::string command = "timeout 15 '" + chromium.string() +
-                              "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                              " --disable-background-networking --disable-component-update --disable-sync"
-                              " --user-data-dir='" + profile.string() + "' --enable-logging=stderr --v=0"
-                              " --screenshot='" + screenshot.string() + "' --window-size=1200,900 'file://" +
-                              page.string() + "' >/dev/null 2>'" + log.string() + "'";
+  return "timeout " + std::to_string(seconds) + " '" + chromium.string() +
+         "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+         " --disable-background-networking --disable-component-update --disable-sync"
+         " --user-data-dir='" + profile.string() + "'";
+}
+
+}  // namespace
+
+std::string load_in_chromium(const fs::path& chromium, const fs::path& page, const fs::path& screenshot) {
+  const fs::path log = screenshot.parent_path() / (screenshot.stem().string() + ".log");
+  const std::string command = headless(chromium, screenshot, 15) + " --enable-logging=stderr --v=0 --screenshot='" +
+                              screenshot.string() + "' --window-size=1200,900 'file://" + page.string() +
+                              "' >/dev/null 2>'" + log.string() + "'";
   const int rc = std::system(command.c_str());
   EXPECT_EQ(rc, 0) << command << "\n" << read_text(log);
   return read_text(log);
 }
 
 std::string dump_dom_in_chromium(const fs::path& chromium, const fs::path& page) {
-  const fs::path profile = page.parent_path() / ("profile_" + page.stem().string());
   const fs::path dom = page.parent_path() / (page.stem().string() + ".dom");
-  fs::create_directories(profile);
-  const std::string command = "timeout 30 '" + chromium.string() +
-                              "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                              " --disable-background-networking --disable-component-update --disable-sync"
-                              " --user-data-dir='" + profile.string() + "' --virtual-time-budget=10000 --dump-dom 'file://" +
+  const std::string command = headless(chromium, page, 30) + " --virtual-time-budget=10000 --dump-dom 'file://" +
                               page.string() + "' >'" + dom.string() + "' 2>/dev/null";
   const int rc = std::system(command.c_str());
   EXPECT_EQ(rc, 0) << command;
