@@ -6,6 +6,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# Position-independent code throughout: the static libraries are linked into
+# the Python module (a shared object) as well as the executables.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # A clang build of `common` and the libFuzzer targets only (tests/fuzz, run by scripts/fuzz).
@@ -30,6 +33,13 @@ find_package(TinyGLTF REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(ZLIB REQUIRED)
+# The Python module is built for Debian's python3, whose packages
+# (python3-numpy, python3-pytest) scripts/install-deps installs, not for
+# another python3 that may come first on PATH.
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(pybind11 REQUIRED)
 
 include(cmake/EmbedGlsl.cmake)
 
@@ -43,6 +53,7 @@ add_subdirectory(raytrace)
 add_subdirectory(suite)
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)

@@ -10,7 +10,7 @@
 #include "app/commands.h"
 #include "common/util/frame_range.h"
 #include "common/image/image_io.h"
-#include "common/render/scene_description.h"
+#include "common/render/render_record.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/atomic_file.h"
 #include "common/util/error.h"
@@ -46,12 +46,6 @@ void split_sets(const std::vector<std::string>& sets, std::vector<SceneOverride>
   }
 }
 
-std::string milliseconds(double ms) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", ms);
-  return buf;
-}
-
 // The render's timing and configuration: every pass in ms (the wall clock on
 // both backends, closed by glFinish on the rasterizer: raster.pass_clock), the total, the device, and the
 // image metadata (each technique's configuration string, ray counts).
@@ -63,16 +57,6 @@ nlohmann::json timing_json(const RenderArgs& args, const RenderResult& r) {
   return {{"scene", args.scene},      {"backend", args.backend}, {"width", r.image.width()},
           {"height", r.image.height()}, {"device", r.device},     {"total_ms", r.total_ms},
           {"passes", passes},          {"metadata", metadata}};
-}
-
-std::string pass_list(const RenderResult& r) {
-  std::string s;
-  char buf[96];
-  for (const PassTime& p : r.passes) {
-    std::snprintf(buf, sizeof buf, "%s%s %.1f", s.empty() ? "" : ", ", p.name.c_str(), p.ms);
-    s += buf;
-  }
-  return s;
 }
 
 int run_render(const RenderArgs& args) {
@@ -118,18 +102,9 @@ int run_render(const RenderArgs& args) {
     auto render_frame = [&](Settings s) { return suite::render_with(args.backend, scene, s, {.threads = args.threads}); };
     if (args.warmup && frame <= frames.first) render_frame(settings);  // first-use costs (shader JIT, thread pools) not timed
     RenderResult result = render_frame(settings);
-    Image& image = result.image;
-    image.metadata["backend"] = args.backend;
-    image.metadata["device"] = result.device;
-    image.metadata["scene"] = args.scene;
-    if (frame >= 0) {
-      image.metadata["frame"] = std::to_string(frame);
-      image.metadata["frame_rate"] = std::to_string(frame_rate);  // frames/s: what a preview plays them at
-    }
-    image.metadata["total_ms"] = milliseconds(result.total_ms);
+    record_render(result, args.backend, args.scene, scene, frame, frame_rate);
+    const Image& image = result.image;
     const std::string passes = pass_list(result);
-    image.metadata["passes_ms"] = passes;
-    describe_scene(scene, image);
     for (const std::string& out : outputs_of(frame)) write_image(image, out);
     nlohmann::json timing = timing_json(args, result);
     if (frame >= 0) timing["frame"] = frame;

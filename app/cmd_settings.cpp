@@ -35,13 +35,7 @@ int run_settings(const SettingsArgs& a) {
       if (a.backend.empty() || a.backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
   }
   if (a.json) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& [backend, groups] : backends)
-      for (const SettingGroup& g : groups)
-        for (const SettingSpec& s : g.settings)
-          out.push_back({{"backend", backend}, {"group", g.title}, {"key", s.key}, {"accepts", accepted_values(s)},
-                         {"default", s.fallback}, {"required", s.required}, {"unit", s.unit}, {"doc", s.doc}});
-    std::puts(out.dump(1).c_str());
+    std::puts(suite::settings_listing(a.backend, a.suite).dump(1).c_str());
     return 0;
   }
   for (const auto& [backend, groups] : backends) {

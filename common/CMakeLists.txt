@@ -5,6 +5,7 @@
 # `common` is all of them, for the backends and the app.
 add_library(common_util STATIC
   util/atomic_file.cpp
+  util/cancellation.cpp
   util/frame_range.cpp
   util/interrupt_cleanup.cpp
   util/regular_file.cpp
@@ -66,6 +67,7 @@ target_include_directories(common_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gene
 add_library(common_render STATIC
   render/channels.cpp
   render/scene_description.cpp
+  render/render_record.cpp
   render/supersampling.cpp
 )
 target_include_directories(common_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "common/util/cancellation.h"
 #include "raytrace/float_mode.h"
 
 namespace duo::raytrace {
@@ -48,8 +49,9 @@ void parallel_for_tiles(int width, int height, const std::function<void(const Ti
                     [&](const tbb::blocked_range<int>& range) {
                       ScopedFlushDenormals flush;  // per task, restored after: TBB workers are shared
                       for (int i = range.begin(); i != range.end(); ++i)
-                        render_tile(frame_tile(order(i), width, height));
+                        if (!cancel_requested()) render_tile(frame_tile(order(i), width, height));
                     });
+  throw_if_cancelled();  // the tiles left were skipped: no image
 }
 
 }  // namespace duo::raytrace

@@ -20,6 +20,7 @@ Tile frame_tile(int index, int width, int height);
 
 // Calls render_tile once for every tile, concurrently, in a spread order (not
 // row by row: see render_loop.cpp), and returns when all are done. render_tile runs with flush-to-zero and denormals-are-zero set.
+// A cancelled render (common/util/cancellation.h) skips the tiles left and throws Cancelled.
 void parallel_for_tiles(int width, int height, const std::function<void(const Tile&)>& render_tile);
 
 }  // namespace duo::raytrace

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "common/render/supersampling.h"
+#include "common/util/cancellation.h"
 
 namespace duo::raytrace {
 namespace {
@@ -83,6 +84,7 @@ void render_tile(const FrameSampling& f, const Tile& tile, Image& image, TileCou
   int cx = tile.x0, cy = tile.y0, stratum = 0, j = 0, pixel = 0;
   const std::int64_t total = std::int64_t(pixels) * f.samples_per_pixel;  // up to 2^30: 64 bits
   for (std::int64_t first = 0; first < total; first += kBatch) {
+    if (cancel_requested()) return;  // the render loop then throws: a tile left half-done is never seen
     const int queued = int(std::min<std::int64_t>(kBatch, total - first));
     const Clock::time_point visibility_start = Clock::now();
     for (int i = 0; i < queued; ++i) {

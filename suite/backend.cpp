@@ -2,6 +2,8 @@
 
 #include "common/util/error.h"
 #include "raster/raster_renderer.h"
+#include "raster/raster_settings.h"
+#include "suite/suite_file.h"
 #include "raytrace/integrators/integrator.h"
 #include "raytrace/raytrace_renderer.h"
 
@@ -25,6 +27,24 @@ std::string ray_traced_backends() {
   for (std::size_t i = 0; i < names.size(); ++i)
     s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   return s;
+}
+
+nlohmann::json settings_listing(const std::string& backend, bool suite_fields) {
+  std::vector<std::pair<std::string, std::vector<SettingGroup>>> backends;
+  if (suite_fields) {
+    backends.emplace_back("suite file", suite::suite_fields());
+  } else {
+    if (backend.empty() || backend == "raster") backends.emplace_back("raster", raster::setting_groups());
+    for (const std::string& name : raytrace::integrator_names())
+      if (backend.empty() || backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [name, groups] : backends)
+    for (const SettingGroup& g : groups)
+      for (const SettingSpec& s : g.settings)
+        out.push_back({{"backend", name}, {"group", g.title}, {"key", s.key}, {"accepts", accepted_values(s)},
+                       {"default", s.fallback}, {"required", s.required}, {"unit", s.unit}, {"doc", s.doc}});
+  return out;
 }
 
 RenderResult render_with(const std::string& backend, const Scene& scene, Settings& settings,

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/render/render_result.h"
 #include "common/scene/scene.h"
 #include "common/util/settings.h"
@@ -21,6 +23,11 @@ struct BackendOptions {
   int threads = 0;       // the ray tracer's worker threads, 0 = all cores (the raster's: LP_NUM_THREADS)
   bool progress = true;  // the ray tracer's progress line on a terminal
 };
+
+// Every registered --set setting of `backend` ("": every backend) as the
+// rows of `duorender settings --json`: {backend, group, key, accepts,
+// default, required, unit, doc}; with `suite_fields`, a suite file's fields.
+nlohmann::json settings_listing(const std::string& backend, bool suite_fields = false);
 
 // Renders `scene` with `backend`, reading `settings`; throws InputError for an unknown backend.
 RenderResult render_with(const std::string& backend, const Scene& scene, Settings& settings,
