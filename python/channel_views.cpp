@@ -46,7 +46,7 @@ std::vector<std::string> view_names(const Image& image) {
   return out;
 }
 
-py::array channel_view(py::object owner, Image& image, const std::string& name) {
+py::array channel_view(const py::object& owner, Image& image, const std::string& name) {
   const auto h = py::ssize_t(image.height()), w = py::ssize_t(image.width());
   const auto pixel = py::ssize_t(image.channels().size() * sizeof(float)), row = w * pixel;
   float* base = image.data().data();

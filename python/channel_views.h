@@ -16,7 +16,7 @@
 namespace duo::python {
 
 // Throws InputError naming the channels there are for a name that is none.
-pybind11::array channel_view(pybind11::object owner, Image& image, const std::string& name);
+pybind11::array channel_view(const pybind11::object& owner, Image& image, const std::string& name);
 bool has_view(const Image& image, const std::string& name);
 std::vector<std::string> view_names(const Image& image);  // the groups, then every channel
 

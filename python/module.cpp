@@ -223,7 +223,8 @@ PYBIND11_MODULE(duorender, m) {
   using namespace duo::python;
   m.doc() = "duorender: an OpenGL rasterizer and an Embree ray tracer on one scene, and the numbers between them";
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11's translators are void(*)(std::exception_ptr): taken by value.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
@@ -252,7 +253,7 @@ PYBIND11_MODULE(duorender, m) {
       });
 
   py::class_<PyResult>(m, "Result", "A render: its channels as NumPy views of its memory, its pass times and settings")
-      .def("__getitem__", [](py::object self, const std::string& name) { return channel_view(self, self.cast<PyResult&>().result.image, name); },
+      .def("__getitem__", [](const py::object& self, const std::string& name) { return channel_view(self, self.cast<PyResult&>().result.image, name); },
            py::arg("name"), "A channel (\"depth\", \"visibility.sun\") H×W, or a group (\"beauty\", \"normal\", \"albedo\") H×W×3")
       .def("__contains__", [](const PyResult& r, const std::string& name) { return has_view(r.result.image, name); })
       .def("keys", [](const PyResult& r) { return view_names(r.result.image); })
