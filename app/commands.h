@@ -20,5 +20,6 @@ Subcommand add_scenes_command(CLI::App& app);
 Subcommand add_suite_command(CLI::App& app);
 Subcommand add_info_command(CLI::App& app);
 Subcommand add_settings_command(CLI::App& app);
+Subcommand add_serve_command(CLI::App& app);
 
 }  // namespace duo::app

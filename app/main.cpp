@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   const std::vector<duo::app::Subcommand> commands = {
       duo::app::add_render_command(app), duo::app::add_compare_command(app), duo::app::add_report_command(app),
       duo::app::add_bench_command(app), duo::app::add_scenes_command(app), duo::app::add_suite_command(app),
-      duo::app::add_info_command(app), duo::app::add_settings_command(app)};
+      duo::app::add_info_command(app), duo::app::add_settings_command(app), duo::app::add_serve_command(app)};
   if (const auto unknown = unknown_argument(app, argc, argv)) {
     std::cerr << "duorender: error: " << *unknown << "\n";
     return duo::InputError::exit_code;

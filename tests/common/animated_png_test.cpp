@@ -148,7 +148,12 @@ TEST_F(AnimatedPngInChromium, DecodesEveryFrameWithItsPixelsAndDuration) {
 } catch (e) { document.body.setAttribute("data-decoded", "error " + e); } })();
 </script></body></html>)";
   std::ofstream(dir / "apng.html") << page;
-  const std::string dom = test::dump_dom_in_chromium(chromium, dir / "apng.html");
+  // The decoder works off the page's thread, which virtual time does not wait
+  // for: on a loaded machine the DOM can be dumped before it answers, so a
+  // dump without the answer is taken again (a wrong answer is not).
+  std::string dom;
+  for (int attempt = 0; attempt < 5 && dom.find("data-decoded=") == std::string::npos; ++attempt)
+    dom = test::dump_dom_in_chromium(chromium, dir / "apng.html");
   EXPECT_NE(dom.find("data-decoded=\"3 true " + expected + "\""), std::string::npos) << dom.substr(0, 300);
 }
 
