@@ -33,6 +33,7 @@ add_library(raster STATIC
   frustum_fit.cpp
   render_device.cpp
   scene_gpu.cpp
+  uploaded_scene.cpp
   material_maps.cpp
   supersampling_options.cpp
   ao/ao_options.cpp

@@ -27,6 +27,7 @@
 #include "raster/gl/framebuffer.h"
 #include "raster/gl/target_cache.h"
 #include "raster/shadow/shadow_presets.h"
+#include "raster/uploaded_scene.h"
 
 namespace duo::raster {
 namespace {
@@ -125,7 +126,8 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
   gl::target_cache::begin_frame();  // the previous frame's targets are taken back by this one
   errors.check();  // an error left from before this frame is reported under its own pass's name
   errors.set_pass("upload");  // checked when the first pass starts, as each setup step is
-  const GpuScene gpu_scene(scene, anisotropy);
+  bool upload_reused = false;  // the last frame's buffers serve this one's meshes and materials
+  const GpuScene& gpu_scene = device.kept<UploadedScene>().get(scene, anisotropy, upload_reused);
   const Bounds3 bounds = scene.bounds();
 
   gl::PassTimer timer(pass_clock);
@@ -158,6 +160,7 @@ RenderResult render(const Scene& world_scene, Settings& settings) {
     result.image.metadata["raster.shadow_preset"] = std::string(preset->note);
   result.image.metadata["raster.aa"] = supersampling.to_string();
   result.image.metadata["raster.depth"] = camera_depth.to_string();
+  result.image.metadata["raster.upload"] = upload_reused ? "reused" : "uploaded";
   result.image.metadata["raster.degenerate_triangles"] = std::to_string(gpu_scene.zero_area_triangles());
   if (!gbuffer.sample_positions.empty()) result.image.metadata["raster.msaa_positions"] = gbuffer.sample_positions;
   if (ao_options.enabled()) result.image.metadata["raster.ao"] = ao_options.to_string();

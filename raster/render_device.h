@@ -49,6 +49,14 @@ class RenderDevice {
     return *static_cast<const P*>(slot.get());
   }
 
+  // State kept between frames (raster/uploaded_scene.h), made on first use;
+  // only inside a Session.
+  template <class S>
+  S& kept() {
+    std::shared_ptr<void>& slot = passes_[std::type_index(typeid(S))];
+    if (!slot) slot = std::make_shared<S>();
+    return *static_cast<S*>(slot.get());
+  }
   ~RenderDevice();
 
  private:

@@ -2,6 +2,7 @@
 # (llvmpipe here), so the whole suite runs in a few seconds.
 add_executable(raster_tests
   baked_ao_test.cpp
+  uploaded_scene_test.cpp
   cascade_render_test.cpp
   cascades_test.cpp
   context_test.cpp
@@ -34,5 +35,5 @@ add_executable(raster_tests
 target_link_libraries(raster_tests PRIVATE raster test_support GTest::gtest_main)
 # The moment tests build probe shaders from the embedded GLSL (raster_shaders.h).
 target_include_directories(raster_tests PRIVATE ${PROJECT_BINARY_DIR}/raster/generated)
-target_compile_definitions(raster_tests PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(raster_tests PRIVATE DUO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DUO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(raster_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
