@@ -31,6 +31,17 @@ GpuMaterial gpu_material(const Material& material) {
           glm::vec4(0.0f, 0.0f, material.emissive_map ? 1.0f : 0.0f, 0.0f)};
 }
 
+std::vector<GpuMaterial> gpu_materials(const Scene& scene) {
+  std::vector<GpuMaterial> materials;
+  for (const Material& m : scene.materials) materials.push_back(gpu_material(m));
+  // A one-sided area light's quad emits only on its normals' side (the quad's
+  // material is its own: common/scene/area_light.h).
+  for (const Light& light : scene.lights)
+    if (light.type == LightType::Area && !light.two_sided && light.mesh >= 0)
+      materials[scene.meshes[std::size_t(light.mesh)].material].emission.a = 1.0f;
+  return materials;
+}
+
 GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotropy) {
   std::vector<GpuVertex> vertices;
   std::vector<GpuTextureFrame> frames;  // with maps only
@@ -58,16 +69,9 @@ GpuScene::GpuScene(const Scene& scene, float anisotropy) : maps_(scene, anisotro
       zero_area_triangles_ += zero_area(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]);
     }
   }
-  std::vector<GpuMaterial> materials;
-  for (const Material& m : scene.materials) {
-    materials.push_back(gpu_material(m));
+  std::vector<GpuMaterial> materials = gpu_materials(scene);
+  for (const Material& m : scene.materials)
     surface_words_ = surface_words_ || m.type == MaterialType::MetallicRoughness || m.emissive_map;
-  }
-  // A one-sided area light's quad emits only on its normals' side (the quad's
-  // material is its own: common/scene/area_light.h).
-  for (const Light& light : scene.lights)
-    if (light.type == LightType::Area && !light.two_sided && light.mesh >= 0)
-      materials[scene.meshes[std::size_t(light.mesh)].material].emission.a = 1.0f;
   if (materials.empty()) materials.push_back({});  // a zero-size buffer cannot be bound
 
   index_count_ = GLsizei(indices.size());

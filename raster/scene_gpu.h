@@ -38,6 +38,9 @@ struct GpuMaterial {
 };
 
 GpuMaterial gpu_material(const Material& material);
+// The scene's material table as the buffer holds it: each material's, a
+// one-sided area light's quad marked as emitting on its normals' side only.
+std::vector<GpuMaterial> gpu_materials(const Scene& scene);
 
 class GpuScene {
  public:

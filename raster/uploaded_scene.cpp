@@ -23,11 +23,8 @@ bool UploadedScene::matches(const Scene& scene, float anisotropy) const {
     return false;
   for (std::size_t i = 0; i < meshes_.size(); ++i)
     if (!same_mesh(scene.meshes[i], meshes_[i])) return false;
-  for (std::size_t i = 0; i < materials_.size(); ++i) {
-    const GpuMaterial m = gpu_material(scene.materials[i]);
-    if (std::memcmp(&m, &materials_[i], sizeof m) != 0) return false;
-  }
-  return true;
+  const std::vector<GpuMaterial> materials = gpu_materials(scene);
+  return std::memcmp(materials.data(), materials_.data(), materials.size() * sizeof(GpuMaterial)) == 0;
 }
 
 const GpuScene& UploadedScene::get(const Scene& scene, float anisotropy, bool& reused) {
@@ -42,7 +39,7 @@ const GpuScene& UploadedScene::get(const Scene& scene, float anisotropy, bool& r
   anisotropy_ = -1.0f;  // not kept: matches nothing
   if (!has_maps(scene) && vertices <= kMaxKeptVertices) {
     meshes_ = scene.meshes;
-    for (const Material& m : scene.materials) materials_.push_back(gpu_material(m));
+    materials_ = gpu_materials(scene);
     anisotropy_ = anisotropy;
   }
   return *gpu_;

@@ -95,7 +95,7 @@ Json spec_json(const SettingSpec& s) {
 
 }  // namespace
 
-Explorer::Explorer(const fs::path& folder_or_scene) {
+Explorer::Explorer(const fs::path& folder_or_scene) : saves_root_(fs::current_path() / "explorer-saves") {
   if (fs::is_regular_file(folder_or_scene)) {
     folder_ = fs::canonical(folder_or_scene).parent_path();
     first_scene_ = folder_or_scene.filename().string();
@@ -248,7 +248,7 @@ fs::path Explorer::save() {
   const std::lock_guard<std::mutex> lock(render_);
   if (!last_) throw InputError("save: there is no view yet");
   fs::path dir;
-  do dir = folder_ / "explorer-saves" / std::to_string(++saves_);
+  do dir = saves_root_ / std::to_string(++saves_);
   while (fs::exists(dir));
   fs::create_directories(dir);
   write_image(last_->raster, dir / "raster.exr");

@@ -50,13 +50,15 @@ class Explorer {
   nlohmann::json controls(const std::string& scene) const;
   // Throws InputError for an unknown scene or a bad setting (the CLI's words).
   ViewResult view(const ViewRequest& request);
-  // Writes the last view's pair and compare.json to folder()/explorer-saves/<n>/; returns that folder.
+  // Writes the last view's pair and compare.json to explorer-saves/<n>/ in the
+  // directory the explorer started in (never into the served folder); returns it.
   std::filesystem::path save();
 
  private:
   std::filesystem::path resolve(const std::string& id) const;
 
   std::filesystem::path folder_;
+  std::filesystem::path saves_root_;  // <working directory>/explorer-saves
   std::string first_scene_;  // a scene file given instead of a folder
   std::atomic<std::uint64_t> generation_{0};
   std::mutex render_;  // one view at a time

@@ -4,7 +4,7 @@
 //   GET  /api/scenes         Explorer::scenes
 //   GET  /api/controls?scene=ID
 //   POST /api/view           {scene, set: {KEY: VALUE}, orbit_deg, show} → the view (409: superseded)
-//   POST /api/save           → {folder}
+//   POST /api/save           → {folder}: the last view saved (Explorer::save)
 //   GET  /files/NAME         a regular file of the served folder (safe_file)
 // It listens on 127.0.0.1 unless another address is asked for with
 // allow_remote; every request body is at most kMaxRequestBytes; SIGINT and

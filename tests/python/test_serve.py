@@ -18,9 +18,9 @@ CLI = os.environ.get("DUORENDER_CLI", str(ROOT / "build" / "app" / "duorender"))
 
 
 class Server:
-    def __init__(self, *args):
+    def __init__(self, *args, cwd=None):
         self.process = subprocess.Popen([CLI, "serve", *map(str, args), "--port", "0"], stdout=subprocess.PIPE,
-                                        stderr=subprocess.PIPE, text=True)
+                                        stderr=subprocess.PIPE, text=True, cwd=cwd)
         line = self.process.stdout.readline()
         assert "http://127.0.0.1:" in line, line + self.process.stderr.read()
         self.port = int(line.split("http://127.0.0.1:")[1].split("/")[0])
@@ -38,8 +38,8 @@ class Server:
 
 
 @pytest.fixture
-def server():
-    s = Server(SCENES)
+def server(tmp_path):
+    s = Server(SCENES, cwd=tmp_path)
     yield s
     if s.process.poll() is None:
         s.stop()
@@ -57,6 +57,20 @@ def test_requests_outside_the_folder_and_oversized_ones_are_refused(server, tmp_
     status, body = server.request("POST", "/api/view", body=json.dumps(
         {"scene": "acne-grazing.json", "set": {"shadow.resolution": -1}}))
     assert status == 400 and b"shadow.resolution" in body, "the CLI's words for a bad setting"
+
+
+def test_save_writes_the_last_view_where_the_explorer_started(server, tmp_path):
+    assert server.request("POST", "/api/save")[0] == 400, "no view yet"
+    status, _ = server.request("POST", "/api/view", body=json.dumps(
+        {"scene": "acne-grazing.json", "set": {"camera.width": 64, "camera.height": 48}}))
+    assert status == 200
+    status, body = server.request("POST", "/api/save")
+    assert status == 200
+    folder = pathlib.Path(json.loads(body)["folder"])
+    assert folder.parent == tmp_path / "explorer-saves"
+    assert {p.name for p in folder.iterdir()} == {"raster.exr", "reference.exr", "compare.json"}
+    assert "shadow" in json.loads((folder / "compare.json").read_text())
+    assert not (SCENES / "explorer-saves").exists(), "nothing is written into the served folder"
 
 
 def test_a_link_out_of_the_folder_is_not_followed(tmp_path):
