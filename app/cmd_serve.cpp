@@ -22,18 +22,19 @@ int run_serve(const ServeArgs& a) {
   serve::Explorer explorer(a.folder);
   // SIGINT and SIGTERM are taken by one thread that stops the server, so
   // every request in flight ends before the process does; blocked here, before
-  // any other thread exists, so that no other thread takes them.
+  // any other thread exists, so that no other thread takes them. SIGUSR1
+  // ends that thread when the server never ran.
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGINT);
   sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGUSR1);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   std::thread stopper([&] {
     int signal = 0;
     sigwait(&stop_signals, &signal);
     serve::stop_serving();
   });
-  int status = 0;
   try {
     serve::serve(explorer, a.options, [&](int port) {
       std::printf("duorender serve: http://%s:%d/ serving %s (Ctrl-C to stop)\n", a.options.bind.c_str(), port,
@@ -41,13 +42,13 @@ int run_serve(const ServeArgs& a) {
       std::fflush(stdout);
     });
   } catch (...) {
-    pthread_kill(stopper.native_handle(), SIGTERM);  // the server never ran: end the stopper too
+    pthread_kill(stopper.native_handle(), SIGUSR1);  // the server never ran: end the stopper too
     stopper.join();
     throw;
   }
   stopper.join();
   std::printf("duorender serve: stopped\n");
-  return status;
+  return 0;
 }
 
 }  // namespace

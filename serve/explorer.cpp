@@ -133,7 +133,7 @@ fs::path Explorer::resolve(const std::string& id) const {
   if (name.empty() || name.find_first_of("/\\") != std::string::npos || name == "." || name == ".." ||
       fs::path(name).extension() != ".json")
     throw InputError("scene '" + id + "': not a scene of this explorer");
-  const fs::path file = (bundled ? fs::path(DUO_SCENES_DIR) : folder_) / name;
+  fs::path file = (bundled ? fs::path(DUO_SCENES_DIR) : folder_) / name;
   if (!fs::is_regular_file(fs::symlink_status(file))) throw InputError("scene '" + id + "': no such scene file");
   return file;
 }
