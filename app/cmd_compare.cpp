@@ -15,9 +15,7 @@
 #include "common/metrics/comparison.h"
 #include "common/report/animated_png.h"
 #include "common/report/sequence_comparison.h"
-#include "common/report/colormap.h"
 #include "common/report/html_report.h"
-#include "common/report/png_codec.h"
 #include "common/report/comparison_page.h"
 #include "common/report/comparison_report.h"
 #include "common/report/thresholds.h"
@@ -103,12 +101,7 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
   for (const Threshold& th : thresholds)
     if (std::string failure = th.check(json); !failure.empty()) failures.push_back(std::move(failure));
   if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
-  float most = 0.0f;
-  for (float v : t.on_screen.instability_map) most = std::max(most, v);
-  if (!args.heatmap.empty()) {
-    const std::vector<std::uint8_t> png = encode_png(magma_image(t.on_screen.instability_map, t.width, t.height, std::max(most, 1e-6f)));
-    write_text_atomically(args.heatmap, {reinterpret_cast<const char*>(png.data()), png.size()});
-  }
+  if (!args.heatmap.empty()) write_bytes_atomically(args.heatmap, instability_png(t.on_screen.instability_map, t.width, t.height));
   if (!args.html.empty()) {
     ReportPage page;
     page.title = "sequence: " + args.test + " against " + args.reference;
@@ -117,28 +110,29 @@ int run_compare_frames(const CompareArgs& args, const std::vector<Threshold>& th
     for (const auto& [reference, test] : kept) sequence.reference.push_back(&reference), sequence.test.push_back(&test);
     page.reference = {"reference, frame " + std::to_string(last), sequence.reference.back()};
     page.test = {"test, frame " + std::to_string(last), sequence.test.back()};
-    // Played at the animation's rate (render --frames records it), else 8 frames/s.
-    const double fps = frame_rate > 0.0 && frame_rate <= 1000.0 ? frame_rate : 8.0;
+    // Played at the animation's rate (render --frames records it).
+    const double fps = frame_rate > 0.0 && frame_rate <= 1000.0 ? frame_rate : kPreviewFallbackFps;
     sequence.reference_preview = encode_animated_png(played_reference, fps);
     sequence.test_preview = encode_animated_png(played_test, fps);
     page.sequence = sequence;
     page.heatmaps.push_back({"temporal instability (|Δ test − Δ reference| per pixel, its mean over the steps)",
-                             t.on_screen.instability_map, t.width, t.height, std::max(most, 1e-6f)});
+                             t.on_screen.instability_map, t.width, t.height,
+                             instability_scale(t.on_screen.instability_map)});
     page.definitions = temporal_definitions();
     write_text_atomically(args.html, html_report(page));
   }
-  const TemporalMeasures& screen = t.on_screen;
-  std::printf("temporal: instability %.6g over %d frame steps", screen.instability, t.steps);
-  if (screen.ao_instability) std::printf(", ao instability %.6g", *screen.ao_instability);
-  for (const auto& [light, rate] : screen.flip_rate)
-    std::printf(", shadow %s flip rate %.4f %% (missed %.4f %%)", light.c_str(), 100.0 * rate,
-                100.0 * screen.missed_flip_rate.at(light));
-  if (t.reprojected) {
-    std::printf("; reprojected (%.1f %% judged): instability %.6g", 100.0 * t.reprojected->judged, t.reprojected->instability);
-    if (t.reprojected->ao_instability) std::printf(", ao instability %.6g", *t.reprojected->ao_instability);
-    for (const auto& [light, rate] : t.reprojected->flip_rate)
+  const auto print = [](const TemporalMeasures& m, const std::string& after_instability) {
+    std::printf("instability %.6g%s", m.instability, after_instability.c_str());
+    if (m.ao_instability) std::printf(", ao instability %.6g", *m.ao_instability);
+    for (const auto& [light, rate] : m.flip_rate)
       std::printf(", shadow %s flip rate %.4f %% (missed %.4f %%)", light.c_str(), 100.0 * rate,
-                  100.0 * t.reprojected->missed_flip_rate.at(light));
+                  100.0 * m.missed_flip_rate.at(light));
+  };
+  std::printf("temporal: ");
+  print(t.on_screen, " over " + std::to_string(t.steps) + " frame steps");
+  if (t.reprojected) {
+    std::printf("; reprojected (%.1f %% judged): ", 100.0 * t.reprojected->judged);
+    print(*t.reprojected, "");
   }
   std::printf("\n");
   for (const std::string& failure : failures) std::cout << failure << "\n";
@@ -166,10 +160,7 @@ int run_compare(const CompareArgs& args) {
   for (const Threshold& t : thresholds)
     if (std::string failure = t.check(json); !failure.empty()) failures.push_back(std::move(failure));
   if (!args.json.empty()) write_text_atomically(args.json, json.dump(2) + "\n");
-  if (!args.heatmap.empty()) {
-    const std::vector<std::uint8_t> png = flip_heatmap_png(c);
-    write_text_atomically(args.heatmap, {reinterpret_cast<const char*>(png.data()), png.size()});
-  }
+  if (!args.heatmap.empty()) write_bytes_atomically(args.heatmap, flip_heatmap_png(c));
   if (!args.html.empty()) write_text_atomically(args.html, html_report(comparison_page(c, json, reference, test)));
   std::cout << comparison_summary(c, reference, test);
 

@@ -6,15 +6,9 @@
 #include <cstdio>
 #include <memory>
 
-#include <nlohmann/json.hpp>
-
 #include "app/commands.h"
 #include "common/util/error.h"
-#include "raster/raster_settings.h"
-#include "raytrace/integrators/integrator.h"
-#include "raytrace/raytrace_renderer.h"
 #include "suite/backend.h"
-#include "suite/suite_file.h"
 
 namespace duo::app {
 namespace {
@@ -26,19 +20,11 @@ struct SettingsArgs {
 };
 
 int run_settings(const SettingsArgs& a) {
-  std::vector<std::pair<std::string, std::vector<SettingGroup>>> backends;
-  if (a.suite) {
-    backends.emplace_back("suite file", suite::suite_fields());
-  } else {
-    if (a.backend.empty() || a.backend == "raster") backends.emplace_back("raster", raster::setting_groups());
-    for (const std::string& name : raytrace::integrator_names())
-      if (a.backend.empty() || a.backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
-  }
   if (a.json) {
     std::puts(suite::settings_listing(a.backend, a.suite).dump(1).c_str());
     return 0;
   }
-  for (const auto& [backend, groups] : backends) {
+  for (const auto& [backend, groups] : suite::setting_groups_of(a.backend, a.suite)) {
     std::printf(a.suite ? "== %s ==\n" : "== backend %s ==\n", backend.c_str());
     for (const SettingGroup& g : groups) {
       std::printf("%s: %s\n", g.title.c_str(), g.summary.c_str());

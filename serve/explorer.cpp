@@ -22,10 +22,6 @@
 #include "suite/backend.h"
 #include "suite/scene_hash.h"
 
-#ifndef DUO_SCENES_DIR
-#define DUO_SCENES_DIR "scenes"
-#endif
-
 namespace duo::serve {
 namespace {
 
@@ -43,8 +39,6 @@ std::vector<fs::path> scene_files(const fs::path& dir) {
   std::sort(files.begin(), files.end());
   return files;
 }
-
-std::string data_uri(const Rgb8Image& image) { return "data:image/png;base64," + base64_encode(encode_png(image)); }
 
 // A channel in [0, 1] as grey (a light's visibility).
 Rgb8Image grey(const Image& image, const std::string& channel) {
@@ -213,7 +207,9 @@ ViewResult Explorer::view(const ViewRequest& request) {
     const Image& reference = references_.back().second;
 
     // The numbers the page shows: FLIP and the shadow analysis, nothing else computed.
-    const Comparison c = compare_images(reference, raster.image, {.metrics = MetricSelection::parse("flip,shadow")});
+    CompareOptions shown_metrics;
+    shown_metrics.metrics = MetricSelection::parse("flip,shadow");
+    const Comparison c = compare_images(reference, raster.image, shown_metrics);
     Json comparison = comparison_json(c, reference, raster.image);
     Json numbers = {{"flip", comparison["beauty"].value("flip", 0.0)}};
     if (comparison.contains("shadow"))
@@ -228,8 +224,8 @@ ViewResult Explorer::view(const ViewRequest& request) {
       if (is_scene_key(k)) reference_command += " --set " + quoted(k + "=" + set_text(v));
     const std::vector<std::uint8_t> flip = flip_heatmap_png(c);
     ViewResult out;
-    out.json = {{"raster", data_uri(shown(raster.image, request.show))},
-                {"reference", data_uri(shown(reference, request.show))},
+    out.json = {{"raster", png_data_uri(shown(raster.image, request.show))},
+                {"reference", png_data_uri(shown(reference, request.show))},
                 {"flip", "data:image/png;base64," + base64_encode(flip)},
                 {"numbers", numbers},
                 {"costs", {{"raster_ms", raster_ms}, {"reference_ms", reference_ms}, {"reference_cached", hit}}},

@@ -29,17 +29,22 @@ std::string ray_traced_backends() {
   return s;
 }
 
-nlohmann::json settings_listing(const std::string& backend, bool suite_fields) {
+std::vector<std::pair<std::string, std::vector<SettingGroup>>> setting_groups_of(const std::string& backend,
+                                                                                  bool suite_fields) {
   std::vector<std::pair<std::string, std::vector<SettingGroup>>> backends;
   if (suite_fields) {
     backends.emplace_back("suite file", suite::suite_fields());
-  } else {
-    if (backend.empty() || backend == "raster") backends.emplace_back("raster", raster::setting_groups());
-    for (const std::string& name : raytrace::integrator_names())
-      if (backend.empty() || backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
+    return backends;
   }
+  if (backend.empty() || backend == "raster") backends.emplace_back("raster", raster::setting_groups());
+  for (const std::string& name : raytrace::integrator_names())
+    if (backend.empty() || backend == name) backends.emplace_back(name, raytrace::setting_groups(name));
+  return backends;
+}
+
+nlohmann::json settings_listing(const std::string& backend, bool suite_fields) {
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& [name, groups] : backends)
+  for (const auto& [name, groups] : setting_groups_of(backend, suite_fields))
     for (const SettingGroup& g : groups)
       for (const SettingSpec& s : g.settings)
         out.push_back({{"backend", name}, {"group", g.title}, {"key", s.key}, {"accepts", accepted_values(s)},

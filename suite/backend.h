@@ -9,6 +9,7 @@
 
 #include "common/render/render_result.h"
 #include "common/scene/scene.h"
+#include "common/util/setting_spec.h"
 #include "common/util/settings.h"
 
 namespace duo::suite {
@@ -24,9 +25,13 @@ struct BackendOptions {
   bool progress = true;  // the ray tracer's progress line on a terminal
 };
 
-// Every registered --set setting of `backend` ("": every backend) as the
-// rows of `duorender settings --json`: {backend, group, key, accepts,
-// default, required, unit, doc}; with `suite_fields`, a suite file's fields.
+// The registered --set settings of `backend` ("": every backend, in
+// backend_names() order), by backend and group; with `suite_fields`, a suite
+// file's fields instead.
+std::vector<std::pair<std::string, std::vector<SettingGroup>>> setting_groups_of(const std::string& backend,
+                                                                                  bool suite_fields = false);
+// The same as the rows of `duorender settings --json`: {backend, group, key,
+// accepts, default, required, unit, doc}.
 nlohmann::json settings_listing(const std::string& backend, bool suite_fields = false);
 
 // Renders `scene` with `backend`, reading `settings`; throws InputError for an unknown backend.

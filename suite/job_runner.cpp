@@ -11,7 +11,6 @@
 #include "common/metrics/comparison.h"
 #include "common/render/scene_description.h"
 #include "common/report/animated_png.h"
-#include "common/report/colormap.h"
 #include "common/report/comparison_report.h"
 #include "common/report/png_codec.h"
 #include "common/report/sequence_comparison.h"
@@ -62,9 +61,20 @@ fs::path reference_image(const RunDirectory& dir, const std::string& id, int fra
 // A sequence's preview: the animated PNG of its frames at the scene's rate.
 void write_preview(const std::vector<Rgb8Image>& frames, const Job& job, const fs::path& png) {
   const double fps = scene_frame_rate(job.scene_file);
-  const std::vector<std::uint8_t> bytes = encode_animated_png(frames, fps > 0.0 ? std::min(fps, 1000.0) : 24.0);
-  write_text_atomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_bytes_atomically(png, encode_animated_png(frames, fps > 0.0 ? std::min(fps, 1000.0) : kPreviewFallbackFps));
 }
+
+// Each pass's time summed over a job's frames, in the order the passes first ran.
+struct PassSums {
+  std::vector<std::pair<std::string, double>> sums;
+  void add(const std::vector<PassTime>& passes) {
+    for (const PassTime& p : passes) {
+      auto it = std::find_if(sums.begin(), sums.end(), [&](const auto& s) { return s.first == p.name; });
+      if (it == sums.end()) sums.emplace_back(p.name, p.ms);
+      else it->second += p.ms;
+    }
+  }
+};
 
 SuiteRecord base_record(const Manifest& m, const Job& job) {
   SuiteRecord r;
@@ -129,8 +139,7 @@ SuiteRecord run_reference(const Manifest& m, const Job& job, const RunDirectory&
     fs::create_directories(dir.cache);
     // A sequence's time is its mean frame's, as its tests' costs are.
     double total = 0.0;
-    std::map<std::string, double> pass_sums;
-    std::vector<std::string> pass_order;
+    PassSums passes;
     std::vector<Rgb8Image> preview;
     for (int frame : frames) {
       const Scene scene = load_job_scene(job, frame);
@@ -140,16 +149,13 @@ SuiteRecord run_reference(const Manifest& m, const Job& job, const RunDirectory&
       if (job.sequence()) preview.push_back(tonemapped_beauty(result.image));
       else write_image(result.image, png);
       total += result.total_ms;
-      for (const PassTime& p : result.passes) {
-        if (!pass_sums.count(p.name)) pass_order.push_back(p.name);
-        pass_sums[p.name] += p.ms;
-      }
+      passes.add(result.passes);
       r.device = result.device;
     }
     if (job.sequence()) write_preview(preview, job, png);
     const double n = double(frames.size());
     r.total_ms = r.cost_ms = {total / n, total / n, total / n};
-    for (const std::string& name : pass_order) r.passes.push_back({name, {pass_sums[name] / n, pass_sums[name] / n, pass_sums[name] / n}});
+    for (const auto& [name, ms] : passes.sums) r.passes.push_back({name, {ms / n, ms / n, ms / n}});
   }
   // Records name files inside their run directory only (run_files.h): a shared
   // cache elsewhere lends the run a copy of the PNG, which the report shows.
@@ -193,8 +199,7 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
     return std::none_of(excluded.begin(), excluded.end(), [&](const std::regex& e) { return std::regex_search(pass, e); });
   };
   std::vector<double> costs, totals;
-  std::map<std::string, std::vector<double>> pass_times;
-  std::vector<std::string> pass_order;
+  std::vector<std::pair<std::string, std::vector<double>>> pass_times;  // each pass's mean frame per run, first-run order
   // The last run's images, judged as they come: a sequence holds one frame pair at a time.
   Image still;
   SequenceComparison sequence;
@@ -206,14 +211,12 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   for (int run = 0; run < job.repeats; ++run) {
     // Each run renders every frame; its times are the mean frame's.
     double cost = 0.0, total = 0.0;
-    std::map<std::string, double> run_passes;
+    PassSums run_passes;
     for (int frame : frames) {
       RenderResult result = render_once(job, load_job_scene(job, frame));
-      for (const PassTime& p : result.passes) {
-        if (!pass_times.count(p.name)) pass_order.push_back(p.name);
-        run_passes[p.name] += p.ms;
+      run_passes.add(result.passes);
+      for (const PassTime& p : result.passes)
         if (counted(p.name)) cost += p.ms;
-      }
       total += result.total_ms;
       r.device = result.device;
       if (const auto clock = result.image.metadata.find("raster.pass_clock"); clock != result.image.metadata.end())
@@ -235,25 +238,25 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
     const double n = double(frames.size());
     costs.push_back(cost / n);
     totals.push_back(total / n);
-    for (const auto& [name, ms] : run_passes) pass_times[name].push_back(ms / n);
+    for (const auto& pass : run_passes.sums) {
+      auto it = std::find_if(pass_times.begin(), pass_times.end(), [&](const auto& t) { return t.first == pass.first; });
+      if (it == pass_times.end()) it = pass_times.insert(pass_times.end(), {pass.first, {}});
+      it->second.push_back(pass.second / n);
+    }
   }
   r.repeats = job.repeats;
   r.cost_ms = spread_of(costs);
   r.total_ms = spread_of(totals);
-  for (const std::string& name : pass_order) r.passes.push_back({name, spread_of(pass_times[name])});
+  for (const auto& [name, runs] : pass_times) r.passes.push_back({name, spread_of(runs)});
 
   Judged judged;
   if (job.sequence()) {
     judged.comparison = sequence.json();
-    // The map of the study's error: the AO's or the beauty's instability, reprojected or on screen.
+    const std::string key = instability_map_key(job.effect, job.error_metric);
     const TemporalResult t = sequence.temporal();
-    const bool reprojected = job.error_metric.find("reprojected") != std::string::npos && t.reprojected;
-    const TemporalMeasures& measures = reprojected ? *t.reprojected : t.on_screen;
-    const std::vector<float>& map = job.effect == "ao" && !measures.ao_instability_map.empty() ? measures.ao_instability_map
-                                                                                             : measures.instability_map;
-    float most = 1e-6f;
-    for (float v : map) most = std::max(most, v);
-    judged.heatmap = encode_png(magma_image(map, t.width, t.height, most));
+    const TemporalMeasures& measures = key.find(".reprojected.") != std::string::npos && t.reprojected ? *t.reprojected : t.on_screen;
+    const bool ao = key.ends_with("ao_instability") && !measures.ao_instability_map.empty();
+    judged.heatmap = instability_png(ao ? measures.ao_instability_map : measures.instability_map, t.width, t.height);
   } else {
     const Image reference = read_image(reference_image(dir, job.reference_id, -1));
     const Comparison c = compare_images(reference, still);
@@ -274,8 +277,7 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
   if (job.sequence()) write_preview(preview, job, png);
   else write_image(still, png);
   // The heat map against the reference, which the report shows beside the image.
-  write_text_atomically(flip_heatmap_path(png),
-                        std::string_view(reinterpret_cast<const char*>(judged.heatmap.data()), judged.heatmap.size()));
+  write_bytes_atomically(flip_heatmap_path(png), judged.heatmap);
   record_output(r, dir, png);
   record_output(r, dir, flip_heatmap_path(png));
   r.image = fs::relative(png, dir.root).generic_string();
@@ -283,6 +285,11 @@ SuiteRecord run_test(const Manifest& m, const Job& job, const RunDirectory& dir)
 }
 
 }  // namespace
+
+std::string instability_map_key(const std::string& effect, const std::string& error_metric) {
+  const bool reprojected = error_metric.find("reprojected") != std::string::npos;
+  return std::string("temporal.") + (reprojected ? "reprojected." : "") + (effect == "ao" ? "ao_instability" : "instability");
+}
 
 std::map<std::string, double> flatten_metrics(const Json& comparison) {
   Json j = comparison;

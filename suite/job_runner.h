@@ -42,6 +42,11 @@ inline std::filesystem::path flip_heatmap_path(const std::filesystem::path& imag
   return std::filesystem::path(image).replace_extension(".flip.png");
 }
 
+// A sequence job's heat map (at flip_heatmap_path): the instability its
+// study is judged by, the AO's in an AO study and the reprojected one when its
+// error is: "temporal[.reprojected].[ao_]instability".
+std::string instability_map_key(const std::string& effect, const std::string& error_metric);
+
 // The compare.json numbers as "a.b.c" keys (arrays, definitions and the
 // images' metadata left out; nulls dropped).
 std::map<std::string, double> flatten_metrics(const nlohmann::json& comparison);

@@ -103,12 +103,8 @@ std::string pictures(const GroupAnalysis& a, const SuiteReportInput& in) {
          " &middot; error " + num(p.error) + "</figcaption></figure>\n";
     if (r.image.empty()) continue;
     if (r.frames > 0) {
-      // A sequence's image is its animated preview, its heat map the instability the job runner
-      // mapped: the AO's in an AO study, reprojected when the study's error is.
-      const bool ao = r.effect == "ao" && r.metrics.count("temporal.ao_instability");
-      const bool reprojected = r.error_metric.find("reprojected") != std::string::npos &&
-                               r.metrics.count("temporal.reprojected.instability");
-      const std::string key = std::string("temporal.") + (reprojected ? "reprojected." : "") + (ao ? "ao_instability" : "instability");
+      // A sequence's image is its animated preview, its heat map an instability's (job_runner.h).
+      const std::string key = instability_map_key(r.effect, r.error_metric);
       const auto instability = r.metrics.find(key);
       s += "<figure class=\"heatmap\">" +
            png_html(r, flip_heatmap_path(r.image).generic_string(), "temporal instability of " + r.label, in.run_dir) +

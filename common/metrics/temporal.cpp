@@ -13,45 +13,47 @@ namespace {
 // over one pixel, far below a jump between surfaces.
 constexpr float kDepthTolerance = 0.01f;
 
+// Channel c of every pixel, row 0 at the top.
+std::vector<float> plane(const Image& image, int c) {
+  std::vector<float> out(std::size_t(image.width()) * std::size_t(image.height()));
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) out[std::size_t(y) * std::size_t(image.width()) + std::size_t(x)] = image.at(x, y, c);
+  return out;
+}
+
 }  // namespace
+
+double TemporalAccumulator::Tap::read(const std::vector<float>& v, std::size_t width) const {
+  const auto q = std::size_t(first);
+  if (fx == 0.0f && fy == 0.0f) return double(v[q]);
+  const double top = (1.0 - fx) * v[q] + fx * v[q + 1];
+  const double bottom = (1.0 - fx) * v[q + width] + fx * v[q + width + 1];
+  return (1.0 - fy) * top + fy * bottom;
+}
 
 TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image, bool reference) const {
   const std::size_t n = std::size_t(image.width()) * std::size_t(image.height());
   Frame f;
+  const std::vector<float> r = plane(image, image.channel("R")), g = plane(image, image.channel("G")),
+                           b = plane(image, image.channel("B"));
   f.luminance.resize(n);
+  for (std::size_t p = 0; p < n; ++p) f.luminance[p] = 0.2126f * r[p] + 0.7152f * g[p] + 0.0722f * b[p];
   f.geometry.assign(n, 1);
-  const int r = image.channel("R"), g = image.channel("G"), b = image.channel("B");
-  const int id = image.find_channel("objectid");
-  const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(image.width()) + std::size_t(x); };
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const std::size_t p = index(x, y);
-      f.luminance[p] = 0.2126f * image.at(x, y, r) + 0.7152f * image.at(x, y, g) + 0.0722f * image.at(x, y, b);
-      if (id >= 0) f.geometry[p] = image.at(x, y, id) > 0.0f;
-    }
-  if (ao_) {
-    const int ao = image.channel("ao");
-    f.ao.resize(n);
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) f.ao[index(x, y)] = image.at(x, y, ao);
+  if (const int id = image.find_channel("objectid"); id >= 0) {
+    const std::vector<float> ids = plane(image, id);
+    for (std::size_t p = 0; p < n; ++p) f.geometry[p] = ids[p] > 0.0f;
   }
-  for (const std::string& light : lights_) {
-    const int v = image.channel("visibility." + light);
-    std::vector<float>& visibility = f.visibility[light];
-    visibility.resize(n);
-    for (int y = 0; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) visibility[index(x, y)] = image.at(x, y, v);
-  }
+  if (ao_) f.ao = plane(image, image.channel("ao"));
+  for (const std::string& light : lights_) f.visibility.push_back(plane(image, image.channel("visibility." + light)));
   if (reference && reproject_) {
     f.camera = read_scene_description(image)->camera;
+    f.depth = plane(image, image.channel("depth"));
     const PrimaryRays rays(f.camera);
-    const int depth = image.channel("depth");
-    f.depth.resize(n);
     f.position.resize(n);
     for (int y = 0; y < image.height(); ++y)
       for (int x = 0; x < image.width(); ++x) {
-        f.depth[index(x, y)] = image.at(x, y, depth);
-        f.position[index(x, y)] = f.camera.position + f.depth[index(x, y)] * rays.direction(float(x) + 0.5f, float(y) + 0.5f);
+        const std::size_t p = std::size_t(y) * std::size_t(image.width()) + std::size_t(x);
+        f.position[p] = f.camera.position + f.depth[p] * rays.direction(float(x) + 0.5f, float(y) + 0.5f);
       }
   }
   return f;
@@ -60,7 +62,7 @@ TemporalAccumulator::Frame TemporalAccumulator::frame_of(const Image& image, boo
 void TemporalAccumulator::Sums::start(std::size_t pixels, bool with_ao, const std::vector<std::string>& lights) {
   instability.assign(pixels, 0.0);
   if (with_ao) ao.assign(pixels, 0.0);
-  for (const std::string& light : lights) flips[light] = {0.0, 0.0};
+  flips.assign(lights.size(), {0.0, 0.0});
 }
 
 void TemporalAccumulator::accumulate(Sums& s, const Frame& ref, const Frame& tst, const std::vector<Tap>& previous,
@@ -72,23 +74,17 @@ void TemporalAccumulator::accumulate(Sums& s, const Frame& ref, const Frame& tst
     const Tap& tap = previous[p];
     if (tap.first < 0) continue;
     const auto q = std::size_t(tap.first);
-    // A value of the previous frame where p was: bilinear over q's square (q alone on screen).
-    const auto at = [&](const std::vector<float>& v) {
-      if (tap.fx == 0.0f && tap.fy == 0.0f) return double(v[q]);
-      const double top = (1.0 - tap.fx) * v[q] + tap.fx * v[q + 1];
-      const double bottom = (1.0 - tap.fx) * v[q + w] + tap.fx * v[q + w + 1];
-      return (1.0 - tap.fy) * top + tap.fy * bottom;
-    };
+    const auto at = [&](const std::vector<float>& v) { return tap.read(v, w); };  // the previous frame where p was
     const double change = std::abs((tst.luminance[p] - at(test_.luminance)) - (ref.luminance[p] - at(reference_.luminance)));
     const bool judged = geometry && reference_.geometry[q] && test_.geometry[q];
     if (on_screen || judged) s.instability[p] += change;  // on screen: every pixel, the background too
     if (!judged) continue;
     s.judged += 1.0;
     if (ao_) s.ao[p] += std::abs((tst.ao[p] - at(test_.ao)) - (ref.ao[p] - at(reference_.ao)));
-    for (const std::string& light : lights_) {
-      const bool test_flips = (at(test_.visibility.at(light)) >= 0.5) != (tst.visibility.at(light)[p] >= 0.5f);
-      const bool reference_flips = (at(reference_.visibility.at(light)) >= 0.5) != (ref.visibility.at(light)[p] >= 0.5f);
-      std::array<double, 2>& f = s.flips[light];
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+      const bool test_flips = (at(test_.visibility[i]) >= 0.5) != (tst.visibility[i][p] >= 0.5f);
+      const bool reference_flips = (at(reference_.visibility[i]) >= 0.5) != (ref.visibility[i][p] >= 0.5f);
+      std::array<double, 2>& f = s.flips[i];
       f[0] += test_flips && !reference_flips;
       f[1] += reference_flips && !test_flips;
     }
@@ -133,10 +129,8 @@ void TemporalAccumulator::add(const Image& reference, const Image& test) {
         bool seen = true;
         for (const std::size_t k : {q, q + 1, q + w, q + w + 1}) seen = seen && reference_.geometry[k] && test_.geometry[k];
         if (!seen) continue;
-        const float top = (1.0f - tap.fx) * reference_.depth[q] + tap.fx * reference_.depth[q + 1];
-        const float bottom = (1.0f - tap.fx) * reference_.depth[q + w] + tap.fx * reference_.depth[q + w + 1];
-        const float expected = glm::length(ref.position[p] - reference_.camera.position);
-        if (std::abs((1.0f - tap.fy) * top + tap.fy * bottom - expected) <= kDepthTolerance * expected) previous[p] = tap;
+        const double expected = glm::length(ref.position[p] - reference_.camera.position);
+        if (std::abs(tap.read(reference_.depth, w) - expected) <= kDepthTolerance * expected) previous[p] = tap;
       }
       accumulate(reprojected_, ref, tst, previous, false);
     }
@@ -147,7 +141,8 @@ void TemporalAccumulator::add(const Image& reference, const Image& test) {
   started_ = true;
 }
 
-TemporalMeasures TemporalAccumulator::Sums::measures(int steps, std::size_t pixels, bool on_screen) const {
+TemporalMeasures TemporalAccumulator::Sums::measures(int steps, std::size_t pixels, bool on_screen,
+                                                     const std::vector<std::string>& lights) const {
   TemporalMeasures m;
   m.judged = geometry > 0.0 ? judged / geometry : 0.0;
   const auto mean_map = [&](const std::vector<double>& sums, std::vector<float>& map) {
@@ -166,9 +161,9 @@ TemporalMeasures TemporalAccumulator::Sums::measures(int steps, std::size_t pixe
     const double sum = mean_map(ao, m.ao_instability_map);
     m.ao_instability = judged > 0.0 ? sum / judged : 0.0;
   }
-  for (const auto& [light, f] : flips) {
-    m.flip_rate[light] = judged > 0.0 ? f[0] / judged : 0.0;
-    m.missed_flip_rate[light] = judged > 0.0 ? f[1] / judged : 0.0;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    m.flip_rate[lights[i]] = judged > 0.0 ? flips[i][0] / judged : 0.0;
+    m.missed_flip_rate[lights[i]] = judged > 0.0 ? flips[i][1] / judged : 0.0;
   }
   return m;
 }
@@ -178,8 +173,8 @@ TemporalResult TemporalAccumulator::result() const {
   r.steps = steps_;
   r.width = width_, r.height = height_;
   const std::size_t n = std::size_t(width_) * std::size_t(height_);
-  r.on_screen = on_screen_.measures(steps_, n, true);
-  if (reproject_) r.reprojected = reprojected_.measures(steps_, n, false);
+  r.on_screen = on_screen_.measures(steps_, n, true, lights_);
+  if (reproject_) r.reprojected = reprojected_.measures(steps_, n, false, lights_);
   return r;
 }
 

@@ -72,7 +72,7 @@ class TemporalAccumulator {
     std::vector<float> luminance;                  // per pixel
     std::vector<float> ao;                         // per pixel, when both sequences have `ao`
     std::vector<char> geometry;                    // objectid > 0, or all 1 without the channel
-    std::map<std::string, std::vector<float>> visibility;  // visibility.<light>, per pixel
+    std::vector<std::vector<float>> visibility;    // visibility.<light> per pixel, lights_ in order
     std::vector<float> depth;                      // the reference's: each pixel's distance along its ray (reprojection)
     std::vector<glm::vec3> position;               // the reference's: each pixel's world point (reprojection)
     Camera camera;                                 // the reference's (reprojection)
@@ -81,9 +81,9 @@ class TemporalAccumulator {
   struct Sums {
     std::vector<double> instability, ao;  // per pixel, summed over the steps
     double judged = 0, geometry = 0;      // pixel steps: judged, and showing geometry in both at t
-    std::map<std::string, std::array<double, 2>> flips;  // by light: flipped, missed
+    std::vector<std::array<double, 2>> flips;  // per light of lights_: flipped, missed
     void start(std::size_t pixels, bool with_ao, const std::vector<std::string>& lights);
-    TemporalMeasures measures(int steps, std::size_t pixels, bool on_screen) const;
+    TemporalMeasures measures(int steps, std::size_t pixels, bool on_screen, const std::vector<std::string>& lights) const;
   };
   Frame frame_of(const Image& image, bool reference) const;
   // Where pixel p at t is read at t − 1: pixel `first` (−1: not judged), or
@@ -91,6 +91,7 @@ class TemporalAccumulator {
   struct Tap {
     long first = -1;
     float fx = 0.0f, fy = 0.0f;  // the weights of the right and lower neighbours
+    double read(const std::vector<float>& v, std::size_t width) const;  // v there (first ≥ 0)
   };
   // Adds the step from the previous frames to (ref, tst) with pixel p at t read at previous[p].
   void accumulate(Sums& sums, const Frame& ref, const Frame& tst, const std::vector<Tap>& previous, bool on_screen);

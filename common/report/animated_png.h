@@ -10,6 +10,9 @@
 
 namespace duo {
 
+// The rate a preview plays at when its frames say none (frames/s).
+inline constexpr double kPreviewFallbackFps = 8.0;
+
 // The frames, all of one size, each shown for 1 / fps seconds, looping
 // forever. Each frame is PNG-encoded whole (encode_png); frame 0 is the
 // file's default image. Throws InputError for no frames, frames of different

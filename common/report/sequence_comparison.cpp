@@ -1,6 +1,10 @@
 #include "common/report/sequence_comparison.h"
 
+#include <algorithm>
+
+#include "common/report/colormap.h"
 #include "common/report/comparison_report.h"
+#include "common/report/png_codec.h"
 
 namespace duo {
 namespace {
@@ -39,6 +43,16 @@ Json mean_of(const Json& frames, const Json& first, const std::vector<std::strin
 }
 
 }  // namespace
+
+float instability_scale(const std::vector<float>& map) {
+  float most = 1e-6f;
+  for (float v : map) most = std::max(most, v);
+  return most;
+}
+
+std::vector<std::uint8_t> instability_png(const std::vector<float>& map, int width, int height) {
+  return encode_png(magma_image(map, width, height, instability_scale(map)));
+}
 
 const std::vector<std::pair<std::string, std::string>>& temporal_definitions() {
   static const std::vector<std::pair<std::string, std::string>> d = {

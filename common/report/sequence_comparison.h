@@ -10,6 +10,7 @@
 //   "shadow"       <light>.flip_rate, missed_flip_rate, reprojected_flip_rate,
 //                  reprojected_missed_flip_rate
 //   "definitions"  the frames' and the temporal metrics' (common/metrics/temporal.h)
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,12 @@ namespace duo {
 
 // The temporal metrics' definitions, for compare.json and the report.
 const std::vector<std::pair<std::string, std::string>>& temporal_definitions();
+
+// An instability map (TemporalMeasures::instability_map, …) as a PNG: magma
+// from 0 (black) to the map's largest value (pale yellow).
+std::vector<std::uint8_t> instability_png(const std::vector<float>& map, int width, int height);
+// That largest value, at least 1e-6 (a map of zeros stays black).
+float instability_scale(const std::vector<float>& map);
 
 class SequenceComparison {
  public:

@@ -180,4 +180,8 @@ void write_text_atomically(const fs::path& path, std::string_view bytes) {
   write_file_atomically(path, [&](CheckedFile& file) { file.pwrite(bytes.data(), bytes.size(), 0); });
 }
 
+void write_bytes_atomically(const fs::path& path, std::span<const std::uint8_t> bytes) {
+  write_text_atomically(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+}
+
 }  // namespace duo

@@ -59,5 +59,6 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
 
 // write_file_atomically of `bytes`.
 void write_text_atomically(const std::filesystem::path& path, std::string_view bytes);
+void write_bytes_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 
 }  // namespace duo

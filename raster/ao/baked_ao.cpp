@@ -200,7 +200,7 @@ gl::Texture BakedAoPass::render(gl::ErrorLog& errors, gl::PassTimer& timer, cons
                                 const BakedAoOptions& options, glm::dvec3 world_origin) const {
   const VisibilityBake bake{.directions = bake_directions(options.direction_set, options.directions),
                             .setup = "ao_bake_setup", .bake = "ao_bake", .dilate = "ao_bake_dilate", .apply = "ao_apply",
-                            .what = "ao.technique=baked"};
+                            .what = "ao.technique=baked", .map_resolution_key = "ao.map_resolution"};
   return bake_and_apply(errors, timer, scene, gbuffer, bake, options, world_origin);
 }
 
@@ -212,7 +212,7 @@ gl::Texture BakedAoPass::bake_and_apply(gl::ErrorLog& errors, gl::PassTimer& tim
   errors.check();
   errors.set_pass(bake.setup);
   const Clock::time_point setup_start = Clock::now();
-  gl::require_render_target_size("--set ao.map_resolution", options.map_resolution, options.map_resolution);
+  gl::require_render_target_size("--set " + bake.map_resolution_key, options.map_resolution, options.map_resolution);
   const Scene& pose = scene.bake_pose ? *scene.bake_pose : scene;
   require_same_topology(scene, pose);
   const std::vector<glm::vec3>& directions = bake.directions;
@@ -222,11 +222,12 @@ gl::Texture BakedAoPass::bake_and_apply(gl::ErrorLog& errors, gl::PassTimer& tim
   mesh.upload();
   // The frame's surfaces, drawn by the apply step: the baked mesh itself when the frame is the pose.
   BakeMesh posed;
+  const BakeMesh* frame_mesh = &mesh;
   if (&pose != &scene) {
     posed = build_mesh(scene, mesh.atlas, options.storage);
     posed.upload();
+    frame_mesh = &posed;
   }
-  const BakeMesh& frame_mesh = &pose != &scene ? posed : mesh;
 
   const int batch = std::min(DUO_AO_BAKE_BATCH, int(query(GL_MAX_ARRAY_TEXTURE_LAYERS)));
   const gl::Texture maps = gl::create_target_layers(GL_TEXTURE_2D_ARRAY, GL_DEPTH_COMPONENT32F, options.map_resolution, batch);
@@ -382,7 +383,7 @@ gl::Texture BakedAoPass::bake_and_apply(gl::ErrorLog& errors, gl::PassTimer& tim
     glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_SUMS), sums.get());
     if (lightmap) glBindTextureUnit(GLuint(shared::DUO_UNIT_AO_BAKE_LIGHTMAP), lightmap_ao.get());
     glUseProgram(apply_.get());
-    frame_mesh.draw_triangles();
+    frame_mesh->draw_triangles();
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   });

@@ -43,12 +43,12 @@ struct BakedAoPoint {
 
 // One bake of visibility along `directions` (unit, from the surface
 // towards the sky or a light): (Σ V·cos θ) / (Σ cos θ) over those above a
-// point's horizon, infinite radius. Its passes' names, and the setting named
-// in its errors.
+// point's horizon, infinite radius. Its passes' names, and the settings named
+// in its errors: the technique, and the key of the maps' resolution.
 struct VisibilityBake {
   std::vector<glm::vec3> directions;
   std::string setup, bake, dilate, apply;
-  std::string what;
+  std::string what, map_resolution_key;
 };
 
 class BakedAoPass {

@@ -5,6 +5,7 @@
 // pixels flip a frame, against 0.03 % with the slope bias), so its flip rate
 // must exceed the slope bias's many times over; both are the study's error.
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -74,6 +75,8 @@ TEST_F(SequenceStudy, JudgesThePairOfSequences) {
   for (const SuiteRecord& r : loaded.records) {
     by_label[r.label] = &r;
     EXPECT_EQ(r.frames, 8) << r.label;
+    std::set<std::string> names;
+    for (const PassSpread& p : r.passes) EXPECT_TRUE(names.insert(p.name).second) << r.label << ": " << p.name << " twice";
     EXPECT_EQ(apng_frames(dir / "run" / r.image), 8u) << r.label << ": its preview plays every frame";
   }
   const SuiteRecord& none = *by_label.at("hard · shadow.bias=none");

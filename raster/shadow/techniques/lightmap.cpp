@@ -100,7 +100,8 @@ void render(Frame& f) {
     const VisibilityBake light_bake{.directions = disc_directions(pose.lights[std::size_t(i)], l.samples),
                                     .setup = "shadow_bake_setup." + name, .bake = "shadow_bake." + name,
                                     .dilate = "shadow_bake_dilate." + name, .apply = "shadow_lightmap." + name,
-                                    .what = "shadow.technique=lightmap"};
+                                    .what = "shadow.technique=lightmap",
+                                    .map_resolution_key = "shadow.lightmap_map_resolution"};
     const gl::Texture visibility = baker.bake_and_apply(f.errors, f.timer, f.scene, f.gbuffer, light_bake, bake, f.world_origin);
     glCopyImageSubData(visibility.get(), GL_TEXTURE_2D, 0, 0, 0, 0, masks.get(), GL_TEXTURE_2D_ARRAY, 0, 0, 0, i,
                        f.gbuffer.width, f.gbuffer.height, 1);
